@@ -1,0 +1,8 @@
+add_executable(teamtree
+  main.cpp
+  check_command.cpp
+  dot_command.cpp
+  task_input.cpp)
+target_compile_definitions(teamtree PRIVATE TEAMTREE_VERSION="${PROJECT_VERSION}")
+target_link_libraries(teamtree PRIVATE teamtree::task CLI11::CLI11 nlohmann_json::nlohmann_json teamtree_warnings)
+install(TARGETS teamtree EXPORT teamtreeTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

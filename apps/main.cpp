@@ -1,0 +1,30 @@
+// teamtree: the command-line entry point. Each subcommand lives in its own file.
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace teamtree::cli;
+  CLI::App app{"teamtree: a team of robots executes one task tree together, without a central planner"};
+  app.set_version_flag("--version", std::string("teamtree ") + TEAMTREE_VERSION);
+  app.require_subcommand(1);
+  command check = add_check_command(app);
+  command dot = add_dot_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return bad_input;
+  }
+  if (app.got_subcommand("check")) return check();
+  if (app.got_subcommand("dot")) return dot();
+  return bad_input;
+}

@@ -1,0 +1,27 @@
+#pragma once
+// Work measures of a task tree, known from the task alone.
+//
+//   critical path: THEN sums its children, AND and WHILE take the longest, OR the cheapest;
+//   total work:    the durations along the cheapest choices (a joint behavior counts once per
+//                  agent it needs).
+// The makespan of N identical robots is at least max(critical path, total work / N).
+
+#include <limits>
+
+#include "teamtree/task/task_tree.hpp"
+
+namespace teamtree::task {
+
+struct work_measure {
+  double critical_path = 0;
+  double total_work = 0;
+};
+
+work_measure measure(const task_tree& tree, node_index node);
+
+/// Over all roots (roots run in parallel). Infinity when a joint behavior needs more robots.
+double lower_bound(const task_tree& tree, int robots);
+
+constexpr double infeasible = std::numeric_limits<double>::infinity();
+
+}  // namespace teamtree::task

@@ -1,0 +1,45 @@
+#pragma once
+// The task expression: a tree of goal operators over behavior leaves, as parsed.
+// Plain data, no actors: the rest of teamtree builds on this.
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace teamtree::task {
+
+enum class node_kind { then_node, or_node, and_node, while_node, behavior };
+
+/// "THEN", "OR", "AND", "WHILE" or "BEHAVIOR".
+std::string_view to_string(node_kind k);
+
+/// The operator named by a keyword, in any case; nothing for other words.
+std::optional<node_kind> operator_from_keyword(std::string_view word);
+
+inline bool is_goal(node_kind k) { return k != node_kind::behavior; }
+
+/// 1-based line and column in the text a node came from.
+struct source_pos {
+  int line = 1;
+  int col = 1;
+};
+
+struct expr {
+  node_kind kind = node_kind::behavior;
+  std::string name;  // behavior name for leaves; empty for goals
+  std::vector<expr> children;
+  source_pos pos;
+
+  static expr leaf(std::string name, source_pos pos = {}) {
+    return expr{node_kind::behavior, std::move(name), {}, pos};
+  }
+  static expr goal(node_kind k, std::vector<expr> children, source_pos pos = {}) {
+    return expr{k, {}, std::move(children), pos};
+  }
+};
+
+/// Structural equality: kinds, names and children; positions are ignored.
+bool same_tree(const expr& a, const expr& b);
+
+}  // namespace teamtree::task

@@ -1,0 +1,21 @@
+#pragma once
+// Reading task and scenario files (YAML). Every error names file:line:col and what was
+// expected; the whole input is validated before it is returned.
+
+#include <string>
+
+#include "teamtree/task/scenario_spec.hpp"
+#include "teamtree/task/task_spec.hpp"
+
+namespace teamtree::task {
+
+/// A task file; throws task_error listing every problem.
+task_spec load_task_file(const std::string& path);
+
+/// A scenario file and the task it names (a path relative to it, or inline).
+scenario_spec load_scenario_file(const std::string& path);
+
+/// True when the file is a scenario (has a top-level 'scenario' key) rather than a task.
+bool is_scenario_file(const std::string& path);
+
+}  // namespace teamtree::task

@@ -1,0 +1,51 @@
+#pragma once
+// A scenario: a task, the team that does it, the world it starts in, events and the clock.
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "teamtree/task/task_spec.hpp"
+
+namespace teamtree::task {
+
+struct robot_spec {
+  std::string id;
+  std::vector<std::string> capabilities;
+  std::optional<std::array<double, 2>> position;
+  double speed = 1.0;  // work rate: a behavior of duration d takes d / speed
+  std::map<std::string, double> suitability;  // per behavior name, overrides the spec's
+  source_pos pos;
+};
+
+struct world_event {
+  double at = 0;
+  std::map<std::string, bool> set;
+  source_pos pos;
+};
+
+enum class clock_kind { virtual_clock, real_clock };
+
+struct clock_spec {
+  clock_kind kind = clock_kind::virtual_clock;
+  double speed = 1.0;  // real clock: world seconds per wall second
+};
+
+struct scenario_spec {
+  std::string name;
+  std::string file;
+  task_spec task;
+  std::vector<robot_spec> robots;
+  std::map<std::string, bool> predicates;
+  std::map<std::string, std::array<double, 2>> objects;
+  std::vector<world_event> events;
+  clock_spec clock;
+  std::uint64_t seed = 1;
+  bool strict = false;           // behaviors in the tree must be described
+  double stall_timeout_s = 5.0;  // real clock: wall seconds without progress before "stalled"
+};
+
+}  // namespace teamtree::task

@@ -1,0 +1,65 @@
+#include "teamtree/task/bounds.hpp"
+
+#include <algorithm>
+
+namespace teamtree::task {
+
+work_measure measure(const task_tree& tree, node_index node) {
+  const tree_node& n = tree.at(node);
+  if (n.is_leaf()) {
+    double agents = n.collab == collaboration::joint ? n.behavior.min_agents : 1;
+    return {n.behavior.duration, n.behavior.duration * agents};
+  }
+  work_measure m;
+  bool first = true;
+  for (node_index c : n.children) {
+    work_measure cm = measure(tree, c);
+    switch (n.kind) {
+      case node_kind::then_node:
+        m.critical_path += cm.critical_path;
+        m.total_work += cm.total_work;
+        break;
+      case node_kind::and_node:
+      case node_kind::while_node:
+        m.critical_path = std::max(m.critical_path, cm.critical_path);
+        m.total_work += cm.total_work;
+        break;
+      case node_kind::or_node:
+        // Each measure takes its own cheapest child: both stay lower bounds.
+        m.critical_path = first ? cm.critical_path : std::min(m.critical_path, cm.critical_path);
+        m.total_work = first ? cm.total_work : std::min(m.total_work, cm.total_work);
+        break;
+      case node_kind::behavior: break;
+    }
+    first = false;
+  }
+  return m;
+}
+
+namespace {
+// The fewest agents some joint behavior on every path demands (OR may avoid one).
+int agents_needed(const task_tree& tree, node_index node) {
+  const tree_node& n = tree.at(node);
+  if (n.is_leaf()) return n.collab == collaboration::joint ? n.behavior.min_agents : 1;
+  int need = n.kind == node_kind::or_node ? std::numeric_limits<int>::max() : 1;
+  for (node_index c : n.children) {
+    int cn = agents_needed(tree, c);
+    need = n.kind == node_kind::or_node ? std::min(need, cn) : std::max(need, cn);
+  }
+  return need;
+}
+}  // namespace
+
+double lower_bound(const task_tree& tree, int robots) {
+  if (robots < 1) return infeasible;
+  double cp = 0, work = 0;
+  for (node_index r : tree.roots()) {
+    if (agents_needed(tree, r) > robots) return infeasible;
+    work_measure m = measure(tree, r);
+    cp = std::max(cp, m.critical_path);
+    work += m.total_work;
+  }
+  return std::max(cp, work / robots);
+}
+
+}  // namespace teamtree::task

@@ -1,0 +1,36 @@
+#include "teamtree/task/expr.hpp"
+
+#include <cctype>
+
+namespace teamtree::task {
+
+std::string_view to_string(node_kind k) {
+  switch (k) {
+    case node_kind::then_node: return "THEN";
+    case node_kind::or_node: return "OR";
+    case node_kind::and_node: return "AND";
+    case node_kind::while_node: return "WHILE";
+    case node_kind::behavior: return "BEHAVIOR";
+  }
+  return "?";
+}
+
+std::optional<node_kind> operator_from_keyword(std::string_view word) {
+  std::string up;
+  for (char c : word) up += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  if (up == "THEN") return node_kind::then_node;
+  if (up == "OR") return node_kind::or_node;
+  if (up == "AND") return node_kind::and_node;
+  if (up == "WHILE") return node_kind::while_node;
+  return std::nullopt;
+}
+
+bool same_tree(const expr& a, const expr& b) {
+  if (a.kind != b.kind || a.name != b.name || a.children.size() != b.children.size())
+    return false;
+  for (size_t i = 0; i < a.children.size(); ++i)
+    if (!same_tree(a.children[i], b.children[i])) return false;
+  return true;
+}
+
+}  // namespace teamtree::task

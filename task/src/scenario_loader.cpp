@@ -1,0 +1,198 @@
+#include <limits>
+#include <set>
+
+#include "task_loader.hpp"
+#include "teamtree/task/loader.hpp"
+#include "teamtree/task/parser.hpp"
+#include "teamtree/task/validate.hpp"
+
+namespace teamtree::task {
+
+namespace {
+
+using detail::yaml_fields;
+
+const std::vector<std::string> scenario_keys{"scenario", "description", "task",  "robots", "world",
+                                             "events",   "clock",       "seed",  "strict",
+                                             "stall_timeout"};
+const std::vector<std::string> robot_keys{"id", "kind", "capabilities", "position", "speed",
+                                          "suitability", "description"};
+const std::vector<std::string> world_keys{"predicates", "objects"};
+const std::vector<std::string> event_keys{"at", "set"};
+const std::vector<std::string> clock_keys{"kind", "speed"};
+
+bool read_point(const YAML::Node& n, yaml_fields& f, const std::string& what, std::array<double, 2>& out) {
+  const double inf = std::numeric_limits<double>::infinity();
+  if (!n.IsSequence() || n.size() != 2) {
+    f.error(n, "expected [x, y] for " + what);
+    return false;
+  }
+  return f.get_double(n[0], "x of " + what, out[0], -inf, inf) &&
+         f.get_double(n[1], "y of " + what, out[1], -inf, inf);
+}
+
+void read_predicates(const YAML::Node& n, yaml_fields& f, const std::string& what,
+                     std::map<std::string, bool>& out) {
+  if (!f.is_map(n, what + " (a map from predicate to true/false)")) return;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string p = it->first.Scalar();
+    if (!is_identifier(p)) {
+      f.error(it->first, "'" + p + "' is not a predicate name in " + what);
+      continue;
+    }
+    bool v = false;
+    if (f.get_bool(it->second, "predicate '" + p + "' in " + what, v)) out[p] = v;
+  }
+}
+
+void read_robot(const YAML::Node& n, yaml_fields& f, size_t index, scenario_spec& s) {
+  robot_spec r;
+  r.pos = yaml_fields::pos_of(n);
+  const std::string what = "robot " + std::to_string(index + 1);
+  if (!f.check_keys(n, robot_keys, what)) {
+    if (!n.IsMap()) return;
+  }
+  if (!n["id"]) {
+    f.error(n, "missing 'id' of " + what);
+    return;
+  }
+  f.get_string(n["id"], "'id' of " + what, r.id);
+  if (!is_identifier(r.id)) f.error(n["id"], "robot id '" + r.id + "' is not a name ([A-Za-z_][A-Za-z0-9_.-]*)");
+  const std::string rw = "robot '" + r.id + "'";
+  if (n["capabilities"]) f.get_names(n["capabilities"], "'capabilities' of " + rw, r.capabilities, false);
+  if (n["position"]) {
+    std::array<double, 2> p{};
+    if (read_point(n["position"], f, "'position' of " + rw, p)) r.position = p;
+  }
+  if (n["speed"]) {
+    f.get_double(n["speed"], "'speed' of " + rw, r.speed, 1e-9, std::numeric_limits<double>::infinity());
+  }
+  if (n["suitability"] && f.is_map(n["suitability"], "'suitability' of " + rw)) {
+    for (auto it = n["suitability"].begin(); it != n["suitability"].end(); ++it) {
+      double v = 0;
+      if (f.get_double(it->second, "suitability of " + rw + " for '" + it->first.Scalar() + "'", v, 0,
+                       std::numeric_limits<double>::infinity()))
+        r.suitability[it->first.Scalar()] = v;
+    }
+  }
+  for (const auto& other : s.robots)
+    if (other.id == r.id) f.error(n["id"], "duplicate robot id '" + r.id + "' (first at line " + std::to_string(other.pos.line) + ")");
+  s.robots.push_back(std::move(r));
+}
+
+std::string dir_of(const std::string& path) {
+  auto slash = path.find_last_of('/');
+  return slash == std::string::npos ? std::string() : path.substr(0, slash + 1);
+}
+
+}  // namespace
+
+scenario_spec load_scenario_file(const std::string& path) {
+  yaml_fields f(path);
+  YAML::Node root = detail::load_yaml_file(path);
+  scenario_spec s;
+  s.file = path;
+  if (!root.IsMap()) {
+    f.error(root, "expected a scenario: a map with 'scenario', 'task' and 'robots'");
+    throw task_error(f.errors());
+  }
+  f.check_keys(root, scenario_keys, "the scenario");
+  if (root["scenario"]) f.get_string(root["scenario"], "'scenario'", s.name);
+  else f.error(root, "missing 'scenario': the scenario's name");
+
+  // The task: a path relative to this file, or the task inline.
+  if (!root["task"]) {
+    f.error(root, "missing 'task': a task file's path or the task inline");
+    throw task_error(f.errors());
+  }
+  const YAML::Node& t = root["task"];
+  if (t.IsScalar()) {
+    std::string task_path = t.Scalar();
+    if (task_path.empty() || task_path[0] != '/') task_path = dir_of(path) + task_path;
+    try {
+      s.task = load_task_file(task_path);
+    } catch (const task_error& e) {
+      auto all = f.errors();
+      if (e.diagnostics().size() == 1 && e.diagnostics()[0].message == "cannot open file")
+        f.error(t, "cannot open the task file '" + task_path + "'");
+      else
+        for (const auto& d : e.diagnostics()) f.errors().push_back(d);
+      throw task_error(f.errors());
+    }
+  } else if (t.IsMap()) {
+    try {
+      s.task = detail::read_task(t, f);
+    } catch (const task_error&) {
+      throw task_error(f.errors());
+    }
+  } else {
+    f.error(t, "expected a task file's path or the task inline for 'task'");
+    throw task_error(f.errors());
+  }
+
+  if (root["robots"]) {
+    const YAML::Node& rs = root["robots"];
+    if (!rs.IsSequence()) f.error(rs, "expected a list of robots for 'robots'");
+    else
+      for (size_t i = 0; i < rs.size(); ++i) read_robot(rs[i], f, i, s);
+  }
+  if (root["world"] && f.check_keys(root["world"], world_keys, "'world'")) {
+    const YAML::Node& w = root["world"];
+    if (w["predicates"]) read_predicates(w["predicates"], f, "'world.predicates'", s.predicates);
+    if (w["objects"] && f.is_map(w["objects"], "'world.objects'")) {
+      for (auto it = w["objects"].begin(); it != w["objects"].end(); ++it) {
+        std::array<double, 2> p{};
+        if (read_point(it->second, f, "object '" + it->first.Scalar() + "'", p)) s.objects[it->first.Scalar()] = p;
+      }
+    }
+  }
+  if (root["events"]) {
+    const YAML::Node& es = root["events"];
+    if (!es.IsSequence()) f.error(es, "expected a list of events for 'events'");
+    else
+      for (size_t i = 0; i < es.size(); ++i) {
+        const YAML::Node& e = es[i];
+        const std::string what = "event " + std::to_string(i + 1);
+        if (!f.check_keys(e, event_keys, what)) continue;
+        world_event ev;
+        ev.pos = yaml_fields::pos_of(e);
+        if (!e["at"]) f.error(e, "missing 'at' (world seconds) of " + what);
+        else f.get_double(e["at"], "'at' of " + what, ev.at, 0, std::numeric_limits<double>::infinity());
+        if (!e["set"]) f.error(e, "missing 'set' (predicates to change) of " + what);
+        else read_predicates(e["set"], f, "'set' of " + what, ev.set);
+        s.events.push_back(ev);
+      }
+  }
+  if (root["clock"] && f.check_keys(root["clock"], clock_keys, "'clock'")) {
+    const YAML::Node& c = root["clock"];
+    if (c["kind"]) {
+      std::string k;
+      f.get_string(c["kind"], "'kind' of 'clock'", k);
+      if (k == "virtual") s.clock.kind = clock_kind::virtual_clock;
+      else if (k == "real") s.clock.kind = clock_kind::real_clock;
+      else f.error(c["kind"], "unknown clock '" + k + "': expected virtual or real");
+    }
+    if (c["speed"]) f.get_double(c["speed"], "'speed' of 'clock'", s.clock.speed, 1e-9, std::numeric_limits<double>::infinity());
+  }
+  if (root["seed"]) {
+    int seed = 0;
+    if (f.get_int(root["seed"], "'seed'", seed, 0)) s.seed = static_cast<std::uint64_t>(seed);
+  }
+  if (root["strict"]) f.get_bool(root["strict"], "'strict'", s.strict);
+  if (root["stall_timeout"])
+    f.get_double(root["stall_timeout"], "'stall_timeout'", s.stall_timeout_s, 0, std::numeric_limits<double>::infinity());
+
+  if (f.errors().empty()) {
+    // The task read from its own file was validated alone; now against the team.
+    auto diags = validate(s.task, &s);
+    for (auto& d : diags) {
+      if (d.level == severity::error) f.errors().push_back(d);
+      else if (!t.IsScalar()) f.warnings().push_back(d);  // a task file's own warnings came with it
+    }
+  }
+  if (!f.errors().empty()) throw task_error(f.errors());
+  for (const auto& w : f.warnings()) s.task.warnings.push_back(w);
+  return s;
+}
+
+}  // namespace teamtree::task

@@ -1,0 +1,245 @@
+#include "task_loader.hpp"
+
+#include <functional>
+#include <limits>
+#include <set>
+
+#include "teamtree/task/loader.hpp"
+#include "teamtree/task/parser.hpp"
+#include "teamtree/task/validate.hpp"
+
+namespace teamtree::task::detail {
+
+namespace {
+
+const std::vector<std::string> task_keys{"task", "description", "tree", "goals", "defaults",
+                                         "behaviors"};
+const std::vector<std::string> behavior_keys{
+    "kind",        "duration",   "preconditions", "effects",      "capabilities",
+    "resources",   "collaboration", "min_agents", "max_agents",   "suitability",
+    "failure_rate", "max_retries", "object",      "condition",    "description"};
+const std::vector<std::string> goal_keys{"name", "collaboration", "description"};
+
+bool read_collaboration(const YAML::Node& n, yaml_fields& f, collaboration& out) {
+  std::string s;
+  if (!f.get_string(n, "collaboration", s)) return false;
+  if (s == "exclusive") out = collaboration::exclusive;
+  else if (s == "shared") out = collaboration::shared;
+  else if (s == "joint") out = collaboration::joint;
+  else {
+    std::string msg = "unknown collaboration '" + s + "': expected exclusive, shared or joint";
+    std::string near = closest_match(s, {"exclusive", "shared", "joint"});
+    if (!near.empty()) msg += " (did you mean '" + near + "'?)";
+    f.error(n, msg);
+    return false;
+  }
+  return true;
+}
+
+// Fills `b` from the map `n`, on top of what `b` already holds (the defaults).
+void read_behavior(const YAML::Node& n, yaml_fields& f, behavior_spec& b, const std::string& what) {
+  if (!f.check_keys(n, behavior_keys, what)) {
+    if (!n.IsMap()) return;
+  }
+  const double inf = std::numeric_limits<double>::infinity();
+  bool min_given = false, max_given = false;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    const YAML::Node& v = it->second;
+    const std::string field = "'" + key + "' of " + what;
+    if (key == "kind") {
+      f.get_string(v, field, b.kind);
+      if (!b.kind.empty() && !is_identifier(b.kind)) f.error(v, "expected a behavior kind name for " + field);
+    } else if (key == "duration") f.get_double(v, field, b.duration, 0, inf);
+    else if (key == "preconditions") f.get_names(v, field, b.preconditions, true);
+    else if (key == "effects") f.get_names(v, field, b.effects, true);
+    else if (key == "capabilities") f.get_names(v, field, b.capabilities, false);
+    else if (key == "resources") f.get_names(v, field, b.resources, false);
+    else if (key == "collaboration") read_collaboration(v, f, b.collab);
+    else if (key == "min_agents") min_given = f.get_int(v, field, b.min_agents, 1);
+    else if (key == "max_agents") max_given = f.get_int(v, field, b.max_agents, 1);
+    else if (key == "suitability") f.get_double(v, field, b.suitability, 0, inf);
+    else if (key == "failure_rate") f.get_double(v, field, b.failure_rate, 0, 1);
+    else if (key == "max_retries") f.get_int(v, field, b.max_retries, 0);
+    else if (key == "object") f.get_string(v, field, b.object);
+    else if (key == "condition") f.get_string(v, field, b.condition);
+  }
+  // A joint behavior needs two unless told otherwise; it admits as many as it needs.
+  if (b.collab == collaboration::joint) {
+    if (!min_given && b.min_agents < 2) b.min_agents = 2;
+    if (!max_given && b.max_agents < b.min_agents) b.max_agents = b.min_agents;
+  } else if (b.collab == collaboration::shared && !max_given) {
+    b.max_agents = std::numeric_limits<int>::max();
+  }
+}
+
+struct tree_reader {
+  yaml_fields& f;
+  task_spec& spec;
+
+  expr read(const YAML::Node& n, const std::string& id) {
+    if (n.IsScalar()) {
+      // Quoted scalars start one column before their text.
+      auto p = yaml_fields::pos_of(n);
+      int shift = n.Tag() == "!" ? 1 : 0;
+      expr e = parse_expression(n.Scalar(), text_origin{f.file(), p.line, p.col + shift});
+      return e;
+    }
+    if (!n.IsMap()) {
+      f.error(n, "expected an expression or a map with one operator (then, or, and, while) for node " + id);
+      throw task_error(f.errors());
+    }
+    std::optional<node_kind> kind;
+    YAML::Node children;
+    goal_spec goal;
+    bool has_goal = false;
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string key = it->first.Scalar();
+      if (auto k = operator_from_keyword(key)) {
+        if (kind) f.error(it->first, "node " + id + " has two operators: nest them instead");
+        kind = k;
+        children = it->second;
+      } else if (key == "name") {
+        has_goal = f.get_string(it->second, "'name' of node " + id, goal.name);
+      } else if (key == "collaboration") {
+        has_goal = read_collaboration(it->second, f, goal.collab) || has_goal;
+      } else if (key != "description") {
+        std::string near = closest_match(key, {"then", "or", "and", "while", "name", "collaboration"});
+        f.error(it->first, "unknown key '" + key + "' in node " + id +
+                               (near.empty() ? ": expected then, or, and, while, name or collaboration"
+                                             : ": did you mean '" + near + "'?"));
+      }
+    }
+    if (!kind) {
+      f.error(n, "node " + id + " names no operator: expected one of then, or, and, while");
+      throw task_error(f.errors());
+    }
+    source_pos pos = yaml_fields::pos_of(n);
+    if (!children.IsSequence()) {
+      f.error(children, "expected a list of children for " + std::string(to_string(*kind)) + " node " + id);
+      throw task_error(f.errors());
+    }
+    std::vector<expr> kids;
+    for (size_t i = 0; i < children.size(); ++i)
+      kids.push_back(read(children[i], id + "." + std::to_string(i)));
+    std::string where = std::string(to_string(*kind)) + " node " + id;
+    if (*kind == node_kind::while_node && kids.size() != 2)
+      f.error(children, where + " takes exactly two children (x and c), got " + std::to_string(kids.size()));
+    else if (kids.empty())
+      f.error(children, "empty goal: " + where + " has no children");
+    else if (kids.size() == 1)
+      f.error(children, where + " has one child: a goal needs two or more");
+    if (has_goal) {
+      goal.pos = pos;
+      spec.goals[id] = goal;
+    }
+    return expr::goal(*kind, std::move(kids), pos);
+  }
+};
+
+void read_goals(const YAML::Node& n, yaml_fields& f, task_spec& spec) {
+  if (!f.is_map(n, "'goals' (a map from node id to name)")) return;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string id = it->first.Scalar();
+    goal_spec g;
+    g.pos = yaml_fields::pos_of(it->first);
+    const YAML::Node& v = it->second;
+    if (v.IsScalar()) {
+      g.name = v.Scalar();
+    } else if (v.IsMap()) {
+      f.check_keys(v, goal_keys, "goal " + id);
+      if (v["name"]) f.get_string(v["name"], "'name' of goal " + id, g.name);
+      if (v["collaboration"]) read_collaboration(v["collaboration"], f, g.collab);
+    } else {
+      f.error(v, "expected a name or {name, collaboration} for goal " + id);
+      continue;
+    }
+    if (spec.goals.count(id)) f.error(it->first, "goal " + id + " is named twice");
+    spec.goals[id] = g;
+  }
+}
+
+}  // namespace
+
+task_spec read_task(const YAML::Node& root, yaml_fields& f) {
+  task_spec spec;
+  spec.file = f.file();
+  if (!root.IsMap()) {
+    f.error(root, "expected a task: a map with 'task', 'tree' and 'behaviors'");
+    throw task_error(f.errors());
+  }
+  f.check_keys(root, task_keys, "the task");
+  if (root["task"]) f.get_string(root["task"], "'task'", spec.name);
+  else f.error(root, "missing 'task': the task's name");
+  if (!root["tree"]) {
+    f.error(root, "missing 'tree': an expression such as \"a THEN (b OR c)\" or a nested tree");
+    throw task_error(f.errors());
+  }
+  if (root["defaults"]) read_behavior(root["defaults"], f, spec.defaults, "'defaults'");
+
+  tree_reader reader{f, spec};
+  const YAML::Node& tree = root["tree"];
+  try {
+    if (tree.IsSequence()) {
+      for (size_t i = 0; i < tree.size(); ++i) spec.roots.push_back(reader.read(tree[i], std::to_string(i)));
+      if (spec.roots.empty()) f.error(tree, "empty 'tree': expected at least one root");
+    } else {
+      spec.roots.push_back(reader.read(tree, "0"));
+    }
+  } catch (const task_error& e) {
+    // A parse error ends reading the tree; report it beside what came before.
+    for (const auto& d : e.diagnostics()) {
+      bool seen = false;
+      for (const auto& have : f.errors()) seen = seen || (have.message == d.message && have.line == d.line);
+      if (!seen) f.errors().push_back(d);
+    }
+    throw task_error(f.errors());
+  }
+
+  if (root["goals"]) read_goals(root["goals"], f, spec);
+
+  if (root["behaviors"] && f.is_map(root["behaviors"], "'behaviors' (a map from name to spec)")) {
+    const YAML::Node& bs = root["behaviors"];
+    for (auto it = bs.begin(); it != bs.end(); ++it) {
+      const std::string name = it->first.Scalar();
+      if (!is_identifier(name)) {
+        f.error(it->first, "'" + name + "' is not a behavior name ([A-Za-z_][A-Za-z0-9_.-]*)");
+        continue;
+      }
+      behavior_spec b = spec.defaults;
+      b.name = name;
+      b.described = true;
+      b.pos = yaml_fields::pos_of(it->first);
+      if (it->second.IsNull()) {
+        // `name:` alone: described, all defaults.
+      } else {
+        read_behavior(it->second, f, b, "behavior '" + name + "'");
+      }
+      spec.behaviors[name] = b;
+    }
+  }
+  add_default_behaviors(spec);
+  return spec;
+}
+
+}  // namespace teamtree::task::detail
+
+namespace teamtree::task {
+
+task_spec load_task_file(const std::string& path) {
+  detail::yaml_fields f(path);
+  YAML::Node root = detail::load_yaml_file(path);
+  task_spec spec = detail::read_task(root, f);
+  auto diags = validate(spec, nullptr);
+  for (auto& d : diags) (d.level == severity::error ? f.errors() : f.warnings()).push_back(d);
+  if (!f.errors().empty()) throw task_error(f.errors());
+  spec.warnings = f.warnings();
+  return spec;
+}
+
+bool is_scenario_file(const std::string& path) {
+  YAML::Node root = detail::load_yaml_file(path);
+  return root.IsMap() && root["scenario"];
+}
+
+}  // namespace teamtree::task

@@ -1,0 +1,134 @@
+#include "yaml_fields.hpp"
+
+#include <fstream>
+#include <sstream>
+
+#include "teamtree/task/parser.hpp"
+
+namespace teamtree::task::detail {
+
+YAML::Node yaml_fields::key_node(const YAML::Node& map, const std::string& key) {
+  for (auto it = map.begin(); it != map.end(); ++it)
+    if (it->first.IsScalar() && it->first.Scalar() == key) return it->first;
+  return YAML::Node();
+}
+
+bool yaml_fields::is_map(const YAML::Node& n, const std::string& what) {
+  if (n.IsMap()) return true;
+  error(n, "expected a map for " + what);
+  return false;
+}
+
+bool yaml_fields::check_keys(const YAML::Node& map, const std::vector<std::string>& allowed,
+                             const std::string& what) {
+  if (!is_map(map, what)) return false;
+  bool ok = true;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : "?";
+    bool known = false;
+    for (const auto& a : allowed) known = known || a == key;
+    if (known) continue;
+    std::string msg = "unknown key '" + key + "' in " + what;
+    std::string near = closest_match(key, allowed);
+    if (!near.empty()) msg += ": did you mean '" + near + "'?";
+    else {
+      msg += " (expected one of:";
+      for (const auto& a : allowed) msg += " " + a;
+      msg += ")";
+    }
+    error(it->first, msg);
+    ok = false;
+  }
+  return ok;
+}
+
+bool yaml_fields::get_string(const YAML::Node& n, const std::string& what, std::string& out) {
+  if (!n.IsScalar()) {
+    error(n, "expected a string for " + what);
+    return false;
+  }
+  out = n.Scalar();
+  return true;
+}
+
+bool yaml_fields::get_double(const YAML::Node& n, const std::string& what, double& out,
+                             double min, double max) {
+  double v = 0;
+  if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
+    error(n, "expected a number for " + what);
+    return false;
+  }
+  if (v < min || v > max) {
+    std::ostringstream s;
+    s << what << " is " << v << ": expected a number in [" << min << ", " << max << "]";
+    error(n, s.str());
+    return false;
+  }
+  out = v;
+  return true;
+}
+
+bool yaml_fields::get_int(const YAML::Node& n, const std::string& what, int& out, int min) {
+  int v = 0;
+  if (!n.IsScalar() || !YAML::convert<int>::decode(n, v)) {
+    error(n, "expected a whole number for " + what);
+    return false;
+  }
+  if (v < min) {
+    error(n, what + " is " + std::to_string(v) + ": expected at least " + std::to_string(min));
+    return false;
+  }
+  out = v;
+  return true;
+}
+
+bool yaml_fields::get_bool(const YAML::Node& n, const std::string& what, bool& out) {
+  bool v = false;
+  if (!n.IsScalar() || !YAML::convert<bool>::decode(n, v)) {
+    error(n, "expected true or false for " + what);
+    return false;
+  }
+  out = v;
+  return true;
+}
+
+bool yaml_fields::get_names(const YAML::Node& n, const std::string& what,
+                            std::vector<std::string>& out, bool allow_negation) {
+  std::vector<YAML::Node> items;
+  if (n.IsScalar()) items.push_back(n);
+  else if (n.IsSequence())
+    for (const auto& i : n) items.push_back(i);
+  else {
+    error(n, "expected a list of names for " + what);
+    return false;
+  }
+  bool ok = true;
+  out.clear();
+  for (const auto& i : items) {
+    std::string s = i.IsScalar() ? i.Scalar() : "";
+    std::string bare = allow_negation && !s.empty() && s[0] == '!' ? s.substr(1) : s;
+    if (!i.IsScalar() || !is_identifier(bare)) {
+      error(i, "expected a name ([A-Za-z_][A-Za-z0-9_.-]*" +
+                   std::string(allow_negation ? ", '!' to negate" : "") + ") in " + what);
+      ok = false;
+      continue;
+    }
+    out.push_back(s);
+  }
+  return ok;
+}
+
+YAML::Node load_yaml_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw task_error(diagnostic{severity::error, path, 0, 0, "cannot open file"});
+  std::stringstream buf;
+  buf << in.rdbuf();
+  try {
+    return YAML::Load(buf.str());
+  } catch (const YAML::ParserException& e) {
+    throw task_error(diagnostic{severity::error, path, e.mark.line + 1, e.mark.column + 1,
+                                "malformed YAML: " + e.msg});
+  }
+}
+
+}  // namespace teamtree::task::detail

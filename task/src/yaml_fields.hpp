@@ -1,0 +1,62 @@
+#pragma once
+// Internal: reading typed fields out of yaml-cpp nodes, every error with file:line:col.
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+#include <vector>
+
+#include "teamtree/task/diagnostic.hpp"
+#include "teamtree/task/expr.hpp"
+
+namespace teamtree::task::detail {
+
+class yaml_fields {
+public:
+  explicit yaml_fields(std::string file) : file_(std::move(file)) {}
+
+  const std::string& file() const { return file_; }
+  std::vector<diagnostic>& errors() { return errors_; }
+  std::vector<diagnostic>& warnings() { return warnings_; }
+
+  static source_pos pos_of(const YAML::Node& n) {
+    auto m = n.Mark();
+    if (m.line < 0) return {0, 0};
+    return {m.line + 1, m.column + 1};
+  }
+
+  void error(const YAML::Node& at, std::string msg) { error(pos_of(at), std::move(msg)); }
+  void error(source_pos p, std::string msg) {
+    errors_.push_back({severity::error, file_, p.line, p.col, std::move(msg)});
+  }
+  void warning(source_pos p, std::string msg) {
+    warnings_.push_back({severity::warning, file_, p.line, p.col, std::move(msg)});
+  }
+
+  /// Checks that `map` is a map whose keys are all in `allowed`; names the unknown ones.
+  bool check_keys(const YAML::Node& map, const std::vector<std::string>& allowed,
+                  const std::string& what);
+
+  bool is_map(const YAML::Node& n, const std::string& what);
+  bool get_string(const YAML::Node& n, const std::string& what, std::string& out);
+  bool get_double(const YAML::Node& n, const std::string& what, double& out, double min,
+                  double max);
+  bool get_int(const YAML::Node& n, const std::string& what, int& out, int min);
+  bool get_bool(const YAML::Node& n, const std::string& what, bool& out);
+  /// A list of identifiers, or one identifier alone.
+  bool get_names(const YAML::Node& n, const std::string& what, std::vector<std::string>& out,
+                 bool allow_negation);
+
+  /// The key node of `key` in `map` (for positions); `map` must be a map.
+  static YAML::Node key_node(const YAML::Node& map, const std::string& key);
+
+private:
+  std::string file_;
+  std::vector<diagnostic> errors_;
+  std::vector<diagnostic> warnings_;
+};
+
+/// Reads a whole file into YAML; a syntax error becomes a diagnostic with its position.
+YAML::Node load_yaml_file(const std::string& path);
+
+}  // namespace teamtree::task::detail

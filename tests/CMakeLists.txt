@@ -1,0 +1,20 @@
+# Each test file is its own executable and ctest entry, run in random order.
+function(teamtree_test name)
+  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE teamtree_catch_main ${T_LIBS} teamtree_warnings)
+  target_compile_definitions(${name} PRIVATE
+    TEAMTREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    TEAMTREE_BINARY="$<TARGET_FILE:teamtree>")
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  add_test(NAME ${name} COMMAND ${name} --order rand --warn NoAssertions)
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
+endfunction()
+
+add_library(teamtree_catch_main STATIC catch_main.cpp)
+target_link_libraries(teamtree_catch_main PUBLIC Catch2::Catch2)
+
+add_subdirectory(task)
+add_subdirectory(cli)
