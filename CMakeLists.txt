@@ -27,6 +27,9 @@ find_package(spdlog REQUIRED)
 find_package(CAF REQUIRED)
 
 add_subdirectory(task)
+add_subdirectory(behaviors)
+add_subdirectory(actors)
+add_subdirectory(sim)
 add_subdirectory(apps)
 
 if(TEAMTREE_BUILD_TESTS)

@@ -2,7 +2,8 @@ add_executable(teamtree
   main.cpp
   check_command.cpp
   dot_command.cpp
+  run_command.cpp
   task_input.cpp)
 target_compile_definitions(teamtree PRIVATE TEAMTREE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(teamtree PRIVATE teamtree::task CLI11::CLI11 nlohmann_json::nlohmann_json teamtree_warnings)
+target_link_libraries(teamtree PRIVATE teamtree::task teamtree::sim spdlog::spdlog CLI11::CLI11 nlohmann_json::nlohmann_json teamtree_warnings)
 install(TARGETS teamtree EXPORT teamtreeTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -14,5 +14,6 @@ using command = std::function<int()>;
 
 command add_check_command(CLI::App& app);
 command add_dot_command(CLI::App& app);
+command add_run_command(CLI::App& app);
 
 }  // namespace teamtree::cli

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   command check = add_check_command(app);
   command dot = add_dot_command(app);
+  command run = add_run_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -26,5 +27,6 @@ int main(int argc, char** argv) {
   }
   if (app.got_subcommand("check")) return check();
   if (app.got_subcommand("dot")) return dot();
+  if (app.got_subcommand("run")) return run();
   return bad_input;
 }

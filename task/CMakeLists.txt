@@ -9,6 +9,11 @@ add_library(teamtree_task
   src/fingerprint.cpp
   src/parser.cpp
   src/printer.cpp
+  src/rules/activation.cpp
+  src/rules/and_rule.cpp
+  src/rules/or_rule.cpp
+  src/rules/then_rule.cpp
+  src/rules/while_rule.cpp
   src/scenario_loader.cpp
   src/task_loader.cpp
   src/task_spec.cpp

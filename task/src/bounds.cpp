@@ -62,4 +62,19 @@ double lower_bound(const task_tree& tree, int robots) {
   return std::max(cp, work / robots);
 }
 
+double urgency(const task_tree& tree, node_index leaf) {
+  double u = tree.at(leaf).behavior.duration;
+  node_index child = leaf;
+  for (node_index p = tree.at(leaf).parent; p >= 0; child = p, p = tree.at(p).parent) {
+    const tree_node& pn = tree.at(p);
+    if (pn.kind != node_kind::then_node) continue;
+    bool after = false;
+    for (node_index c : pn.children) {
+      if (after) u += measure(tree, c).critical_path;
+      after = after || c == child;
+    }
+  }
+  return u;
+}
+
 }  // namespace teamtree::task

@@ -1,1 +1,2 @@
-
+teamtree_test(cli_test SOURCES cli.test.cpp LIBS teamtree::task nlohmann_json::nlohmann_json)
+add_dependencies(cli_test teamtree)

@@ -22,6 +22,10 @@ work_measure measure(const task_tree& tree, node_index node);
 /// Over all roots (roots run in parallel). Infinity when a joint behavior needs more robots.
 double lower_bound(const task_tree& tree, int robots);
 
+/// A leaf's urgency: its duration plus the work that must follow it (later THEN steps of every
+/// ancestor): the longest chain of work that starts with it. Ties between leaves go to the higher.
+double urgency(const task_tree& tree, node_index leaf);
+
 constexpr double infeasible = std::numeric_limits<double>::infinity();
 
 }  // namespace teamtree::task

@@ -1,0 +1,39 @@
+#pragma once
+// What the node actors of one robot share. Immutable once the robot has spawned them all.
+
+#include <caf/all.hpp>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "teamtree/actors/run_env.hpp"
+#include "teamtree/behaviors/registry.hpp"
+#include "teamtree/task/task_tree.hpp"
+
+namespace teamtree::actors {
+
+struct node_context {
+  run_env* env = nullptr;
+  std::shared_ptr<const task::task_tree> tree;
+  int robot = 0;  // index in the team, in robot-id order
+  std::string robot_id;
+  double speed = 1.0;
+  std::uint64_t seed = 1;
+  const behaviors::registry* registry = nullptr;
+  caf::actor robot_actor;
+  std::vector<caf::actor> nodes;  // by node index
+
+  /// The parent of node i, or the robot for a root.
+  const caf::actor& parent_of(task::node_index i) const {
+    task::node_index p = tree->at(i).parent;
+    return p < 0 ? robot_actor : nodes[static_cast<size_t>(p)];
+  }
+  /// The node's place among its parent's children (a root's among the roots).
+  int slot_of(task::node_index i) const;
+
+  void trace(task::node_index node, std::string event, std::string detail = {}) const;
+};
+
+using node_context_ptr = std::shared_ptr<const node_context>;
+
+}  // namespace teamtree::actors

@@ -1,0 +1,68 @@
+#pragma once
+// The robot actor: it spawns and supervises its copy of the tree (every node an actor), feeds
+// the roots their activation, keeps its view of the world, owns its resources and capabilities,
+// and arbitrates between eligible leaves (arbiter.hpp).
+//
+// With the virtual clock it decides in rounds: decide_msg computes the choice at a quiescent
+// point (nothing is sent), act_msg carries it out. With the real clock it decides at once after
+// each change (after the messages already queued, so a burst is one decision).
+
+#include <caf/all.hpp>
+#include <map>
+#include <memory>
+#include <optional>
+
+#include "teamtree/actors/arbiter.hpp"
+#include "teamtree/actors/messages.hpp"
+#include "teamtree/actors/node_context.hpp"
+#include "teamtree/task/scenario_spec.hpp"
+
+namespace teamtree::actors {
+
+struct robot_config {
+  run_env* env = nullptr;
+  std::shared_ptr<const task::task_tree> tree;
+  int index = 0;
+  task::robot_spec spec;
+  std::map<std::string, bool> world;                          // the initial world
+  std::map<std::string, std::array<double, 2>> objects;       // for suitability by distance
+  std::uint64_t seed = 1;
+  const behaviors::registry* registry = nullptr;
+  caf::actor world_actor;
+  caf::actor driver;  // told when the task ends
+};
+
+struct robot_leaf {
+  task::node_index node = 0;
+  leaf_msg last;
+  bool capable = true;
+  std::vector<std::string> missing_capabilities;
+  double suitability = 1;
+  double urgency = 0;
+  std::unique_ptr<behaviors::behavior> probe;  // asked for preconditions_hold
+};
+
+struct robot_state {
+  static inline const char* name = "teamtree.robot";
+  robot_config cfg;
+  std::shared_ptr<node_context> ctx;
+  std::vector<robot_leaf> leaves;
+  std::map<task::node_index, size_t> leaf_of;
+  std::map<std::string, bool> world;
+  std::set<std::string> busy_resources;
+  std::map<task::node_index, std::vector<std::string>> held;  // running leaf → its resources
+  std::vector<task::node_status> roots;
+  std::vector<task::node_index> chosen;
+  std::optional<std::chrono::steady_clock::time_point> last_end;
+  bool decide_pending = false;
+  bool ended = false;
+};
+
+caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config cfg);
+
+/// Suitability of a behavior for a robot: the spec's (or the robot's override), divided by
+/// 1 + the distance from the robot to the behavior's object when both are placed.
+double suitability_for(const task::behavior_spec& b, const task::robot_spec& r,
+                       const std::map<std::string, std::array<double, 2>>& objects);
+
+}  // namespace teamtree::actors

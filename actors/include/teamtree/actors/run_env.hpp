@@ -1,0 +1,100 @@
+#pragma once
+// What every actor of one run shares: the clock, the count of messages in flight (the virtual
+// clock advances only when it is zero), message counters and the trace log.
+
+#include <atomic>
+#include <caf/all.hpp>
+#include <chrono>
+
+#include "teamtree/actors/trace_log.hpp"
+#include "teamtree/task/activation.hpp"
+
+namespace teamtree::actors {
+
+using quiescent_atom = caf::atom_constant<caf::atom("quiescent")>;
+using go_atom = caf::atom_constant<caf::atom("tt_go")>;
+
+class run_env {
+public:
+  run_env(bool virtual_clock, double speed) : virtual_(virtual_clock), speed_(speed) {}
+
+  bool virtual_clock() const { return virtual_; }
+
+  /// World seconds: the virtual clock's instant, or wall time × speed since the run began.
+  double now() const {
+    if (virtual_) return virtual_now_.load(std::memory_order_acquire);
+    std::chrono::duration<double> d = std::chrono::steady_clock::now() - wall_start_;
+    return d.count() * speed_;
+  }
+  double speed() const { return speed_; }
+  void set_virtual_now(double t) { virtual_now_.store(t, std::memory_order_release); }
+  void start_wall_clock() { wall_start_ = std::chrono::steady_clock::now(); }
+  std::chrono::steady_clock::duration wall_for(double world_seconds) const {
+    return std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+        std::chrono::duration<double>(world_seconds / speed_));
+  }
+
+  std::uint64_t round() const { return round_.load(std::memory_order_relaxed); }
+  void set_round(std::uint64_t r) { round_.store(r, std::memory_order_relaxed); }
+
+  /// The virtual clock actor (told when the run falls quiet).
+  void set_clock(caf::actor clock) { clock_ = std::move(clock); }
+  const caf::actor& clock() const { return clock_; }
+
+  /// Sends a message that counts as in flight until its handler ends (see handled()).
+  template <class Self, class... Ts>
+  void send(Self* self, const caf::actor& to, Ts&&... xs) {
+    if (virtual_) in_flight_.fetch_add(1, std::memory_order_acq_rel);
+    self->send(to, std::forward<Ts>(xs)...);
+  }
+  /// The same, for messages between nodes and robots: counted in the report.
+  template <class Self, class... Ts>
+  void send_node(Self* self, const caf::actor& to, Ts&&... xs) {
+    messages_local_.fetch_add(1, std::memory_order_relaxed);
+    send(self, to, std::forward<Ts>(xs)...);
+  }
+  /// Marks work as begun outside a message (the driver's first kick, a blocking job).
+  void begin_work() {
+    if (virtual_) in_flight_.fetch_add(1, std::memory_order_acq_rel);
+  }
+  /// Called when a counted message has been handled (or counted work ended); the last one
+  /// tells the virtual clock that the run is quiet.
+  void handled() {
+    if (virtual_ && in_flight_.fetch_sub(1, std::memory_order_acq_rel) == 1)
+      caf::anon_send(clock_, quiescent_atom::value);
+  }
+  std::int64_t in_flight() const { return in_flight_.load(std::memory_order_acquire); }
+
+  /// RAII: handled() when a handler of a counted message returns.
+  struct handler_guard {
+    run_env* env;
+    ~handler_guard() { env->handled(); }
+  };
+  handler_guard guard() { return handler_guard{this}; }
+
+  std::uint64_t messages_local() const { return messages_local_.load(); }
+  std::uint64_t messages_remote() const { return messages_remote_.load(); }
+
+  trace_log& log() { return log_; }
+  const task::rule_params& params() const { return params_; }
+
+  /// Robots with a running behavior; the real clock's stall watchdog reads it.
+  std::atomic<int> busy_robots{0};
+  /// World time of the last trace event (progress), for the real clock's watchdog.
+  std::atomic<double> last_progress{0};
+
+private:
+  bool virtual_;
+  double speed_;
+  std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
+  std::atomic<double> virtual_now_{0};
+  std::atomic<std::uint64_t> round_{0};
+  std::atomic<std::int64_t> in_flight_{0};
+  std::atomic<std::uint64_t> messages_local_{0};
+  std::atomic<std::uint64_t> messages_remote_{0};
+  caf::actor clock_;
+  trace_log log_;
+  task::rule_params params_;
+};
+
+}  // namespace teamtree::actors

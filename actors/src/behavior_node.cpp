@@ -1,0 +1,305 @@
+#include "teamtree/actors/behavior_node.hpp"
+
+#include <functional>
+
+#include "teamtree/actors/messages.hpp"
+
+namespace teamtree::actors {
+
+using task::node_status;
+
+/// The behavior_context of one run of the leaf's behavior.
+class leaf_context : public behaviors::behavior_context {
+public:
+  leaf_context(caf::stateful_actor<leaf_state>* self, std::uint64_t generation)
+      : self_(self), generation_(generation) {
+    const auto& ctx = *self->state.ctx;
+    // Seeded per run, robot, node and attempt: reproducible whatever the thread count.
+    std::uint64_t s = ctx.seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(ctx.robot) << 40) ^
+                      (static_cast<std::uint64_t>(self->state.me) << 16) ^ static_cast<std::uint64_t>(self->state.attempts);
+    rng_.seed(s);
+  }
+
+  double now() const override { return env().now(); }
+  bool holds(const std::string& p) const override {
+    auto it = self_->state.world.find(p);
+    return it != self_->state.world.end() && it->second;
+  }
+  behaviors::timer_id after(double world_seconds, std::function<void()> fn) override {
+    behaviors::timer_id id = ++next_timer_;
+    timers_[id] = std::move(fn);
+    const auto& ctx = *self_->state.ctx;
+    if (env().virtual_clock()) {
+      env().send(self_, env().clock(),
+                 schedule_msg{env().now() + world_seconds, caf::actor_cast<caf::actor>(self_), ctx.robot,
+                              self_->state.me, token(id)});
+    } else {
+      self_->delayed_send(self_, env().wall_for(world_seconds), timer_msg{token(id)});
+    }
+    return id;
+  }
+  void cancel_timer(behaviors::timer_id id) override {
+    if (!timers_.erase(id)) return;
+    if (env().virtual_clock())
+      env().send(self_, env().clock(), unschedule_msg{caf::actor_cast<caf::actor>(self_), token(id)});
+  }
+  void set(const std::string& p, bool v) override {
+    self_->state.world[p] = v;
+    env().send(self_, self_->state.world_actor, world_set_msg{p, v});
+  }
+  void run_blocking(std::function<std::optional<std::string>()> job,
+                    std::function<void(std::optional<std::string>)> done) override {
+    behaviors::timer_id id = ++next_timer_;
+    jobs_[id] = std::move(done);
+    env().begin_work();  // counted until job_done_msg is handled
+    auto leaf = caf::actor_cast<caf::actor>(self_);
+    std::uint64_t tok = token(id);
+    self_->spawn<caf::detached>([job, leaf, tok](caf::blocking_actor* worker) {
+      job_done_msg m{tok, false, {}};
+      try {
+        if (auto failure = job()) m = job_done_msg{tok, true, *failure};
+      } catch (const std::exception& e) {
+        m = job_done_msg{tok, true, std::string("exception: ") + e.what()};
+      }
+      worker->send(leaf, m);
+    });
+  }
+  void succeed() override;
+  void fail(std::string reason) override;
+  void achieved(bool h) override;
+  const task::behavior_spec& spec() const override { return self_->state.ctx->tree->at(self_->state.me).behavior; }
+  double speed() const override { return self_->state.ctx->speed; }
+  std::mt19937_64& rng() override { return rng_; }
+
+  /// A timer or job of this run came due; false when it belongs to an older run.
+  bool fire(std::uint64_t tok) {
+    if ((tok >> 32) != generation_) return false;
+    auto id = tok & 0xffffffffull;
+    auto it = timers_.find(id);
+    if (it == timers_.end()) return false;
+    auto fn = std::move(it->second);
+    timers_.erase(it);
+    fn();
+    return true;
+  }
+  bool finish_job(const job_done_msg& m) {
+    if ((m.token >> 32) != generation_) return false;
+    auto it = jobs_.find(m.token & 0xffffffffull);
+    if (it == jobs_.end()) return false;
+    auto done = std::move(it->second);
+    jobs_.erase(it);
+    done(m.failed ? std::optional<std::string>(m.reason) : std::nullopt);
+    return true;
+  }
+  /// Ends the run: its timers and jobs are void from now on.
+  void close() {
+    for (auto& [id, fn] : timers_) {
+      (void)fn;
+      if (env().virtual_clock())
+        env().send(self_, env().clock(), unschedule_msg{caf::actor_cast<caf::actor>(self_), token(id)});
+    }
+    timers_.clear();
+    jobs_.clear();
+    closed_ = true;
+  }
+  bool closed() const { return closed_; }
+
+private:
+  run_env& env() const { return *self_->state.ctx->env; }
+  std::uint64_t token(behaviors::timer_id id) const { return (generation_ << 32) | id; }
+
+  caf::stateful_actor<leaf_state>* self_;
+  std::uint64_t generation_;
+  behaviors::timer_id next_timer_ = 0;
+  std::map<behaviors::timer_id, std::function<void()>> timers_;
+  std::map<behaviors::timer_id, std::function<void(std::optional<std::string>)>> jobs_;
+  std::mt19937_64 rng_;
+  bool closed_ = false;
+};
+
+leaf_state::~leaf_state() = default;
+
+namespace {
+
+void report(caf::stateful_actor<leaf_state>* self) {
+  auto& st = self->state;
+  const auto& ctx = *st.ctx;
+  const task::tree_node& n = ctx.tree->at(st.me);
+  task::child_view v;
+  v.status = st.status;
+  v.active_here = st.running;
+  v.achieved = st.achieved;
+  v.remaining = st.status == node_status::done ? 0 : n.behavior.duration;
+  if (!st.reported || v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
+      v.achieved != st.last_view.achieved || v.remaining != st.last_view.remaining) {
+    st.reported = true;
+    st.last_view = v;
+    status_msg m{ctx.slot_of(st.me), static_cast<std::uint8_t>(v.status), v.active_here, false, v.achieved, v.remaining, {}};
+    if (v.status == node_status::failed)
+      m.fail_path = n.label() + "(" + n.id + "): failed " + std::to_string(st.failures) + " times";
+    ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
+  }
+  leaf_msg l{st.me, st.input.level, st.input.enabled, static_cast<std::uint8_t>(st.status), false, st.running};
+  if (!st.leaf_reported || l.level != st.last_leaf.level || l.enabled != st.last_leaf.enabled ||
+      l.status != st.last_leaf.status || l.running != st.last_leaf.running) {
+    st.leaf_reported = true;
+    st.last_leaf = l;
+    ctx.env->send_node(self, ctx.robot_actor, l);
+  }
+}
+
+// The run ended (done, failed, aborted): the behavior's timers are void.
+void end_run(caf::stateful_actor<leaf_state>* self) {
+  auto& st = self->state;
+  if (st.run) st.run->close();
+  st.running = false;
+  st.suspended = false;
+  st.achieved = false;
+}
+
+void abort_run(caf::stateful_actor<leaf_state>* self, const std::string& why) {
+  auto& st = self->state;
+  if (!st.running) return;
+  st.impl->cancel(*st.run);
+  end_run(self);
+  st.status = node_status::inactive;
+  st.ctx->trace(st.me, "abort", why);
+}
+
+void on_activation(caf::stateful_actor<leaf_state>* self) {
+  auto& st = self->state;
+  if (st.running) {
+    if (st.input.level <= 0) {
+      if (st.achieved) {
+        st.ctx->trace(st.me, "released");
+        st.impl->release(*st.run);  // maintenance: released, it ends and is done
+        if (st.running) abort_run(self, "released but did not end");
+      } else {
+        abort_run(self, "activation withdrawn");
+      }
+    } else if (!st.input.enabled && !st.suspended) {
+      st.suspended = true;
+      st.impl->pause(*st.run);
+      st.ctx->trace(st.me, "suspend");
+    } else if (st.input.enabled && st.suspended) {
+      st.suspended = false;
+      st.ctx->trace(st.me, "resume");
+      st.impl->resume(*st.run);
+    }
+  }
+  report(self);
+}
+
+void start_run(caf::stateful_actor<leaf_state>* self, const start_msg& m) {
+  auto& st = self->state;
+  if (st.running || st.status == node_status::done || st.status == node_status::failed || st.input.level <= 0)
+    return;  // stale order: the arbiter's view was older than ours
+  const auto& ctx = *st.ctx;
+  st.world.clear();
+  for (const auto& p : m.world_true) st.world[p] = true;
+  ++st.attempts;
+  try {
+    st.impl = ctx.registry->create(ctx.tree->at(st.me).behavior);
+  } catch (const std::exception& e) {
+    st.failures = ctx.tree->at(st.me).behavior.max_retries + 1;
+    st.status = node_status::failed;
+    ctx.trace(st.me, "fail", e.what());
+    report(self);
+    return;
+  }
+  st.run = std::make_unique<leaf_context>(self, static_cast<std::uint64_t>(st.attempts));
+  st.running = true;
+  st.suspended = false;
+  st.achieved = false;
+  st.status = node_status::active;
+  st.started_at = ctx.env->now();
+  ctx.trace(st.me, "start");
+  st.impl->start(*st.run);
+  if (st.running && !st.input.enabled) {
+    st.suspended = true;
+    st.impl->pause(*st.run);
+    ctx.trace(st.me, "suspend");
+  }
+  report(self);
+}
+
+}  // namespace
+
+void leaf_context::succeed() {
+  if (closed_) return;
+  auto& st = self_->state;
+  end_run(self_);
+  st.status = node_status::done;
+  st.ctx->trace(st.me, "end");
+  report(self_);
+}
+
+void leaf_context::fail(std::string reason) {
+  if (closed_) return;
+  auto& st = self_->state;
+  end_run(self_);
+  ++st.failures;
+  const auto& spec = st.ctx->tree->at(st.me).behavior;
+  st.ctx->trace(st.me, "fail", reason);
+  if (st.failures > spec.max_retries) {
+    st.status = node_status::failed;
+    st.ctx->trace(st.me, "failed", "after " + std::to_string(st.failures) + " tries: " + reason);
+  } else {
+    st.status = node_status::inactive;  // retried when the arbiter picks it again
+  }
+  report(self_);
+}
+
+void leaf_context::achieved(bool h) {
+  if (closed_) return;
+  auto& st = self_->state;
+  if (st.achieved == h) return;
+  st.achieved = h;
+  st.ctx->trace(st.me, h ? "achieved" : "lost");
+  report(self_);
+}
+
+caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_ptr ctx, task::node_index me,
+                            caf::actor world) {
+  self->state.ctx = std::move(ctx);
+  self->state.me = me;
+  self->state.world_actor = std::move(world);
+  return {
+      [self](const activation_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        self->state.input = task::activation{m.level, m.enabled};
+        on_activation(self);
+      },
+      [self](const start_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        start_run(self, m);
+      },
+      [self](const abort_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        abort_run(self, m.why);
+        report(self);
+      },
+      [self](const timer_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        if (self->state.run) self->state.run->fire(m.token);
+      },
+      [self](const job_done_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        if (self->state.run) self->state.run->finish_job(m);
+      },
+      [self](const world_update_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        auto& st = self->state;
+        if (!st.running) return;
+        st.world[m.predicate] = m.value;
+        if (!st.suspended) st.impl->world_changed(*st.run, m.predicate, m.value);
+      },
+  };
+}
+
+caf::actor spawn_behavior_node(caf::event_based_actor* robot, node_context_ptr ctx, task::node_index me,
+                               caf::actor world) {
+  return robot->spawn<caf::linked>(behavior_node, std::move(ctx), me, std::move(world));
+}
+
+}  // namespace teamtree::actors

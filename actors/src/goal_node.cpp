@@ -1,0 +1,94 @@
+#include "teamtree/actors/goal_node.hpp"
+
+#include "teamtree/actors/messages.hpp"
+#include "teamtree/task/bounds.hpp"
+
+namespace teamtree::actors {
+
+namespace {
+
+using task::node_status;
+
+void recompute(caf::stateful_actor<goal_state>* self) {
+  auto& st = self->state;
+  const auto& ctx = *st.ctx;
+  const task::tree_node& n = ctx.tree->at(st.me);
+
+  node_status s = task::goal_status(n.kind, st.children);
+  if (n.collab == task::collaboration::exclusive) {
+    if (s == node_status::active) st.claimed_here = true;
+    if (s == node_status::inactive && st.claimed_here) s = node_status::active;
+    if (s == node_status::done || s == node_status::failed) st.claimed_here = false;
+  }
+  if (s != st.status) {
+    st.status = s;
+    ctx.trace(st.me, std::string(task::to_string(s)));
+  }
+
+  auto out = task::child_activations(n.kind, st.input, st.status, st.children, ctx.env->params());
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (out[i] == st.sent[i]) continue;
+    st.sent[i] = out[i];
+    ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(n.children[i])], activation_msg{out[i].level, out[i].enabled});
+  }
+
+  task::child_view v;
+  v.status = st.status;
+  v.active_here = st.status == node_status::active;
+  v.achieved = st.status == node_status::done;
+  v.remaining = task::remaining_work(n.kind, st.children);
+  bool changed = !st.reported || v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
+                 v.remaining != st.last_view.remaining;
+  if (!changed) return;
+  st.reported = true;
+  st.last_view = v;
+  status_msg m{ctx.slot_of(st.me), static_cast<std::uint8_t>(v.status), v.active_here, false, v.achieved, v.remaining, {}};
+  if (v.status == node_status::failed) {
+    m.fail_path = n.label() + "(" + n.id + ")";
+    for (size_t i = 0; i < st.children.size(); ++i)
+      if (st.children[i].status == node_status::failed) {
+        m.fail_path += " > " + st.child_fail_paths[i];
+        break;
+      }
+  }
+  ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
+}
+
+}  // namespace
+
+caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr ctx, task::node_index me) {
+  auto& st = self->state;
+  st.ctx = std::move(ctx);
+  st.me = me;
+  const task::tree_node& n = st.ctx->tree->at(me);
+  st.children.resize(n.children.size());
+  st.sent.resize(n.children.size());
+  st.child_fail_paths.resize(n.children.size());
+  // Until a child reports, it needs its whole work.
+  for (size_t i = 0; i < n.children.size(); ++i) {
+    const task::tree_node& c = st.ctx->tree->at(n.children[i]);
+    st.children[i].remaining = c.is_leaf() ? c.behavior.duration : task::measure(*st.ctx->tree, n.children[i]).total_work;
+  }
+  return {
+      [self](const activation_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        self->state.input = task::activation{m.level, m.enabled};
+        recompute(self);
+      },
+      [self](const status_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        auto& st = self->state;
+        if (m.slot < 0 || static_cast<size_t>(m.slot) >= st.children.size()) return;
+        auto& c = st.children[static_cast<size_t>(m.slot)];
+        c.status = static_cast<node_status>(m.status);
+        c.active_here = m.active_here;
+        c.active_elsewhere = m.active_elsewhere;
+        c.achieved = m.achieved;
+        c.remaining = m.remaining;
+        st.child_fail_paths[static_cast<size_t>(m.slot)] = m.fail_path;
+        recompute(self);
+      },
+  };
+}
+
+}  // namespace teamtree::actors

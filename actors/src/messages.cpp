@@ -1,0 +1,26 @@
+#include "teamtree/actors/messages.hpp"
+
+namespace teamtree::actors {
+
+void register_messages(caf::actor_system_config& cfg) {
+  cfg.add_message_type<activation_msg>("teamtree.activation_msg");
+  cfg.add_message_type<status_msg>("teamtree.status_msg");
+  cfg.add_message_type<leaf_msg>("teamtree.leaf_msg");
+  cfg.add_message_type<start_msg>("teamtree.start_msg");
+  cfg.add_message_type<abort_msg>("teamtree.abort_msg");
+  cfg.add_message_type<timer_msg>("teamtree.timer_msg");
+  cfg.add_message_type<schedule_msg>("teamtree.schedule_msg");
+  cfg.add_message_type<unschedule_msg>("teamtree.unschedule_msg");
+  cfg.add_message_type<world_set_msg>("teamtree.world_set_msg");
+  cfg.add_message_type<world_update_msg>("teamtree.world_update_msg");
+  cfg.add_message_type<world_subscribe_msg>("teamtree.world_subscribe_msg");
+  cfg.add_message_type<decide_msg>("teamtree.decide_msg");
+  cfg.add_message_type<act_msg>("teamtree.act_msg");
+  cfg.add_message_type<decided_msg>("teamtree.decided_msg");
+  cfg.add_message_type<explain_msg>("teamtree.explain_msg");
+  cfg.add_message_type<explanation_msg>("teamtree.explanation_msg");
+  cfg.add_message_type<task_end_msg>("teamtree.task_end_msg");
+  cfg.add_message_type<job_done_msg>("teamtree.job_done_msg");
+}
+
+}  // namespace teamtree::actors

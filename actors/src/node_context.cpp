@@ -1,0 +1,19 @@
+#include "teamtree/actors/node_context.hpp"
+
+namespace teamtree::actors {
+
+int node_context::slot_of(task::node_index i) const {
+  task::node_index p = tree->at(i).parent;
+  const auto& siblings = p < 0 ? tree->roots() : tree->at(p).children;
+  for (size_t k = 0; k < siblings.size(); ++k)
+    if (siblings[k] == i) return static_cast<int>(k);
+  return 0;
+}
+
+void node_context::trace(task::node_index node, std::string event, std::string detail) const {
+  double t = env->now();
+  env->last_progress.store(t);
+  env->log().record(trace_event{t, env->round(), robot, node, std::move(event), std::move(detail), 0});
+}
+
+}  // namespace teamtree::actors

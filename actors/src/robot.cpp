@@ -1,0 +1,241 @@
+#include "teamtree/actors/robot.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "teamtree/actors/behavior_node.hpp"
+#include "teamtree/actors/goal_node.hpp"
+#include "teamtree/task/bounds.hpp"
+
+namespace teamtree::actors {
+
+using task::node_status;
+using decide_now_atom = caf::atom_constant<caf::atom("tt_decide")>;
+
+double suitability_for(const task::behavior_spec& b, const task::robot_spec& r,
+                       const std::map<std::string, std::array<double, 2>>& objects) {
+  auto o = r.suitability.find(b.name);
+  double s = o != r.suitability.end() ? o->second : b.suitability;
+  if (!b.object.empty() && r.position) {
+    auto it = objects.find(b.object);
+    if (it != objects.end()) {
+      double dx = it->second[0] - (*r.position)[0], dy = it->second[1] - (*r.position)[1];
+      s /= 1 + std::sqrt(dx * dx + dy * dy);
+    }
+  }
+  return s;
+}
+
+namespace {
+
+class view_adapter : public behaviors::world_view {
+public:
+  explicit view_adapter(const std::map<std::string, bool>& w) : w_(w) {}
+  bool holds(const std::string& p) const override {
+    auto it = w_.find(p);
+    return it != w_.end() && it->second;
+  }
+
+private:
+  const std::map<std::string, bool>& w_;
+};
+
+std::vector<candidate> candidates(robot_state& st) {
+  view_adapter view(st.world);
+  std::vector<candidate> out;
+  out.reserve(st.leaves.size());
+  for (auto& l : st.leaves) {
+    const auto& spec = st.ctx->tree->at(l.node).behavior;
+    candidate c;
+    c.node = l.node;
+    c.level = l.last.level;
+    c.enabled = l.last.enabled;
+    auto s = static_cast<node_status>(l.last.status);
+    c.finished = s == node_status::done || s == node_status::failed;
+    c.claimed = l.last.claimed;
+    c.running = l.last.running || st.held.count(l.node);
+    c.capable = l.capable;
+    c.preconditions = !c.enabled || c.level <= 0 || c.finished || l.probe->preconditions_hold(spec, view);
+    c.resources = &spec.resources;
+    c.suitability = l.suitability;
+    c.urgency = l.urgency;
+    out.push_back(c);
+  }
+  return out;
+}
+
+void act(caf::stateful_actor<robot_state>* self, const std::vector<task::node_index>& chosen) {
+  auto& st = self->state;
+  std::vector<std::string> world_true;
+  for (const auto& [p, v] : st.world)
+    if (v) world_true.push_back(p);
+  for (task::node_index n : chosen) {
+    const auto& res = st.ctx->tree->at(n).behavior.resources;
+    bool free = std::none_of(res.begin(), res.end(), [&](const std::string& r) { return st.busy_resources.count(r); });
+    if (!free || st.held.count(n)) continue;
+    if (st.held.empty()) st.cfg.env->busy_robots.fetch_add(1);
+    st.held[n] = res;
+    st.busy_resources.insert(res.begin(), res.end());
+    if (st.last_end) {
+      std::chrono::duration<double, std::micro> d = std::chrono::steady_clock::now() - *st.last_end;
+      st.cfg.env->log().latency_us(d.count());
+      st.last_end.reset();
+    }
+    st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(n)], start_msg{n, world_true});
+  }
+}
+
+void release(robot_state& st, task::node_index n) {
+  auto it = st.held.find(n);
+  if (it == st.held.end()) return;
+  for (const auto& r : it->second) st.busy_resources.erase(r);
+  st.held.erase(it);
+  if (st.held.empty()) st.cfg.env->busy_robots.fetch_sub(1);
+  st.last_end = std::chrono::steady_clock::now();
+}
+
+// Real clock: decide after the messages already queued have been handled.
+void changed(caf::stateful_actor<robot_state>* self) {
+  auto& st = self->state;
+  if (st.cfg.env->virtual_clock() || st.decide_pending || st.ended) return;
+  st.decide_pending = true;
+  self->send(self, decide_now_atom::value);
+}
+
+void on_root_status(caf::stateful_actor<robot_state>* self, const status_msg& m) {
+  auto& st = self->state;
+  if (m.slot < 0 || static_cast<size_t>(m.slot) >= st.roots.size() || st.ended) return;
+  st.roots[static_cast<size_t>(m.slot)] = static_cast<node_status>(m.status);
+  bool all_done = std::all_of(st.roots.begin(), st.roots.end(), [](node_status s) { return s == node_status::done; });
+  bool any_failed = std::any_of(st.roots.begin(), st.roots.end(), [](node_status s) { return s == node_status::failed; });
+  if (!all_done && !any_failed) return;
+  st.ended = true;
+  self->send(st.cfg.driver, task_end_msg{st.cfg.index, static_cast<std::uint8_t>(all_done ? 0 : 1),
+                                         all_done ? std::string() : "task failed: " + m.fail_path});
+}
+
+}  // namespace
+
+caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config cfg) {
+  auto& st = self->state;
+  st.cfg = std::move(cfg);
+  st.world = st.cfg.world;
+  auto ctx = std::make_shared<node_context>();
+  ctx->env = st.cfg.env;
+  ctx->tree = st.cfg.tree;
+  ctx->robot = st.cfg.index;
+  ctx->robot_id = st.cfg.spec.id;
+  ctx->speed = st.cfg.spec.speed;
+  ctx->seed = st.cfg.seed;
+  ctx->registry = st.cfg.registry;
+  ctx->robot_actor = caf::actor_cast<caf::actor>(self);
+  const auto& tree = *st.cfg.tree;
+  // Nodes are linked to the robot: a node that dies takes the robot down with its reason.
+  ctx->nodes.resize(tree.size());
+  st.ctx = ctx;
+  for (size_t i = 0; i < tree.size(); ++i) {
+    auto idx = static_cast<task::node_index>(i);
+    const task::tree_node& n = tree.at(idx);
+    if (n.is_leaf()) {
+      ctx->nodes[i] = spawn_behavior_node(self, node_context_ptr(ctx), idx, st.cfg.world_actor);
+      robot_leaf l;
+      l.node = idx;
+      l.last.node = idx;
+      for (const auto& cap : n.behavior.capabilities)
+        if (std::find(st.cfg.spec.capabilities.begin(), st.cfg.spec.capabilities.end(), cap) == st.cfg.spec.capabilities.end())
+          l.missing_capabilities.push_back(cap);
+      l.capable = l.missing_capabilities.empty();
+      l.suitability = suitability_for(n.behavior, st.cfg.spec, st.cfg.objects);
+      l.urgency = task::urgency(tree, idx);
+      l.probe = st.cfg.registry->contains(n.behavior.kind) ? st.cfg.registry->create(n.behavior)
+                                                           : st.cfg.registry->create([] {
+                                                               task::behavior_spec b;
+                                                               return b;
+                                                             }());
+      st.leaf_of[idx] = st.leaves.size();
+      st.leaves.push_back(std::move(l));
+    } else {
+      ctx->nodes[i] = self->spawn<caf::linked>(goal_node, node_context_ptr(ctx), idx);
+    }
+  }
+  st.roots.assign(tree.roots().size(), node_status::inactive);
+
+  return {
+      [self](go_atom) {
+        auto g = self->state.cfg.env->guard();
+        auto& st = self->state;
+        for (task::node_index r : st.ctx->tree->roots())
+          st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(r)], activation_msg{1.0, true});
+      },
+      [self](const status_msg& m) {
+        auto g = self->state.cfg.env->guard();
+        on_root_status(self, m);
+      },
+      [self](const leaf_msg& m) {
+        auto g = self->state.cfg.env->guard();
+        auto& st = self->state;
+        auto it = st.leaf_of.find(m.node);
+        if (it == st.leaf_of.end()) return;
+        auto& l = st.leaves[it->second];
+        bool was_running = l.last.running;
+        l.last = m;
+        if (!m.running && (was_running || st.held.count(m.node))) {
+          // A start that the leaf refused also lands here: it reports not running.
+          release(st, m.node);
+        }
+        changed(self);
+      },
+      [self](const world_update_msg& m) {
+        auto g = self->state.cfg.env->guard();
+        auto& st = self->state;
+        st.world[m.predicate] = m.value;
+        for (const auto& [n, res] : st.held) {
+          (void)res;
+          st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(n)], m);
+        }
+        changed(self);
+      },
+      [self](const decide_msg& m) {
+        auto g = self->state.cfg.env->guard();
+        auto& st = self->state;
+        st.chosen = st.ended ? std::vector<task::node_index>{} : choose(candidates(st), st.busy_resources);
+        (void)m;
+        st.cfg.env->send(self, st.cfg.env->clock(), decided_msg{st.cfg.index, !st.chosen.empty()});
+      },
+      [self](const act_msg&) {
+        auto g = self->state.cfg.env->guard();
+        auto& st = self->state;
+        auto chosen = std::move(st.chosen);
+        st.chosen.clear();
+        act(self, chosen);
+      },
+      [self](decide_now_atom) {
+        auto& st = self->state;
+        st.decide_pending = false;
+        if (st.ended) return;
+        act(self, choose(candidates(st), st.busy_resources));
+      },
+      [self](const explain_msg&) {
+        auto g = self->state.cfg.env->guard();
+        auto& st = self->state;
+        auto cs = candidates(st);
+        std::vector<std::vector<std::string>> pre(cs.size()), caps(cs.size());
+        view_adapter view(st.world);
+        for (size_t i = 0; i < cs.size(); ++i) {
+          const auto& spec = st.ctx->tree->at(cs[i].node).behavior;
+          for (const auto& p : spec.preconditions) {
+            auto l = task::parse_literal(p);
+            if (view.holds(l.predicate) != l.value) pre[i].push_back(p);
+          }
+          caps[i] = st.leaves[i].missing_capabilities;
+        }
+        auto waits = explain_waits(cs, *st.ctx->tree, st.cfg.spec.id, pre, caps);
+        if (st.cfg.env->virtual_clock())
+          st.cfg.env->send(self, st.cfg.env->clock(), explanation_msg{st.cfg.index, waits});
+        else
+          self->send(st.cfg.driver, explanation_msg{st.cfg.index, waits});
+      },
+  };
+}
+
+}  // namespace teamtree::actors

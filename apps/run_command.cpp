@@ -1,0 +1,129 @@
+// `teamtree run SCENARIO`: a team of simulated robots on a task, in one process.
+
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+
+#include "commands.hpp"
+#include "task_input.hpp"
+#include "teamtree/behaviors/registry.hpp"
+#include "teamtree/sim/team_run.hpp"
+#include "teamtree/task/loader.hpp"
+
+namespace teamtree::cli {
+
+namespace {
+
+struct run_cli_options {
+  std::string scenario;
+  std::string clock;
+  double speed = 0;
+  int threads = 2;
+  long long seed = -1;
+  double stall_timeout = -1;
+  std::string json;
+  std::string trace;
+  bool verbose = false;
+  bool quiet = false;
+};
+
+bool live_event(const std::string& e) {
+  return e == "start" || e == "end" || e == "fail" || e == "failed" || e == "abort" || e == "suspend" ||
+         e == "resume" || e == "achieved" || e == "lost" || e == "released";
+}
+
+int run_run(const run_cli_options& o) {
+  spdlog::set_level(o.verbose ? spdlog::level::debug : spdlog::level::warn);
+  task::scenario_spec scenario;
+  try {
+    if (!task::is_scenario_file(o.scenario)) {
+      // A bare task file runs with one default robot.
+      scenario.task = task::load_task_file(o.scenario);
+      scenario.name = scenario.task.name;
+      scenario.file = o.scenario;
+    } else {
+      scenario = task::load_scenario_file(o.scenario);
+    }
+  } catch (const std::exception& e) {
+    print_errors(e);
+    return bad_input;
+  }
+  if (!o.quiet) print_warnings(scenario.task);
+
+  sim::run_options opt;
+  if (o.clock == "virtual") opt.clock = task::clock_kind::virtual_clock;
+  if (o.clock == "real") opt.clock = task::clock_kind::real_clock;
+  if (o.speed > 0) opt.speed = o.speed;
+  if (o.seed >= 0) opt.seed = static_cast<std::uint64_t>(o.seed);
+  if (o.stall_timeout >= 0) opt.stall_timeout_s = o.stall_timeout;
+  opt.threads = o.threads;
+  std::mutex out_mutex;
+  if (!o.quiet)
+    opt.on_event = [&](const actors::trace_event& e, const std::string& robot, const task::task_tree& tree) {
+      bool world = e.node < 0;
+      if (!(world ? o.verbose : live_event(e.event))) return;
+      std::ostringstream line;
+      line << "[" << std::fixed << std::setprecision(2) << std::setw(8) << e.t << "] " << robot << " ";
+      if (world) line << "world " << e.detail;
+      else line << e.event << " " << tree.at(e.node).label() << " (" << tree.at(e.node).id << ")";
+      if (!world && !e.detail.empty()) line << ": " << e.detail;
+      std::lock_guard<std::mutex> lock(out_mutex);
+      std::cout << line.str() << "\n";
+    };
+
+  auto registry = behaviors::registry::with_builtins();
+  sim::run_report report;
+  try {
+    report = sim::run_scenario(scenario, opt, registry);
+  } catch (const std::exception& e) {
+    print_errors(e);
+    return bad_input;
+  }
+  if (report.duplicates > 0)
+    spdlog::error("BUG: {} duplicate completion(s) of exclusive behaviors", report.duplicates);
+  if (!o.quiet) sim::print_summary(std::cout, report);
+  if (!o.json.empty()) {
+    std::ofstream f(o.json);
+    if (!f) {
+      std::cerr << "error: cannot write " << o.json << "\n";
+      return bad_input;
+    }
+    f << sim::to_json(report).dump(2) << "\n";
+  }
+  if (!o.trace.empty()) {
+    std::ofstream f(o.trace);
+    if (!f) {
+      std::cerr << "error: cannot write " << o.trace << "\n";
+      return bad_input;
+    }
+    f << sim::trace_jsonl(report, task::task_tree::build(scenario.task));
+  }
+  return report.result == sim::outcome::done ? ok : run_failed;
+}
+
+}  // namespace
+
+command add_run_command(CLI::App& app) {
+  auto o = std::make_shared<run_cli_options>();
+  CLI::App* sub = app.add_subcommand("run", "Run a team of simulated robots on a scenario (or a task file, one robot)");
+  sub->add_option("scenario", o->scenario, "Scenario YAML file (or a task file)")->required();
+  sub->add_option("--clock", o->clock, "virtual (as fast as the machine allows, reproducible) or real")
+      ->check(CLI::IsMember({"virtual", "real"}));
+  sub->add_option("--speed", o->speed, "Real clock: world seconds per wall second")->check(CLI::PositiveNumber);
+  sub->add_option("--threads,-t", o->threads, "CAF scheduler threads (default 2)")->check(CLI::Range(1, 256));
+  sub->add_option("--seed", o->seed, "Random seed (default: the scenario's)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--stall-timeout", o->stall_timeout,
+                  "Real clock: wall seconds without progress before the run is called stalled (default 5)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--json", o->json, "Write the report as JSON to this file");
+  sub->add_option("--trace", o->trace, "Write the trace as JSON lines to this file");
+  sub->add_flag("--verbose,-v", o->verbose, "Also print world changes and debug logs");
+  sub->add_flag("--quiet,-q", o->quiet, "Print nothing; only the exit code (and --json/--trace files)");
+  return [o] { return run_run(*o); };
+}
+
+}  // namespace teamtree::cli

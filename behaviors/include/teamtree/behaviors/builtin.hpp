@@ -1,0 +1,20 @@
+#pragma once
+// The built-in behaviors.
+//   timed     takes its duration of world time (paused by WHILE suspension, keeping progress),
+//             then fails with probability failure_rate or applies its effects and succeeds.
+//   condition done as soon as its condition (a world predicate) holds.
+//   maintain  for WHILE's second slot: takes its duration to make its condition true, reports
+//             "achieved", restores the condition (taking its duration again) whenever the world
+//             loses it; released, it ends and is done.
+
+#include <memory>
+
+#include "teamtree/behaviors/behavior.hpp"
+
+namespace teamtree::behaviors {
+
+std::unique_ptr<behavior> make_timed(const task::behavior_spec& spec);
+std::unique_ptr<behavior> make_condition(const task::behavior_spec& spec);
+std::unique_ptr<behavior> make_maintain(const task::behavior_spec& spec);
+
+}  // namespace teamtree::behaviors

@@ -1,0 +1,52 @@
+#pragma once
+// What a team run reports (DESIGN.md §8), made from the trace and the run's counters.
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "teamtree/actors/trace_log.hpp"
+#include "teamtree/task/task_tree.hpp"
+
+namespace teamtree::sim {
+
+enum class outcome { done, failed, stalled };
+std::string_view to_string(outcome o);
+
+struct robot_report {
+  std::string id;
+  std::vector<std::string> behaviors;  // names of the behaviors it completed, in order
+  double busy = 0;                     // world seconds spent running behaviors
+};
+
+struct run_report {
+  outcome result = outcome::stalled;
+  std::string reason;
+  double makespan = 0;
+  double lower_bound = 0;
+  double efficiency = 0;
+  std::vector<robot_report> robots;
+  int conflicts = 0;
+  int duplicates = 0;
+  double wasted = 0;
+  std::uint64_t messages_local = 0;
+  std::uint64_t messages_remote = 0;
+  double latency_median_us = 0;
+  double latency_max_us = 0;
+  double wall_s = 0;
+  long peak_rss_kib = 0;
+  std::vector<actors::trace_event> trace;  // sorted
+};
+
+/// Fills the figures that follow from the trace: behaviors and busy time per robot, duplicates.
+void summarize_trace(run_report& r, const task::task_tree& tree);
+
+nlohmann::json to_json(const run_report& r);
+/// The trace as JSON lines, one event a line, in world-time and canonical order.
+std::string trace_jsonl(const run_report& r, const task::task_tree& tree);
+/// The human summary printed at the end of `teamtree run`.
+void print_summary(std::ostream& out, const run_report& r);
+
+}  // namespace teamtree::sim

@@ -1,0 +1,29 @@
+#pragma once
+// Running a scenario in one process: the world, the clock, and every robot with its tree of
+// node actors, until the task is done, failed or stalled.
+
+#include <functional>
+#include <optional>
+
+#include "teamtree/behaviors/registry.hpp"
+#include "teamtree/sim/run_report.hpp"
+#include "teamtree/task/scenario_spec.hpp"
+
+namespace teamtree::sim {
+
+struct run_options {
+  std::optional<task::clock_kind> clock;  // default: the scenario's
+  std::optional<double> speed;            // real clock
+  std::optional<std::uint64_t> seed;
+  std::optional<double> stall_timeout_s;  // real clock
+  int threads = 2;                        // CAF scheduler threads
+  /// Live: called for every trace event as it happens (e.g. to print start/end lines).
+  std::function<void(const actors::trace_event&, const std::string& robot_id, const task::task_tree&)> on_event;
+};
+
+/// Runs the scenario; throws task::task_error for a scenario that cannot run (unknown
+/// behavior kind), with the place named.
+run_report run_scenario(const task::scenario_spec& scenario, const run_options& options,
+                        const behaviors::registry& registry);
+
+}  // namespace teamtree::sim

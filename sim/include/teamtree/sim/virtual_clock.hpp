@@ -1,0 +1,51 @@
+#pragma once
+// The virtual clock (DESIGN.md §5a). World time stands still while messages are in flight and
+// jumps to the next scheduled event only when the run is quiescent: the in-flight count of
+// run_env is zero, which is exact, not guessed. At each quiescent point:
+//   after events:        robots decide (decide_msg: each computes its choice, sends nothing)
+//   after deciding:      if any robot chose something, they act (act_msg), then decide again;
+//                        otherwise the next event (timer or world event) is delivered: one at a
+//                        time, in (time, robot, node, token) order
+//   nothing scheduled:   the run is stalled: robots explain what they wait for
+// So a run depends on the scenario and seed alone, not on threads or timing.
+
+#include <caf/all.hpp>
+#include <map>
+#include <tuple>
+#include <vector>
+
+#include "teamtree/actors/messages.hpp"
+#include "teamtree/actors/run_env.hpp"
+
+namespace teamtree::sim {
+
+struct clock_state {
+  static inline const char* name = "teamtree.clock";
+  enum class phase { events, deciding, acting, explaining, stopped };
+  using key = std::tuple<double, std::int64_t, std::int64_t, std::uint64_t>;
+  actors::run_env* env = nullptr;
+  std::vector<caf::actor> robots;
+  caf::actor driver;
+  std::map<key, caf::actor> queue;
+  std::map<std::pair<caf::actor_addr, std::uint64_t>, key> index;  // for unschedule
+  phase now = phase::events;
+  std::uint64_t round = 0;
+  bool any_changed = false;
+  size_t explanations = 0;
+  std::vector<std::string> waits;
+  double until = 0;  // stop at this world time (0: no limit)
+};
+
+caf::behavior virtual_clock(caf::stateful_actor<clock_state>* self, actors::run_env* env,
+                            std::vector<caf::actor> robots, caf::actor driver, double until);
+
+/// The driver is told about a stall with this message (and the waits).
+struct stalled_msg {
+  std::vector<std::string> waits;
+};
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, stalled_msg& x) {
+  return f(caf::meta::type_name("stalled_msg"), x.waits);
+}
+
+}  // namespace teamtree::sim

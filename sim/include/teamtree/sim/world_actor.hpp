@@ -1,0 +1,26 @@
+#pragma once
+// The simulated world: predicates that behaviors read and write, and scheduled world events.
+// Every change goes to every subscribed robot (on change only).
+
+#include <caf/all.hpp>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "teamtree/actors/run_env.hpp"
+#include "teamtree/task/scenario_spec.hpp"
+
+namespace teamtree::sim {
+
+struct world_state {
+  static inline const char* name = "teamtree.world";
+  actors::run_env* env = nullptr;
+  std::map<std::string, bool> predicates;
+  std::vector<task::world_event> events;  // scheduled by index (timer token)
+  std::vector<caf::actor> subscribers;
+};
+
+caf::behavior world_actor(caf::stateful_actor<world_state>* self, actors::run_env* env,
+                          std::map<std::string, bool> predicates, std::vector<task::world_event> events);
+
+}  // namespace teamtree::sim

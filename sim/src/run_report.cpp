@@ -1,0 +1,103 @@
+#include "teamtree/sim/run_report.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <set>
+
+namespace teamtree::sim {
+
+std::string_view to_string(outcome o) {
+  switch (o) {
+    case outcome::done: return "done";
+    case outcome::failed: return "failed";
+    case outcome::stalled: return "stalled";
+  }
+  return "?";
+}
+
+void summarize_trace(run_report& r, const task::task_tree& tree) {
+  std::map<std::pair<int, int>, double> since;  // (robot, node) → when work (re)started
+  std::map<int, int> ends;                      // exclusive leaf → completions
+  for (const auto& e : r.trace) {
+    if (e.robot < 0 || e.node < 0 || static_cast<size_t>(e.robot) >= r.robots.size()) continue;
+    const auto& n = tree.at(e.node);
+    if (!n.is_leaf()) continue;
+    auto key = std::make_pair(e.robot, e.node);
+    if (e.event == "start" || e.event == "resume") {
+      since[key] = e.t;
+    } else if (e.event == "end" || e.event == "fail" || e.event == "abort" || e.event == "suspend") {
+      auto it = since.find(key);
+      if (it != since.end()) {
+        r.robots[static_cast<size_t>(e.robot)].busy += e.t - it->second;
+        since.erase(it);
+      }
+      if (e.event == "end") {
+        r.robots[static_cast<size_t>(e.robot)].behaviors.push_back(n.name);
+        if (n.collab == task::collaboration::exclusive) ++ends[e.node];
+      }
+    }
+  }
+  r.duplicates = 0;
+  for (const auto& [node, count] : ends) r.duplicates += count > 1 ? count - 1 : 0;
+}
+
+nlohmann::json to_json(const run_report& r) {
+  nlohmann::json j;
+  j["outcome"] = std::string(to_string(r.result));
+  j["reason"] = r.reason;
+  j["makespan"] = r.makespan;
+  j["lower_bound"] = std::isinf(r.lower_bound) ? nlohmann::json(nullptr) : nlohmann::json(r.lower_bound);
+  j["efficiency"] = r.efficiency;
+  j["robots"] = nlohmann::json::object();
+  for (const auto& rb : r.robots) j["robots"][rb.id] = {{"behaviors", rb.behaviors}, {"busy", rb.busy}};
+  j["conflicts"] = r.conflicts;
+  j["duplicates"] = r.duplicates;
+  j["wasted"] = r.wasted;
+  j["messages"] = {{"local", r.messages_local}, {"remote", r.messages_remote}};
+  j["decision_latency_us"] = {{"median", r.latency_median_us}, {"max", r.latency_max_us}};
+  j["wall_s"] = r.wall_s;
+  j["peak_rss_kib"] = r.peak_rss_kib;
+  return j;
+}
+
+std::string trace_jsonl(const run_report& r, const task::task_tree& tree) {
+  std::string out;
+  for (const auto& e : r.trace) {
+    nlohmann::json j;
+    j["t"] = e.t;
+    j["robot"] = e.robot >= 0 && static_cast<size_t>(e.robot) < r.robots.size() ? r.robots[static_cast<size_t>(e.robot)].id
+                                                                                : std::string("world");
+    if (e.node >= 0) {
+      j["node"] = tree.at(e.node).id;
+      j["name"] = tree.at(e.node).label();
+    }
+    j["event"] = e.event;
+    if (!e.detail.empty()) j["detail"] = e.detail;
+    out += j.dump() + "\n";
+  }
+  return out;
+}
+
+void print_summary(std::ostream& out, const run_report& r) {
+  out << "outcome: " << to_string(r.result);
+  if (!r.reason.empty()) out << " (" << r.reason << ")";
+  out << "\n";
+  out << std::fixed << std::setprecision(2);
+  out << "makespan: " << r.makespan << " s";
+  if (!std::isinf(r.lower_bound)) out << "  (lower bound " << r.lower_bound << " s, efficiency " << r.efficiency << ")";
+  out << "\n";
+  for (const auto& rb : r.robots) {
+    out << "robot " << rb.id << ": busy " << rb.busy << " s, ran";
+    if (rb.behaviors.empty()) out << " nothing";
+    for (const auto& b : rb.behaviors) out << " " << b;
+    out << "\n";
+  }
+  out << "conflicts: " << r.conflicts << "  duplicates: " << r.duplicates << "  wasted: " << r.wasted << " s\n";
+  out << "messages: " << r.messages_local << " local, " << r.messages_remote << " between robots\n";
+  out << std::setprecision(1) << "decision latency: median " << r.latency_median_us << " us, max " << r.latency_max_us
+      << " us\n";
+  out << std::setprecision(3) << "wall time: " << r.wall_s << " s, peak RSS " << r.peak_rss_kib << " KiB\n";
+  out.unsetf(std::ios::fixed);
+}
+
+}  // namespace teamtree::sim

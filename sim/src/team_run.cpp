@@ -1,0 +1,204 @@
+#include "teamtree/sim/team_run.hpp"
+
+#include <sys/resource.h>
+
+#include <algorithm>
+#include <caf/all.hpp>
+
+#include "teamtree/actors/messages.hpp"
+#include "teamtree/actors/robot.hpp"
+#include "teamtree/sim/virtual_clock.hpp"
+#include "teamtree/sim/world_actor.hpp"
+#include "teamtree/task/bounds.hpp"
+
+namespace teamtree::sim {
+
+using namespace teamtree::actors;
+
+namespace {
+
+// Every behavior kind of the task must be known before anything runs.
+void check_kinds(const task::scenario_spec& s, const behaviors::registry& reg) {
+  std::vector<task::diagnostic> errors;
+  for (const auto& [name, b] : s.task.behaviors) {
+    if (reg.contains(b.kind)) continue;
+    std::string msg = "behavior '" + name + "' has unknown kind '" + b.kind + "'";
+    std::string near = task::closest_match(b.kind, reg.kinds());
+    msg += near.empty() ? " (registered kinds:" : ": did you mean '" + near + "'? (registered kinds:";
+    for (const auto& k : reg.kinds()) msg += " " + k;
+    msg += ")";
+    errors.push_back({task::severity::error, s.task.file, b.pos.line, b.pos.col, msg});
+  }
+  if (!errors.empty()) throw task::task_error(errors);
+}
+
+std::vector<task::robot_spec> team_of(const task::scenario_spec& s) {
+  auto robots = s.robots;
+  if (robots.empty()) robots.push_back(task::robot_spec{"r1", {}, std::nullopt, 1.0, {}, {}});
+  // Robot-id order: the index of a robot is its rank in the team.
+  std::stable_sort(robots.begin(), robots.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
+  return robots;
+}
+
+struct end_state {
+  outcome result = outcome::stalled;
+  std::string reason;
+};
+
+}  // namespace
+
+run_report run_scenario(const task::scenario_spec& scenario, const run_options& opt, const behaviors::registry& registry) {
+  check_kinds(scenario, registry);
+  auto tree = std::make_shared<const task::task_tree>(task::task_tree::build(scenario.task));
+  auto robots = team_of(scenario);
+  bool virt = opt.clock.value_or(scenario.clock.kind) == task::clock_kind::virtual_clock;
+  double speed = opt.speed.value_or(scenario.clock.speed);
+  std::uint64_t seed = opt.seed.value_or(scenario.seed);
+  double stall_timeout = opt.stall_timeout_s.value_or(scenario.stall_timeout_s);
+
+  caf::actor_system_config cfg;
+  register_messages(cfg);
+  cfg.add_message_type<stalled_msg>("teamtree.stalled_msg");
+  cfg.set("scheduler.max-threads", static_cast<std::size_t>(std::max(1, opt.threads)));
+  cfg.set("logger.verbosity", caf::atom("quiet"));
+  auto start_wall = std::chrono::steady_clock::now();
+  run_report report;
+  end_state end;
+  {
+    caf::actor_system sys{cfg};
+    run_env env(virt, speed);
+    if (opt.on_event)
+      env.log().observe([&](const trace_event& e) {
+        opt.on_event(e, e.robot >= 0 ? robots[static_cast<size_t>(e.robot)].id : "world", *tree);
+      });
+    caf::scoped_actor driver{sys};
+    auto world = sys.spawn(world_actor, &env, scenario.predicates, scenario.events);
+    std::vector<caf::actor> robot_actors;
+    for (size_t i = 0; i < robots.size(); ++i) {
+      robot_config rc;
+      rc.env = &env;
+      rc.tree = tree;
+      rc.index = static_cast<int>(i);
+      rc.spec = robots[i];
+      rc.world = scenario.predicates;
+      rc.objects = scenario.objects;
+      rc.seed = seed;
+      rc.registry = &registry;
+      rc.world_actor = world;
+      rc.driver = caf::actor_cast<caf::actor>(driver);
+      robot_actors.push_back(sys.spawn(robot_actor, std::move(rc)));
+      driver->monitor(robot_actors.back());
+    }
+    caf::actor clock;
+    if (virt) {
+      clock = sys.spawn(virtual_clock, &env, robot_actors, caf::actor_cast<caf::actor>(driver), 0.0);
+      env.set_clock(clock);
+    }
+    env.start_wall_clock();
+    // Hold the run busy while it is set up, so the clock cannot see a quiet moment midway.
+    env.begin_work();
+    for (const auto& r : robot_actors) env.send(driver.ptr(), world, world_subscribe_msg{r});
+    for (size_t i = 0; i < scenario.events.size(); ++i) {
+      const auto& ev = scenario.events[i];
+      if (virt)
+        env.send(driver.ptr(), clock, schedule_msg{ev.at, world, -1, static_cast<std::int64_t>(i), i});
+      else
+        driver->delayed_send(world, env.wall_for(ev.at), timer_msg{i});
+    }
+    for (const auto& r : robot_actors) env.send(driver.ptr(), r, go_atom::value);
+    env.handled();
+
+    bool running = true;
+    auto last_progress_wall = std::chrono::steady_clock::now();
+    double last_progress = 0;
+    size_t explanations = 0;
+    std::vector<std::string> waits;
+    bool explaining = false;
+    double last_event_at = 0;
+    for (const auto& ev : scenario.events) last_event_at = std::max(last_event_at, ev.at);
+    while (running) {
+      driver->receive(
+          [&](const task_end_msg& m) {
+            end.result = m.outcome == 0 ? outcome::done : outcome::failed;
+            end.reason = m.reason;
+            running = false;
+          },
+          [&](const stalled_msg& m) {
+            end.result = outcome::stalled;
+            auto w = m.waits;
+            std::sort(w.begin(), w.end());
+            w.erase(std::unique(w.begin(), w.end()), w.end());
+            end.reason = w.empty() ? "nothing is eligible and nothing runs" : "";
+            for (size_t i = 0; i < w.size(); ++i) end.reason += (i ? "; " : "") + w[i];
+            running = false;
+          },
+          [&](const explanation_msg& m) {
+            for (const auto& w : m.waits) waits.push_back(w);
+            if (++explanations == robot_actors.size()) {
+              std::sort(waits.begin(), waits.end());
+              waits.erase(std::unique(waits.begin(), waits.end()), waits.end());
+              end.result = outcome::stalled;
+              end.reason = waits.empty() ? "nothing is eligible and nothing runs" : "";
+              for (size_t i = 0; i < waits.size(); ++i) end.reason += (i ? "; " : "") + waits[i];
+              running = false;
+            }
+          },
+          [&](const caf::down_msg& dm) {
+            end.result = outcome::failed;
+            end.reason = "a robot actor ended: " + sys.render(dm.reason);
+            running = false;
+          },
+          caf::after(std::chrono::milliseconds(virt ? 1000 : 50)) >> [&] {
+            if (virt || explaining) return;
+            // Real clock: stalled when nothing runs, no event is due, and no progress is made.
+            double p = env.last_progress.load();
+            auto now = std::chrono::steady_clock::now();
+            if (p != last_progress || env.busy_robots.load() > 0 || env.now() < last_event_at) {
+              last_progress = p;
+              last_progress_wall = now;
+              return;
+            }
+            if (std::chrono::duration<double>(now - last_progress_wall).count() >= stall_timeout) {
+              explaining = true;
+              for (const auto& r : robot_actors) driver->send(r, explain_msg{});
+            }
+          });
+    }
+    double now = env.now();
+    report.trace = env.log().sorted();
+    report.makespan = now;
+    for (const auto& e : report.trace)
+      if (e.node >= 0 && tree->at(e.node).parent < 0 && (e.event == "done" || e.event == "failed")) {
+        report.makespan = e.t;
+        break;
+      }
+    report.messages_local = env.messages_local();
+    report.messages_remote = env.messages_remote();
+    report.conflicts = env.log().conflicts();
+    report.wasted = env.log().wasted();
+    auto lat = env.log().latencies();
+    if (!lat.empty()) {
+      std::sort(lat.begin(), lat.end());
+      report.latency_median_us = lat[lat.size() / 2];
+      report.latency_max_us = lat.back();
+    }
+    for (const auto& r : robot_actors) driver->send_exit(r, caf::exit_reason::kill);
+    driver->send_exit(world, caf::exit_reason::kill);
+    if (clock) driver->send_exit(clock, caf::exit_reason::kill);
+  }
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_wall).count();
+  report.result = end.result;
+  report.reason = end.reason;
+  for (const auto& r : robots) report.robots.push_back(robot_report{r.id, {}, 0});
+  summarize_trace(report, *tree);
+  report.lower_bound = task::lower_bound(*tree, static_cast<int>(robots.size()));
+  report.efficiency = report.result == outcome::done && report.makespan > 0 && !std::isinf(report.lower_bound)
+                          ? report.lower_bound / report.makespan
+                          : (report.result == outcome::done ? 1.0 : 0.0);
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  report.peak_rss_kib = ru.ru_maxrss;
+  return report;
+}
+
+}  // namespace teamtree::sim

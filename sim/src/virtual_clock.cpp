@@ -1,0 +1,106 @@
+#include "teamtree/sim/virtual_clock.hpp"
+
+namespace teamtree::sim {
+
+using namespace teamtree::actors;
+
+namespace {
+
+void start_round(caf::stateful_actor<clock_state>* self) {
+  auto& st = self->state;
+  st.env->set_round(++st.round);
+  st.now = clock_state::phase::deciding;
+  st.any_changed = false;
+  for (const auto& r : st.robots) st.env->send(self, r, decide_msg{st.round});
+}
+
+void deliver_next(caf::stateful_actor<clock_state>* self) {
+  auto& st = self->state;
+  if (st.queue.empty() || (st.until > 0 && std::get<0>(st.queue.begin()->first) > st.until)) {
+    st.now = clock_state::phase::explaining;
+    st.explanations = 0;
+    st.waits.clear();
+    for (const auto& r : st.robots) st.env->send(self, r, explain_msg{});
+    return;
+  }
+  auto it = st.queue.begin();
+  auto [at, kr, kn, token] = it->first;
+  (void)kr, (void)kn;
+  caf::actor target = it->second;
+  st.index.erase({target.address(), token});
+  st.queue.erase(it);
+  st.env->set_virtual_now(at);
+  st.now = clock_state::phase::events;
+  st.env->send(self, target, timer_msg{token});
+}
+
+void on_quiescent(caf::stateful_actor<clock_state>* self) {
+  auto& st = self->state;
+  if (st.env->in_flight() != 0) return;  // a late notice: someone is busy again
+  switch (st.now) {
+    case clock_state::phase::events: {
+      // More events at this same instant are delivered before anyone decides.
+      double t = st.env->now();
+      if (!st.queue.empty() && std::get<0>(st.queue.begin()->first) <= t) {
+        deliver_next(self);
+        return;
+      }
+      start_round(self);
+      return;
+    }
+    case clock_state::phase::deciding:
+      if (st.any_changed) {
+        st.now = clock_state::phase::acting;
+        for (const auto& r : st.robots) st.env->send(self, r, act_msg{st.round});
+      } else {
+        deliver_next(self);
+      }
+      return;
+    case clock_state::phase::acting: start_round(self); return;
+    case clock_state::phase::explaining:
+      st.now = clock_state::phase::stopped;
+      self->send(st.driver, stalled_msg{st.waits});
+      return;
+    case clock_state::phase::stopped: return;
+  }
+}
+
+}  // namespace
+
+caf::behavior virtual_clock(caf::stateful_actor<clock_state>* self, run_env* env, std::vector<caf::actor> robots,
+                            caf::actor driver, double until) {
+  auto& st = self->state;
+  st.env = env;
+  st.robots = std::move(robots);
+  st.driver = std::move(driver);
+  st.until = until;
+  return {
+      [self](quiescent_atom) { on_quiescent(self); },
+      [self](const schedule_msg& m) {
+        auto g = self->state.env->guard();
+        auto& st = self->state;
+        clock_state::key k{m.at, m.key_robot, m.key_node, m.token};
+        st.queue[k] = m.target;
+        st.index[{m.target.address(), m.token}] = k;
+      },
+      [self](const unschedule_msg& m) {
+        auto g = self->state.env->guard();
+        auto& st = self->state;
+        auto it = st.index.find({m.target.address(), m.token});
+        if (it == st.index.end()) return;
+        st.queue.erase(it->second);
+        st.index.erase(it);
+      },
+      [self](const decided_msg& m) {
+        auto g = self->state.env->guard();
+        self->state.any_changed = self->state.any_changed || m.changed;
+      },
+      [self](const explanation_msg& m) {
+        auto g = self->state.env->guard();
+        auto& st = self->state;
+        for (const auto& w : m.waits) st.waits.push_back(w);
+      },
+  };
+}
+
+}  // namespace teamtree::sim

@@ -1,0 +1,47 @@
+#include "teamtree/sim/world_actor.hpp"
+
+#include "teamtree/actors/messages.hpp"
+
+namespace teamtree::sim {
+
+using namespace teamtree::actors;
+
+namespace {
+void set(caf::stateful_actor<world_state>* self, const std::string& p, bool v) {
+  auto& st = self->state;
+  auto it = st.predicates.find(p);
+  if (it != st.predicates.end() && it->second == v) return;
+  if (it == st.predicates.end() && !v) {
+    st.predicates[p] = false;  // absent means false: nothing changed
+    return;
+  }
+  st.predicates[p] = v;
+  st.env->log().record(trace_event{st.env->now(), st.env->round(), -1, -1, "world", p + "=" + (v ? "true" : "false"), 0});
+  for (const auto& s : st.subscribers) st.env->send(self, s, world_update_msg{p, v});
+}
+}  // namespace
+
+caf::behavior world_actor(caf::stateful_actor<world_state>* self, run_env* env, std::map<std::string, bool> predicates,
+                          std::vector<task::world_event> events) {
+  self->state.env = env;
+  self->state.predicates = std::move(predicates);
+  self->state.events = std::move(events);
+  return {
+      [self](const world_subscribe_msg& m) {
+        auto g = self->state.env->guard();
+        self->state.subscribers.push_back(m.subscriber);
+      },
+      [self](const world_set_msg& m) {
+        auto g = self->state.env->guard();
+        set(self, m.predicate, m.value);
+      },
+      [self](const timer_msg& m) {
+        // A scheduled world event came due.
+        auto g = self->state.env->guard();
+        if (m.token >= self->state.events.size()) return;
+        for (const auto& [p, v] : self->state.events[m.token].set) set(self, p, v);
+      },
+  };
+}
+
+}  // namespace teamtree::sim

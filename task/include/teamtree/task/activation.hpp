@@ -1,0 +1,56 @@
+#pragma once
+// The activation rules of DESIGN.md §3 as pure functions: what a goal node sends each child,
+// and the status it reports upward, from what its children report. The node actors call these;
+// they hold no rule of their own.
+
+#include <vector>
+
+#include "teamtree/task/expr.hpp"
+
+namespace teamtree::task {
+
+enum class node_status { inactive, active, done, failed };
+
+std::string_view to_string(node_status s);
+
+/// An activation message: level a ≥ 0 and whether the receiver may run now.
+struct activation {
+  double level = 0;
+  bool enabled = false;
+  bool operator==(const activation& o) const { return level == o.level && enabled == o.enabled; }
+  bool operator!=(const activation& o) const { return !(*this == o); }
+};
+
+/// What a goal knows of one child: its team view, as the child reports it.
+struct child_view {
+  node_status status = node_status::inactive;  // DONE if done here or at any peer
+  bool active_here = false;       // some robot-local work under it is ACTIVE
+  bool active_elsewhere = false;  // a peer reports ACTIVE on it
+  bool achieved = false;          // a maintained condition holds (WHILE's c)
+  double remaining = 0;           // work still needed along its cheapest choices
+};
+
+struct rule_params {
+  double decay = 0.5;  // d: later THEN steps, and x of a WHILE whose c is not achieved
+  double boost = 0.5;  // β: the AND child active on this robot
+};
+
+/// The activation for each child of a goal of kind `k` that receives `in`.
+std::vector<activation> child_activations(node_kind k, activation in, node_status self,
+                                          const std::vector<child_view>& children,
+                                          const rule_params& p = {});
+
+/// The goal's own status from its children (team view), before claims are considered.
+node_status goal_status(node_kind k, const std::vector<child_view>& children);
+
+/// Work still needed: THEN, AND, WHILE sum their children; OR takes its cheapest live child.
+double remaining_work(node_kind k, const std::vector<child_view>& children);
+
+namespace rules {
+std::vector<activation> then_rule(activation in, const std::vector<child_view>& c, const rule_params& p);
+std::vector<activation> or_rule(activation in, const std::vector<child_view>& c, const rule_params& p);
+std::vector<activation> and_rule(activation in, const std::vector<child_view>& c, const rule_params& p);
+std::vector<activation> while_rule(activation in, const std::vector<child_view>& c, const rule_params& p);
+}  // namespace rules
+
+}  // namespace teamtree::task

@@ -1,0 +1,76 @@
+#include "teamtree/task/activation.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace teamtree::task {
+
+std::string_view to_string(node_status s) {
+  switch (s) {
+    case node_status::inactive: return "inactive";
+    case node_status::active: return "active";
+    case node_status::done: return "done";
+    case node_status::failed: return "failed";
+  }
+  return "?";
+}
+
+std::vector<activation> child_activations(node_kind k, activation in, node_status self,
+                                          const std::vector<child_view>& children, const rule_params& p) {
+  // A node that is DONE or FAILED, or receives nothing, sends 0 to all its children.
+  if (self == node_status::done || self == node_status::failed || in.level <= 0)
+    return std::vector<activation>(children.size());
+  switch (k) {
+    case node_kind::then_node: return rules::then_rule(in, children, p);
+    case node_kind::or_node: return rules::or_rule(in, children, p);
+    case node_kind::and_node: return rules::and_rule(in, children, p);
+    case node_kind::while_node: return rules::while_rule(in, children, p);
+    case node_kind::behavior: break;
+  }
+  return {};
+}
+
+node_status goal_status(node_kind k, const std::vector<child_view>& children) {
+  size_t done = 0, failed = 0;
+  bool active = false;
+  for (const auto& c : children) {
+    done += c.status == node_status::done;
+    failed += c.status == node_status::failed;
+    active = active || c.active_here;
+  }
+  switch (k) {
+    case node_kind::then_node:
+    case node_kind::and_node:
+      if (failed) return node_status::failed;
+      if (done == children.size()) return node_status::done;
+      break;
+    case node_kind::or_node:
+      if (done) return node_status::done;
+      if (failed == children.size()) return node_status::failed;
+      break;
+    case node_kind::while_node:
+      // DONE when x is DONE while c held; FAILED when either is FAILED.
+      if (failed) return node_status::failed;
+      if (children.size() == 2 && children[0].status == node_status::done) return node_status::done;
+      break;
+    case node_kind::behavior: break;
+  }
+  return active ? node_status::active : node_status::inactive;
+}
+
+double remaining_work(node_kind k, const std::vector<child_view>& children) {
+  if (k == node_kind::or_node) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& c : children) {
+      if (c.status == node_status::done) return 0;
+      if (c.status != node_status::failed) best = std::min(best, c.remaining);
+    }
+    return best;
+  }
+  double sum = 0;
+  for (const auto& c : children)
+    if (c.status != node_status::done) sum += c.remaining;
+  return sum;
+}
+
+}  // namespace teamtree::task

@@ -1,0 +1,22 @@
+// THEN(c1…cn)
+//   k = first child not DONE (team view)
+//   ck        ← (a, enabled)
+//   c(k+j)    ← (a·d^j, not enabled): later steps see the task coming, never start early
+//   c(<k)     ← 0 (DONE)
+#include "teamtree/task/activation.hpp"
+
+namespace teamtree::task::rules {
+
+std::vector<activation> then_rule(activation in, const std::vector<child_view>& c, const rule_params& p) {
+  std::vector<activation> out(c.size());
+  size_t k = 0;
+  while (k < c.size() && c[k].status == node_status::done) ++k;
+  double level = in.level;
+  for (size_t i = k; i < c.size(); ++i) {
+    out[i] = activation{level, i == k && in.enabled};
+    level *= p.decay;
+  }
+  return out;
+}
+
+}  // namespace teamtree::task::rules
