@@ -19,6 +19,7 @@ namespace {
 struct check_options {
   std::string file;
   std::string expr;
+  bool use_expr = false;
   int robots = 0;  // 0: the scenario's team, else 1
   std::string format = "tree";
 };
@@ -83,7 +84,7 @@ nlohmann::json to_json(const task::task_spec& spec, const task::task_tree& tree,
 int run_check(const check_options& o) {
   task_input in;
   try {
-    in = load_task_input(o.file, o.expr);
+    in = load_task_input(o.file, o.expr, o.use_expr);
   } catch (const std::exception& e) {
     print_errors(e);
     return bad_input;
@@ -124,8 +125,9 @@ command add_check_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--format,-f", o->format, "Output: tree (default), prefix, infix or json")
       ->check(CLI::IsMember({"tree", "prefix", "infix", "json"}));
-  sub->callback([sub] {
+  sub->callback([sub, o] {
     if (sub->count("file") + sub->count("--expr") == 0) throw CLI::RequiredError("FILE or --expr");
+    o->use_expr = sub->count("--expr") > 0;
   });
   return [o] { return run_check(*o); };
 }

@@ -21,6 +21,7 @@ namespace {
 struct dot_options {
   std::string file;
   std::string expr;
+  bool use_expr = false;
   std::string out;
 };
 
@@ -61,7 +62,7 @@ int render(const std::string& dot, const std::string& out, const std::string& fo
 int run_dot(const dot_options& o) {
   task_input in;
   try {
-    in = load_task_input(o.file, o.expr);
+    in = load_task_input(o.file, o.expr, o.use_expr);
   } catch (const std::exception& e) {
     print_errors(e);
     return bad_input;
@@ -92,8 +93,9 @@ command add_dot_command(CLI::App& app) {
   auto expr = sub->add_option("--expr,-e", o->expr, "A task expression");
   file->excludes(expr);
   sub->add_option("--output,-o", o->out, "Output file: .dot (default stdout), or .svg/.png/.pdf rendered by Graphviz");
-  sub->callback([sub] {
+  sub->callback([sub, o] {
     if (sub->count("file") + sub->count("--expr") == 0) throw CLI::RequiredError("FILE or --expr");
+    o->use_expr = sub->count("--expr") > 0;
   });
   return [o] { return run_dot(*o); };
 }

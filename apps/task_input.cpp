@@ -7,9 +7,9 @@
 
 namespace teamtree::cli {
 
-task_input load_task_input(const std::string& file, const std::string& expr) {
+task_input load_task_input(const std::string& file, const std::string& expr, bool use_expr) {
   task_input in;
-  if (!expr.empty()) {
+  if (use_expr) {
     in.task = task::task_from_expression(expr);
     auto diags = task::validate(in.task, nullptr);
     std::vector<task::diagnostic> errors;

@@ -13,8 +13,8 @@ struct task_input {
   std::optional<task::scenario_spec> scenario;  // when the file was a scenario
 };
 
-/// Loads FILE (task or scenario, told by its keys) or EXPR; throws task::task_error.
-task_input load_task_input(const std::string& file, const std::string& expr);
+/// Loads EXPR when use_expr, else FILE (task or scenario, told by its keys); throws task::task_error.
+task_input load_task_input(const std::string& file, const std::string& expr, bool use_expr);
 
 /// Prints every diagnostic of the error to stderr, one a line.
 void print_errors(const std::exception& e);

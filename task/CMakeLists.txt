@@ -14,6 +14,7 @@ add_library(teamtree_task
   src/rules/or_rule.cpp
   src/rules/then_rule.cpp
   src/rules/while_rule.cpp
+  src/scalar_positions.cpp
   src/scenario_loader.cpp
   src/task_loader.cpp
   src/task_spec.cpp

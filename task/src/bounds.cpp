@@ -8,7 +8,9 @@ work_measure measure(const task_tree& tree, node_index node) {
   const tree_node& n = tree.at(node);
   if (n.is_leaf()) {
     double agents = n.collab == collaboration::joint ? n.behavior.min_agents : 1;
-    return {n.behavior.duration, n.behavior.duration * agents};
+    work_measure m{n.behavior.duration, n.behavior.duration * agents, {}};
+    for (const auto& r : n.behavior.resources) m.work_by_resource[r] += m.total_work;
+    return m;
   }
   work_measure m;
   bool first = true;
@@ -18,16 +20,26 @@ work_measure measure(const task_tree& tree, node_index node) {
       case node_kind::then_node:
         m.critical_path += cm.critical_path;
         m.total_work += cm.total_work;
+        for (const auto& [r, w] : cm.work_by_resource) m.work_by_resource[r] += w;
         break;
       case node_kind::and_node:
       case node_kind::while_node:
         m.critical_path = std::max(m.critical_path, cm.critical_path);
         m.total_work += cm.total_work;
+        for (const auto& [r, w] : cm.work_by_resource) m.work_by_resource[r] += w;
         break;
       case node_kind::or_node:
-        // Each measure takes its own cheapest child: both stay lower bounds.
+        // Each measure takes its own cheapest child: every one stays a lower bound.
         m.critical_path = first ? cm.critical_path : std::min(m.critical_path, cm.critical_path);
         m.total_work = first ? cm.total_work : std::min(m.total_work, cm.total_work);
+        if (first) {
+          m.work_by_resource = cm.work_by_resource;
+        } else {
+          for (auto& [r, w] : m.work_by_resource) {
+            auto it = cm.work_by_resource.find(r);
+            w = it == cm.work_by_resource.end() ? 0 : std::min(w, it->second);
+          }
+        }
         break;
       case node_kind::behavior: break;
     }
@@ -52,14 +64,17 @@ int agents_needed(const task_tree& tree, node_index node) {
 
 double lower_bound(const task_tree& tree, int robots) {
   if (robots < 1) return infeasible;
-  double cp = 0, work = 0;
+  double cp = 0;
+  std::map<std::string, double> work;
   for (node_index r : tree.roots()) {
     if (agents_needed(tree, r) > robots) return infeasible;
     work_measure m = measure(tree, r);
     cp = std::max(cp, m.critical_path);
-    work += m.total_work;
+    for (const auto& [res, w] : m.work_by_resource) work[res] += w;
   }
-  return std::max(cp, work / robots);
+  double bound = cp;
+  for (const auto& [res, w] : work) bound = std::max(bound, w / robots);
+  return bound;
 }
 
 double urgency(const task_tree& tree, node_index leaf) {

@@ -29,7 +29,7 @@ public:
 
   expr parse() {
     if (peek().type == tok::end) fail(peek().pos, "empty expression: expected a behavior name or '('");
-    expr e = peek_is_prefix() ? parse_prefix() : parse_infix();
+    expr e = parse_infix();  // a prefix group is an operand like any other
     if (peek().type != tok::end) fail(peek().pos, "unexpected " + describe(peek()) + " after the expression");
     return e;
   }

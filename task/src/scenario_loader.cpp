@@ -34,6 +34,7 @@ bool read_point(const YAML::Node& n, yaml_fields& f, const std::string& what, st
 void read_predicates(const YAML::Node& n, yaml_fields& f, const std::string& what,
                      std::map<std::string, bool>& out) {
   if (!f.is_map(n, what + " (a map from predicate to true/false)")) return;
+  f.check_unique_keys(n, what);
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string p = it->first.Scalar();
     if (!is_identifier(p)) {
@@ -89,7 +90,7 @@ std::string dir_of(const std::string& path) {
 
 scenario_spec load_scenario_file(const std::string& path) {
   yaml_fields f(path);
-  YAML::Node root = detail::load_yaml_file(path);
+  YAML::Node root = detail::load_yaml_file(path, &f.source());
   scenario_spec s;
   s.file = path;
   if (!root.IsMap()) {
@@ -130,16 +131,18 @@ scenario_spec load_scenario_file(const std::string& path) {
     throw task_error(f.errors());
   }
 
-  if (root["robots"]) {
+  if (!root["robots"]) {
+    f.error(root, "missing 'robots': the team, a list of {id, capabilities, position, speed}");
+  } else {
     const YAML::Node& rs = root["robots"];
-    if (!rs.IsSequence()) f.error(rs, "expected a list of robots for 'robots'");
+    if (!rs.IsSequence() || rs.size() == 0) f.error(rs, "expected a list of one or more robots for 'robots'");
     else
       for (size_t i = 0; i < rs.size(); ++i) read_robot(rs[i], f, i, s);
   }
   if (root["world"] && f.check_keys(root["world"], world_keys, "'world'")) {
     const YAML::Node& w = root["world"];
     if (w["predicates"]) read_predicates(w["predicates"], f, "'world.predicates'", s.predicates);
-    if (w["objects"] && f.is_map(w["objects"], "'world.objects'")) {
+    if (w["objects"] && f.is_map(w["objects"], "'world.objects'") && f.check_unique_keys(w["objects"], "'world.objects'")) {
       for (auto it = w["objects"].begin(); it != w["objects"].end(); ++it) {
         std::array<double, 2> p{};
         if (read_point(it->second, f, "object '" + it->first.Scalar() + "'", p)) s.objects[it->first.Scalar()] = p;
@@ -175,8 +178,12 @@ scenario_spec load_scenario_file(const std::string& path) {
     if (c["speed"]) f.get_double(c["speed"], "'speed' of 'clock'", s.clock.speed, 1e-9, std::numeric_limits<double>::infinity());
   }
   if (root["seed"]) {
-    int seed = 0;
-    if (f.get_int(root["seed"], "'seed'", seed, 0)) s.seed = static_cast<std::uint64_t>(seed);
+    std::uint64_t seed = 0;
+    if (root["seed"].IsScalar() && YAML::convert<std::uint64_t>::decode(root["seed"], seed) &&
+        root["seed"].Scalar().find('-') == std::string::npos)
+      s.seed = seed;
+    else
+      f.error(root["seed"], "expected a whole number from 0 to 2^64-1 for 'seed'");
   }
   if (root["strict"]) f.get_bool(root["strict"], "'strict'", s.strict);
   if (root["stall_timeout"])

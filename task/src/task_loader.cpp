@@ -1,7 +1,10 @@
 #include "task_loader.hpp"
 
+#include "scalar_positions.hpp"
+
 #include <functional>
 #include <limits>
+#include <regex>
 #include <set>
 
 #include "teamtree/task/loader.hpp"
@@ -79,11 +82,33 @@ struct tree_reader {
 
   expr read(const YAML::Node& n, const std::string& id) {
     if (n.IsScalar()) {
-      // Quoted scalars start one column before their text.
-      auto p = yaml_fields::pos_of(n);
-      int shift = n.Tag() == "!" ? 1 : 0;
-      expr e = parse_expression(n.Scalar(), text_origin{f.file(), p.line, p.col + shift});
-      return e;
+      // Parsed as decoded; positions mapped back to the file (quoted, multi-line, block).
+      scalar_positions where(f.source(), n.Mark().line, n.Mark().column, n.Scalar());
+      try {
+        expr e = parse_expression(n.Scalar(), text_origin{f.file(), 1, 1});
+        where.map_tree(e);
+        return e;
+      } catch (const task_error& err) {
+        std::vector<diagnostic> mapped = err.diagnostics();
+        for (auto& d : mapped) {
+          // The message may name other positions (" at L:C"): map them all.
+          static const std::regex at_pos(" at ([0-9]+):([0-9]+)");
+          std::string msg;
+          auto last = d.message.cbegin();
+          for (std::sregex_iterator it(d.message.begin(), d.message.end(), at_pos), end; it != end; ++it) {
+            source_pos fp = where.map({std::stoi((*it)[1]), std::stoi((*it)[2])});
+            msg.append(last, d.message.cbegin() + it->position());
+            msg += " at " + std::to_string(fp.line) + ":" + std::to_string(fp.col);
+            last = d.message.cbegin() + it->position() + it->length();
+          }
+          msg.append(last, d.message.cend());
+          d.message = msg;
+          source_pos fp = where.map({d.line, d.col});
+          d.line = fp.line;
+          d.col = fp.col;
+        }
+        throw task_error(mapped);
+      }
     }
     if (!n.IsMap()) {
       f.error(n, "expected an expression or a map with one operator (then, or, and, while) for node " + id);
@@ -122,13 +147,7 @@ struct tree_reader {
     std::vector<expr> kids;
     for (size_t i = 0; i < children.size(); ++i)
       kids.push_back(read(children[i], id + "." + std::to_string(i)));
-    std::string where = std::string(to_string(*kind)) + " node " + id;
-    if (*kind == node_kind::while_node && kids.size() != 2)
-      f.error(children, where + " takes exactly two children (x and c), got " + std::to_string(kids.size()));
-    else if (kids.empty())
-      f.error(children, "empty goal: " + where + " has no children");
-    else if (kids.size() == 1)
-      f.error(children, where + " has one child: a goal needs two or more");
+    // Arity (WHILE binary, no empty or one-child goals) is checked by validate(), at the node.
     if (has_goal) {
       goal.pos = pos;
       spec.goals[id] = goal;
@@ -200,6 +219,7 @@ task_spec read_task(const YAML::Node& root, yaml_fields& f) {
 
   if (root["behaviors"] && f.is_map(root["behaviors"], "'behaviors' (a map from name to spec)")) {
     const YAML::Node& bs = root["behaviors"];
+    f.check_unique_keys(bs, "'behaviors'");
     for (auto it = bs.begin(); it != bs.end(); ++it) {
       const std::string name = it->first.Scalar();
       if (!is_identifier(name)) {
@@ -228,7 +248,7 @@ namespace teamtree::task {
 
 task_spec load_task_file(const std::string& path) {
   detail::yaml_fields f(path);
-  YAML::Node root = detail::load_yaml_file(path);
+  YAML::Node root = detail::load_yaml_file(path, &f.source());
   task_spec spec = detail::read_task(root, f);
   auto diags = validate(spec, nullptr);
   for (auto& d : diags) (d.level == severity::error ? f.errors() : f.warnings()).push_back(d);

@@ -1,6 +1,8 @@
 #include "yaml_fields.hpp"
 
+#include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "teamtree/task/parser.hpp"
@@ -13,6 +15,18 @@ YAML::Node yaml_fields::key_node(const YAML::Node& map, const std::string& key) 
   return YAML::Node();
 }
 
+bool yaml_fields::check_unique_keys(const YAML::Node& map, const std::string& what) {
+  std::set<std::string> seen;
+  bool ok = true;
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (!it->first.IsScalar()) continue;
+    if (seen.insert(it->first.Scalar()).second) continue;
+    error(it->first, "duplicate key '" + it->first.Scalar() + "' in " + what);
+    ok = false;
+  }
+  return ok;
+}
+
 bool yaml_fields::is_map(const YAML::Node& n, const std::string& what) {
   if (n.IsMap()) return true;
   error(n, "expected a map for " + what);
@@ -22,7 +36,7 @@ bool yaml_fields::is_map(const YAML::Node& n, const std::string& what) {
 bool yaml_fields::check_keys(const YAML::Node& map, const std::vector<std::string>& allowed,
                              const std::string& what) {
   if (!is_map(map, what)) return false;
-  bool ok = true;
+  bool ok = check_unique_keys(map, what);
   for (auto it = map.begin(); it != map.end(); ++it) {
     const std::string key = it->first.IsScalar() ? it->first.Scalar() : "?";
     bool known = false;
@@ -58,7 +72,11 @@ bool yaml_fields::get_double(const YAML::Node& n, const std::string& what, doubl
     error(n, "expected a number for " + what);
     return false;
   }
-  if (v < min || v > max) {
+  if (!std::isfinite(v)) {
+    error(n, "expected a finite number for " + what + ", not '" + n.Scalar() + "'");
+    return false;
+  }
+  if (!(v >= min && v <= max)) {
     std::ostringstream s;
     s << what << " is " << v << ": expected a number in [" << min << ", " << max << "]";
     error(n, s.str());
@@ -118,11 +136,12 @@ bool yaml_fields::get_names(const YAML::Node& n, const std::string& what,
   return ok;
 }
 
-YAML::Node load_yaml_file(const std::string& path) {
+YAML::Node load_yaml_file(const std::string& path, std::string* text) {
   std::ifstream in(path);
   if (!in) throw task_error(diagnostic{severity::error, path, 0, 0, "cannot open file"});
   std::stringstream buf;
   buf << in.rdbuf();
+  if (text) *text = buf.str();
   try {
     return YAML::Load(buf.str());
   } catch (const YAML::ParserException& e) {

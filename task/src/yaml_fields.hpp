@@ -16,12 +16,14 @@ public:
   explicit yaml_fields(std::string file) : file_(std::move(file)) {}
 
   const std::string& file() const { return file_; }
+  /// The file's text, for mapping positions inside scalars.
+  std::string& source() { return source_; }
   std::vector<diagnostic>& errors() { return errors_; }
   std::vector<diagnostic>& warnings() { return warnings_; }
 
   static source_pos pos_of(const YAML::Node& n) {
     auto m = n.Mark();
-    if (m.line < 0) return {0, 0};
+    if (m.line < 0) return {1, 1};  // a null node (empty file): its start
     return {m.line + 1, m.column + 1};
   }
 
@@ -38,6 +40,8 @@ public:
                   const std::string& what);
 
   bool is_map(const YAML::Node& n, const std::string& what);
+  /// Duplicate keys are errors (YAML would silently keep the last).
+  bool check_unique_keys(const YAML::Node& map, const std::string& what);
   bool get_string(const YAML::Node& n, const std::string& what, std::string& out);
   bool get_double(const YAML::Node& n, const std::string& what, double& out, double min,
                   double max);
@@ -52,11 +56,14 @@ public:
 
 private:
   std::string file_;
+  std::string source_;
   std::vector<diagnostic> errors_;
   std::vector<diagnostic> warnings_;
 };
 
 /// Reads a whole file into YAML; a syntax error becomes a diagnostic with its position.
-YAML::Node load_yaml_file(const std::string& path);
+/// Reads a whole file into YAML (and its text into *text); a syntax error becomes a
+/// diagnostic with its position.
+YAML::Node load_yaml_file(const std::string& path, std::string* text = nullptr);
 
 }  // namespace teamtree::task::detail

@@ -94,7 +94,8 @@ TEST_CASE("cli/check on a valid task file exits 0 and prints the tree, fingerpri
   CHECK(first_line(r.out) == "task tea_and_sandwich");
   CHECK(has_line(r.out, "fingerprint " + tt::fingerprint(spec)));
   CHECK(has_line(r.out, "nodes 12 (5 goals, 7 behaviors)"));
-  CHECK(has_line(r.out, "lower bound 14 s for 1 robot"));
+  // meat uses the gripper, beside the body: the body carries 12 s of work (not 14).
+  CHECK(has_line(r.out, "lower bound 12 s for 1 robot"));
   for (const auto& n : tree.nodes()) CHECK_THAT(r.out, Catch::Contains(n.id + "  "));
   CHECK_THAT(r.out, Catch::Contains("serve"));
   // The file's warnings go to stderr, and do not fail the check.
@@ -113,7 +114,7 @@ TEST_CASE("cli/check on a scenario shows it and bounds for its team", "[cli]") {
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK(first_line(r.out) == "task tea_and_sandwich (scenario two_robots_tea, 2 robots)");
-  CHECK(has_line(r.out, "lower bound 7 s for 2 robots"));
+  CHECK(has_line(r.out, "lower bound 6 s for 2 robots"));
   // The fingerprint is the task's, however it was reached.
   auto direct = run({"check", data_file("good/tea_task.yaml")});
   auto fp_line = [](const std::string& out) {
@@ -214,7 +215,7 @@ TEST_CASE("cli/check --format json describes the task as JSON", "[cli]") {
                               {"(AND (THEN cup (AND sugar tea)) (THEN left_bread (OR meat lettuce) right_bread))"}));
   CHECK(j.at("infix").size() == 1);
   CHECK(j.at("robots") == 1);
-  CHECK(j.at("lower_bound") == 14.0);
+  CHECK(j.at("lower_bound") == 12.0);
 }
 
 TEST_CASE("cli/check --robots sets the team size of the lower bound", "[cli]") {

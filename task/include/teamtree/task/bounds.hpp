@@ -3,10 +3,14 @@
 //
 //   critical path: THEN sums its children, AND and WHILE take the longest, OR the cheapest;
 //   total work:    the durations along the cheapest choices (a joint behavior counts once per
-//                  agent it needs).
-// The makespan of N identical robots is at least max(critical path, total work / N).
+//                  agent it needs), also kept per resource.
+// A robot runs behaviors at once only when their resources differ, so the makespan of N
+// identical robots is at least max(critical path, work on resource r / N for every r); with the
+// default single resource `body` that is max(critical path, total work / N).
 
 #include <limits>
+#include <map>
+#include <string>
 
 #include "teamtree/task/task_tree.hpp"
 
@@ -15,6 +19,7 @@ namespace teamtree::task {
 struct work_measure {
   double critical_path = 0;
   double total_work = 0;
+  std::map<std::string, double> work_by_resource;
 };
 
 work_measure measure(const task_tree& tree, node_index node);

@@ -1,0 +1,54 @@
+#include "scalar_positions.hpp"
+
+#include <algorithm>
+#include <cctype>
+
+namespace teamtree::task::detail {
+
+namespace {
+std::vector<size_t> line_starts(const std::string& s) {
+  std::vector<size_t> out{0};
+  for (size_t i = 0; i < s.size(); ++i)
+    if (s[i] == '\n') out.push_back(i + 1);
+  return out;
+}
+}  // namespace
+
+scalar_positions::scalar_positions(const std::string& source, int mark_line, int mark_col, const std::string& decoded)
+    : source_line_starts_(line_starts(source)), decoded_line_starts_(line_starts(decoded)) {
+  if (mark_line >= 0 && static_cast<size_t>(mark_line) < source_line_starts_.size())
+    mark_offset_ = std::min(source.size(), source_line_starts_[static_cast<size_t>(mark_line)] + static_cast<size_t>(std::max(0, mark_col)));
+  to_source_.assign(decoded.size(), -1);
+  size_t cursor = mark_offset_;
+  for (size_t i = 0; i < decoded.size(); ++i) {
+    if (std::isspace(static_cast<unsigned char>(decoded[i]))) continue;
+    size_t found = source.find(decoded[i], cursor);
+    if (found == std::string::npos) break;  // escapes decoded into other characters: stop mapping
+    to_source_[i] = static_cast<long>(found);
+    cursor = found + 1;
+  }
+}
+
+source_pos scalar_positions::file_pos(size_t offset) const {
+  auto it = std::upper_bound(source_line_starts_.begin(), source_line_starts_.end(), offset);
+  size_t line = static_cast<size_t>(it - source_line_starts_.begin());  // 1-based
+  return {static_cast<int>(line), static_cast<int>(offset - source_line_starts_[line - 1]) + 1};
+}
+
+source_pos scalar_positions::map(source_pos p) const {
+  size_t line = static_cast<size_t>(std::max(1, p.line));
+  if (line > decoded_line_starts_.size()) line = decoded_line_starts_.size();
+  size_t i = decoded_line_starts_[line - 1] + static_cast<size_t>(std::max(1, p.col)) - 1;
+  if (i < to_source_.size() && to_source_[i] >= 0) return file_pos(static_cast<size_t>(to_source_[i]));
+  // Whitespace or the end: just after the nearest mapped character before it.
+  for (size_t j = std::min(i, to_source_.size()); j-- > 0;)
+    if (to_source_[j] >= 0) return file_pos(static_cast<size_t>(to_source_[j]) + 1);
+  return file_pos(mark_offset_);
+}
+
+void scalar_positions::map_tree(expr& e) const {
+  e.pos = map(e.pos);
+  for (auto& c : e.children) map_tree(c);
+}
+
+}  // namespace teamtree::task::detail
