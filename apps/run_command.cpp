@@ -23,6 +23,7 @@ struct run_cli_options {
   std::string clock;
   double speed = 0;
   int threads = 2;
+  int robots = 0;
   long long seed = -1;
   double stall_timeout = -1;
   std::string json;
@@ -61,6 +62,7 @@ int run_run(const run_cli_options& o) {
   if (o.seed >= 0) opt.seed = static_cast<std::uint64_t>(o.seed);
   if (o.stall_timeout >= 0) opt.stall_timeout_s = o.stall_timeout;
   opt.threads = o.threads;
+  opt.robots = o.robots;
   std::mutex out_mutex;
   if (!o.quiet)
     opt.on_event = [&](const actors::trace_event& e, const std::string& robot, const task::task_tree& tree) {
@@ -115,6 +117,8 @@ command add_run_command(CLI::App& app) {
       ->check(CLI::IsMember({"virtual", "real"}));
   sub->add_option("--speed", o->speed, "Real clock: world seconds per wall second")->check(CLI::PositiveNumber);
   sub->add_option("--threads,-t", o->threads, "CAF scheduler threads (default 2)")->check(CLI::Range(1, 256));
+  sub->add_option("--robots,-n", o->robots, "Run N identical robots instead of the scenario's team")
+      ->check(CLI::Range(1, 1000000));
   sub->add_option("--seed", o->seed, "Random seed (default: the scenario's)")->check(CLI::NonNegativeNumber);
   sub->add_option("--stall-timeout", o->stall_timeout,
                   "Real clock: wall seconds without progress before the run is called stalled (default 5)")

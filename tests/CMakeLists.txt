@@ -18,3 +18,4 @@ target_link_libraries(teamtree_catch_main PUBLIC Catch2::Catch2)
 
 add_subdirectory(task)
 add_subdirectory(cli)
+add_subdirectory(run)

@@ -121,27 +121,54 @@ leaf_state::~leaf_state() = default;
 
 namespace {
 
+using task::collaboration;
+
+bool is_exclusive(const leaf_state& st) { return st.ctx->tree->at(st.me).collab == collaboration::exclusive; }
+
+// The level the arbiter sees: our parent's, plus what shared or joint peers add (§4).
+double team_level(const leaf_state& st) {
+  if (is_exclusive(st) || st.input.level <= 0) return st.input.level;
+  return st.input.level + st.peers.level_sum();
+}
+
+// Claimed for the arbiter: exclusive and a peer holds it; joint and it is full.
+bool claimed(const leaf_state& st) {
+  const auto& b = st.ctx->tree->at(st.me).behavior;
+  if (is_exclusive(st)) return st.peers.claimed();
+  return static_cast<int>(st.peers.claims().size()) >= b.max_agents;
+}
+
 void report(caf::stateful_actor<leaf_state>* self) {
   auto& st = self->state;
   const auto& ctx = *st.ctx;
   const task::tree_node& n = ctx.tree->at(st.me);
+  // Peers first (§4): a claim must reach them as early as possible.
+  node_status ps = st.running ? node_status::active
+                              : (st.status == node_status::active ? node_status::inactive : st.status);
+  double pl = ps == node_status::active && !is_exclusive(st) ? st.input.level : 0;
+  if (st.told.news(ps, pl)) ctx.tell_peers(self, st.me, ps, pl, st.suitability);
+
   task::child_view v;
   v.status = st.status;
   v.active_here = st.running;
+  v.active_elsewhere = st.peers.claimed() && st.status != node_status::done;
   v.achieved = st.achieved;
   v.remaining = st.status == node_status::done ? 0 : n.behavior.duration;
   if (!st.reported || v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
-      v.achieved != st.last_view.achieved || v.remaining != st.last_view.remaining) {
+      v.active_elsewhere != st.last_view.active_elsewhere || v.achieved != st.last_view.achieved ||
+      v.remaining != st.last_view.remaining) {
     st.reported = true;
     st.last_view = v;
-    status_msg m{ctx.slot_of(st.me), static_cast<std::uint8_t>(v.status), v.active_here, false, v.achieved, v.remaining, {}};
+    status_msg m{ctx.slot_of(st.me), static_cast<std::uint8_t>(v.status), v.active_here, v.active_elsewhere,
+                 v.achieved, v.remaining, {}};
     if (v.status == node_status::failed)
-      m.fail_path = n.label() + "(" + n.id + "): failed " + std::to_string(st.failures) + " times";
+      m.fail_path = n.label() + "(" + n.id + "): " +
+                    (st.failures > 0 ? "failed " + std::to_string(st.failures) + " times" : "failed at a teammate");
     ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
   }
-  leaf_msg l{st.me, st.input.level, st.input.enabled, static_cast<std::uint8_t>(st.status), false, st.running};
+  leaf_msg l{st.me, team_level(st), st.input.enabled, static_cast<std::uint8_t>(st.status), claimed(st), st.running};
   if (!st.leaf_reported || l.level != st.last_leaf.level || l.enabled != st.last_leaf.enabled ||
-      l.status != st.last_leaf.status || l.running != st.last_leaf.running) {
+      l.status != st.last_leaf.status || l.running != st.last_leaf.running || l.claimed != st.last_leaf.claimed) {
     st.leaf_reported = true;
     st.last_leaf = l;
     ctx.env->send_node(self, ctx.robot_actor, l);
@@ -154,6 +181,8 @@ void end_run(caf::stateful_actor<leaf_state>* self) {
   if (st.run) st.run->close();
   st.running = false;
   st.suspended = false;
+  st.waiting = false;
+  st.impl_paused = false;
   st.achieved = false;
 }
 
@@ -164,6 +193,17 @@ void abort_run(caf::stateful_actor<leaf_state>* self, const std::string& why) {
   end_run(self);
   st.status = node_status::inactive;
   st.ctx->trace(st.me, "abort", why);
+}
+
+// Pauses or resumes the behavior so that it runs only while enabled and (joint) with enough agents.
+void update_pause(caf::stateful_actor<leaf_state>* self) {
+  auto& st = self->state;
+  if (!st.running) return;
+  bool pause = st.suspended || st.waiting;
+  if (pause == st.impl_paused) return;
+  st.impl_paused = pause;
+  if (pause) st.impl->pause(*st.run);
+  else st.impl->resume(*st.run);
 }
 
 void on_activation(caf::stateful_actor<leaf_state>* self) {
@@ -179,24 +219,96 @@ void on_activation(caf::stateful_actor<leaf_state>* self) {
       }
     } else if (!st.input.enabled && !st.suspended) {
       st.suspended = true;
-      st.impl->pause(*st.run);
       st.ctx->trace(st.me, "suspend");
+      update_pause(self);
     } else if (st.input.enabled && st.suspended) {
       st.suspended = false;
       st.ctx->trace(st.me, "resume");
-      st.impl->resume(*st.run);
+      update_pause(self);
     }
+  }
+  report(self);
+}
+
+// Joint: engaged = this robot and every peer ACTIVE on it. Over max_agents the lowest-ranked
+// (suitability, then robot id) withdraw; under min_agents nobody progresses.
+void check_joint(caf::stateful_actor<leaf_state>* self) {
+  auto& st = self->state;
+  const auto& b = st.ctx->tree->at(st.me).behavior;
+  if (!st.running || b.collab == collaboration::exclusive) return;
+  const auto& claims = st.peers.claims();
+  int engaged = 1 + static_cast<int>(claims.size());
+  if (engaged > b.max_agents) {
+    int ahead = 0;
+    for (const auto& c : claims)
+      ahead += c.suitability > st.suitability || (c.suitability == st.suitability && c.robot < st.ctx->robot);
+    if (ahead >= b.max_agents) {
+      st.ctx->env->log().conflict(st.ctx->env->now() - st.started_at);
+      abort_run(self, "joint behavior has " + std::to_string(engaged) + " agents, max_agents " +
+                          std::to_string(b.max_agents) + ": withdraws");
+      return;
+    }
+  }
+  bool short_of_agents = engaged < b.min_agents;
+  if (short_of_agents != st.waiting) {
+    st.waiting = short_of_agents;
+    st.ctx->trace(st.me, short_of_agents ? "wait" : "join",
+                  std::to_string(engaged) + " of " + std::to_string(b.min_agents) + " agents engaged");
+    update_pause(self);
+  }
+}
+
+// Exclusive: two robots ACTIVE on it resolve to the same winner on both sides (§5).
+void check_conflict(caf::stateful_actor<leaf_state>* self) {
+  auto& st = self->state;
+  if (!st.running || !is_exclusive(st)) return;
+  for (const auto& c : st.peers.claims()) {
+    bool peer_wins = c.suitability > st.suitability || (c.suitability == st.suitability && c.robot < st.ctx->robot);
+    if (!peer_wins) continue;
+    st.ctx->env->log().conflict(st.ctx->env->now() - st.started_at);
+    abort_run(self, "conflict: robot #" + std::to_string(c.robot) + " ranks higher and keeps it");
+    return;
+  }
+}
+
+void on_peer(caf::stateful_actor<leaf_state>* self, const peer_msg& m) {
+  auto& st = self->state;
+  if (!st.peers.apply(m)) return;
+  if (st.peers.done() && st.status != node_status::done) {
+    if (st.running) {
+      st.impl->cancel(*st.run);
+      end_run(self);
+    }
+    st.status = node_status::done;
+    st.told.news(node_status::done, 0);  // adopted: not echoed
+    st.ctx->trace(st.me, "done", "by a teammate");
+  } else if (st.peers.failed() && st.status != node_status::done && st.status != node_status::failed) {
+    if (st.running) {
+      st.impl->cancel(*st.run);
+      end_run(self);
+    }
+    st.status = node_status::failed;
+    st.told.news(node_status::failed, 0);
+    st.ctx->trace(st.me, "failed", "at a teammate");
+  } else {
+    check_conflict(self);
+    check_joint(self);
   }
   report(self);
 }
 
 void start_run(caf::stateful_actor<leaf_state>* self, const start_msg& m) {
   auto& st = self->state;
-  if (st.running || st.status == node_status::done || st.status == node_status::failed || st.input.level <= 0)
-    return;  // stale order: the arbiter's view was older than ours
+  if (st.running || st.status == node_status::done || st.status == node_status::failed || st.input.level <= 0 ||
+      (is_exclusive(st) && st.peers.claimed()) || claimed(st)) {
+    st.leaf_reported = false;  // a stale order: the arbiter's view was older; it learns ours
+    report(self);
+    return;
+  }
   const auto& ctx = *st.ctx;
   st.world.clear();
   for (const auto& p : m.world_true) st.world[p] = true;
+  st.suitability = m.suitability;
   ++st.attempts;
   try {
     st.impl = ctx.registry->create(ctx.tree->at(st.me).behavior);
@@ -209,18 +321,22 @@ void start_run(caf::stateful_actor<leaf_state>* self, const start_msg& m) {
   }
   st.run = std::make_unique<leaf_context>(self, static_cast<std::uint64_t>(st.attempts));
   st.running = true;
-  st.suspended = false;
+  st.suspended = !st.input.enabled;
+  st.waiting = false;
+  st.impl_paused = false;
   st.achieved = false;
   st.status = node_status::active;
   st.started_at = ctx.env->now();
   ctx.trace(st.me, "start");
+  report(self);  // the claim goes out before the behavior does anything
   st.impl->start(*st.run);
-  if (st.running && !st.input.enabled) {
-    st.suspended = true;
+  if (!st.running) return;
+  if (st.suspended) ctx.trace(st.me, "suspend");
+  check_joint(self);
+  if (st.suspended && !st.impl_paused) {
+    st.impl_paused = true;
     st.impl->pause(*st.run);
-    ctx.trace(st.me, "suspend");
   }
-  report(self);
 }
 
 }  // namespace
@@ -264,6 +380,8 @@ caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_
   self->state.ctx = std::move(ctx);
   self->state.me = me;
   self->state.world_actor = std::move(world);
+  const auto& c = *self->state.ctx;
+  if (c.team_size > 1 && !c.peer_groups.empty()) self->join(c.peer_groups[static_cast<size_t>(me)]);
   return {
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard();
@@ -292,7 +410,12 @@ caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_
         auto& st = self->state;
         if (!st.running) return;
         st.world[m.predicate] = m.value;
-        if (!st.suspended) st.impl->world_changed(*st.run, m.predicate, m.value);
+        if (!st.impl_paused) st.impl->world_changed(*st.run, m.predicate, m.value);
+      },
+      [self](const peer_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        if (m.robot == self->state.ctx->robot || m.node != self->state.me) return;  // our own copy
+        on_peer(self, m);
       },
   };
 }

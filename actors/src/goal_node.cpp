@@ -15,34 +15,57 @@ void recompute(caf::stateful_actor<goal_state>* self) {
   const task::tree_node& n = ctx.tree->at(st.me);
 
   node_status s = task::goal_status(n.kind, st.children);
+  if (s != node_status::done && st.peers.done()) s = node_status::done;
+  if (s != node_status::done && s != node_status::failed && st.peers.failed()) s = node_status::failed;
+
+  task::activation in = st.input;
   if (n.collab == task::collaboration::exclusive) {
-    if (s == node_status::active) st.claimed_here = true;
-    if (s == node_status::inactive && st.claimed_here) s = node_status::active;
+    // Claimed by a peer that ranks before us (or any peer, if we hold no claim): yield.
+    bool yield = st.peers.claimed() && (!st.claimed_here || st.peers.first_claimant() < ctx.robot);
+    if (yield) {
+      st.claimed_here = false;
+      in = task::activation{};
+    } else {
+      if (s == node_status::active) st.claimed_here = true;
+      if (s == node_status::inactive && st.claimed_here) s = node_status::active;
+    }
     if (s == node_status::done || s == node_status::failed) st.claimed_here = false;
+  } else if (in.level > 0) {
+    in.level += st.peers.level_sum();  // help is welcome: peers add their level
   }
   if (s != st.status) {
     st.status = s;
     ctx.trace(st.me, std::string(task::to_string(s)));
   }
 
-  auto out = task::child_activations(n.kind, st.input, st.status, st.children, ctx.env->params());
+  auto out = task::child_activations(n.kind, in, st.status, st.children, ctx.env->params());
   for (size_t i = 0; i < out.size(); ++i) {
     if (out[i] == st.sent[i]) continue;
     st.sent[i] = out[i];
     ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(n.children[i])], activation_msg{out[i].level, out[i].enabled});
   }
 
+  // Claims and levels go to the peers. DONE and FAILED do not: every copy derives them from
+  // its children, whose leaves tell every robot (one message a robot instead of one per goal).
+  if (st.status == node_status::active || st.status == node_status::inactive) {
+    double told_level = n.collab == task::collaboration::exclusive ? 0 : st.input.level;
+    if (st.told.news(st.status, st.status == node_status::active ? told_level : 0))
+      ctx.tell_peers(self, st.me, st.status, st.status == node_status::active ? told_level : 0);
+  }
+
   task::child_view v;
   v.status = st.status;
   v.active_here = st.status == node_status::active;
+  v.active_elsewhere = st.peers.claimed() && st.status != node_status::done;
   v.achieved = st.status == node_status::done;
-  v.remaining = task::remaining_work(n.kind, st.children);
+  v.remaining = st.status == node_status::done ? 0 : task::remaining_work(n.kind, st.children);
   bool changed = !st.reported || v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
-                 v.remaining != st.last_view.remaining;
+                 v.active_elsewhere != st.last_view.active_elsewhere || v.remaining != st.last_view.remaining;
   if (!changed) return;
   st.reported = true;
   st.last_view = v;
-  status_msg m{ctx.slot_of(st.me), static_cast<std::uint8_t>(v.status), v.active_here, false, v.achieved, v.remaining, {}};
+  status_msg m{ctx.slot_of(st.me), static_cast<std::uint8_t>(v.status), v.active_here, v.active_elsewhere,
+               v.achieved, v.remaining, {}};
   if (v.status == node_status::failed) {
     m.fail_path = n.label() + "(" + n.id + ")";
     for (size_t i = 0; i < st.children.size(); ++i)
@@ -50,6 +73,7 @@ void recompute(caf::stateful_actor<goal_state>* self) {
         m.fail_path += " > " + st.child_fail_paths[i];
         break;
       }
+    if (st.peers.failed() && m.fail_path.find('>') == std::string::npos) m.fail_path += ": failed at a teammate";
   }
   ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
 }
@@ -69,6 +93,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
     const task::tree_node& c = st.ctx->tree->at(n.children[i]);
     st.children[i].remaining = c.is_leaf() ? c.behavior.duration : task::measure(*st.ctx->tree, n.children[i]).total_work;
   }
+  if (st.ctx->team_size > 1 && !st.ctx->peer_groups.empty()) self->join(st.ctx->peer_groups[static_cast<size_t>(me)]);
   return {
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard();
@@ -87,6 +112,13 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         c.remaining = m.remaining;
         st.child_fail_paths[static_cast<size_t>(m.slot)] = m.fail_path;
         recompute(self);
+      },
+      [self](const peer_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        auto& st = self->state;
+        if (m.robot == st.ctx->robot) return;  // our own copy of a group message
+        if (m.node != st.me) return;            // not ours: dropped (the group is per node)
+        if (st.peers.apply(m)) recompute(self);
       },
   };
 }

@@ -7,6 +7,8 @@ void register_messages(caf::actor_system_config& cfg) {
   cfg.add_message_type<status_msg>("teamtree.status_msg");
   cfg.add_message_type<leaf_msg>("teamtree.leaf_msg");
   cfg.add_message_type<start_msg>("teamtree.start_msg");
+  cfg.add_message_type<peer_msg>("teamtree.peer_msg");
+  cfg.add_message_type<robot_idle_msg>("teamtree.robot_idle_msg");
   cfg.add_message_type<abort_msg>("teamtree.abort_msg");
   cfg.add_message_type<timer_msg>("teamtree.timer_msg");
   cfg.add_message_type<schedule_msg>("teamtree.schedule_msg");

@@ -59,9 +59,23 @@ std::vector<candidate> candidates(robot_state& st) {
     c.resources = &spec.resources;
     c.suitability = l.suitability;
     c.urgency = l.urgency;
+    c.capabilities = &spec.capabilities;
+    // A joint behavior the team cannot staff is not started (the stall report names it).
+    if (spec.collab != task::collaboration::exclusive && l.able_in_team < spec.min_agents) c.capable = false;
     out.push_back(c);
   }
   return out;
+}
+
+// Robot-level state to the team, on change: idle robots take part in spreading ties.
+template <class Self>
+void tell_idle(Self* self) {
+  auto& st = self->state;
+  bool idle = st.held.empty();
+  if (idle == st.told_idle || st.cfg.team.size() <= 1) return;
+  st.told_idle = idle;
+  st.team.idle[static_cast<size_t>(st.cfg.index)] = idle;
+  st.cfg.env->send_peers(self, st.team_group, static_cast<int>(st.cfg.team.size()), robot_idle_msg{st.cfg.index, idle});
 }
 
 void act(caf::stateful_actor<robot_state>* self, const std::vector<task::node_index>& chosen) {
@@ -81,8 +95,10 @@ void act(caf::stateful_actor<robot_state>* self, const std::vector<task::node_in
       st.cfg.env->log().latency_us(d.count());
       st.last_end.reset();
     }
-    st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(n)], start_msg{n, world_true});
+    st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(n)],
+                          start_msg{n, world_true, st.leaves[st.leaf_of[n]].suitability});
   }
+  tell_idle(self);
 }
 
 void release(robot_state& st, task::node_index n) {
@@ -110,6 +126,7 @@ void on_root_status(caf::stateful_actor<robot_state>* self, const status_msg& m)
   bool any_failed = std::any_of(st.roots.begin(), st.roots.end(), [](node_status s) { return s == node_status::failed; });
   if (!all_done && !any_failed) return;
   st.ended = true;
+  st.cfg.env->ended.store(true);
   self->send(st.cfg.driver, task_end_msg{st.cfg.index, static_cast<std::uint8_t>(all_done ? 0 : 1),
                                          all_done ? std::string() : "task failed: " + m.fail_path});
 }
@@ -130,6 +147,18 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
   ctx->registry = st.cfg.registry;
   ctx->robot_actor = caf::actor_cast<caf::actor>(self);
   const auto& tree = *st.cfg.tree;
+  if (st.cfg.team.empty()) st.cfg.team.push_back(st.cfg.spec);
+  ctx->team_size = static_cast<int>(st.cfg.team.size());
+  st.team.me = st.cfg.index;
+  st.team.idle.assign(st.cfg.team.size(), true);
+  for (const auto& r : st.cfg.team) st.team.capabilities.push_back(&r.capabilities);
+  if (ctx->team_size > 1) {
+    // One group per node: the copies of that node on every robot of the team.
+    auto& groups = self->system().groups();
+    for (size_t i = 0; i < tree.size(); ++i) ctx->peer_groups.push_back(groups.get_local("teamtree/node/" + tree.nodes()[i].id));
+    st.team_group = groups.get_local("teamtree/robots");
+    self->join(st.team_group);
+  }
   // Nodes are linked to the robot: a node that dies takes the robot down with its reason.
   ctx->nodes.resize(tree.size());
   st.ctx = ctx;
@@ -146,6 +175,11 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
           l.missing_capabilities.push_back(cap);
       l.capable = l.missing_capabilities.empty();
       l.suitability = suitability_for(n.behavior, st.cfg.spec, st.cfg.objects);
+      l.able_in_team = 0;
+      for (const auto& r : st.cfg.team)
+        l.able_in_team += std::all_of(n.behavior.capabilities.begin(), n.behavior.capabilities.end(), [&](const std::string& c) {
+          return std::find(r.capabilities.begin(), r.capabilities.end(), c) != r.capabilities.end();
+        });
       l.urgency = task::urgency(tree, idx);
       l.probe = st.cfg.registry->contains(n.behavior.kind) ? st.cfg.registry->create(n.behavior)
                                                            : st.cfg.registry->create([] {
@@ -182,6 +216,7 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
         if (!m.running && (was_running || st.held.count(m.node))) {
           // A start that the leaf refused also lands here: it reports not running.
           release(st, m.node);
+          tell_idle(self);
         }
         changed(self);
       },
@@ -198,7 +233,7 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
       [self](const decide_msg& m) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
-        st.chosen = st.ended ? std::vector<task::node_index>{} : choose(candidates(st), st.busy_resources);
+        st.chosen = st.ended ? std::vector<task::node_index>{} : choose(candidates(st), st.busy_resources, &st.team);
         (void)m;
         st.cfg.env->send(self, st.cfg.env->clock(), decided_msg{st.cfg.index, !st.chosen.empty()});
       },
@@ -213,7 +248,14 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
         auto& st = self->state;
         st.decide_pending = false;
         if (st.ended) return;
-        act(self, choose(candidates(st), st.busy_resources));
+        act(self, choose(candidates(st), st.busy_resources, &st.team));
+      },
+      [self](const robot_idle_msg& m) {
+        auto g = self->state.cfg.env->guard();
+        auto& st = self->state;
+        if (m.robot == st.cfg.index || m.robot < 0 || static_cast<size_t>(m.robot) >= st.team.idle.size()) return;
+        st.team.idle[static_cast<size_t>(m.robot)] = m.idle;
+        changed(self);
       },
       [self](const explain_msg&) {
         auto g = self->state.cfg.env->guard();
@@ -229,7 +271,17 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
           }
           caps[i] = st.leaves[i].missing_capabilities;
         }
-        auto waits = explain_waits(cs, *st.ctx->tree, st.cfg.spec.id, pre, caps);
+        std::vector<std::string> joint(cs.size());
+        for (size_t i = 0; i < cs.size(); ++i) {
+          const auto& spec = st.ctx->tree->at(cs[i].node).behavior;
+          if (spec.collab == task::collaboration::exclusive) continue;
+          if (st.leaves[i].able_in_team < spec.min_agents)
+            joint[i] = "is a joint behavior short of agents: needs " + std::to_string(spec.min_agents) + ", the team has " +
+                       std::to_string(st.leaves[i].able_in_team) + " able";
+          else if (cs[i].running || cs[i].claimed)
+            joint[i] = "is a joint behavior short of agents: needs " + std::to_string(spec.min_agents) + " engaged at once";
+        }
+        auto waits = explain_waits(cs, *st.ctx->tree, st.cfg.spec.id, pre, caps, joint);
         if (st.cfg.env->virtual_clock())
           st.cfg.env->send(self, st.cfg.env->clock(), explanation_msg{st.cfg.index, waits});
         else

@@ -25,13 +25,16 @@ void summarize_trace(run_report& r, const task::task_tree& tree) {
     auto key = std::make_pair(e.robot, e.node);
     if (e.event == "start" || e.event == "resume") {
       since[key] = e.t;
-    } else if (e.event == "end" || e.event == "fail" || e.event == "abort" || e.event == "suspend") {
+    } else if (e.event == "end" || e.event == "fail" || e.event == "abort" || e.event == "suspend" ||
+               e.event == "done") {
       auto it = since.find(key);
-      if (it != since.end()) {
+      bool was_running = it != since.end();
+      if (was_running) {
         r.robots[static_cast<size_t>(e.robot)].busy += e.t - it->second;
         since.erase(it);
       }
-      if (e.event == "end") {
+      // A joint behavior's helpers took part: it is theirs too.
+      if (e.event == "end" || (e.event == "done" && was_running && n.collab != task::collaboration::exclusive)) {
         r.robots[static_cast<size_t>(e.robot)].behaviors.push_back(n.name);
         if (n.collab == task::collaboration::exclusive) ++ends[e.node];
       }

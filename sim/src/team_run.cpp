@@ -3,6 +3,8 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cctype>
+#include <set>
 #include <caf/all.hpp>
 
 #include "teamtree/actors/messages.hpp"
@@ -32,25 +34,64 @@ void check_kinds(const task::scenario_spec& s, const behaviors::registry& reg) {
   if (!errors.empty()) throw task::task_error(errors);
 }
 
-std::vector<task::robot_spec> team_of(const task::scenario_spec& s) {
-  auto robots = s.robots;
-  if (robots.empty()) robots.push_back(task::robot_spec{"r1", {}, std::nullopt, 1.0, {}, {}});
-  // Robot-id order: the index of a robot is its rank in the team.
-  std::stable_sort(robots.begin(), robots.end(), [](const auto& a, const auto& b) { return a.id < b.id; });
-  return robots;
-}
-
 struct end_state {
   outcome result = outcome::stalled;
   std::string reason;
 };
 
+// "r2" < "r10": digits compare as numbers.
+bool natural_less(const std::string& a, const std::string& b) {
+  size_t i = 0, j = 0;
+  while (i < a.size() && j < b.size()) {
+    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
+      size_t i2 = i, j2 = j;
+      while (i2 < a.size() && std::isdigit(static_cast<unsigned char>(a[i2]))) ++i2;
+      while (j2 < b.size() && std::isdigit(static_cast<unsigned char>(b[j2]))) ++j2;
+      std::string na = a.substr(i, i2 - i), nb = b.substr(j, j2 - j);
+      na.erase(0, std::min(na.find_first_not_of('0'), na.size()));
+      nb.erase(0, std::min(nb.find_first_not_of('0'), nb.size()));
+      if (na.size() != nb.size()) return na.size() < nb.size();
+      if (na != nb) return na < nb;
+      i = i2;
+      j = j2;
+    } else {
+      if (a[i] != b[j]) return a[i] < b[j];
+      ++i;
+      ++j;
+    }
+  }
+  return a.size() - i < b.size() - j;
+}
+
 }  // namespace
+
+std::vector<task::robot_spec> team_of(const task::scenario_spec& s, int count) {
+  std::vector<task::robot_spec> robots = s.robots;
+  if (count > 0 || robots.empty()) {
+    // Identical robots able to do everything the scenario's robots can (or the task needs).
+    task::robot_spec proto;
+    std::set<std::string> caps;
+    for (const auto& r : s.robots) caps.insert(r.capabilities.begin(), r.capabilities.end());
+    if (s.robots.empty())
+      for (const auto& [name, b] : s.task.behaviors) caps.insert(b.capabilities.begin(), b.capabilities.end());
+    proto.capabilities.assign(caps.begin(), caps.end());
+    int n = count > 0 ? count : 1;
+    int width = static_cast<int>(std::to_string(n).size());
+    robots.clear();
+    for (int i = 1; i <= n; ++i) {
+      std::string num = std::to_string(i);
+      proto.id = "r" + std::string(static_cast<size_t>(width) - num.size(), '0') + num;
+      robots.push_back(proto);
+    }
+  }
+  std::stable_sort(robots.begin(), robots.end(), [](const auto& a, const auto& b) { return natural_less(a.id, b.id); });
+  return robots;
+}
 
 run_report run_scenario(const task::scenario_spec& scenario, const run_options& opt, const behaviors::registry& registry) {
   check_kinds(scenario, registry);
   auto tree = std::make_shared<const task::task_tree>(task::task_tree::build(scenario.task));
-  auto robots = team_of(scenario);
+  auto robots = team_of(scenario, opt.robots);
   bool virt = opt.clock.value_or(scenario.clock.kind) == task::clock_kind::virtual_clock;
   double speed = opt.speed.value_or(scenario.clock.speed);
   std::uint64_t seed = opt.seed.value_or(scenario.seed);
@@ -86,6 +127,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
       rc.registry = &registry;
       rc.world_actor = world;
       rc.driver = caf::actor_cast<caf::actor>(driver);
+      rc.team = robots;
       robot_actors.push_back(sys.spawn(robot_actor, std::move(rc)));
       driver->monitor(robot_actors.back());
     }
@@ -114,15 +156,19 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     size_t explanations = 0;
     std::vector<std::string> waits;
     bool explaining = false;
+    bool end_seen = false;
     double last_event_at = 0;
     for (const auto& ev : scenario.events) last_event_at = std::max(last_event_at, ev.at);
     while (running) {
       driver->receive(
           [&](const task_end_msg& m) {
+            if (end_seen) return;  // every robot reports; the first tells
+            end_seen = true;
             end.result = m.outcome == 0 ? outcome::done : outcome::failed;
             end.reason = m.reason;
-            running = false;
+            running = virt;  // the virtual clock says when the end has settled
           },
+          [&](quiet_atom) { running = false; },
           [&](const stalled_msg& m) {
             end.result = outcome::stalled;
             auto w = m.waits;

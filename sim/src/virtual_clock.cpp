@@ -1,5 +1,7 @@
 #include "teamtree/sim/virtual_clock.hpp"
 
+#include <algorithm>
+
 namespace teamtree::sim {
 
 using namespace teamtree::actors;
@@ -10,7 +12,7 @@ void start_round(caf::stateful_actor<clock_state>* self) {
   auto& st = self->state;
   st.env->set_round(++st.round);
   st.now = clock_state::phase::deciding;
-  st.any_changed = false;
+  st.to_act.clear();
   for (const auto& r : st.robots) st.env->send(self, r, decide_msg{st.round});
 }
 
@@ -37,6 +39,12 @@ void deliver_next(caf::stateful_actor<clock_state>* self) {
 void on_quiescent(caf::stateful_actor<clock_state>* self) {
   auto& st = self->state;
   if (st.env->in_flight() != 0) return;  // a late notice: someone is busy again
+  if (st.env->ended.load() && st.now != clock_state::phase::stopped) {
+    // The task ended and its consequences have settled: time stops here.
+    st.now = clock_state::phase::stopped;
+    self->send(st.driver, quiet_atom::value);
+    return;
+  }
   switch (st.now) {
     case clock_state::phase::events: {
       // More events at this same instant are delivered before anyone decides.
@@ -49,14 +57,22 @@ void on_quiescent(caf::stateful_actor<clock_state>* self) {
       return;
     }
     case clock_state::phase::deciding:
-      if (st.any_changed) {
+      if (!st.to_act.empty()) {
+        std::sort(st.to_act.begin(), st.to_act.end());
         st.now = clock_state::phase::acting;
-        for (const auto& r : st.robots) st.env->send(self, r, act_msg{st.round});
+        st.acting = 0;
+        st.env->send(self, st.robots[static_cast<size_t>(st.to_act[0])], act_msg{st.round});
       } else {
         deliver_next(self);
       }
       return;
-    case clock_state::phase::acting: start_round(self); return;
+    case clock_state::phase::acting:
+      if (++st.acting < st.to_act.size()) {
+        st.env->send(self, st.robots[static_cast<size_t>(st.to_act[st.acting])], act_msg{st.round});
+        return;
+      }
+      start_round(self);
+      return;
     case clock_state::phase::explaining:
       st.now = clock_state::phase::stopped;
       self->send(st.driver, stalled_msg{st.waits});
@@ -93,7 +109,7 @@ caf::behavior virtual_clock(caf::stateful_actor<clock_state>* self, run_env* env
       },
       [self](const decided_msg& m) {
         auto g = self->state.env->guard();
-        self->state.any_changed = self->state.any_changed || m.changed;
+        if (m.changed) self->state.to_act.push_back(m.robot);
       },
       [self](const explanation_msg& m) {
         auto g = self->state.env->guard();

@@ -6,6 +6,12 @@
 //   not enabled while running       → suspend (WHILE's condition lost); enabled again → resume
 //   behavior succeeded              → DONE, effects written to the world
 //   behavior failed                 → retried (INACTIVE) up to max_retries, then FAILED
+// Peers (§4, §5):
+//   a peer's DONE or FAILED         → adopted (a running behavior stops); never echoed
+//   exclusive, a peer ACTIVE too    → the higher (suitability, then lower robot id) keeps it,
+//                                     the other aborts at once and counts a conflict
+//   joint                           → progresses only while ≥ min_agents are engaged; over
+//                                     max_agents, the lowest-ranked withdraw
 
 #include <caf/all.hpp>
 #include <map>
@@ -13,6 +19,7 @@
 
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/node_context.hpp"
+#include "teamtree/actors/peer_view.hpp"
 #include "teamtree/behaviors/behavior.hpp"
 
 namespace teamtree::actors {
@@ -26,7 +33,10 @@ struct leaf_state {
   task::activation input;
   task::node_status status = task::node_status::inactive;
   bool running = false;
-  bool suspended = false;
+  bool suspended = false;       // WHILE's condition lost: not enabled
+  bool waiting = false;         // joint: short of agents
+  bool impl_paused = false;     // the behavior is paused (suspended or waiting)
+  double suitability = 1;       // this robot's, from the arbiter
   bool achieved = false;
   int failures = 0;
   int attempts = 0;
@@ -39,6 +49,8 @@ struct leaf_state {
   task::child_view last_view;
   leaf_msg last_leaf;
   bool leaf_reported = false;
+  peer_view peers;
+  peer_told told;
   ~leaf_state();
 };
 

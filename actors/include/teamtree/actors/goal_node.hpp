@@ -1,13 +1,19 @@
 #pragma once
 // A goal node (THEN, OR, AND, WHILE) of one robot's tree, as an actor.
 //
-//   receives: activation_msg from its parent (the robot for a root), status_msg from children
-//   sends:    activation_msg to each child on change, status_msg to its parent on change
+//   receives: activation_msg from its parent (the robot for a root), status_msg from children,
+//             peer_msg from its copies on the other robots
+//   sends:    activation_msg to each child on change, status_msg to its parent on change,
+//             peer_msg to its copies on change (§4)
+// Peers: DONE or FAILED at a peer is adopted. ACTIVE shared peers add their level to ours.
+// An exclusive goal claimed by a peer gets no activation here (its children get 0); if two
+// robots claimed it at once, the lower robot id keeps it.
 // The rules themselves are task::child_activations and task::goal_status: one place for them.
 
 #include <caf/all.hpp>
 
 #include "teamtree/actors/node_context.hpp"
+#include "teamtree/actors/peer_view.hpp"
 
 namespace teamtree::actors {
 
@@ -23,6 +29,8 @@ struct goal_state {
   bool claimed_here = false;  // exclusive goal: stays ACTIVE here between its children
   bool reported = false;
   task::child_view last_view;
+  peer_view peers;
+  peer_told told;
 };
 
 caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr ctx, task::node_index me);

@@ -37,10 +37,28 @@ struct leaf_msg {
   bool running = false;   // its behavior runs on this robot
 };
 
+/// Node copy → its peer copies on the other robots (DESIGN.md §4), on change:
+///   DONE (level 0): peers adopt it; FAILED (0): likewise; ACTIVE exclusive (0): claimed;
+///   ACTIVE shared or joint (a): peers add a; INACTIVE (0), once, when it leaves ACTIVE.
+struct peer_msg {
+  std::int32_t node = 0;
+  std::int32_t robot = 0;
+  std::uint8_t status = 0;
+  double level = 0;
+  double suitability = 0;  // of the claimant, for the §5 conflict rule
+};
+
+/// Robot → its teammates, on change: whether it runs nothing (for spreading ties, §5).
+struct robot_idle_msg {
+  std::int32_t robot = 0;
+  bool idle = true;
+};
+
 /// Robot → leaf: start the behavior; or stop it (abort).
 struct start_msg {
   std::int32_t node = 0;
   std::vector<std::string> world_true;  // the predicates that hold, as the robot knows them
+  double suitability = 1;               // this robot's, for conflicts with peers
 };
 struct abort_msg {
   std::int32_t node = 0;
@@ -126,8 +144,16 @@ typename Inspector::result_type inspect(Inspector& f, leaf_msg& x) {
   return f(caf::meta::type_name("leaf_msg"), x.node, x.level, x.enabled, x.status, x.claimed, x.running);
 }
 template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, peer_msg& x) {
+  return f(caf::meta::type_name("peer_msg"), x.node, x.robot, x.status, x.level, x.suitability);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, robot_idle_msg& x) {
+  return f(caf::meta::type_name("robot_idle_msg"), x.robot, x.idle);
+}
+template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, start_msg& x) {
-  return f(caf::meta::type_name("start_msg"), x.node, x.world_true);
+  return f(caf::meta::type_name("start_msg"), x.node, x.world_true, x.suitability);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, abort_msg& x) {

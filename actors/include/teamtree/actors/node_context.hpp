@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/run_env.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/task/task_tree.hpp"
@@ -22,6 +23,9 @@ struct node_context {
   const behaviors::registry* registry = nullptr;
   caf::actor robot_actor;
   std::vector<caf::actor> nodes;  // by node index
+  int team_size = 1;
+  /// Per node index: the group of that node's copies on every robot of the team.
+  std::vector<caf::group> peer_groups;
 
   /// The parent of node i, or the robot for a root.
   const caf::actor& parent_of(task::node_index i) const {
@@ -32,6 +36,14 @@ struct node_context {
   int slot_of(task::node_index i) const;
 
   void trace(task::node_index node, std::string event, std::string detail = {}) const;
+
+  /// Sends the §4 message of node i to its peer copies.
+  template <class Self>
+  void tell_peers(Self* self, task::node_index i, task::node_status s, double level, double suitability = 0) const {
+    if (team_size <= 1 || peer_groups.empty()) return;
+    env->send_peers(self, peer_groups[static_cast<size_t>(i)], team_size,
+                    peer_msg{i, robot, static_cast<std::uint8_t>(s), level, suitability});
+  }
 };
 
 using node_context_ptr = std::shared_ptr<const node_context>;

@@ -30,6 +30,7 @@ struct robot_config {
   const behaviors::registry* registry = nullptr;
   caf::actor world_actor;
   caf::actor driver;  // told when the task ends
+  std::vector<task::robot_spec> team;  // every robot of the team, by index (this one included)
 };
 
 struct robot_leaf {
@@ -39,6 +40,7 @@ struct robot_leaf {
   std::vector<std::string> missing_capabilities;
   double suitability = 1;
   double urgency = 0;
+  int able_in_team = 1;  // robots of the team with the capabilities (joint: need min_agents)
   std::unique_ptr<behaviors::behavior> probe;  // asked for preconditions_hold
 };
 
@@ -56,6 +58,9 @@ struct robot_state {
   std::optional<std::chrono::steady_clock::time_point> last_end;
   bool decide_pending = false;
   bool ended = false;
+  team_view team;
+  caf::group team_group;  // every robot: idle state on change
+  bool told_idle = true;
 };
 
 caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config cfg);

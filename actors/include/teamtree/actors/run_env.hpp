@@ -13,6 +13,7 @@ namespace teamtree::actors {
 
 using quiescent_atom = caf::atom_constant<caf::atom("quiescent")>;
 using go_atom = caf::atom_constant<caf::atom("tt_go")>;
+using quiet_atom = caf::atom_constant<caf::atom("tt_quiet")>;
 
 class run_env {
 public:
@@ -53,6 +54,15 @@ public:
     messages_local_.fetch_add(1, std::memory_order_relaxed);
     send(self, to, std::forward<Ts>(xs)...);
   }
+  /// Sends to a group of `members` actors (the copies of one node on every robot, this one
+  /// included): each delivery is in flight; all but the sender's own are between robots.
+  template <class Self, class... Ts>
+  void send_peers(Self* self, const caf::group& to, int members, Ts&&... xs) {
+    if (members <= 1) return;
+    if (virtual_) in_flight_.fetch_add(members, std::memory_order_acq_rel);
+    messages_remote_.fetch_add(static_cast<std::uint64_t>(members - 1), std::memory_order_relaxed);
+    self->send(to, std::forward<Ts>(xs)...);
+  }
   /// Marks work as begun outside a message (the driver's first kick, a blocking job).
   void begin_work() {
     if (virtual_) in_flight_.fetch_add(1, std::memory_order_acq_rel);
@@ -78,6 +88,8 @@ public:
   trace_log& log() { return log_; }
   const task::rule_params& params() const { return params_; }
 
+  /// Set by the robot that sees the task end; the virtual clock then stops at the next quiet point.
+  std::atomic<bool> ended{false};
   /// Robots with a running behavior; the real clock's stall watchdog reads it.
   std::atomic<int> busy_robots{0};
   /// World time of the last trace event (progress), for the real clock's watchdog.

@@ -17,9 +17,14 @@ struct run_options {
   std::optional<std::uint64_t> seed;
   std::optional<double> stall_timeout_s;  // real clock
   int threads = 2;                        // CAF scheduler threads
+  int robots = 0;                         // > 0: that many identical robots instead of the scenario's
   /// Live: called for every trace event as it happens (e.g. to print start/end lines).
   std::function<void(const actors::trace_event&, const std::string& robot_id, const task::task_tree&)> on_event;
 };
+
+/// The team that runs: the scenario's robots (or `count` identical ones, r01…), in robot-id
+/// order (numbers in ids compare as numbers), which is also their rank.
+std::vector<task::robot_spec> team_of(const task::scenario_spec& scenario, int count = 0);
 
 /// Runs the scenario; throws task::task_error for a scenario that cannot run (unknown
 /// behavior kind), with the place named.

@@ -3,9 +3,12 @@
 // jumps to the next scheduled event only when the run is quiescent: the in-flight count of
 // run_env is zero, which is exact, not guessed. At each quiescent point:
 //   after events:        robots decide (decide_msg: each computes its choice, sends nothing)
-//   after deciding:      if any robot chose something, they act (act_msg), then decide again;
-//                        otherwise the next event (timer or world event) is delivered: one at a
-//                        time, in (time, robot, node, token) order
+//   after deciding:      the robots that chose something act (act_msg), one at a time in robot-id
+//                        order, each followed by quiescence, then all decide again; if nobody
+//                        chose anything, the next event (timer or world event) is delivered: one
+//                        at a time, in (time, robot, node, token) order
+// Acting one robot at a time keeps every wave of consequences (claims, refusals, joins) free of
+// races between robots, so even the transient states in the trace are reproducible.
 //   nothing scheduled:   the run is stalled: robots explain what they wait for
 // So a run depends on the scenario and seed alone, not on threads or timing.
 
@@ -30,7 +33,8 @@ struct clock_state {
   std::map<std::pair<caf::actor_addr, std::uint64_t>, key> index;  // for unschedule
   phase now = phase::events;
   std::uint64_t round = 0;
-  bool any_changed = false;
+  std::vector<std::int32_t> to_act;  // robots that chose something this round, in id order
+  size_t acting = 0;
   size_t explanations = 0;
   std::vector<std::string> waits;
   double until = 0;  // stop at this world time (0: no limit)

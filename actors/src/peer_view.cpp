@@ -1,0 +1,72 @@
+#include "teamtree/actors/peer_view.hpp"
+
+#include <algorithm>
+#include <climits>
+
+namespace teamtree::actors {
+
+using task::node_status;
+
+bool peer_view::apply(const peer_msg& m) {
+  auto s = static_cast<node_status>(m.status);
+  auto it = std::lower_bound(claims_.begin(), claims_.end(), m.robot,
+                             [](const claim& c, int r) { return c.robot < r; });
+  bool present = it != claims_.end() && it->robot == m.robot;
+  switch (s) {
+    case node_status::done:
+      if (present) claims_.erase(it);
+      if (done_) return present;
+      done_ = true;
+      return true;
+    case node_status::failed:
+      if (present) claims_.erase(it);
+      if (failed_) return present;
+      failed_ = true;
+      return true;
+    case node_status::active:
+      if (present) {
+        if (it->level == m.level && it->suitability == m.suitability) return false;
+        it->level = m.level;
+        it->suitability = m.suitability;
+        return true;
+      }
+      claims_.insert(it, claim{m.robot, m.level, m.suitability});
+      return true;
+    case node_status::inactive:
+      if (!present) return false;
+      claims_.erase(it);
+      return true;
+  }
+  return false;
+}
+
+bool peer_view::drop_robot(int robot) {
+  auto it = std::find_if(claims_.begin(), claims_.end(), [robot](const claim& c) { return c.robot == robot; });
+  if (it == claims_.end()) return false;
+  claims_.erase(it);
+  return true;
+}
+
+double peer_view::level_sum() const {
+  double sum = 0;
+  for (const auto& c : claims_) sum += c.level;
+  return sum;
+}
+
+int peer_view::first_claimant() const { return claims_.empty() ? INT_MAX : claims_.front().robot; }
+
+bool peer_told::news(node_status s, double level) {
+  bool out = false;
+  if (s == node_status::done || s == node_status::failed) out = status_ != s;
+  else if (s == node_status::active) out = status_ != node_status::active || level != level_;
+  else out = status_ == node_status::active;  // leaving ACTIVE: once
+  if (out) {
+    status_ = s;
+    level_ = level;
+  } else if (s == node_status::inactive) {
+    status_ = s;
+  }
+  return out;
+}
+
+}  // namespace teamtree::actors

@@ -1,0 +1,295 @@
+// `teamtree run`: live start/end lines and the summary, --json (DESIGN.md §8 keys), --trace
+// (JSON lines in world-time order), and the exit codes: 0 done, 1 failed or stalled, 2 bad input.
+
+#include <catch2/catch.hpp>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+#include <map>
+#include <regex>
+#include <string>
+#include <vector>
+
+#include "../test_support.hpp"
+
+extern char** environ;
+
+using teamtree::testing::data_file;
+using teamtree::testing::read_text;
+using teamtree::testing::source_dir;
+using teamtree::testing::temp_dir;
+
+namespace {
+
+struct run_result {
+  int code = -1;
+  std::string out;
+  std::string err;
+};
+
+// Runs the built teamtree with `args`, capturing stdout, stderr and the exit code.
+run_result run_cli(const std::vector<std::string>& args) {
+  temp_dir dir;
+  const std::string out = (dir.path() / "stdout").string();
+  const std::string err = (dir.path() / "stderr").string();
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> all{TEAMTREE_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  int rc = posix_spawn(&pid, TEAMTREE_BINARY, &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  REQUIRE(rc == 0);
+  int status = 0;
+  REQUIRE(waitpid(pid, &status, 0) == pid);
+  run_result r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = read_text(out);
+  r.err = read_text(err);
+  return r;
+}
+
+std::vector<std::string> lines_of(const std::string& s) {
+  std::vector<std::string> out;
+  std::istringstream in(s);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+bool has_line(const std::string& text, const std::string& line) {
+  auto ls = lines_of(text);
+  return std::find(ls.begin(), ls.end(), line) != ls.end();
+}
+
+std::string tea() { return (source_dir() / "configs" / "tea_and_sandwich_1robot.yaml").string(); }
+
+const char* stall_yaml = R"Y(scenario: stalls
+task:
+  task: stalls
+  tree: "a THEN b"
+  behaviors:
+    b: {duration: 1, preconditions: [door_open]}
+robots: [{id: r1}]
+world: {predicates: {door_open: false}}
+)Y";
+
+}  // namespace
+
+SCENARIO("teamtree run on tea-and-sandwich exits 0 and prints start/end lines and the summary", "[cli][run]") {
+  auto r = run_cli({"run", tea()});
+  INFO(r.out << "\nstderr:\n" << r.err);
+  REQUIRE(r.code == 0);
+  const std::regex live(R"(^\[\s*[0-9]+\.[0-9]{2}\] r1 (start|end) [a-z_]+ \([0-9.]+\)$)");
+  int starts = 0, ends = 0;
+  for (const auto& l : lines_of(r.out))
+    if (std::regex_match(l, live)) (l.find(" start ") != std::string::npos ? starts : ends)++;
+  CHECK(starts == 6);
+  CHECK(ends == 6);
+  CHECK(has_line(r.out, "[    0.00] r1 start cup (0.0.0)"));
+  CHECK(has_line(r.out, "[   15.00] r1 end right_bread (0.1.2)"));
+  CHECK(has_line(r.out, "outcome: done"));
+  CHECK_THAT(r.out, Catch::Contains("makespan: 15.00 s"));
+  CHECK_THAT(r.out, Catch::Contains("robot r1: busy 15.00 s, ran"));
+  CHECK_THAT(r.out, Catch::Contains("conflicts: 0  duplicates: 0"));
+  CHECK_THAT(r.out, Catch::Contains("messages: "));
+  CHECK_THAT(r.out, Catch::Contains("decision latency: "));
+  // The live lines come before the summary.
+  CHECK(r.out.find("r1 start cup") < r.out.find("outcome: done"));
+}
+
+SCENARIO("teamtree run -q prints nothing and still exits with the outcome", "[cli][run]") {
+  auto r = run_cli({"run", tea(), "-q"});
+  CHECK(r.code == 0);
+  CHECK(r.out.empty());
+}
+
+SCENARIO("teamtree run --json writes the report with the keys of DESIGN.md §8", "[cli][run][json]") {
+  temp_dir dir;
+  const std::string json = (dir.path() / "report.json").string();
+  auto r = run_cli({"run", tea(), "-q", "--json", json});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  nlohmann::json j;
+  REQUIRE_NOTHROW(j = nlohmann::json::parse(read_text(json)));
+  for (const char* k : {"outcome", "reason", "makespan", "lower_bound", "efficiency", "robots", "conflicts",
+                        "duplicates", "wasted", "messages", "decision_latency_us", "wall_s", "peak_rss_kib"})
+    CHECK(j.contains(k));
+  CHECK(j.at("outcome") == "done");
+  CHECK(j.at("reason").is_string());
+  CHECK(j.at("makespan").get<double>() == Approx(15.0));
+  CHECK(j.at("lower_bound").get<double>() == Approx(15.0));
+  CHECK(j.at("efficiency").get<double>() == Approx(1.0));
+  REQUIRE(j.at("robots").is_object());
+  REQUIRE(j.at("robots").contains("r1"));
+  CHECK(j["robots"]["r1"].at("behaviors").is_array());
+  CHECK(j["robots"]["r1"]["behaviors"].size() == 6);
+  CHECK(j["robots"]["r1"].at("busy").get<double>() == Approx(15.0));
+  CHECK(j.at("conflicts").get<int>() == 0);
+  CHECK(j.at("duplicates").get<int>() == 0);
+  CHECK(j.at("wasted").is_number());
+  CHECK(j.at("messages").at("local").get<long>() > 0);
+  CHECK(j.at("messages").at("remote").get<long>() == 0);
+  CHECK(j.at("decision_latency_us").at("median").is_number());
+  CHECK(j.at("decision_latency_us").at("max").is_number());
+  CHECK(j.at("decision_latency_us")["max"].get<double>() >= j["decision_latency_us"]["median"].get<double>());
+  CHECK(j.at("wall_s").get<double>() > 0);
+  CHECK(j.at("peak_rss_kib").is_number_integer());
+  CHECK(j.at("peak_rss_kib").get<long>() > 0);
+}
+
+SCENARIO("teamtree run --trace writes JSON lines with t, robot, node, name, event in world-time order",
+         "[cli][run][trace]") {
+  temp_dir dir;
+  const std::string trace = (dir.path() / "trace.jsonl").string();
+  auto r = run_cli({"run", tea(), "-q", "--trace", trace});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  auto lines = lines_of(read_text(trace));
+  REQUIRE(lines.size() >= 12);
+  double last_t = -1;
+  int starts = 0, ends = 0, world = 0;
+  for (const auto& l : lines) {
+    INFO(l);
+    nlohmann::json j;
+    REQUIRE_NOTHROW(j = nlohmann::json::parse(l));
+    REQUIRE(j.contains("t"));
+    REQUIRE(j.contains("robot"));
+    REQUIRE(j.contains("event"));
+    double t = j["t"].get<double>();
+    CHECK(t >= last_t);
+    last_t = t;
+    if (j["event"] == "world") {
+      ++world;
+      continue;
+    }
+    CHECK(j["robot"] == "r1");
+    REQUIRE(j.contains("node"));
+    REQUIRE(j.contains("name"));
+    CHECK(std::regex_match(j["node"].get<std::string>(), std::regex(R"([0-9]+(\.[0-9]+)*)")));
+    if (j["event"] == "start") ++starts;
+    if (j["event"] == "end") ++ends;
+  }
+  CHECK(starts == 6);
+  CHECK(ends == 6);
+  CHECK(world >= 2);  // cup_on_table and bread_down become true
+  CHECK(last_t == Approx(15.0));
+}
+
+SCENARIO("teamtree run on a stalled scenario exits 1 and says why", "[cli][run][stall]") {
+  temp_dir dir;
+  auto r = run_cli({"run", dir.write("stall.yaml", stall_yaml)});
+  INFO(r.out << "\nstderr:\n" << r.err);
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Catch::Contains("outcome: stalled") && Catch::Contains("door_open"));
+}
+
+SCENARIO("teamtree run on the real clock reports a stall within --stall-timeout and exits 1",
+         "[cli][run][stall][real]") {
+  temp_dir dir;
+  temp_dir out;
+  const std::string json = (out.path() / "r.json").string();
+  auto r = run_cli({"run", dir.write("stall.yaml", stall_yaml), "--clock", "real", "--speed", "10",
+                     "--stall-timeout", "0.3", "-q", "--json", json});
+  CHECK(r.code == 1);
+  auto j = nlohmann::json::parse(read_text(json));
+  CHECK(j.at("outcome") == "stalled");
+}
+
+SCENARIO("teamtree run on a failing task exits 1 with the failed path in the outcome line", "[cli][run]") {
+  temp_dir dir;
+  auto r = run_cli({"run", dir.write("fails.yaml", R"Y(scenario: fails
+task:
+  task: fails
+  tree: "a THEN f"
+  behaviors:
+    f: {failure_rate: 1.0, max_retries: 0}
+robots: [{id: r1}]
+)Y")});
+  INFO(r.out);
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Catch::Contains("outcome: failed") && Catch::Contains("f(0.1)"));
+}
+
+SCENARIO("teamtree run on a bad file exits 2 with FILE:LINE:COL", "[cli][run][input]") {
+  GIVEN("a scenario with a malformed predicate value") {
+    const std::string path = data_file("bad/bad_scenario_predicate.yaml");
+    auto r = run_cli({"run", path});
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::StartsWith(path + ":7:34: error:"));
+    CHECK(r.out.find("outcome") == std::string::npos);
+  }
+  GIVEN("a task file with malformed YAML") {
+    const std::string path = data_file("bad/bad_malformed.yaml");
+    auto r = run_cli({"run", path});
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::StartsWith(path + ":3:19: error: malformed YAML"));
+  }
+  GIVEN("a scenario naming an unknown behavior kind") {
+    temp_dir dir;
+    const std::string path = dir.write("kind.yaml", R"Y(scenario: unknown_kind
+task:
+  task: unknown_kind
+  tree: "a THEN dance"
+  behaviors:
+    dance: {kind: tango_step}
+robots: [{id: r1}]
+)Y");
+    auto r = run_cli({"run", path});
+    INFO(r.err);
+    CHECK(r.code == 2);
+    CHECK(std::regex_search(r.err, std::regex("^[^:\\s]+:[0-9]+:[0-9]+: error: .*tango_step")));
+    CHECK_THAT(r.err, Catch::Contains("dance"));
+    // Nothing ran.
+    CHECK(r.out.find("start") == std::string::npos);
+  }
+  GIVEN("a file that does not exist") {
+    auto r = run_cli({"run", "/nonexistent/scenario.yaml"});
+    CHECK(r.code == 2);
+    CHECK_FALSE(r.err.empty());
+  }
+}
+
+SCENARIO("teamtree run --clock real --speed completes tea-and-sandwich", "[cli][run][real]") {
+  auto r = run_cli({"run", tea(), "--clock", "real", "--speed", "100"});
+  INFO(r.out << r.err);
+  CHECK(r.code == 0);
+  CHECK(has_line(r.out, "outcome: done"));
+}
+
+SCENARIO("teamtree run never crashes at the end of a run whose last step is a WHILE", "[cli][run][bug]") {
+  // Live output (no -q) observes every trace event; the last ones (c released, c ends) follow
+  // the root's DONE at the same instant, while the run shuts down. Every run is done: exit 0.
+  temp_dir dir;
+  const std::string path = dir.write("while_last.yaml", R"Y(scenario: while_last
+task:
+  task: while_last
+  tree: "x WHILE c"
+  behaviors:
+    x: {duration: 5, resources: [hand]}
+    c: {kind: maintain, condition: held, duration: 1, resources: [base]}
+robots: [{id: r1}]
+)Y");
+  for (std::string clock : {"virtual", "real"}) {
+    WHEN("it runs 40 times on the " << clock << " clock") {
+      std::map<int, int> codes;
+      for (int i = 0; i < 40; ++i) ++codes[run_cli({"run", path, "--clock", clock, "--speed", "100"}).code];
+      std::string seen;
+      for (const auto& [code, n] : codes) seen += "exit " + std::to_string(code) + ": " + std::to_string(n) + " runs; ";
+      INFO(seen);
+      THEN("every run exits 0") {
+        CHECK(codes.size() == 1);
+        CHECK(codes[0] == 40);
+      }
+    }
+  }
+}
