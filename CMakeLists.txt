@@ -32,6 +32,10 @@ add_subdirectory(actors)
 add_subdirectory(sim)
 add_subdirectory(apps)
 
+if(TEAMTREE_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
 if(TEAMTREE_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   enable_testing()

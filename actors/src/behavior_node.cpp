@@ -34,6 +34,7 @@ public:
                  schedule_msg{env().now() + world_seconds, caf::actor_cast<caf::actor>(self_), ctx.robot,
                               self_->state.me, token(id)});
     } else {
+      env().begin_timer();
       self_->delayed_send(self_, env().wall_for(world_seconds), timer_msg{token(id)});
     }
     return id;
@@ -123,6 +124,21 @@ namespace {
 
 using task::collaboration;
 
+void fail_on_exception(caf::stateful_actor<leaf_state>* self, const std::string& where, const std::string& what);
+
+// Runs user behavior code; an exception is a bug in it: the behavior fails at once (FAILED,
+// no retries) with the reason, and the robot goes on (no crash, no hang).
+template <class F>
+void guarded(caf::stateful_actor<leaf_state>* self, const char* where, F&& f) {
+  try {
+    f();
+  } catch (const std::exception& e) {
+    fail_on_exception(self, where, e.what());
+  } catch (...) {
+    fail_on_exception(self, where, "unknown exception");
+  }
+}
+
 bool is_exclusive(const leaf_state& st) { return st.ctx->tree->at(st.me).collab == collaboration::exclusive; }
 
 // The level the arbiter sees: our parent's, plus what shared or joint peers add (§4).
@@ -156,19 +172,24 @@ void report(caf::stateful_actor<leaf_state>* self) {
   v.remaining = st.status == node_status::done ? 0 : n.behavior.duration;
   if (!st.reported || v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
       v.active_elsewhere != st.last_view.active_elsewhere || v.achieved != st.last_view.achieved ||
-      v.remaining != st.last_view.remaining) {
+      (st.remaining_matters && v.remaining != st.last_view.remaining)) {
     st.reported = true;
     st.last_view = v;
     status_msg m{ctx.slot_of(st.me), static_cast<std::uint8_t>(v.status), v.active_here, v.active_elsewhere,
                  v.achieved, v.remaining, {}};
     if (v.status == node_status::failed)
       m.fail_path = n.label() + "(" + n.id + "): " +
-                    (st.failures > 0 ? "failed " + std::to_string(st.failures) + " times" : "failed at a teammate");
+                    (!st.fail_reason.empty() ? st.fail_reason
+                     : st.failures > 0       ? "failed " + std::to_string(st.failures) + " times"
+                                             : "failed at a teammate");
     ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
   }
   leaf_msg l{st.me, team_level(st), st.input.enabled, static_cast<std::uint8_t>(st.status), claimed(st), st.running};
-  if (!st.leaf_reported || l.level != st.last_leaf.level || l.enabled != st.last_leaf.enabled ||
-      l.status != st.last_leaf.status || l.running != st.last_leaf.running || l.claimed != st.last_leaf.claimed) {
+  // The arbiter needs a level only while the leaf is enabled: a later THEN step's level
+  // changing (it sees the task coming) is no news for it.
+  bool level_news = l.level != st.last_leaf.level && (l.enabled || st.last_leaf.enabled);
+  if (!st.leaf_reported || level_news || l.enabled != st.last_leaf.enabled || l.status != st.last_leaf.status ||
+      l.running != st.last_leaf.running || l.claimed != st.last_leaf.claimed) {
     st.leaf_reported = true;
     st.last_leaf = l;
     ctx.env->send_node(self, ctx.robot_actor, l);
@@ -202,8 +223,10 @@ void update_pause(caf::stateful_actor<leaf_state>* self) {
   bool pause = st.suspended || st.waiting;
   if (pause == st.impl_paused) return;
   st.impl_paused = pause;
-  if (pause) st.impl->pause(*st.run);
-  else st.impl->resume(*st.run);
+  guarded(self, pause ? "pause()" : "resume()", [&] {
+    if (pause) st.impl->pause(*st.run);
+    else st.impl->resume(*st.run);
+  });
 }
 
 void on_activation(caf::stateful_actor<leaf_state>* self) {
@@ -212,7 +235,7 @@ void on_activation(caf::stateful_actor<leaf_state>* self) {
     if (st.input.level <= 0) {
       if (st.achieved) {
         st.ctx->trace(st.me, "released");
-        st.impl->release(*st.run);  // maintenance: released, it ends and is done
+        guarded(self, "release()", [&] { st.impl->release(*st.run); });  // maintenance: ends, done
         if (st.running) abort_run(self, "released but did not end");
       } else {
         abort_run(self, "activation withdrawn");
@@ -329,7 +352,7 @@ void start_run(caf::stateful_actor<leaf_state>* self, const start_msg& m) {
   st.started_at = ctx.env->now();
   ctx.trace(st.me, "start");
   report(self);  // the claim goes out before the behavior does anything
-  st.impl->start(*st.run);
+  guarded(self, "start()", [&] { st.impl->start(*st.run); });
   if (!st.running) return;
   if (st.suspended) ctx.trace(st.me, "suspend");
   check_joint(self);
@@ -339,6 +362,20 @@ void start_run(caf::stateful_actor<leaf_state>* self, const start_msg& m) {
   }
 }
 
+}  // namespace
+
+namespace {
+void fail_on_exception(caf::stateful_actor<leaf_state>* self, const std::string& where, const std::string& what) {
+  auto& st = self->state;
+  if (st.run) st.run->close();
+  st.running = false;
+  st.suspended = st.waiting = st.impl_paused = st.achieved = false;
+  st.status = node_status::failed;
+  st.failures = std::max(st.failures, 1);
+  st.fail_reason = "exception in " + where + ": " + what;
+  st.ctx->trace(st.me, "failed", st.fail_reason);
+  report(self);
+}
 }  // namespace
 
 void leaf_context::succeed() {
@@ -359,6 +396,7 @@ void leaf_context::fail(std::string reason) {
   st.ctx->trace(st.me, "fail", reason);
   if (st.failures > spec.max_retries) {
     st.status = node_status::failed;
+    st.fail_reason = "failed " + std::to_string(st.failures) + " times, last: " + reason;
     st.ctx->trace(st.me, "failed", "after " + std::to_string(st.failures) + " tries: " + reason);
   } else {
     st.status = node_status::inactive;  // retried when the arbiter picks it again
@@ -381,6 +419,7 @@ caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_
   self->state.me = me;
   self->state.world_actor = std::move(world);
   const auto& c = *self->state.ctx;
+  self->state.remaining_matters = c.remaining_matters(me);
   if (c.team_size > 1 && !c.peer_groups.empty()) self->join(c.peer_groups[static_cast<size_t>(me)]);
   return {
       [self](const activation_msg& m) {
@@ -399,18 +438,19 @@ caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_
       },
       [self](const timer_msg& m) {
         auto g = self->state.ctx->env->guard();
-        if (self->state.run) self->state.run->fire(m.token);
+        self->state.ctx->env->timer_done();
+        if (self->state.run) guarded(self, "a timer", [&] { self->state.run->fire(m.token); });
       },
       [self](const job_done_msg& m) {
         auto g = self->state.ctx->env->guard();
-        if (self->state.run) self->state.run->finish_job(m);
+        if (self->state.run) guarded(self, "a job's completion", [&] { self->state.run->finish_job(m); });
       },
       [self](const world_update_msg& m) {
         auto g = self->state.ctx->env->guard();
         auto& st = self->state;
         if (!st.running) return;
         st.world[m.predicate] = m.value;
-        if (!st.impl_paused) st.impl->world_changed(*st.run, m.predicate, m.value);
+        if (!st.impl_paused) guarded(self, "world_changed()", [&] { st.impl->world_changed(*st.run, m.predicate, m.value); });
       },
       [self](const peer_msg& m) {
         auto g = self->state.ctx->env->guard();

@@ -30,8 +30,8 @@ void recompute(caf::stateful_actor<goal_state>* self) {
       if (s == node_status::inactive && st.claimed_here) s = node_status::active;
     }
     if (s == node_status::done || s == node_status::failed) st.claimed_here = false;
-  } else if (in.level > 0) {
-    in.level += st.peers.level_sum();  // help is welcome: peers add their level
+  } else if (n.collab == task::collaboration::joint && in.level > 0) {
+    in.level += st.peers.level_sum();  // help is needed: peers add their level
   }
   if (s != st.status) {
     st.status = s;
@@ -47,8 +47,10 @@ void recompute(caf::stateful_actor<goal_state>* self) {
 
   // Claims and levels go to the peers. DONE and FAILED do not: every copy derives them from
   // its children, whose leaves tell every robot (one message a robot instead of one per goal).
-  if (st.status == node_status::active || st.status == node_status::inactive) {
-    double told_level = n.collab == task::collaboration::exclusive ? 0 : st.input.level;
+  if (st.peers_care && (st.status == node_status::active || st.status == node_status::inactive)) {
+    // Only joint goals ask for help with their level; a shared goal's claim says "active here",
+    // which is all an OR above it needs (see docs/design-notes.md: levels of shared goals).
+    double told_level = n.collab == task::collaboration::joint ? st.input.level : 0;
     if (st.told.news(st.status, st.status == node_status::active ? told_level : 0))
       ctx.tell_peers(self, st.me, st.status, st.status == node_status::active ? told_level : 0);
   }
@@ -60,7 +62,13 @@ void recompute(caf::stateful_actor<goal_state>* self) {
   v.achieved = st.status == node_status::done;
   v.remaining = st.status == node_status::done ? 0 : task::remaining_work(n.kind, st.children);
   bool changed = !st.reported || v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
-                 v.active_elsewhere != st.last_view.active_elsewhere || v.remaining != st.last_view.remaining;
+                 v.active_elsewhere != st.last_view.active_elsewhere || (st.remaining_matters && v.remaining != st.last_view.remaining);
+  // A root reports to its robot, which needs only the end of the task (DONE or FAILED).
+  if (n.parent < 0 && v.status != node_status::done && v.status != node_status::failed) {
+    st.reported = true;
+    st.last_view = v;
+    return;
+  }
   if (!changed) return;
   st.reported = true;
   st.last_view = v;
@@ -85,13 +93,20 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
   st.ctx = std::move(ctx);
   st.me = me;
   const task::tree_node& n = st.ctx->tree->at(me);
+  st.remaining_matters = st.ctx->remaining_matters(me);
+  // Who reads a goal's claim at a peer: an exclusive goal itself (claimed), a joint one (its
+  // level), and an OR parent (the child active elsewhere gets the activation). A shared goal
+  // under THEN, AND or WHILE, or a root, has nobody to tell.
+  task::node_index parent = st.ctx->tree->at(me).parent;
+  st.peers_care = n.collab != task::collaboration::shared ||
+                  (parent >= 0 && st.ctx->tree->at(parent).kind == task::node_kind::or_node);
   st.children.resize(n.children.size());
   st.sent.resize(n.children.size());
   st.child_fail_paths.resize(n.children.size());
   // Until a child reports, it needs its whole work.
   for (size_t i = 0; i < n.children.size(); ++i) {
     const task::tree_node& c = st.ctx->tree->at(n.children[i]);
-    st.children[i].remaining = c.is_leaf() ? c.behavior.duration : task::measure(*st.ctx->tree, n.children[i]).total_work;
+    st.children[i].remaining = c.is_leaf() ? c.behavior.duration : st.ctx->total_work[static_cast<size_t>(n.children[i])];
   }
   if (st.ctx->team_size > 1 && !st.ctx->peer_groups.empty()) self->join(st.ctx->peer_groups[static_cast<size_t>(me)]);
   return {

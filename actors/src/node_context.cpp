@@ -10,6 +10,12 @@ int node_context::slot_of(task::node_index i) const {
   return 0;
 }
 
+bool node_context::remaining_matters(task::node_index i) const {
+  for (task::node_index p = tree->at(i).parent; p >= 0; p = tree->at(p).parent)
+    if (tree->at(p).kind == task::node_kind::or_node) return true;
+  return false;
+}
+
 void node_context::trace(task::node_index node, std::string event, std::string detail) const {
   double t = env->now();
   env->last_progress.store(t);

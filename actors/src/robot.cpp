@@ -40,11 +40,20 @@ private:
   const std::map<std::string, bool>& w_;
 };
 
-std::vector<candidate> candidates(robot_state& st) {
+// Every leaf (for explanations, aligned with st.leaves), or only the wanted ones: enabled with
+// a level and not finished, which the robot keeps track of so that a decision costs what is
+// wanted, not the size of the tree.
+std::vector<candidate> candidates(robot_state& st, bool wanted_only) {
   view_adapter view(st.world);
   std::vector<candidate> out;
-  out.reserve(st.leaves.size());
-  for (auto& l : st.leaves) {
+  out.reserve(wanted_only ? st.wanted.size() : st.leaves.size());
+  std::vector<size_t> all;
+  if (!wanted_only) {
+    all.resize(st.leaves.size());
+    for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+  }
+  for (size_t i : wanted_only ? std::vector<size_t>(st.wanted.begin(), st.wanted.end()) : all) {
+    auto& l = st.leaves[i];
     const auto& spec = st.ctx->tree->at(l.node).behavior;
     candidate c;
     c.node = l.node;
@@ -71,7 +80,9 @@ std::vector<candidate> candidates(robot_state& st) {
 template <class Self>
 void tell_idle(Self* self) {
   auto& st = self->state;
-  bool idle = st.held.empty();
+  // Idle means no behavior confirmed running: a start the leaf refuses never makes news.
+  bool idle = true;
+  for (const auto& l : st.leaves) idle = idle && !l.last.running;
   if (idle == st.told_idle || st.cfg.team.size() <= 1) return;
   st.told_idle = idle;
   st.team.idle[static_cast<size_t>(st.cfg.index)] = idle;
@@ -98,7 +109,6 @@ void act(caf::stateful_actor<robot_state>* self, const std::vector<task::node_in
     st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(n)],
                           start_msg{n, world_true, st.leaves[st.leaf_of[n]].suitability});
   }
-  tell_idle(self);
 }
 
 void release(robot_state& st, task::node_index n) {
@@ -114,6 +124,11 @@ void release(robot_state& st, task::node_index n) {
 void changed(caf::stateful_actor<robot_state>* self) {
   auto& st = self->state;
   if (st.cfg.env->virtual_clock() || st.decide_pending || st.ended) return;
+  if (self->mailbox().empty()) {
+    // Nothing else queued: this is the whole burst, decide now (one hop less).
+    act(self, choose(candidates(st, true), st.busy_resources, &st.team));
+    return;
+  }
   st.decide_pending = true;
   self->send(self, decide_now_atom::value);
 }
@@ -147,6 +162,8 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
   ctx->registry = st.cfg.registry;
   ctx->robot_actor = caf::actor_cast<caf::actor>(self);
   const auto& tree = *st.cfg.tree;
+  auto measures = task::measure_all(tree);
+  for (const auto& m : measures) ctx->total_work.push_back(m.total_work);
   if (st.cfg.team.empty()) st.cfg.team.push_back(st.cfg.spec);
   ctx->team_size = static_cast<int>(st.cfg.team.size());
   st.team.me = st.cfg.index;
@@ -180,7 +197,7 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
         l.able_in_team += std::all_of(n.behavior.capabilities.begin(), n.behavior.capabilities.end(), [&](const std::string& c) {
           return std::find(r.capabilities.begin(), r.capabilities.end(), c) != r.capabilities.end();
         });
-      l.urgency = task::urgency(tree, idx);
+      l.urgency = task::urgency(tree, idx, measures);
       l.probe = st.cfg.registry->contains(n.behavior.kind) ? st.cfg.registry->create(n.behavior)
                                                            : st.cfg.registry->create([] {
                                                                task::behavior_spec b;
@@ -195,6 +212,26 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
   st.roots.assign(tree.roots().size(), node_status::inactive);
 
   return {
+      [self](const leaf_msg& m) {
+        auto g = self->state.cfg.env->guard();
+        auto& st = self->state;
+        auto it = st.leaf_of.find(m.node);
+        if (it == st.leaf_of.end()) return;
+        auto& l = st.leaves[it->second];
+        bool was_running = l.last.running;
+        l.last = m;
+        auto s = static_cast<node_status>(m.status);
+        if (m.enabled && m.level > 0 && s != node_status::done && s != node_status::failed)
+          st.wanted.insert(it->second);
+        else
+          st.wanted.erase(it->second);
+        if (!m.running && (was_running || st.held.count(m.node))) {
+          // A start that the leaf refused also lands here: it reports not running.
+          release(st, m.node);
+        }
+        if (m.running != was_running) tell_idle(self);
+        changed(self);
+      },
       [self](go_atom) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
@@ -204,21 +241,6 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
       [self](const status_msg& m) {
         auto g = self->state.cfg.env->guard();
         on_root_status(self, m);
-      },
-      [self](const leaf_msg& m) {
-        auto g = self->state.cfg.env->guard();
-        auto& st = self->state;
-        auto it = st.leaf_of.find(m.node);
-        if (it == st.leaf_of.end()) return;
-        auto& l = st.leaves[it->second];
-        bool was_running = l.last.running;
-        l.last = m;
-        if (!m.running && (was_running || st.held.count(m.node))) {
-          // A start that the leaf refused also lands here: it reports not running.
-          release(st, m.node);
-          tell_idle(self);
-        }
-        changed(self);
       },
       [self](const world_update_msg& m) {
         auto g = self->state.cfg.env->guard();
@@ -233,7 +255,7 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
       [self](const decide_msg& m) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
-        st.chosen = st.ended ? std::vector<task::node_index>{} : choose(candidates(st), st.busy_resources, &st.team);
+        st.chosen = st.ended ? std::vector<task::node_index>{} : choose(candidates(st, true), st.busy_resources, &st.team);
         (void)m;
         st.cfg.env->send(self, st.cfg.env->clock(), decided_msg{st.cfg.index, !st.chosen.empty()});
       },
@@ -248,7 +270,7 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
         auto& st = self->state;
         st.decide_pending = false;
         if (st.ended) return;
-        act(self, choose(candidates(st), st.busy_resources, &st.team));
+        act(self, choose(candidates(st, true), st.busy_resources, &st.team));
       },
       [self](const robot_idle_msg& m) {
         auto g = self->state.cfg.env->guard();
@@ -260,7 +282,7 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
       [self](const explain_msg&) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
-        auto cs = candidates(st);
+        auto cs = candidates(st, false);
         std::vector<std::vector<std::string>> pre(cs.size()), caps(cs.size());
         view_adapter view(st.world);
         for (size_t i = 0; i < cs.size(); ++i) {

@@ -57,6 +57,7 @@ nlohmann::json to_json(const run_report& r) {
   j["duplicates"] = r.duplicates;
   j["wasted"] = r.wasted;
   j["messages"] = {{"local", r.messages_local}, {"remote", r.messages_remote}};
+  j["decision_rounds"] = r.rounds;
   j["decision_latency_us"] = {{"median", r.latency_median_us}, {"max", r.latency_max_us}};
   j["wall_s"] = r.wall_s;
   j["peak_rss_kib"] = r.peak_rss_kib;

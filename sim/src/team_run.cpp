@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <thread>
+#include <cstdlib>
+#include <fstream>
 #include <set>
 #include <caf/all.hpp>
 
@@ -32,6 +35,14 @@ void check_kinds(const task::scenario_spec& s, const behaviors::registry& reg) {
     errors.push_back({task::severity::error, s.task.file, b.pos.line, b.pos.col, msg});
   }
   if (!errors.empty()) throw task::task_error(errors);
+}
+
+long current_rss_kib() {
+  std::ifstream f("/proc/self/status");
+  std::string line;
+  while (std::getline(f, line))
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return 0;
 }
 
 struct end_state {
@@ -97,17 +108,23 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
   std::uint64_t seed = opt.seed.value_or(scenario.seed);
   double stall_timeout = opt.stall_timeout_s.value_or(scenario.stall_timeout_s);
 
+  long rss_before = current_rss_kib();
   caf::actor_system_config cfg;
   register_messages(cfg);
   cfg.add_message_type<stalled_msg>("teamtree.stalled_msg");
   cfg.set("scheduler.max-threads", static_cast<std::size_t>(std::max(1, opt.threads)));
   cfg.set("logger.verbosity", caf::atom("quiet"));
+  if (const char* e = std::getenv("TT_SPIN")) {
+    cfg.set("work-stealing.moderate-sleep-duration", caf::timespan{std::atoll(e)});
+    cfg.set("work-stealing.relaxed-sleep-duration", caf::timespan{std::atoll(e)});
+  }
   auto start_wall = std::chrono::steady_clock::now();
   run_report report;
   end_state end;
   {
-    caf::actor_system sys{cfg};
+    // The env outlives the actor system: ~actor_system waits for actors still writing into it.
     run_env env(virt, speed);
+    caf::actor_system sys{cfg};
     if (opt.on_event)
       env.log().observe([&](const trace_event& e) {
         opt.on_event(e, e.robot >= 0 ? robots[static_cast<size_t>(e.robot)].id : "world", *tree);
@@ -136,7 +153,10 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
       clock = sys.spawn(virtual_clock, &env, robot_actors, caf::actor_cast<caf::actor>(driver), 0.0);
       env.set_clock(clock);
     }
+    report.rss_spawned_kib = current_rss_kib();
+    report.rss_before_kib = rss_before;
     env.start_wall_clock();
+    auto run_start = std::chrono::steady_clock::now();
     // Hold the run busy while it is set up, so the clock cannot see a quiet moment midway.
     env.begin_work();
     for (const auto& r : robot_actors) env.send(driver.ptr(), world, world_subscribe_msg{r});
@@ -144,8 +164,10 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
       const auto& ev = scenario.events[i];
       if (virt)
         env.send(driver.ptr(), clock, schedule_msg{ev.at, world, -1, static_cast<std::int64_t>(i), i});
-      else
+      else {
+        env.begin_timer();
         driver->delayed_send(world, env.wall_for(ev.at), timer_msg{i});
+      }
     }
     for (const auto& r : robot_actors) env.send(driver.ptr(), r, go_atom::value);
     env.handled();
@@ -167,6 +189,12 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
             end.result = m.outcome == 0 ? outcome::done : outcome::failed;
             end.reason = m.reason;
             running = virt;  // the virtual clock says when the end has settled
+            if (!virt) {
+              // Real clock: let the end's consequences (releases, adoptions) be handled too.
+              auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+              while (!env.settled() && std::chrono::steady_clock::now() < deadline)
+                std::this_thread::sleep_for(std::chrono::microseconds(200));
+            }
           },
           [&](quiet_atom) { running = false; },
           [&](const stalled_msg& m) {
@@ -206,10 +234,11 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
             }
             if (std::chrono::duration<double>(now - last_progress_wall).count() >= stall_timeout) {
               explaining = true;
-              for (const auto& r : robot_actors) driver->send(r, explain_msg{});
+              for (const auto& r : robot_actors) env.send(driver.ptr(), r, explain_msg{});
             }
           });
     }
+    report.run_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
     double now = env.now();
     report.trace = env.log().sorted();
     report.makespan = now;
@@ -219,6 +248,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
         break;
       }
     report.messages_local = env.messages_local();
+    report.rounds = env.round();
     report.messages_remote = env.messages_remote();
     report.conflicts = env.log().conflicts();
     report.wasted = env.log().wasted();

@@ -38,6 +38,7 @@ caf::behavior world_actor(caf::stateful_actor<world_state>* self, run_env* env, 
       [self](const timer_msg& m) {
         // A scheduled world event came due.
         auto g = self->state.env->guard();
+        self->state.env->timer_done();
         if (m.token >= self->state.events.size()) return;
         for (const auto& [p, v] : self->state.events[m.token].set) set(self, p, v);
       },

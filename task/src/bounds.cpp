@@ -4,7 +4,25 @@
 
 namespace teamtree::task {
 
+namespace {
+// One node from its children's measures.
+work_measure combine(const task_tree& tree, node_index node, const std::vector<work_measure>& m);
+}  // namespace
+
 work_measure measure(const task_tree& tree, node_index node) {
+  std::vector<work_measure> all = measure_all(tree);
+  return all[static_cast<size_t>(node)];
+}
+
+std::vector<work_measure> measure_all(const task_tree& tree) {
+  std::vector<work_measure> m(tree.size());
+  // Pre-order puts children after their parent: walk backwards.
+  for (size_t i = tree.size(); i-- > 0;) m[i] = combine(tree, static_cast<node_index>(i), m);
+  return m;
+}
+
+namespace {
+work_measure combine(const task_tree& tree, node_index node, const std::vector<work_measure>& all) {
   const tree_node& n = tree.at(node);
   if (n.is_leaf()) {
     double agents = n.collab == collaboration::joint ? n.behavior.min_agents : 1;
@@ -15,7 +33,7 @@ work_measure measure(const task_tree& tree, node_index node) {
   work_measure m;
   bool first = true;
   for (node_index c : n.children) {
-    work_measure cm = measure(tree, c);
+    const work_measure& cm = all[static_cast<size_t>(c)];
     switch (n.kind) {
       case node_kind::then_node:
         m.critical_path += cm.critical_path;
@@ -48,6 +66,8 @@ work_measure measure(const task_tree& tree, node_index node) {
   return m;
 }
 
+}  // namespace
+
 namespace {
 // The fewest agents some joint behavior on every path demands (OR may avoid one).
 int agents_needed(const task_tree& tree, node_index node) {
@@ -66,9 +86,10 @@ double lower_bound(const task_tree& tree, int robots) {
   if (robots < 1) return infeasible;
   double cp = 0;
   std::map<std::string, double> work;
+  auto all = measure_all(tree);
   for (node_index r : tree.roots()) {
     if (agents_needed(tree, r) > robots) return infeasible;
-    work_measure m = measure(tree, r);
+    const work_measure& m = all[static_cast<size_t>(r)];
     cp = std::max(cp, m.critical_path);
     for (const auto& [res, w] : m.work_by_resource) work[res] += w;
   }
@@ -77,7 +98,9 @@ double lower_bound(const task_tree& tree, int robots) {
   return bound;
 }
 
-double urgency(const task_tree& tree, node_index leaf) {
+double urgency(const task_tree& tree, node_index leaf) { return urgency(tree, leaf, measure_all(tree)); }
+
+double urgency(const task_tree& tree, node_index leaf, const std::vector<work_measure>& measures) {
   double u = tree.at(leaf).behavior.duration;
   node_index child = leaf;
   for (node_index p = tree.at(leaf).parent; p >= 0; child = p, p = tree.at(p).parent) {
@@ -85,7 +108,7 @@ double urgency(const task_tree& tree, node_index leaf) {
     if (pn.kind != node_kind::then_node) continue;
     bool after = false;
     for (node_index c : pn.children) {
-      if (after) u += measure(tree, c).critical_path;
+      if (after) u += measures[static_cast<size_t>(c)].critical_path;
       after = after || c == child;
     }
   }

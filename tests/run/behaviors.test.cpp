@@ -211,6 +211,26 @@ robots: [{id: r1}]
   }
 }
 
+SCENARIO("run_options.on_event sees every event of the trace as it happens, with the robot's id",
+         "[run][behaviors][events]") {
+  std::mutex m;
+  std::vector<std::pair<std::string, std::string>> live;  // (robot id, event)
+  ts::run_options o;
+  o.on_event = [&](const teamtree::actors::trace_event& e, const std::string& robot, const tt::task_tree& tree) {
+    std::lock_guard<std::mutex> lock(m);
+    live.emplace_back(robot, e.node >= 0 ? e.event + " " + tree.at(e.node).label() : e.event + " " + e.detail);
+  };
+  auto r = run_file(config("tea_and_sandwich_1robot.yaml"), o);
+  REQUIRE(r.report.result == ts::outcome::done);
+  std::multiset<std::pair<std::string, std::string>> seen(live.begin(), live.end()), traced;
+  for (const auto& e : r.report.trace)
+    traced.emplace(e.robot >= 0 ? "r1" : "world",
+                   e.node >= 0 ? e.event + " " + r.tree.at(e.node).label() : e.event + " " + e.detail);
+  CHECK(seen == traced);
+  CHECK(seen.count({"r1", "start cup"}) == 1);
+  CHECK(seen.count({"world", "world cup_on_table=true"}) == 1);
+}
+
 SCENARIO("an unknown behavior kind is a bad-input error naming behavior and kind, before anything runs",
          "[run][behaviors][input]") {
   temp_dir dir;

@@ -4,6 +4,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
+
 #include "run_support.hpp"
 
 using namespace teamtree::testing::run;
@@ -67,24 +69,68 @@ SCENARIO("on the virtual clock, the message count does not grow with the duratio
   }
 }
 
-SCENARIO("on the real clock, a run that takes three times as long sends the same number of messages",
-         "[run][quiet][real]") {
-  temp_dir dir;
-  GIVEN("the task of total work 8 world seconds, on the real clock at speed 27 (~0.3 s) and 8 (~1 s)") {
+namespace {
+
+struct real_pair {
+  run_result fast, slow;
+  std::vector<run_result> more_slow;  // repeats of the slow run, for the [bug] case
+};
+
+/// The quiet task on the real clock at speed 27 (~0.3 s wall) and 8 (~1 s wall), run once for
+/// the test cases below.
+const real_pair& real_runs() {
+  static const real_pair runs = [] {
+    temp_dir dir;
     auto spec = scenario_from(dir, quiet_task(1));
     ts::run_options fast, slow;
     fast.clock = slow.clock = tt::clock_kind::real_clock;
     fast.speed = 27;
     slow.speed = 8;
-    auto rf = run(spec, fast);
-    auto rs = run(spec, slow);
+    real_pair p{run(spec, fast), run(spec, slow), {}};
+    for (int i = 0; i < 2; ++i) p.more_slow.push_back(run(spec, slow));
+    return p;
+  }();
+  return runs;
+}
+
+}  // namespace
+
+SCENARIO("on the real clock, a run that takes three times as long sends no more messages: nothing polls",
+         "[run][quiet][real]") {
+  GIVEN("the task of total work 8 world seconds, on the real clock at speed 27 (~0.3 s) and 8 (~1 s)") {
+    const auto& rf = real_runs().fast;
+    const auto& rs = real_runs().slow;
     INFO("fast:\n" << rf.dump() << "\nslow:\n" << rs.dump());
-    THEN("both are done and the message counts are equal: nothing is sent while behaviors just run") {
+    THEN("both are done with the same events, and the message counts agree within the one last notice") {
       REQUIRE(rf.report.result == ts::outcome::done);
       REQUIRE(rs.report.result == ts::outcome::done);
-      CHECK(rs.report.wall_s > rf.report.wall_s);
+      CHECK(rs.report.wall_s > 2 * rf.report.wall_s);
+      CHECK(rf.report.trace.size() == rs.report.trace.size());
       CHECK(rf.report.messages_local > 0);
-      CHECK(rs.report.messages_local == rf.report.messages_local);
+      // A 20 Hz loop in any one node would add ~14 messages over the extra 0.7 s. The one
+      // message of slack is the last leaf's notice after the root's DONE, which the real clock
+      // may or may not count (see the [bug] case below).
+      auto diff = static_cast<long>(rs.report.messages_local) - static_cast<long>(rf.report.messages_local);
+      CHECK(std::abs(diff) <= 1);
     }
   }
+}
+
+SCENARIO("on the real clock, the report counts every message of the run, however long it took",
+         "[run][quiet][real][bug]") {
+  // §8: the report gives the messages sent. The real-clock run is read as soon as the root
+  // reports DONE, before the leaves have handled the root's last activation (level 0), so the
+  // last notice is counted or not depending on thread wake-up times; after a long idle stretch
+  // (speed 8) it is missed.
+  const auto& runs = real_runs();
+  std::string counts = "fast " + std::to_string(runs.fast.report.messages_local) + ", slow " +
+                       std::to_string(runs.slow.report.messages_local);
+  bool all_equal = runs.slow.report.messages_local == runs.fast.report.messages_local;
+  for (const auto& r : runs.more_slow) {
+    counts += ", slow " + std::to_string(r.report.messages_local);
+    all_equal = all_equal && r.report.messages_local == runs.fast.report.messages_local;
+    REQUIRE(r.report.result == ts::outcome::done);
+  }
+  INFO("messages_local: " << counts);
+  CHECK(all_equal);
 }

@@ -39,6 +39,7 @@ struct leaf_state {
   double suitability = 1;       // this robot's, from the arbiter
   bool achieved = false;
   int failures = 0;
+  std::string fail_reason;
   int attempts = 0;
   double started_at = 0;
   std::unique_ptr<behaviors::behavior> impl;
@@ -51,6 +52,7 @@ struct leaf_state {
   bool leaf_reported = false;
   peer_view peers;
   peer_told told;
+  bool remaining_matters = false;
   ~leaf_state();
 };
 

@@ -5,7 +5,7 @@
 //             peer_msg from its copies on the other robots
 //   sends:    activation_msg to each child on change, status_msg to its parent on change,
 //             peer_msg to its copies on change (§4)
-// Peers: DONE or FAILED at a peer is adopted. ACTIVE shared peers add their level to ours.
+// Peers: DONE or FAILED at a peer is adopted. ACTIVE joint peers add their level to ours.
 // An exclusive goal claimed by a peer gets no activation here (its children get 0); if two
 // robots claimed it at once, the lower robot id keeps it.
 // The rules themselves are task::child_activations and task::goal_status: one place for them.
@@ -31,6 +31,8 @@ struct goal_state {
   task::child_view last_view;
   peer_view peers;
   peer_told told;
+  bool remaining_matters = false;
+  bool peers_care = true;  // whether its claims mean anything to its peer copies
 };
 
 caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr ctx, task::node_index me);

@@ -24,6 +24,7 @@ struct node_context {
   caf::actor robot_actor;
   std::vector<caf::actor> nodes;  // by node index
   int team_size = 1;
+  std::vector<double> total_work;  // per node: task::measure_all(tree)[i].total_work
   /// Per node index: the group of that node's copies on every robot of the team.
   std::vector<caf::group> peer_groups;
 
@@ -34,6 +35,9 @@ struct node_context {
   }
   /// The node's place among its parent's children (a root's among the roots).
   int slot_of(task::node_index i) const;
+  /// Whether an OR lies above node i: only then does its remaining work matter upward
+  /// (OR weighs its children by it), so only then is a change of it news for the parent.
+  bool remaining_matters(task::node_index i) const;
 
   void trace(task::node_index node, std::string event, std::string detail = {}) const;
 

@@ -50,6 +50,7 @@ struct robot_state {
   std::shared_ptr<node_context> ctx;
   std::vector<robot_leaf> leaves;
   std::map<task::node_index, size_t> leaf_of;
+  std::set<size_t> wanted;  // leaves enabled with a level and not finished (by place in leaves)
   std::map<std::string, bool> world;
   std::set<std::string> busy_resources;
   std::map<task::node_index, std::vector<std::string>> held;  // running leaf → its resources

@@ -1,6 +1,7 @@
 #pragma once
 // What every actor of one run shares: the clock, the count of messages in flight (the virtual
-// clock advances only when it is zero), message counters and the trace log.
+// clock advances only when it is zero; the real clock's run waits for it at the end), message
+// counters and the trace log.
 
 #include <atomic>
 #include <caf/all.hpp>
@@ -45,7 +46,7 @@ public:
   /// Sends a message that counts as in flight until its handler ends (see handled()).
   template <class Self, class... Ts>
   void send(Self* self, const caf::actor& to, Ts&&... xs) {
-    if (virtual_) in_flight_.fetch_add(1, std::memory_order_acq_rel);
+    in_flight_.fetch_add(1, std::memory_order_acq_rel);
     self->send(to, std::forward<Ts>(xs)...);
   }
   /// The same, for messages between nodes and robots: counted in the report.
@@ -59,18 +60,27 @@ public:
   template <class Self, class... Ts>
   void send_peers(Self* self, const caf::group& to, int members, Ts&&... xs) {
     if (members <= 1) return;
-    if (virtual_) in_flight_.fetch_add(members, std::memory_order_acq_rel);
+    in_flight_.fetch_add(members, std::memory_order_acq_rel);
     messages_remote_.fetch_add(static_cast<std::uint64_t>(members - 1), std::memory_order_relaxed);
     self->send(to, std::forward<Ts>(xs)...);
   }
   /// Marks work as begun outside a message (the driver's first kick, a blocking job).
-  void begin_work() {
-    if (virtual_) in_flight_.fetch_add(1, std::memory_order_acq_rel);
+  void begin_work() { in_flight_.fetch_add(1, std::memory_order_acq_rel); }
+  /// Real clock: a timer (delayed message) is pending; its handler ends it with timer_done().
+  /// Pending timers count as in flight, so the end of a run can wait for everything else.
+  void begin_timer() {
+    timers_.fetch_add(1, std::memory_order_acq_rel);
+    in_flight_.fetch_add(1, std::memory_order_acq_rel);
   }
+  void timer_done() {
+    if (!virtual_) timers_.fetch_sub(1, std::memory_order_acq_rel);
+  }
+  /// Nothing but pending timers in flight: every consequence so far has been handled.
+  bool settled() const { return in_flight_.load(std::memory_order_acquire) <= timers_.load(std::memory_order_acquire); }
   /// Called when a counted message has been handled (or counted work ended); the last one
   /// tells the virtual clock that the run is quiet.
   void handled() {
-    if (virtual_ && in_flight_.fetch_sub(1, std::memory_order_acq_rel) == 1)
+    if (in_flight_.fetch_sub(1, std::memory_order_acq_rel) == 1 && virtual_)
       caf::anon_send(clock_, quiescent_atom::value);
   }
   std::int64_t in_flight() const { return in_flight_.load(std::memory_order_acquire); }
@@ -102,6 +112,7 @@ private:
   std::atomic<double> virtual_now_{0};
   std::atomic<std::uint64_t> round_{0};
   std::atomic<std::int64_t> in_flight_{0};
+  std::atomic<std::int64_t> timers_{0};
   std::atomic<std::uint64_t> messages_local_{0};
   std::atomic<std::uint64_t> messages_remote_{0};
   caf::actor clock_;

@@ -33,10 +33,14 @@ struct run_report {
   double wasted = 0;
   std::uint64_t messages_local = 0;
   std::uint64_t messages_remote = 0;
+  std::uint64_t rounds = 0;  // decision rounds of the virtual clock
   double latency_median_us = 0;
   double latency_max_us = 0;
   double wall_s = 0;
+  double run_wall_s = 0;        // from the first activation to the end (no spawning, no teardown)
   long peak_rss_kib = 0;
+  long rss_before_kib = 0;      // before the team was spawned
+  long rss_spawned_kib = 0;     // once every node actor exists, before anything runs
   std::vector<actors::trace_event> trace;  // sorted
 };
 

@@ -11,6 +11,7 @@
 #include <limits>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "teamtree/task/task_tree.hpp"
 
@@ -24,12 +25,17 @@ struct work_measure {
 
 work_measure measure(const task_tree& tree, node_index node);
 
+/// measure() of every node, by index, in one pass (children before parents).
+std::vector<work_measure> measure_all(const task_tree& tree);
+
 /// Over all roots (roots run in parallel). Infinity when a joint behavior needs more robots.
 double lower_bound(const task_tree& tree, int robots);
 
 /// A leaf's urgency: its duration plus the work that must follow it (later THEN steps of every
 /// ancestor): the longest chain of work that starts with it. Ties between leaves go to the higher.
 double urgency(const task_tree& tree, node_index leaf);
+/// The same, with measure_all() computed once.
+double urgency(const task_tree& tree, node_index leaf, const std::vector<work_measure>& measures);
 
 constexpr double infeasible = std::numeric_limits<double>::infinity();
 

@@ -1,0 +1,9 @@
+# Benchmarks: commands that print JSON, each measuring raw CAF in the same run.
+add_library(teamtree_bench_support STATIC raw_caf.cpp tree_gen.cpp)
+target_link_libraries(teamtree_bench_support PUBLIC teamtree::sim CAF::core PRIVATE teamtree_warnings)
+
+add_executable(decision_latency decision_latency.cpp)
+target_link_libraries(decision_latency PRIVATE teamtree_bench_support nlohmann_json::nlohmann_json teamtree_warnings)
+
+add_executable(team_stress team_stress.cpp)
+target_link_libraries(team_stress PRIVATE teamtree_bench_support nlohmann_json::nlohmann_json teamtree_warnings)
