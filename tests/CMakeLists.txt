@@ -19,3 +19,8 @@ target_link_libraries(teamtree_catch_main PUBLIC Catch2::Catch2)
 add_subdirectory(task)
 add_subdirectory(cli)
 add_subdirectory(run)
+
+# find_package(teamtree) from a user project, against an installed build.
+add_test(NAME install_consumer_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(install_consumer_test PROPERTIES TIMEOUT 300)

@@ -8,6 +8,20 @@ namespace teamtree::actors {
 
 using task::node_status;
 
+namespace {
+// A blocking job on its own thread (a detached actor); its result goes back to the leaf.
+void run_job(caf::blocking_actor* worker, std::function<std::optional<std::string>()> job, caf::actor leaf,
+             std::uint64_t tok) {
+  job_done_msg m{tok, false, {}};
+  try {
+    if (auto failure = job()) m = job_done_msg{tok, true, *failure};
+  } catch (const std::exception& e) {
+    m = job_done_msg{tok, true, std::string("exception: ") + e.what()};
+  }
+  worker->send(leaf, m);
+}
+}  // namespace
+
 /// The behavior_context of one run of the leaf's behavior.
 class leaf_context : public behaviors::behavior_context {
 public:
@@ -55,15 +69,8 @@ public:
     env().begin_work();  // counted until job_done_msg is handled
     auto leaf = caf::actor_cast<caf::actor>(self_);
     std::uint64_t tok = token(id);
-    self_->spawn<caf::detached>([job, leaf, tok](caf::blocking_actor* worker) {
-      job_done_msg m{tok, false, {}};
-      try {
-        if (auto failure = job()) m = job_done_msg{tok, true, *failure};
-      } catch (const std::exception& e) {
-        m = job_done_msg{tok, true, std::string("exception: ") + e.what()};
-      }
-      worker->send(leaf, m);
-    });
+    // Arguments go through spawn: CAF 0.17 dereferences a null tuple for argument-less functors.
+    self_->spawn<caf::detached>(run_job, std::move(job), leaf, tok);
   }
   void succeed() override;
   void fail(std::string reason) override;

@@ -106,7 +106,7 @@ scenario_spec load_scenario_file(const std::string& path) {
     f.error(root, "missing 'task': a task file's path or the task inline");
     throw task_error(f.errors());
   }
-  const YAML::Node& t = root["task"];
+  YAML::Node t = root["task"];
   if (t.IsScalar()) {
     std::string task_path = t.Scalar();
     if (task_path.empty() || task_path[0] != '/') task_path = dir_of(path) + task_path;
@@ -134,13 +134,13 @@ scenario_spec load_scenario_file(const std::string& path) {
   if (!root["robots"]) {
     f.error(root, "missing 'robots': the team, a list of {id, capabilities, position, speed}");
   } else {
-    const YAML::Node& rs = root["robots"];
+    YAML::Node rs = root["robots"];
     if (!rs.IsSequence() || rs.size() == 0) f.error(rs, "expected a list of one or more robots for 'robots'");
     else
       for (size_t i = 0; i < rs.size(); ++i) read_robot(rs[i], f, i, s);
   }
   if (root["world"] && f.check_keys(root["world"], world_keys, "'world'")) {
-    const YAML::Node& w = root["world"];
+    YAML::Node w = root["world"];
     if (w["predicates"]) read_predicates(w["predicates"], f, "'world.predicates'", s.predicates);
     if (w["objects"] && f.is_map(w["objects"], "'world.objects'") && f.check_unique_keys(w["objects"], "'world.objects'")) {
       for (auto it = w["objects"].begin(); it != w["objects"].end(); ++it) {
@@ -150,11 +150,11 @@ scenario_spec load_scenario_file(const std::string& path) {
     }
   }
   if (root["events"]) {
-    const YAML::Node& es = root["events"];
+    YAML::Node es = root["events"];
     if (!es.IsSequence()) f.error(es, "expected a list of events for 'events'");
     else
       for (size_t i = 0; i < es.size(); ++i) {
-        const YAML::Node& e = es[i];
+        YAML::Node e = es[i];
         const std::string what = "event " + std::to_string(i + 1);
         if (!f.check_keys(e, event_keys, what)) continue;
         world_event ev;
@@ -167,7 +167,7 @@ scenario_spec load_scenario_file(const std::string& path) {
       }
   }
   if (root["clock"] && f.check_keys(root["clock"], clock_keys, "'clock'")) {
-    const YAML::Node& c = root["clock"];
+    YAML::Node c = root["clock"];
     if (c["kind"]) {
       std::string k;
       f.get_string(c["kind"], "'kind' of 'clock'", k);

@@ -48,7 +48,7 @@ void read_behavior(const YAML::Node& n, yaml_fields& f, behavior_spec& b, const 
   bool min_given = false, max_given = false;
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string key = it->first.Scalar();
-    const YAML::Node& v = it->second;
+    YAML::Node v = it->second;
     const std::string field = "'" + key + "' of " + what;
     if (key == "kind") {
       f.get_string(v, field, b.kind);
@@ -162,7 +162,7 @@ void read_goals(const YAML::Node& n, yaml_fields& f, task_spec& spec) {
     const std::string id = it->first.Scalar();
     goal_spec g;
     g.pos = yaml_fields::pos_of(it->first);
-    const YAML::Node& v = it->second;
+    YAML::Node v = it->second;
     if (v.IsScalar()) {
       g.name = v.Scalar();
     } else if (v.IsMap()) {
@@ -197,7 +197,7 @@ task_spec read_task(const YAML::Node& root, yaml_fields& f) {
   if (root["defaults"]) read_behavior(root["defaults"], f, spec.defaults, "'defaults'");
 
   tree_reader reader{f, spec};
-  const YAML::Node& tree = root["tree"];
+  YAML::Node tree = root["tree"];
   try {
     if (tree.IsSequence()) {
       for (size_t i = 0; i < tree.size(); ++i) spec.roots.push_back(reader.read(tree[i], std::to_string(i)));
@@ -218,7 +218,7 @@ task_spec read_task(const YAML::Node& root, yaml_fields& f) {
   if (root["goals"]) read_goals(root["goals"], f, spec);
 
   if (root["behaviors"] && f.is_map(root["behaviors"], "'behaviors' (a map from name to spec)")) {
-    const YAML::Node& bs = root["behaviors"];
+    YAML::Node bs = root["behaviors"];
     f.check_unique_keys(bs, "'behaviors'");
     for (auto it = bs.begin(); it != bs.end(); ++it) {
       const std::string name = it->first.Scalar();
