@@ -30,6 +30,7 @@ add_subdirectory(task)
 add_subdirectory(behaviors)
 add_subdirectory(actors)
 add_subdirectory(sim)
+add_subdirectory(net)
 add_subdirectory(apps)
 
 if(TEAMTREE_BUILD_BENCH)

@@ -3,7 +3,12 @@ add_executable(teamtree
   check_command.cpp
   dot_command.cpp
   run_command.cpp
+  live_output.cpp
+  net_setup.cpp
+  world_command.cpp
+  robot_command.cpp
+  launch_command.cpp
   task_input.cpp)
 target_compile_definitions(teamtree PRIVATE TEAMTREE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(teamtree PRIVATE teamtree::task teamtree::sim spdlog::spdlog CLI11::CLI11 nlohmann_json::nlohmann_json teamtree_warnings)
+target_link_libraries(teamtree PRIVATE teamtree::task teamtree::sim teamtree::net spdlog::spdlog CLI11::CLI11 nlohmann_json::nlohmann_json teamtree_warnings)
 install(TARGETS teamtree EXPORT teamtreeTargets RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -15,5 +15,8 @@ using command = std::function<int()>;
 command add_check_command(CLI::App& app);
 command add_dot_command(CLI::App& app);
 command add_run_command(CLI::App& app);
+command add_world_command(CLI::App& app);
+command add_robot_command(CLI::App& app);
+command add_launch_command(CLI::App& app);
 
 }  // namespace teamtree::cli

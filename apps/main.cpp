@@ -13,6 +13,9 @@ int main(int argc, char** argv) {
   command check = add_check_command(app);
   command dot = add_dot_command(app);
   command run = add_run_command(app);
+  command world = add_world_command(app);
+  command robot = add_robot_command(app);
+  command launch = add_launch_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -28,5 +31,8 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("check")) return check();
   if (app.got_subcommand("dot")) return dot();
   if (app.got_subcommand("run")) return run();
+  if (app.got_subcommand("world")) return world();
+  if (app.got_subcommand("robot")) return robot();
+  if (app.got_subcommand("launch")) return launch();
   return bad_input;
 }

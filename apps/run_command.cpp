@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "live_output.hpp"
 #include "task_input.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/sim/team_run.hpp"
@@ -31,11 +32,6 @@ struct run_cli_options {
   bool verbose = false;
   bool quiet = false;
 };
-
-bool live_event(const std::string& e) {
-  return e == "start" || e == "end" || e == "fail" || e == "failed" || e == "abort" || e == "suspend" ||
-         e == "resume" || e == "achieved" || e == "lost" || e == "released";
-}
 
 int run_run(const run_cli_options& o) {
   spdlog::set_level(o.verbose ? spdlog::level::debug : spdlog::level::warn);
@@ -66,15 +62,10 @@ int run_run(const run_cli_options& o) {
   std::mutex out_mutex;
   if (!o.quiet)
     opt.on_event = [&](const actors::trace_event& e, const std::string& robot, const task::task_tree& tree) {
-      bool world = e.node < 0;
-      if (!(world ? o.verbose : live_event(e.event))) return;
-      std::ostringstream line;
-      line << "[" << std::fixed << std::setprecision(2) << std::setw(8) << e.t << "] " << robot << " ";
-      if (world) line << "world " << e.detail;
-      else line << e.event << " " << tree.at(e.node).label() << " (" << tree.at(e.node).id << ")";
-      if (!world && !e.detail.empty()) line << ": " << e.detail;
+      std::string line = live_line(e, robot, tree, o.verbose);
+      if (line.empty()) return;
       std::lock_guard<std::mutex> lock(out_mutex);
-      std::cout << line.str() << "\n";
+      std::cout << line << "\n";
     };
 
   auto registry = behaviors::registry::with_builtins();

@@ -4,12 +4,15 @@
 //
 //   bench/decision_latency [--threads T]
 //
-// Hops: the end reaches the robot (the clock starts), the status climbs to the goal where the
-// next step is (up), the activation descends to it (down), the leaf tells the robot, the robot
-// decides: up + down + 1 hops after the robot heard of the end. The raw figure is the same
-// number of hops along a ring of plain actors.
+// Measured from the trace (real clock, speed 1: world seconds are wall seconds): from the
+// `end` of one behavior to the `start` of the next. Hops on that path: the status climbs to the
+// goal where the next step is (up), the activation descends to it (down), the leaf tells the
+// robot, the robot decides (a message to itself, after what is queued), the start order goes to
+// the leaf: up + down + 3. The raw figure is the same number of hops along a ring of plain
+// actors passing a small struct.
 
 #include <caf/all.hpp>
+#include <algorithm>
 #include <cstring>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -36,7 +39,7 @@ double mean_hops(const task::task_tree& tree) {
     while (tree.at(a).depth > tree.at(b).depth) a = tree.at(a).parent, ++up;
     while (tree.at(b).depth > tree.at(a).depth) b = tree.at(b).parent, ++down;
     while (a != b) a = tree.at(a).parent, b = tree.at(b).parent, ++up, ++down;
-    sum += up + down + 1;
+    sum += up + down + 3;
   }
   return leaves.size() > 1 ? sum / static_cast<double>(leaves.size() - 1) : 0;
 }
@@ -49,16 +52,31 @@ nlohmann::json measure(const std::string& name, const std::string& expr, int thr
   auto tree = task::task_tree::build(scenario.task);
   auto report = sim::run_scenario(scenario, opt, registry);
   double hops = mean_hops(tree);
+  // end → next start, from the trace.
+  std::vector<double> gaps;
+  double last_end = -1;
+  for (const auto& e : report.trace) {
+    if (e.node < 0 || !tree.at(e.node).is_leaf()) continue;
+    if (e.event == "end") last_end = e.t;
+    if (e.event == "start" && last_end >= 0) {
+      gaps.push_back((e.t - last_end) * 1e6);
+      last_end = -1;
+    }
+  }
+  std::sort(gaps.begin(), gaps.end());
+  double median = gaps.empty() ? 0 : gaps[gaps.size() / 2];
+  double max = gaps.empty() ? 0 : gaps.back();
   double raw = raw_hop * hops;
   return {{"case", name},
           {"nodes", tree.size()},
           {"outcome", std::string(sim::to_string(report.result))},
           {"decisions", report.robots.empty() ? 0 : report.robots[0].behaviors.size()},
           {"hops", hops},
-          {"latency_median_us", report.latency_median_us},
-          {"latency_max_us", report.latency_max_us},
+          {"latency_median_us", median},
+          {"latency_max_us", max},
+          {"robot_reaction_median_us", report.latency_median_us},
           {"raw_caf_same_hops_us", raw},
-          {"ratio", raw > 0 ? report.latency_median_us / raw : 0}};
+          {"ratio", raw > 0 ? median / raw : 0}};
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ target_link_libraries(teamtree_catch_main PUBLIC Catch2::Catch2)
 add_subdirectory(task)
 add_subdirectory(cli)
 add_subdirectory(run)
+add_subdirectory(team)
 
 # find_package(teamtree) from a user project, against an installed build.
 add_test(NAME install_consumer_test

@@ -169,7 +169,7 @@ void report(caf::stateful_actor<leaf_state>* self) {
   node_status ps = st.running ? node_status::active
                               : (st.status == node_status::active ? node_status::inactive : st.status);
   double pl = ps == node_status::active && !is_exclusive(st) ? st.input.level : 0;
-  if (st.told.news(ps, pl)) ctx.tell_peers(self, st.me, ps, pl, st.suitability);
+  if (st.told.news(ps, pl)) ctx.tell_peers(self, st.me, ps, pl, st.suitability, st.links);
 
   task::child_view v;
   v.status = st.status;
@@ -463,6 +463,28 @@ caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_
         auto g = self->state.ctx->env->guard();
         if (m.robot == self->state.ctx->robot || m.node != self->state.me) return;  // our own copy
         on_peer(self, m);
+      },
+      [self](const peer_link_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        auto& st = self->state;
+        if (!st.links.add(m.robot, m.node)) return;
+        // The whole state at once to the new (or returning) copy; a conflict it reveals is
+        // settled by the usual rule on both sides.
+        node_status s = st.running ? node_status::active : st.status;
+        if (s == node_status::done || s == node_status::failed || s == node_status::active) {
+          double lvl = s == node_status::active && !is_exclusive(st) ? st.input.level : 0;
+          st.ctx->env->send_remote(self, m.node,
+                                   peer_msg{st.me, st.ctx->robot, static_cast<std::uint8_t>(s), lvl, st.suitability});
+        }
+      },
+      [self](const peer_lost_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        auto& st = self->state;
+        st.links.remove(m.robot);
+        if (st.peers.drop_robot(m.robot)) {
+          check_joint(self);
+          report(self);  // its claim is gone: the work is available again
+        }
       },
   };
 }

@@ -52,7 +52,7 @@ void recompute(caf::stateful_actor<goal_state>* self) {
     // which is all an OR above it needs (see docs/design-notes.md: levels of shared goals).
     double told_level = n.collab == task::collaboration::joint ? st.input.level : 0;
     if (st.told.news(st.status, st.status == node_status::active ? told_level : 0))
-      ctx.tell_peers(self, st.me, st.status, st.status == node_status::active ? told_level : 0);
+      ctx.tell_peers(self, st.me, st.status, st.status == node_status::active ? told_level : 0, 0, st.links);
   }
 
   task::child_view v;
@@ -134,6 +134,23 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         if (m.robot == st.ctx->robot) return;  // our own copy of a group message
         if (m.node != st.me) return;            // not ours: dropped (the group is per node)
         if (st.peers.apply(m)) recompute(self);
+      },
+      [self](const peer_link_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        auto& st = self->state;
+        if (!st.links.add(m.robot, m.node)) return;
+        // The whole state at once to the new (or returning) copy: what is done, what is held.
+        auto s = st.status;
+        if (s == node_status::done || s == node_status::failed || (s == node_status::active && st.peers_care)) {
+          double lvl = s == node_status::active && st.ctx->tree->at(st.me).collab == task::collaboration::joint ? st.input.level : 0;
+          st.ctx->env->send_remote(self, m.node, peer_msg{st.me, st.ctx->robot, static_cast<std::uint8_t>(s), lvl, 0});
+        }
+      },
+      [self](const peer_lost_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        auto& st = self->state;
+        st.links.remove(m.robot);
+        if (st.peers.drop_robot(m.robot)) recompute(self);
       },
   };
 }

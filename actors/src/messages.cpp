@@ -9,6 +9,10 @@ void register_messages(caf::actor_system_config& cfg) {
   cfg.add_message_type<start_msg>("teamtree.start_msg");
   cfg.add_message_type<peer_msg>("teamtree.peer_msg");
   cfg.add_message_type<robot_idle_msg>("teamtree.robot_idle_msg");
+  cfg.add_message_type<peer_link_msg>("teamtree.peer_link_msg");
+  cfg.add_message_type<peer_lost_msg>("teamtree.peer_lost_msg");
+  cfg.add_message_type<team_link_msg>("teamtree.team_link_msg");
+  cfg.add_message_type<std::vector<caf::actor>>("teamtree.actor_list");
   cfg.add_message_type<abort_msg>("teamtree.abort_msg");
   cfg.add_message_type<timer_msg>("teamtree.timer_msg");
   cfg.add_message_type<schedule_msg>("teamtree.schedule_msg");

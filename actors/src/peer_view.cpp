@@ -55,6 +55,22 @@ double peer_view::level_sum() const {
 
 int peer_view::first_claimant() const { return claims_.empty() ? INT_MAX : claims_.front().robot; }
 
+bool peer_links::add(int robot, caf::actor node) {
+  for (auto& [r, a] : links_)
+    if (r == robot) {
+      if (a == node) return false;
+      a = std::move(node);  // the robot came back as a new process
+      return true;
+    }
+  links_.emplace_back(robot, std::move(node));
+  return true;
+}
+
+void peer_links::remove(int robot) {
+  links_.erase(std::remove_if(links_.begin(), links_.end(), [robot](const auto& l) { return l.first == robot; }),
+               links_.end());
+}
+
 bool peer_told::news(node_status s, double level) {
   bool out = false;
   if (s == node_status::done || s == node_status::failed) out = status_ != s;

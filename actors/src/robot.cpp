@@ -86,7 +86,11 @@ void tell_idle(Self* self) {
   if (idle == st.told_idle || st.cfg.team.size() <= 1) return;
   st.told_idle = idle;
   st.team.idle[static_cast<size_t>(st.cfg.index)] = idle;
-  st.cfg.env->send_peers(self, st.team_group, static_cast<int>(st.cfg.team.size()), robot_idle_msg{st.cfg.index, idle});
+  if (st.team_group) st.cfg.env->send_peers(self, st.team_group, static_cast<int>(st.cfg.team.size()), robot_idle_msg{st.cfg.index, idle});
+  for (const auto& [r, a] : st.remote_robots) {
+    (void)r;
+    st.cfg.env->send_remote(self, a, robot_idle_msg{st.cfg.index, idle});
+  }
 }
 
 void act(caf::stateful_actor<robot_state>* self, const std::vector<task::node_index>& chosen) {
@@ -101,11 +105,17 @@ void act(caf::stateful_actor<robot_state>* self, const std::vector<task::node_in
     if (st.held.empty()) st.cfg.env->busy_robots.fetch_add(1);
     st.held[n] = res;
     st.busy_resources.insert(res.begin(), res.end());
-    if (st.last_end) {
-      std::chrono::duration<double, std::micro> d = std::chrono::steady_clock::now() - *st.last_end;
+    // Decision latency: from the later of "this robot became free" and "this leaf became
+    // wanted" to its start: the robot's reaction, not the time it waited for teammates.
+    auto now = std::chrono::steady_clock::now();
+    auto since = st.wanted_since.find(st.leaf_of[n]);
+    std::optional<std::chrono::steady_clock::time_point> t0 = st.last_end;
+    if (since != st.wanted_since.end() && (!t0 || since->second > *t0)) t0 = since->second;
+    if (t0) {
+      std::chrono::duration<double, std::micro> d = now - *t0;
       st.cfg.env->log().latency_us(d.count());
-      st.last_end.reset();
     }
+    st.last_end.reset();
     st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(n)],
                           start_msg{n, world_true, st.leaves[st.leaf_of[n]].suitability});
   }
@@ -124,11 +134,8 @@ void release(robot_state& st, task::node_index n) {
 void changed(caf::stateful_actor<robot_state>* self) {
   auto& st = self->state;
   if (st.cfg.env->virtual_clock() || st.decide_pending || st.ended) return;
-  if (self->mailbox().empty()) {
-    // Nothing else queued: this is the whole burst, decide now (one hop less).
-    act(self, choose(candidates(st, true), st.busy_resources, &st.team));
-    return;
-  }
+  // Decide after what is already queued: siblings activated together arrive as a burst, and a
+  // decision on the first alone would send a robot to the farther of two jobs.
   st.decide_pending = true;
   self->send(self, decide_now_atom::value);
 }
@@ -169,7 +176,7 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
   st.team.me = st.cfg.index;
   st.team.idle.assign(st.cfg.team.size(), true);
   for (const auto& r : st.cfg.team) st.team.capabilities.push_back(&r.capabilities);
-  if (ctx->team_size > 1) {
+  if (ctx->team_size > 1 && st.cfg.in_process_team) {
     // One group per node: the copies of that node on every robot of the team.
     auto& groups = self->system().groups();
     for (size_t i = 0; i < tree.size(); ++i) ctx->peer_groups.push_back(groups.get_local("teamtree/node/" + tree.nodes()[i].id));
@@ -221,10 +228,12 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
         bool was_running = l.last.running;
         l.last = m;
         auto s = static_cast<node_status>(m.status);
-        if (m.enabled && m.level > 0 && s != node_status::done && s != node_status::failed)
-          st.wanted.insert(it->second);
-        else
+        if (m.enabled && m.level > 0 && s != node_status::done && s != node_status::failed && !m.claimed) {
+          if (st.wanted.insert(it->second).second) st.wanted_since[it->second] = std::chrono::steady_clock::now();
+        } else {
           st.wanted.erase(it->second);
+          st.wanted_since.erase(it->second);
+        }
         if (!m.running && (was_running || st.held.count(m.node))) {
           // A start that the leaf refused also lands here: it reports not running.
           release(st, m.node);
@@ -276,7 +285,34 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
         if (m.robot == st.cfg.index || m.robot < 0 || static_cast<size_t>(m.robot) >= st.team.idle.size()) return;
+        if (!st.cfg.in_process_team && st.team.idle[static_cast<size_t>(m.robot)] != m.idle)
+          st.cfg.env->busy_robots.fetch_add(m.idle ? -1 : 1);  // a team across processes: count them here
         st.team.idle[static_cast<size_t>(m.robot)] = m.idle;
+        changed(self);
+      },
+      [self](directory_atom) { return self->state.ctx->nodes; },
+      [self](const team_link_msg& m) {
+        auto g = self->state.cfg.env->guard();
+        auto& st = self->state;
+        if (m.robot < 0 || static_cast<size_t>(m.robot) >= st.cfg.team.size() || m.robot == st.cfg.index ||
+            m.nodes.size() != st.ctx->nodes.size())
+          return;  // not a teammate of this task: the link checked the fingerprint already
+        st.remote_robots[m.robot] = m.robot_actor;
+        for (size_t i = 0; i < m.nodes.size(); ++i)
+          st.cfg.env->send(self, st.ctx->nodes[i], peer_link_msg{m.robot, m.nodes[i]});
+        st.cfg.env->send_remote(self, m.robot_actor, robot_idle_msg{st.cfg.index, st.told_idle});
+        st.ctx->trace(-1, "joined", st.cfg.team[static_cast<size_t>(m.robot)].id);
+      },
+      [self](const peer_lost_msg& m) {
+        auto g = self->state.cfg.env->guard();
+        auto& st = self->state;
+        if (!st.remote_robots.erase(m.robot)) return;
+        if (static_cast<size_t>(m.robot) < st.team.idle.size()) {
+          if (!st.team.idle[static_cast<size_t>(m.robot)]) st.cfg.env->busy_robots.fetch_sub(1);
+          st.team.idle[static_cast<size_t>(m.robot)] = true;  // lost: runs nothing of ours
+        }
+        for (const auto& n : st.ctx->nodes) st.cfg.env->send(self, n, m);
+        st.ctx->trace(-1, "lost", st.cfg.team[static_cast<size_t>(m.robot)].id);
         changed(self);
       },
       [self](const explain_msg&) {

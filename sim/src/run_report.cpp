@@ -1,6 +1,11 @@
 #include "teamtree/sim/run_report.hpp"
 
+#include <sys/resource.h>
+
+#include <algorithm>
 #include <cmath>
+
+#include "teamtree/task/bounds.hpp"
 #include <iomanip>
 #include <set>
 
@@ -36,12 +41,54 @@ void summarize_trace(run_report& r, const task::task_tree& tree) {
       // A joint behavior's helpers took part: it is theirs too.
       if (e.event == "end" || (e.event == "done" && was_running && n.collab != task::collaboration::exclusive)) {
         r.robots[static_cast<size_t>(e.robot)].behaviors.push_back(n.name);
+        r.robots[static_cast<size_t>(e.robot)].nodes.push_back(n.id);
         if (n.collab == task::collaboration::exclusive) ++ends[e.node];
       }
     }
   }
   r.duplicates = 0;
   for (const auto& [node, count] : ends) r.duplicates += count > 1 ? count - 1 : 0;
+}
+
+run_report make_report(actors::run_env& env, const task::task_tree& tree, const std::vector<task::robot_spec>& robots,
+                       outcome result, std::string reason) {
+  run_report report;
+  report.result = result;
+  report.reason = std::move(reason);
+  report.trace = env.log().sorted();
+  report.makespan = env.now();
+  for (const auto& e : report.trace)
+    if (e.node >= 0 && tree.at(e.node).parent < 0 && (e.event == "done" || e.event == "failed")) {
+      report.makespan = e.t;
+      break;
+    }
+  for (const auto& e : report.trace)
+    if (e.node < 0 && e.robot >= 0 && e.event == "lost") report.lost.push_back({e.detail, e.t});
+  report.messages_local = env.messages_local();
+  report.messages_remote = env.messages_remote();
+  report.rounds = env.round();
+  report.conflicts = env.log().conflicts();
+  report.wasted = env.log().wasted();
+  auto lat = env.log().latencies();
+  if (!lat.empty()) {
+    std::sort(lat.begin(), lat.end());
+    report.latency_median_us = lat[lat.size() / 2];
+    report.latency_max_us = lat.back();
+  }
+  for (const auto& r : robots) {
+    robot_report rr;
+    rr.id = r.id;
+    report.robots.push_back(rr);
+  }
+  summarize_trace(report, tree);
+  report.lower_bound = task::lower_bound(tree, static_cast<int>(robots.size()));
+  report.efficiency = report.result == outcome::done && report.makespan > 0 && !std::isinf(report.lower_bound)
+                          ? report.lower_bound / report.makespan
+                          : (report.result == outcome::done ? 1.0 : 0.0);
+  struct rusage ru {};
+  getrusage(RUSAGE_SELF, &ru);
+  report.peak_rss_kib = ru.ru_maxrss;
+  return report;
 }
 
 nlohmann::json to_json(const run_report& r) {
@@ -52,7 +99,7 @@ nlohmann::json to_json(const run_report& r) {
   j["lower_bound"] = std::isinf(r.lower_bound) ? nlohmann::json(nullptr) : nlohmann::json(r.lower_bound);
   j["efficiency"] = r.efficiency;
   j["robots"] = nlohmann::json::object();
-  for (const auto& rb : r.robots) j["robots"][rb.id] = {{"behaviors", rb.behaviors}, {"busy", rb.busy}};
+  for (const auto& rb : r.robots) j["robots"][rb.id] = {{"behaviors", rb.behaviors}, {"nodes", rb.nodes}, {"busy", rb.busy}};
   j["conflicts"] = r.conflicts;
   j["duplicates"] = r.duplicates;
   j["wasted"] = r.wasted;
@@ -60,6 +107,8 @@ nlohmann::json to_json(const run_report& r) {
   j["decision_rounds"] = r.rounds;
   j["decision_latency_us"] = {{"median", r.latency_median_us}, {"max", r.latency_max_us}};
   j["wall_s"] = r.wall_s;
+  j["lost"] = nlohmann::json::array();
+  for (const auto& l : r.lost) j["lost"].push_back({{"robot", l.robot}, {"t", l.t}});
   j["peak_rss_kib"] = r.peak_rss_kib;
   return j;
 }

@@ -130,7 +130,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
         opt.on_event(e, e.robot >= 0 ? robots[static_cast<size_t>(e.robot)].id : "world", *tree);
       });
     caf::scoped_actor driver{sys};
-    auto world = sys.spawn(world_actor, &env, scenario.predicates, scenario.events);
+    auto world = sys.spawn(world_actor, &env, scenario.predicates, scenario.events, false);
     std::vector<caf::actor> robot_actors;
     for (size_t i = 0; i < robots.size(); ++i) {
       robot_config rc;
@@ -239,38 +239,19 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
           });
     }
     report.run_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
-    double now = env.now();
-    report.trace = env.log().sorted();
-    report.makespan = now;
-    for (const auto& e : report.trace)
-      if (e.node >= 0 && tree->at(e.node).parent < 0 && (e.event == "done" || e.event == "failed")) {
-        report.makespan = e.t;
-        break;
-      }
-    report.messages_local = env.messages_local();
-    report.rounds = env.round();
-    report.messages_remote = env.messages_remote();
-    report.conflicts = env.log().conflicts();
-    report.wasted = env.log().wasted();
-    auto lat = env.log().latencies();
-    if (!lat.empty()) {
-      std::sort(lat.begin(), lat.end());
-      report.latency_median_us = lat[lat.size() / 2];
-      report.latency_max_us = lat.back();
-    }
+    auto rss_before_run = report.rss_before_kib;
+    auto rss_spawned = report.rss_spawned_kib;
+    auto run_wall = report.run_wall_s;
+    report = make_report(env, *tree, robots, end.result, end.reason);
+    report.rss_before_kib = rss_before_run;
+    report.rss_spawned_kib = rss_spawned;
+    report.run_wall_s = run_wall;
     for (const auto& r : robot_actors) driver->send_exit(r, caf::exit_reason::kill);
     driver->send_exit(world, caf::exit_reason::kill);
     if (clock) driver->send_exit(clock, caf::exit_reason::kill);
   }
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_wall).count();
-  report.result = end.result;
-  report.reason = end.reason;
-  for (const auto& r : robots) report.robots.push_back(robot_report{r.id, {}, 0});
-  summarize_trace(report, *tree);
-  report.lower_bound = task::lower_bound(*tree, static_cast<int>(robots.size()));
-  report.efficiency = report.result == outcome::done && report.makespan > 0 && !std::isinf(report.lower_bound)
-                          ? report.lower_bound / report.makespan
-                          : (report.result == outcome::done ? 1.0 : 0.0);
+  // Peak RSS includes the teardown: read it again.
   struct rusage ru {};
   getrusage(RUSAGE_SELF, &ru);
   report.peak_rss_kib = ru.ru_maxrss;

@@ -22,15 +22,22 @@ void set(caf::stateful_actor<world_state>* self, const std::string& p, bool v) {
 }  // namespace
 
 caf::behavior world_actor(caf::stateful_actor<world_state>* self, run_env* env, std::map<std::string, bool> predicates,
-                          std::vector<task::world_event> events) {
+                          std::vector<task::world_event> events, bool send_state_on_subscribe) {
+  self->state.send_state = send_state_on_subscribe;
   self->state.env = env;
   self->state.predicates = std::move(predicates);
   self->state.events = std::move(events);
   return {
       [self](const world_subscribe_msg& m) {
         auto g = self->state.env->guard();
-        self->state.subscribers.push_back(m.subscriber);
+        auto& st = self->state;
+        for (const auto& s : st.subscribers)
+          if (s == m.subscriber) return;
+        st.subscribers.push_back(m.subscriber);
+        if (st.send_state)
+          for (const auto& [p, v] : st.predicates) st.env->send(self, m.subscriber, world_update_msg{p, v});
       },
+      [self](epoch_atom) { return self->state.env->epoch_ns(); },
       [self](const world_set_msg& m) {
         auto g = self->state.env->guard();
         set(self, m.predicate, m.value);

@@ -12,12 +12,12 @@ namespace {
 
 using detail::yaml_fields;
 
-const std::vector<std::string> scenario_keys{"scenario", "description", "task",  "robots", "world",
-                                             "events",   "clock",       "seed",  "strict",
+const std::vector<std::string> scenario_keys{"scenario", "team",   "description", "task",  "robots",
+                                             "world",    "events", "clock",       "seed",  "strict",
                                              "stall_timeout"};
-const std::vector<std::string> robot_keys{"id", "kind", "capabilities", "position", "speed",
-                                          "suitability", "description"};
-const std::vector<std::string> world_keys{"predicates", "objects"};
+const std::vector<std::string> robot_keys{"id",          "kind",        "capabilities", "position", "speed",
+                                          "suitability", "description", "host",         "port"};
+const std::vector<std::string> world_keys{"predicates", "objects", "host", "port"};
 const std::vector<std::string> event_keys{"at", "set"};
 const std::vector<std::string> clock_keys{"kind", "speed"};
 
@@ -65,6 +65,13 @@ void read_robot(const YAML::Node& n, yaml_fields& f, size_t index, scenario_spec
     std::array<double, 2> p{};
     if (read_point(n["position"], f, "'position' of " + rw, p)) r.position = p;
   }
+  if (n["kind"]) {
+    f.get_string(n["kind"], "'kind' of " + rw, r.kind);
+    if (r.kind != "robot" && r.kind != "human") f.error(n["kind"], "unknown kind '" + r.kind + "' of " + rw + ": expected robot or human");
+  }
+  if (n["host"]) f.get_string(n["host"], "'host' of " + rw, r.host);
+  if (n["port"]) f.get_int(n["port"], "'port' of " + rw, r.port, 1);
+  if (r.port > 65535) f.error(n["port"], "'port' of " + rw + " is above 65535");
   if (n["speed"]) {
     f.get_double(n["speed"], "'speed' of " + rw, r.speed, 1e-9, std::numeric_limits<double>::infinity());
   }
@@ -99,7 +106,10 @@ scenario_spec load_scenario_file(const std::string& path) {
   }
   f.check_keys(root, scenario_keys, "the scenario");
   if (root["scenario"]) f.get_string(root["scenario"], "'scenario'", s.name);
-  else f.error(root, "missing 'scenario': the scenario's name");
+  else if (root["team"]) f.get_string(root["team"], "'team'", s.name);
+  else f.error(root, "missing 'scenario' (or 'team'): its name");
+  if (root["team"]) f.get_string(root["team"], "'team'", s.team);
+  if (s.team.empty()) s.team = s.name;
 
   // The task: a path relative to this file, or the task inline.
   if (!root["task"]) {
@@ -142,6 +152,11 @@ scenario_spec load_scenario_file(const std::string& path) {
   if (root["world"] && f.check_keys(root["world"], world_keys, "'world'")) {
     YAML::Node w = root["world"];
     if (w["predicates"]) read_predicates(w["predicates"], f, "'world.predicates'", s.predicates);
+    if (w["host"]) f.get_string(w["host"], "'world.host'", s.world_host);
+    if (w["port"]) {
+      f.get_int(w["port"], "'world.port'", s.world_port, 1);
+      if (s.world_port > 65000) f.error(w["port"], "'world.port' must leave room for the robots' ports (at most 65000)");
+    }
     if (w["objects"] && f.is_map(w["objects"], "'world.objects'") && f.check_unique_keys(w["objects"], "'world.objects'")) {
       for (auto it = w["objects"].begin(); it != w["objects"].end(); ++it) {
         std::array<double, 2> p{};

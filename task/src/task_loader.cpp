@@ -259,7 +259,7 @@ task_spec load_task_file(const std::string& path) {
 
 bool is_scenario_file(const std::string& path) {
   YAML::Node root = detail::load_yaml_file(path);
-  return root.IsMap() && root["scenario"];
+  return root.IsMap() && (root["scenario"] || root["team"]);
 }
 
 }  // namespace teamtree::task

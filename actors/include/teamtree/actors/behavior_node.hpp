@@ -52,6 +52,7 @@ struct leaf_state {
   bool leaf_reported = false;
   peer_view peers;
   peer_told told;
+  peer_links links;  // peer copies in other processes
   bool remaining_matters = false;
   ~leaf_state();
 };

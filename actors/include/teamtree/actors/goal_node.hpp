@@ -33,6 +33,7 @@ struct goal_state {
   peer_told told;
   bool remaining_matters = false;
   bool peers_care = true;  // whether its claims mean anything to its peer copies
+  peer_links links;        // peer copies in other processes
 };
 
 caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr ctx, task::node_index me);

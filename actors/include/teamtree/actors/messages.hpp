@@ -48,6 +48,27 @@ struct peer_msg {
   double suitability = 0;  // of the claimant, for the §5 conflict rule
 };
 
+/// Robot → node: a peer copy of this node on another robot, reached directly (across
+/// processes); the node tells it its whole state at once (a robot that joins or comes back
+/// learns what is done and claimed).
+struct peer_link_msg {
+  std::int32_t robot = 0;
+  caf::actor node;
+};
+
+/// A robot was lost (process died, connection timed out): its claims are dropped, its DONE
+/// results stay. Link → robot → every node.
+struct peer_lost_msg {
+  std::int32_t robot = 0;
+};
+
+/// Link → robot: a teammate in another process passed the handshake.
+struct team_link_msg {
+  std::int32_t robot = 0;
+  caf::actor robot_actor;
+  std::vector<caf::actor> nodes;  // its node directory, by node index
+};
+
 /// Robot → its teammates, on change: whether it runs nothing (for spreading ties, §5).
 struct robot_idle_msg {
   std::int32_t robot = 0;
@@ -146,6 +167,18 @@ typename Inspector::result_type inspect(Inspector& f, leaf_msg& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_msg& x) {
   return f(caf::meta::type_name("peer_msg"), x.node, x.robot, x.status, x.level, x.suitability);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, peer_link_msg& x) {
+  return f(caf::meta::type_name("peer_link_msg"), x.robot, x.node);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, peer_lost_msg& x) {
+  return f(caf::meta::type_name("peer_lost_msg"), x.robot);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, team_link_msg& x) {
+  return f(caf::meta::type_name("team_link_msg"), x.robot, x.robot_actor, x.nodes);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, robot_idle_msg& x) {

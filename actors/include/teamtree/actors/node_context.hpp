@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "teamtree/actors/messages.hpp"
+#include "teamtree/actors/peer_view.hpp"
 #include "teamtree/actors/run_env.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/task/task_tree.hpp"
@@ -41,12 +42,18 @@ struct node_context {
 
   void trace(task::node_index node, std::string event, std::string detail = {}) const;
 
-  /// Sends the §4 message of node i to its peer copies.
+  /// Sends the §4 message of node i to its peer copies: the in-process group and the copies
+  /// linked in other processes.
   template <class Self>
-  void tell_peers(Self* self, task::node_index i, task::node_status s, double level, double suitability = 0) const {
-    if (team_size <= 1 || peer_groups.empty()) return;
-    env->send_peers(self, peer_groups[static_cast<size_t>(i)], team_size,
-                    peer_msg{i, robot, static_cast<std::uint8_t>(s), level, suitability});
+  void tell_peers(Self* self, task::node_index i, task::node_status s, double level, double suitability,
+                  const peer_links& links) const {
+    peer_msg m{i, robot, static_cast<std::uint8_t>(s), level, suitability};
+    if (team_size > 1 && !peer_groups.empty())
+      env->send_peers(self, peer_groups[static_cast<size_t>(i)], team_size, m);
+    for (const auto& [r, node] : links.all()) {
+      (void)r;
+      env->send_remote(self, node, m);
+    }
   }
 };
 

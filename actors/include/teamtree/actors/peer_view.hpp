@@ -38,6 +38,18 @@ private:
   std::vector<claim> claims_;  // sorted by robot
 };
 
+/// Peer copies reached directly (in other processes), by robot.
+class peer_links {
+public:
+  /// False when that robot's copy was already linked (to the same actor).
+  bool add(int robot, caf::actor node);
+  void remove(int robot);
+  const std::vector<std::pair<int, caf::actor>>& all() const { return links_; }
+
+private:
+  std::vector<std::pair<int, caf::actor>> links_;
+};
+
 /// The sending side: the last (status, level) told to the peers.
 class peer_told {
 public:

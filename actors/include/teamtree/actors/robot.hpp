@@ -31,6 +31,9 @@ struct robot_config {
   caf::actor world_actor;
   caf::actor driver;  // told when the task ends
   std::vector<task::robot_spec> team;  // every robot of the team, by index (this one included)
+  /// Teammates in this process share a CAF group per node; false when they are in other
+  /// processes and reached through team_link_msg instead.
+  bool in_process_team = true;
 };
 
 struct robot_leaf {
@@ -50,7 +53,8 @@ struct robot_state {
   std::shared_ptr<node_context> ctx;
   std::vector<robot_leaf> leaves;
   std::map<task::node_index, size_t> leaf_of;
-  std::set<size_t> wanted;  // leaves enabled with a level and not finished (by place in leaves)
+  std::set<size_t> wanted;  // leaves enabled with a level, not finished, not claimed (by place)
+  std::map<size_t, std::chrono::steady_clock::time_point> wanted_since;
   std::map<std::string, bool> world;
   std::set<std::string> busy_resources;
   std::map<task::node_index, std::vector<std::string>> held;  // running leaf → its resources
@@ -62,7 +66,10 @@ struct robot_state {
   team_view team;
   caf::group team_group;  // every robot: idle state on change
   bool told_idle = true;
+  std::map<int, caf::actor> remote_robots;  // teammates in other processes, by index
 };
+
+using directory_atom = caf::atom_constant<caf::atom("tt_dir")>;
 
 caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config cfg);
 

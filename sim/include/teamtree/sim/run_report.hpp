@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "teamtree/actors/run_env.hpp"
 #include "teamtree/actors/trace_log.hpp"
+#include "teamtree/task/scenario_spec.hpp"
 #include "teamtree/task/task_tree.hpp"
 
 namespace teamtree::sim {
@@ -18,6 +20,7 @@ std::string_view to_string(outcome o);
 struct robot_report {
   std::string id;
   std::vector<std::string> behaviors;  // names of the behaviors it completed, in order
+  std::vector<std::string> nodes;      // their node ids
   double busy = 0;                     // world seconds spent running behaviors
 };
 
@@ -42,7 +45,16 @@ struct run_report {
   long rss_before_kib = 0;      // before the team was spawned
   long rss_spawned_kib = 0;     // once every node actor exists, before anything runs
   std::vector<actors::trace_event> trace;  // sorted
+  struct loss {
+    std::string robot;  // the robot that was lost
+    double t = 0;       // world time it was noticed
+  };
+  std::vector<loss> lost;
 };
+
+/// The report of a run from what its env recorded (everything but the wall-time figures).
+run_report make_report(actors::run_env& env, const task::task_tree& tree, const std::vector<task::robot_spec>& robots,
+                       outcome result, std::string reason);
 
 /// Fills the figures that follow from the trace: behaviors and busy time per robot, duplicates.
 void summarize_trace(run_report& r, const task::task_tree& tree);

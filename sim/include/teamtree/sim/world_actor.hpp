@@ -18,9 +18,14 @@ struct world_state {
   std::map<std::string, bool> predicates;
   std::vector<task::world_event> events;  // scheduled by index (timer token)
   std::vector<caf::actor> subscribers;
+  bool send_state = false;  // tell a new subscriber the whole world (robots that join late)
 };
 
+/// Asked of the world by robots in other processes: world time 0, ns since the system epoch.
+using epoch_atom = caf::atom_constant<caf::atom("tt_epoch")>;
+
 caf::behavior world_actor(caf::stateful_actor<world_state>* self, actors::run_env* env,
-                          std::map<std::string, bool> predicates, std::vector<task::world_event> events);
+                          std::map<std::string, bool> predicates, std::vector<task::world_event> events,
+                          bool send_state_on_subscribe = false);
 
 }  // namespace teamtree::sim

@@ -1,0 +1,40 @@
+#include "live_output.hpp"
+
+#include <iomanip>
+#include <sstream>
+
+namespace teamtree::cli {
+
+std::atomic<int> stop_signal{0};
+
+namespace {
+void on_stop(int sig) { stop_signal.store(sig); }
+
+bool followed(const std::string& e) {
+  return e == "start" || e == "end" || e == "fail" || e == "failed" || e == "abort" || e == "suspend" ||
+         e == "resume" || e == "achieved" || e == "lost" || e == "released" || e == "joined";
+}
+}  // namespace
+
+void install_stop_handlers() {
+  struct sigaction sa {};
+  sa.sa_handler = on_stop;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+std::string live_line(const actors::trace_event& e, const std::string& robot, const task::task_tree& tree,
+                      bool verbose) {
+  bool world = e.robot < 0;
+  if (world ? !verbose : !followed(e.event)) return {};
+  std::ostringstream line;
+  line << "[" << std::fixed << std::setprecision(2) << std::setw(8) << e.t << "] " << robot << " ";
+  if (world) line << "world " << e.detail;
+  else if (e.node < 0) line << e.event << " robot " << e.detail;
+  else line << e.event << " " << tree.at(e.node).label() << " (" << tree.at(e.node).id << ")";
+  if (!world && e.node >= 0 && !e.detail.empty()) line << ": " << e.detail;
+  return line.str();
+}
+
+}  // namespace teamtree::cli

@@ -1,0 +1,271 @@
+// `teamtree robot --team TEAM.yaml --id ID`: one robot as its own process. It finds the world,
+// publishes its link, links with every teammate (handshake: team, id, fingerprint, protocol),
+// and its node actors then talk to their peers directly, as in one process.
+
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+#include <iostream>
+#include <mutex>
+
+#include "commands.hpp"
+#include "live_output.hpp"
+#include "net_setup.hpp"
+#include "task_input.hpp"
+#include "teamtree/actors/robot.hpp"
+#include "teamtree/behaviors/registry.hpp"
+#include "teamtree/net/link.hpp"
+#include "teamtree/sim/run_report.hpp"
+#include "teamtree/sim/team_run.hpp"
+#include "teamtree/sim/world_actor.hpp"
+#include "teamtree/task/fingerprint.hpp"
+
+namespace teamtree::cli {
+
+namespace {
+
+struct robot_options : team_options {
+  std::string id;
+  std::string json;
+  double join_timeout = 3.0;  // wait this long for teammates before starting
+  double stall_timeout = -1;
+  bool verbose = false;
+  bool quiet = false;
+};
+
+int run_robot(const robot_options& o) {
+  spdlog::set_level(o.verbose ? spdlog::level::debug : spdlog::level::warn);
+  task::scenario_spec team;
+  try {
+    team = load_team(o);
+  } catch (const std::exception& e) {
+    print_errors(e);
+    return bad_input;
+  }
+  auto robots = sim::team_of(team, o.robots);
+  int me = -1;
+  for (size_t i = 0; i < robots.size(); ++i)
+    if (robots[i].id == o.id) me = static_cast<int>(i);
+  if (me < 0) {
+    std::string ids;
+    for (const auto& r : robots) ids += " " + r.id;
+    std::cerr << o.team_file << ": error: robot id '" << o.id << "' is not in team '" << team.team << "' (robots:" << ids
+              << ")\n";
+    return bad_input;
+  }
+  auto registry = behaviors::registry::with_builtins();
+  auto tree = std::make_shared<const task::task_tree>(task::task_tree::build(team.task));
+  std::vector<int> ports;
+  for (size_t i = 0; i < robots.size(); ++i) {
+    task::scenario_spec t = team;
+    t.robots = robots;
+    ports.push_back(net::port_of(t, i));
+  }
+  double stall_timeout = o.stall_timeout >= 0 ? o.stall_timeout : team.stall_timeout_s;
+
+  caf::actor_system_config cfg;
+  configure_for_team(cfg, o);
+  actors::run_env env(false, team.clock.speed, false);
+  std::mutex out;
+  const std::string& my_id = robots[static_cast<size_t>(me)].id;
+  if (!o.quiet)
+    env.log().observe([&](const actors::trace_event& e) {
+      std::string line = live_line(e, my_id, *tree, o.verbose);
+      if (line.empty()) return;
+      std::lock_guard<std::mutex> lock(out);
+      std::cout << line << std::endl;
+    });
+  install_stop_handlers();
+  auto start_wall = std::chrono::steady_clock::now();
+  sim::outcome result = sim::outcome::stalled;
+  std::string reason;
+  int rc = ok;
+  sim::run_report report;
+  {
+    caf::actor_system sys{cfg};
+    caf::scoped_actor self{sys};
+    auto world = connect_world(self, team, 30.0);
+    if (!world) {
+      std::cerr << "error: robot '" << my_id << "': cannot reach the world of team '" << team.team << "' at "
+                << team.world_host << ":" << team.world_port << "\n";
+      return run_failed;
+    }
+    std::int64_t epoch = 0;
+    self->request(*world, std::chrono::seconds(5), sim::epoch_atom::value)
+        .receive([&](std::int64_t ns) { epoch = ns; }, [&](caf::error&) {});
+    if (epoch == 0) {
+      std::cerr << "error: robot '" << my_id << "': the world did not answer\n";
+      return run_failed;
+    }
+    env.set_epoch_ns(epoch);
+
+    actors::robot_config rc_cfg;
+    rc_cfg.env = &env;
+    rc_cfg.tree = tree;
+    rc_cfg.index = me;
+    rc_cfg.spec = robots[static_cast<size_t>(me)];
+    rc_cfg.world = team.predicates;
+    rc_cfg.objects = team.objects;
+    rc_cfg.seed = team.seed;
+    rc_cfg.registry = &registry;
+    rc_cfg.world_actor = *world;
+    rc_cfg.driver = caf::actor_cast<caf::actor>(self);
+    rc_cfg.team = robots;
+    rc_cfg.in_process_team = false;
+    auto robot = sys.spawn(actors::robot_actor, std::move(rc_cfg));
+    self->monitor(robot);
+    self->send(*world, actors::world_subscribe_msg{robot});
+    std::vector<caf::actor> nodes;
+    self->request(robot, std::chrono::seconds(5), actors::directory_atom::value)
+        .receive([&](std::vector<caf::actor>& d) { nodes = std::move(d); }, [&](caf::error&) {});
+
+    net::link_config lc{team.team, task::fingerprint(team.task), me, robots, ports, robot, nodes,
+                        caf::actor_cast<caf::actor>(self)};
+    auto link = sys.spawn(net::link_actor, std::move(lc));
+    const auto& host = robots[static_cast<size_t>(me)].host;
+    auto port = sys.middleman().publish(link, static_cast<std::uint16_t>(ports[static_cast<size_t>(me)]), host.c_str());
+    auto shutdown = [&] {
+      if (port) sys.middleman().unpublish(link, *port);
+      self->send_exit(link, caf::exit_reason::kill);
+      self->send_exit(robot, caf::exit_reason::kill);
+    };
+    if (!port) {
+      std::cerr << "error: robot '" << my_id << "': cannot listen on " << host << ":" << ports[static_cast<size_t>(me)]
+                << " (" << sys.render(port.error()) << "): is another robot '" << my_id << "' running?\n";
+      shutdown();
+      return bad_input;
+    }
+    if (!o.quiet) std::cout << "robot '" << my_id << "' of team '" << team.team << "' listening on " << host << ":" << *port
+                            << std::endl;
+
+    // Meet the team before working, so nothing done is redone (a late joiner learns it here).
+    size_t linked = 0;
+    bool refused = false;
+    std::set<int> live;
+    auto join_deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.join_timeout);
+    while (!refused && live.size() + 1 < robots.size() && std::chrono::steady_clock::now() < join_deadline &&
+           stop_signal.load() == 0) {
+      self->receive(
+          [&](const net::linked_msg& m) { live.insert(m.robot); },
+          [&](const net::lost_msg& m) {
+            live.erase(m.robot);
+            std::cerr << "robot '" << my_id << "': " << m.why << "\n";
+          },
+          [&](const net::refused_msg& m) {
+            std::cerr << "error: robot '" << my_id << "': " << m.reason << "\n";
+            refused = true;
+          },
+          caf::after(std::chrono::milliseconds(50)) >> [] {});
+    }
+    linked = live.size();
+    if (refused) {
+      shutdown();
+      return bad_input;
+    }
+    spdlog::info("robot '{}' starts with {} of {} teammates", my_id, linked, robots.size() - 1);
+    self->send(robot, actors::go_atom::value);
+
+    bool running = true;
+    double last_progress = -1;
+    auto last_progress_wall = std::chrono::steady_clock::now();
+    bool explaining = false;
+    while (running) {
+      self->receive(
+          [&](const actors::task_end_msg& m) {
+            result = m.outcome == 0 ? sim::outcome::done : sim::outcome::failed;
+            reason = m.reason;
+            running = false;
+          },
+          [&](const net::linked_msg& m) { live.insert(m.robot); },
+          [&](const net::lost_msg& m) {
+            live.erase(m.robot);
+            if (!o.quiet) std::cerr << "robot '" << my_id << "': " << m.why << " (robot '" << robots[static_cast<size_t>(m.robot)].id << "')\n";
+          },
+          [&](const net::refused_msg& m) {
+            std::cerr << "error: robot '" << my_id << "': " << m.reason << "\n";
+            result = sim::outcome::failed;
+            reason = m.reason;
+            rc = bad_input;
+            running = false;
+          },
+          [&](const actors::explanation_msg& m) {
+            result = sim::outcome::stalled;
+            for (size_t i = 0; i < m.waits.size(); ++i) reason += (i ? "; " : "") + m.waits[i];
+            if (reason.empty()) reason = "nothing is eligible and nothing runs";
+            running = false;
+          },
+          [&](const caf::down_msg& dm) {
+            result = sim::outcome::failed;
+            reason = "the robot actor ended: " + sys.render(dm.reason);
+            running = false;
+          },
+          caf::after(std::chrono::milliseconds(50)) >> [&] {
+            if (stop_signal.load() != 0) {
+              reason = "stopped by signal " + std::to_string(stop_signal.load());
+              rc = 130;
+              running = false;
+              return;
+            }
+            if (explaining) return;
+            // Stalled: nothing runs anywhere in the team, and no progress for stall_timeout.
+            double p = env.last_progress.load();
+            auto now = std::chrono::steady_clock::now();
+            if (p != last_progress || env.busy_robots.load() > 0) {
+              last_progress = p;
+              last_progress_wall = now;
+              return;
+            }
+            if (std::chrono::duration<double>(now - last_progress_wall).count() >= stall_timeout) {
+              explaining = true;
+              self->send(robot, actors::explain_msg{});
+            }
+          });
+    }
+    // Let the last messages (our DONE) leave before the process does.
+    auto flush_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
+    while (std::chrono::steady_clock::now() < flush_until)
+      self->receive([&](const net::linked_msg&) {}, [&](const net::lost_msg&) {}, [&](const actors::task_end_msg&) {},
+                    caf::after(std::chrono::milliseconds(20)) >> [] {});
+    report = sim::make_report(env, *tree, robots, result, reason);
+    shutdown();
+  }
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_wall).count();
+  if (!o.quiet) {
+    std::cout << "robot '" << my_id << "': ";
+    sim::print_summary(std::cout, report);
+  }
+  if (!o.json.empty()) {
+    std::ofstream f(o.json);
+    auto j = sim::to_json(report);
+    j["robot"] = my_id;
+    f << j.dump(2) << "\n";
+  }
+  if (rc != ok) return rc;
+  return result == sim::outcome::done ? ok : run_failed;
+}
+
+}  // namespace
+
+command add_robot_command(CLI::App& app) {
+  auto o = std::make_shared<robot_options>();
+  CLI::App* sub = app.add_subcommand("robot", "Run one robot of a team as its own process");
+  sub->add_option("--team", o->team_file, "Team file: a scenario with robots' ports and the world's port")->required();
+  sub->add_option("--id", o->id, "This robot's id in the team file")->required();
+  sub->add_option("--robots,-n", o->robots, "The team is N identical robots r01… (ports: world port + 1 + rank)")
+      ->check(CLI::Range(1, 10000));
+  sub->add_option("--speed", o->speed, "World seconds per wall second (default: the file's clock speed)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--json", o->json, "Write this robot's report as JSON to this file");
+  sub->add_option("--loss-timeout", o->loss_timeout, "Seconds without heartbeats before a teammate counts as lost (default 1)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--join-timeout", o->join_timeout, "Seconds to wait for teammates before starting (default 3)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--stall-timeout", o->stall_timeout, "Wall seconds without progress anywhere before 'stalled'")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--threads,-t", o->threads, "CAF scheduler threads (default 2)")->check(CLI::Range(1, 256));
+  sub->add_flag("--verbose,-v", o->verbose, "Also print world changes and debug logs");
+  sub->add_flag("--quiet,-q", o->quiet, "Print only errors");
+  return [o] { return run_robot(*o); };
+}
+
+}  // namespace teamtree::cli

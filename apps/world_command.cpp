@@ -1,0 +1,77 @@
+// `teamtree world --team TEAM.yaml`: the world of a team across processes. Robots read and
+// write it over the network; its events fire on the real clock, from its start.
+
+#include <iostream>
+#include <thread>
+
+#include "commands.hpp"
+#include "live_output.hpp"
+#include "net_setup.hpp"
+#include "task_input.hpp"
+#include "teamtree/actors/messages.hpp"
+#include "teamtree/sim/world_actor.hpp"
+
+namespace teamtree::cli {
+
+namespace {
+
+struct world_options : team_options {
+  bool verbose = false;
+};
+
+int run_world(const world_options& o) {
+  task::scenario_spec team;
+  try {
+    team = load_team(o);
+  } catch (const std::exception& e) {
+    print_errors(e);
+    return bad_input;
+  }
+  caf::actor_system_config cfg;
+  configure_for_team(cfg, o);
+  actors::run_env env(false, team.clock.speed, false);
+  env.set_epoch_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
+                       std::chrono::system_clock::now().time_since_epoch()).count());
+  task::task_tree tree = task::task_tree::build(team.task);
+  env.log().observe([&](const actors::trace_event& e) {
+    std::string line = live_line(e, "world", tree, o.verbose);
+    if (!line.empty()) std::cout << line << std::endl;
+  });
+  int rc = ok;
+  {
+    caf::actor_system sys{cfg};
+    caf::scoped_actor self{sys};
+    auto world = sys.spawn(sim::world_actor, &env, team.predicates, team.events, true);
+    auto port = sys.middleman().publish(world, static_cast<std::uint16_t>(team.world_port), team.world_host.c_str());
+    if (!port) {
+      std::cerr << "error: world of team '" << team.team << "': cannot listen on " << team.world_host << ":"
+                << team.world_port << ": " << sys.render(port.error()) << "\n";
+      self->send_exit(world, caf::exit_reason::kill);
+      return run_failed;
+    }
+    for (size_t i = 0; i < team.events.size(); ++i)
+      self->delayed_send(world, env.wall_for(team.events[i].at), actors::timer_msg{i});
+    std::cout << "world of team '" << team.team << "' listening on " << team.world_host << ":" << *port << std::endl;
+    install_stop_handlers();
+    while (stop_signal.load() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    sys.middleman().unpublish(world, *port);
+    self->send_exit(world, caf::exit_reason::kill);
+  }
+  return rc;
+}
+
+}  // namespace
+
+command add_world_command(CLI::App& app) {
+  auto o = std::make_shared<world_options>();
+  CLI::App* sub = app.add_subcommand("world", "Hold the world of a team across processes (until SIGINT/SIGTERM)");
+  sub->add_option("--team", o->team_file, "Team file: a scenario with robots' ports and the world's port")->required();
+  sub->add_option("--speed", o->speed, "World seconds per wall second (default: the file's clock speed)")
+      ->check(CLI::PositiveNumber);
+  sub->add_option("--loss-timeout", o->loss_timeout, "Seconds without heartbeats before a peer counts as lost")
+      ->check(CLI::PositiveNumber);
+  sub->add_flag("--verbose,-v", o->verbose, "Print every world change");
+  return [o] { return run_world(*o); };
+}
+
+}  // namespace teamtree::cli

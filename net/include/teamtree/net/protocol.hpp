@@ -1,0 +1,79 @@
+#pragma once
+// What robots in different processes say to each other before their node actors talk directly:
+// the handshake (team, robot id, task fingerprint, protocol version) and the node directory.
+
+#include <caf/all.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "teamtree/task/scenario_spec.hpp"
+
+namespace teamtree::net {
+
+constexpr std::int32_t protocol_version = 1;
+
+/// Link → link: who I am, and the handles of my robot and of every node of my tree.
+struct hello_msg {
+  std::int32_t protocol = protocol_version;
+  std::string team;
+  std::string robot_id;
+  std::int32_t robot = 0;  // rank in the team file
+  std::string fingerprint;
+  caf::actor link;
+  caf::actor robot_actor;
+  std::vector<caf::actor> nodes;
+};
+
+/// The answer to hello: accepted (with the answerer's own hello) or refused with why.
+struct hello_reply {
+  bool accepted = false;
+  std::string reason;
+  hello_msg me;
+};
+
+/// Link → its process: a teammate joined, was lost, or this robot was refused (fatal).
+struct linked_msg {
+  std::int32_t robot = 0;
+};
+struct lost_msg {
+  std::int32_t robot = 0;
+  std::string why;
+};
+struct refused_msg {
+  std::string reason;
+};
+
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, hello_msg& x) {
+  return f(caf::meta::type_name("hello_msg"), x.protocol, x.team, x.robot_id, x.robot, x.fingerprint, x.link,
+           x.robot_actor, x.nodes);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, hello_reply& x) {
+  return f(caf::meta::type_name("hello_reply"), x.accepted, x.reason, x.me);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, linked_msg& x) {
+  return f(caf::meta::type_name("linked_msg"), x.robot);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, lost_msg& x) {
+  return f(caf::meta::type_name("lost_msg"), x.robot, x.why);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, refused_msg& x) {
+  return f(caf::meta::type_name("refused_msg"), x.reason);
+}
+
+/// Every type that crosses processes: the actors' messages and these (one place, all processes).
+void register_net_messages(caf::actor_system_config& cfg);
+
+/// Whether `h` may join the team of `me` (empty) or why not, naming the robot and the values.
+std::string check_hello(const hello_msg& h, const std::string& team, const std::string& fingerprint,
+                        const std::vector<task::robot_spec>& robots, std::int32_t me);
+
+/// A robot's port: its own, or the world's port + 1 + its rank.
+int port_of(const task::scenario_spec& team, size_t rank);
+
+}  // namespace teamtree::net

@@ -1,0 +1,7 @@
+# The multi-robot team in one process: peers, self-organization, joint work (DESIGN.md §3–§5a,
+# §8). Each file is its own executable and ctest entry.
+teamtree_test(team_split_test SOURCES split.test.cpp LIBS teamtree::sim TIMEOUT 180)
+teamtree_test(team_exclusive_test SOURCES exclusive.test.cpp LIBS teamtree::sim TIMEOUT 180)
+teamtree_test(team_joint_test SOURCES joint.test.cpp LIBS teamtree::sim TIMEOUT 180)
+teamtree_test(team_hetero_test SOURCES hetero.test.cpp LIBS teamtree::sim TIMEOUT 180)
+teamtree_test(team_determinism_test SOURCES determinism.test.cpp LIBS teamtree::sim TIMEOUT 180)
