@@ -15,6 +15,7 @@
 #include "teamtree/actors/robot.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/net/link.hpp"
+#include "teamtree/net/world_proxy.hpp"
 #include "teamtree/sim/run_report.hpp"
 #include "teamtree/sim/team_run.hpp"
 #include "teamtree/sim/world_actor.hpp"
@@ -98,6 +99,8 @@ int run_robot(const robot_options& o) {
       return run_failed;
     }
     env.set_epoch_ns(epoch);
+    // Robots talk to the world through a local proxy that finds it again after a loss.
+    auto proxy = sys.spawn(net::world_proxy, team.world_host, static_cast<std::uint16_t>(team.world_port), *world);
 
     actors::robot_config rc_cfg;
     rc_cfg.env = &env;
@@ -108,13 +111,13 @@ int run_robot(const robot_options& o) {
     rc_cfg.objects = team.objects;
     rc_cfg.seed = team.seed;
     rc_cfg.registry = &registry;
-    rc_cfg.world_actor = *world;
+    rc_cfg.world_actor = proxy;
     rc_cfg.driver = caf::actor_cast<caf::actor>(self);
     rc_cfg.team = robots;
     rc_cfg.in_process_team = false;
     auto robot = sys.spawn(actors::robot_actor, std::move(rc_cfg));
     self->monitor(robot);
-    self->send(*world, actors::world_subscribe_msg{robot});
+    self->send(proxy, actors::world_subscribe_msg{robot});
     std::vector<caf::actor> nodes;
     self->request(robot, std::chrono::seconds(5), actors::directory_atom::value)
         .receive([&](std::vector<caf::actor>& d) { nodes = std::move(d); }, [&](caf::error&) {});
@@ -123,11 +126,13 @@ int run_robot(const robot_options& o) {
                         caf::actor_cast<caf::actor>(self)};
     auto link = sys.spawn(net::link_actor, std::move(lc));
     const auto& host = robots[static_cast<size_t>(me)].host;
-    auto port = sys.middleman().publish(link, static_cast<std::uint16_t>(ports[static_cast<size_t>(me)]), host.c_str());
+    // reuse: a robot that restarts must get its port back while old connections linger.
+    auto port = sys.middleman().publish(link, static_cast<std::uint16_t>(ports[static_cast<size_t>(me)]), host.c_str(), true);
     auto shutdown = [&] {
       if (port) sys.middleman().unpublish(link, *port);
       self->send_exit(link, caf::exit_reason::kill);
       self->send_exit(robot, caf::exit_reason::kill);
+      self->send_exit(proxy, caf::exit_reason::kill);
     };
     if (!port) {
       std::cerr << "error: robot '" << my_id << "': cannot listen on " << host << ":" << ports[static_cast<size_t>(me)]

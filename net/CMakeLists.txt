@@ -1,5 +1,5 @@
 # teamtree::net — robots in different processes: handshake, node directories, loss and return.
-add_library(teamtree_net src/link.cpp src/protocol.cpp)
+add_library(teamtree_net src/link.cpp src/protocol.cpp src/world_proxy.cpp)
 add_library(teamtree::net ALIAS teamtree_net)
 set_target_properties(teamtree_net PROPERTIES EXPORT_NAME net OUTPUT_NAME teamtree_net)
 target_include_directories(teamtree_net PUBLIC

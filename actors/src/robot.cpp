@@ -312,7 +312,7 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
           st.team.idle[static_cast<size_t>(m.robot)] = true;  // lost: runs nothing of ours
         }
         for (const auto& n : st.ctx->nodes) st.cfg.env->send(self, n, m);
-        st.ctx->trace(-1, "lost", st.cfg.team[static_cast<size_t>(m.robot)].id);
+        st.ctx->trace(-1, m.finished ? "left" : "lost", st.cfg.team[static_cast<size_t>(m.robot)].id);
         changed(self);
       },
       [self](const explain_msg&) {

@@ -81,9 +81,10 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
     for (auto& [r, p] : self->state.peers) {
       if (!p.alive || p.link.address() != dm.source) continue;
       p.alive = false;
-      std::string why = dm.reason ? self->system().render(dm.reason) : "it stopped";
-      self->send(self->state.cfg.robot, actors::peer_lost_msg{r});
-      self->send(self->state.cfg.driver, lost_msg{r, why});
+      bool finished = !dm.reason;  // a normal exit: its task was done
+      std::string why = finished ? "it finished" : self->system().render(dm.reason);
+      self->send(self->state.cfg.robot, actors::peer_lost_msg{r, finished});
+      if (!finished) self->send(self->state.cfg.driver, lost_msg{r, why});
       // It may come back (SIGCONT, a restart with the same id): keep knocking.
       self->state.peers[r].backoff_ms = 200;
       retry_later(self, r);

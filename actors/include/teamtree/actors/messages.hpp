@@ -60,6 +60,7 @@ struct peer_link_msg {
 /// results stay. Link → robot → every node.
 struct peer_lost_msg {
   std::int32_t robot = 0;
+  bool finished = false;  // it ended normally (its task was done), rather than being lost
 };
 
 /// Link → robot: a teammate in another process passed the handshake.
@@ -174,7 +175,7 @@ typename Inspector::result_type inspect(Inspector& f, peer_link_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_lost_msg& x) {
-  return f(caf::meta::type_name("peer_lost_msg"), x.robot);
+  return f(caf::meta::type_name("peer_lost_msg"), x.robot, x.finished);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, team_link_msg& x) {
