@@ -146,6 +146,8 @@ nlohmann::json merge(const std::vector<nlohmann::json>& reports, const std::vect
     lat_max = std::max(lat_max, r["decision_latency_us"].value("max", 0.0));
     if (r["robots"].contains(id)) {
       t["robots"][id] = r["robots"][id];
+      t["robots"][id]["peak_rss_kib"] = r.value("peak_rss_kib", 0);
+      t["robots"][id]["messages"] = r["messages"];
       for (const auto& n : r["robots"][id]["nodes"]) ++completions[n.get<std::string>()];
     }
     for (const auto& l : r["lost"]) lost.insert({l.value("robot", ""), l.value("t", 0.0)});
@@ -192,7 +194,8 @@ int run_launch(const launch_options& o) {
   auto dir = std::filesystem::temp_directory_path() / ("teamtree-launch-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   std::string exe = self_exe();
-  std::vector<std::string> common{"--team", o.team_file, "--loss-timeout", std::to_string(o.loss_timeout)};
+  std::vector<std::string> common{"--team", o.team_file, "--loss-timeout", std::to_string(o.loss_timeout),
+                                  "--scheduler", o.scheduler};
   if (o.speed > 0) common.insert(common.end(), {"--speed", std::to_string(o.speed)});
   install_stop_handlers();
   auto start_wall = std::chrono::steady_clock::now();
@@ -283,6 +286,8 @@ command add_launch_command(CLI::App& app) {
   sub->add_option("--loss-timeout", o->loss_timeout, "Seconds without heartbeats before a robot counts as lost")
       ->check(CLI::PositiveNumber);
   sub->add_option("--json", o->json, "Write the team report as JSON to this file");
+  sub->add_option("--scheduler", o->scheduler, "CAF scheduler policy of the processes: sharing (default) or stealing")
+      ->check(CLI::IsMember({"sharing", "stealing"}));
   sub->add_option("--timeout", o->timeout, "Stop the team after this many wall seconds (default 600)")
       ->check(CLI::PositiveNumber);
   sub->add_flag("--quiet,-q", o->quiet, "Print only the launcher's own errors");

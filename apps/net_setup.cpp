@@ -19,6 +19,7 @@ void configure_for_team(caf::actor_system_config& cfg, const team_options& o) {
   net::register_net_messages(cfg);
   cfg.set("scheduler.max-threads", static_cast<std::size_t>(std::max(1, o.threads)));
   cfg.set("logger.verbosity", caf::atom("quiet"));
+  cfg.set("scheduler.policy", o.scheduler == "stealing" ? caf::atom("stealing") : caf::atom("sharing"));
   cfg.set("middleman.heartbeat-interval", caf::timespan{std::chrono::milliseconds(100)});
   cfg.set("middleman.connection-timeout",
           caf::timespan{std::chrono::milliseconds(static_cast<long>(o.loss_timeout * 1000))});

@@ -17,6 +17,7 @@ struct team_options {
   double speed = 0;           // > 0: overrides the file's clock speed
   double loss_timeout = 1.0;  // seconds without heartbeats before a robot counts as lost
   int threads = 2;
+  std::string scheduler = "sharing";  // CAF scheduler policy for team processes (see README)
 };
 
 /// The team file, loaded and validated; throws task::task_error.

@@ -28,6 +28,7 @@ namespace {
 struct robot_options : team_options {
   std::string id;
   std::string json;
+  std::string trace;
   double join_timeout = 3.0;  // wait this long for teammates before starting
   double stall_timeout = -1;
   bool verbose = false;
@@ -245,6 +246,7 @@ int run_robot(const robot_options& o) {
     j["robot"] = my_id;
     f << j.dump(2) << "\n";
   }
+  if (!o.trace.empty()) std::ofstream(o.trace) << sim::trace_jsonl(report, *tree);
   if (rc != ok) return rc;
   return result == sim::outcome::done ? ok : run_failed;
 }
@@ -261,6 +263,9 @@ command add_robot_command(CLI::App& app) {
   sub->add_option("--speed", o->speed, "World seconds per wall second (default: the file's clock speed)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--json", o->json, "Write this robot's report as JSON to this file");
+  sub->add_option("--trace", o->trace, "Write this robot's trace as JSON lines to this file");
+  sub->add_option("--scheduler", o->scheduler, "CAF scheduler policy: sharing (default, lower latency across processes) or stealing")
+      ->check(CLI::IsMember({"sharing", "stealing"}));
   sub->add_option("--loss-timeout", o->loss_timeout, "Seconds without heartbeats before a teammate counts as lost (default 1)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--join-timeout", o->join_timeout, "Seconds to wait for teammates before starting (default 3)")

@@ -70,6 +70,8 @@ command add_world_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--loss-timeout", o->loss_timeout, "Seconds without heartbeats before a peer counts as lost")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--scheduler", o->scheduler, "CAF scheduler policy: sharing (default) or stealing")
+      ->check(CLI::IsMember({"sharing", "stealing"}));
   sub->add_flag("--verbose,-v", o->verbose, "Print every world change");
   return [o] { return run_world(*o); };
 }

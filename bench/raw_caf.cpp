@@ -11,10 +11,7 @@ namespace {
 using lap_atom = caf::atom_constant<caf::atom("bn_lap")>;
 }  // namespace
 
-template <class Inspector>
-typename Inspector::result_type inspect(Inspector& f, hop_msg& x) {
-  return f(caf::meta::type_name("hop_msg"), x.level, x.enabled);
-}
+
 
 template <class Msg>
 double ring_hop_us(caf::actor_system& sys, int ring, int laps, int repeats, Msg token) {

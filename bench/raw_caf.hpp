@@ -17,6 +17,10 @@ struct hop_msg {
   double level = 0;
   bool enabled = false;
 };
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, hop_msg& x) {
+  return f(caf::meta::type_name("hop_msg"), x.level, x.enabled);
+}
 /// Registers hop_msg.
 void register_bench_messages(caf::actor_system_config& cfg);
 

@@ -211,15 +211,19 @@ SCENARIO("race_ten_robots with the real clock completes one alternative, once", 
   // (the scenario above) the same team resolves it; the claims of the first instant are lost.
   GIVEN("configs/race_ten_robots.yaml") {
     auto spec = load_file(config("race_ten_robots.yaml"));
-    for (int threads : {1, 2}) {
-      WHEN("it runs with the real clock and " << threads << " thread(s)") {
+    WHEN("it runs four times with the real clock (1, 1, 1 and 2 threads)") {
+      int wrong = 0;
+      std::string last_wrong;
+      for (int threads : {1, 1, 1, 2}) {
         auto r = run(spec, options(real_clock, 0, threads, 7, 100));
-        THEN("exactly one of a and b has an end, the other none, and nothing is completed twice") {
-          INFO(dump_brief(r));
-          CHECK(r.report.result == ts::outcome::done);
-          CHECK(one_alternative(r));
-          CHECK(r.report.duplicates == 0);
+        if (r.report.result != ts::outcome::done || !one_alternative(r) || r.report.duplicates != 0) {
+          ++wrong;
+          last_wrong = "threads " + std::to_string(threads) + ":\n" + dump_brief(r);
         }
+      }
+      THEN("every run has exactly one of a and b with one end, the other none, and no duplicate") {
+        INFO(wrong << " of 4 runs wrong; the last one:\n" << last_wrong);
+        CHECK(wrong == 0);
       }
     }
   }
@@ -305,7 +309,7 @@ robots: [{id: r1}, {id: r2}]
 )Y");
     auto r = run(spec);
     INFO(dump_brief(r));
-    THEN("makespan is 6 s") {
+    THEN("makespan is 6 s, not the 2 s at which the first root was done") {
       REQUIRE(r.report.result == ts::outcome::done);
       CHECK(r.report.makespan == Approx(6.0));
       CHECK(r.report.efficiency <= 1.0);
