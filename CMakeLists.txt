@@ -18,6 +18,7 @@ endif()
 
 include(GNUInstallDirs)
 include(teamtree_warnings)
+include(teamtree_library)
 
 find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)

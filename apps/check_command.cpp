@@ -17,9 +17,7 @@ namespace teamtree::cli {
 namespace {
 
 struct check_options {
-  std::string file;
-  std::string expr;
-  bool use_expr = false;
+  task_source src;
   int robots = 0;  // 0: the scenario's team, else 1
   std::string format = "tree";
 };
@@ -82,14 +80,9 @@ nlohmann::json to_json(const task::task_spec& spec, const task::task_tree& tree,
 }
 
 int run_check(const check_options& o) {
-  task_input in;
-  try {
-    in = load_task_input(o.file, o.expr, o.use_expr);
-  } catch (const std::exception& e) {
-    print_errors(e);
-    return bad_input;
-  }
-  print_warnings(in.task);
+  auto loaded = load_or_report(o.src);
+  if (!loaded) return bad_input;
+  task_input& in = *loaded;
   task::task_tree tree = task::task_tree::build(in.task);
   int robots = o.robots > 0 ? o.robots : (in.scenario && !in.scenario->robots.empty() ? static_cast<int>(in.scenario->robots.size()) : 1);
   double bound = task::lower_bound(tree, robots);
@@ -118,17 +111,11 @@ int run_check(const check_options& o) {
 command add_check_command(CLI::App& app) {
   auto o = std::make_shared<check_options>();
   CLI::App* sub = app.add_subcommand("check", "Validate a task or scenario file (or an expression) and show its tree");
-  auto file = sub->add_option("file", o->file, "Task or scenario YAML file");
-  auto expr = sub->add_option("--expr,-e", o->expr, "A task expression, e.g. \"a THEN (b OR c)\"");
-  file->excludes(expr);
+  add_task_source(sub, o->src);
   sub->add_option("--robots,-n", o->robots, "Team size for the lower bound (default: the scenario's, else 1)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--format,-f", o->format, "Output: tree (default), prefix, infix or json")
       ->check(CLI::IsMember({"tree", "prefix", "infix", "json"}));
-  sub->callback([sub, o] {
-    if (sub->count("file") + sub->count("--expr") == 0) throw CLI::RequiredError("FILE or --expr");
-    o->use_expr = sub->count("--expr") > 0;
-  });
   return [o] { return run_check(*o); };
 }
 

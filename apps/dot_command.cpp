@@ -19,9 +19,7 @@ namespace teamtree::cli {
 namespace {
 
 struct dot_options {
-  std::string file;
-  std::string expr;
-  bool use_expr = false;
+  task_source src;
   std::string out;
 };
 
@@ -60,14 +58,9 @@ int render(const std::string& dot, const std::string& out, const std::string& fo
 }
 
 int run_dot(const dot_options& o) {
-  task_input in;
-  try {
-    in = load_task_input(o.file, o.expr, o.use_expr);
-  } catch (const std::exception& e) {
-    print_errors(e);
-    return bad_input;
-  }
-  print_warnings(in.task);
+  auto loaded = load_or_report(o.src);
+  if (!loaded) return bad_input;
+  task_input& in = *loaded;
   std::string dot = task::to_dot(task::task_tree::build(in.task));
   if (o.out.empty() || o.out == "-") {
     std::cout << dot;
@@ -89,14 +82,8 @@ int run_dot(const dot_options& o) {
 command add_dot_command(CLI::App& app) {
   auto o = std::make_shared<dot_options>();
   CLI::App* sub = app.add_subcommand("dot", "Draw the task tree as Graphviz DOT (or SVG/PNG/PDF with -o)");
-  auto file = sub->add_option("file", o->file, "Task or scenario YAML file");
-  auto expr = sub->add_option("--expr,-e", o->expr, "A task expression");
-  file->excludes(expr);
+  add_task_source(sub, o->src);
   sub->add_option("--output,-o", o->out, "Output file: .dot (default stdout), or .svg/.png/.pdf rendered by Graphviz");
-  sub->callback([sub, o] {
-    if (sub->count("file") + sub->count("--expr") == 0) throw CLI::RequiredError("FILE or --expr");
-    o->use_expr = sub->count("--expr") > 0;
-  });
   return [o] { return run_dot(*o); };
 }
 

@@ -29,6 +29,27 @@ task_input load_task_input(const std::string& file, const std::string& expr, boo
   return in;
 }
 
+void add_task_source(CLI::App* sub, task_source& src) {
+  auto file = sub->add_option("file", src.file, "Task or scenario YAML file");
+  auto expr = sub->add_option("--expr,-e", src.expr, "A task expression, e.g. \"a THEN (b OR c)\"");
+  file->excludes(expr);
+  sub->callback([sub, &src] {
+    if (sub->count("file") + sub->count("--expr") == 0) throw CLI::RequiredError("FILE or --expr");
+    src.use_expr = sub->count("--expr") > 0;
+  });
+}
+
+std::optional<task_input> load_or_report(const task_source& src) {
+  try {
+    task_input in = load_task_input(src.file, src.expr, src.use_expr);
+    print_warnings(in.task);
+    return in;
+  } catch (const std::exception& e) {
+    print_errors(e);
+    return std::nullopt;
+  }
+}
+
 void print_errors(const std::exception& e) {
   if (auto te = dynamic_cast<const task::task_error*>(&e)) {
     for (const auto& d : te->diagnostics()) std::cerr << task::format(d) << "\n";
