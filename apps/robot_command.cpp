@@ -118,6 +118,8 @@ int run_robot(const robot_options& o) {
     rc_cfg.in_process_team = false;
     auto robot = sys.spawn(actors::robot_actor, std::move(rc_cfg));
     self->monitor(robot);
+    // Every node initialized before anyone can reach them.
+    self->receive([](actors::ready_atom) {}, caf::after(std::chrono::seconds(30)) >> [] {});
     self->send(proxy, actors::world_subscribe_msg{robot});
     std::vector<caf::actor> nodes;
     self->request(robot, std::chrono::seconds(5), actors::directory_atom::value)

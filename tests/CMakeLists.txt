@@ -20,6 +20,7 @@ add_subdirectory(task)
 add_subdirectory(cli)
 add_subdirectory(run)
 add_subdirectory(team)
+add_subdirectory(net)
 
 # find_package(teamtree) from a user project, against an installed build.
 add_test(NAME install_consumer_test

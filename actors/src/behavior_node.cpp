@@ -428,6 +428,7 @@ caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_
   const auto& c = *self->state.ctx;
   self->state.remaining_matters = c.remaining_matters(me);
   if (c.team_size > 1 && !c.peer_groups.empty()) self->join(c.peer_groups[static_cast<size_t>(me)]);
+  self->send(c.robot_actor, ready_atom::value);  // see goal_node: no work before every node is
   return {
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard();

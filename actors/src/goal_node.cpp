@@ -109,6 +109,8 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
     st.children[i].remaining = c.is_leaf() ? c.behavior.duration : st.ctx->total_work[static_cast<size_t>(n.children[i])];
   }
   if (st.ctx->team_size > 1 && !st.ctx->peer_groups.empty()) self->join(st.ctx->peer_groups[static_cast<size_t>(me)]);
+  // Initialized (and in its peer group): the robot starts no work before every node is.
+  self->send(st.ctx->robot_actor, ready_atom::value);
   return {
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard();

@@ -241,6 +241,10 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
         if (m.running != was_running) tell_idle(self);
         changed(self);
       },
+      [self](ready_atom) {
+        auto& st = self->state;
+        if (++st.ready_nodes == st.ctx->nodes.size()) self->send(st.cfg.driver, ready_atom::value);
+      },
       [self](go_atom) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
@@ -266,7 +270,12 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
         auto& st = self->state;
         st.chosen = st.ended ? std::vector<task::node_index>{} : choose(candidates(st, true), st.busy_resources, &st.team);
         (void)m;
-        st.cfg.env->send(self, st.cfg.env->clock(), decided_msg{st.cfg.index, !st.chosen.empty()});
+        double best = 0;
+        if (!st.chosen.empty()) {
+          const auto& l = st.leaves[st.leaf_of[st.chosen.front()]];
+          best = l.last.level * l.suitability;
+        }
+        st.cfg.env->send(self, st.cfg.env->clock(), decided_msg{st.cfg.index, !st.chosen.empty(), best});
       },
       [self](const act_msg&) {
         auto g = self->state.cfg.env->guard();
@@ -277,6 +286,16 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
       },
       [self](decide_now_atom) {
         auto& st = self->state;
+        // In one process the run counts what is in flight: wait (2 ms at most) until the wave
+        // that triggered this decision has settled, so that siblings activated together are
+        // weighed together.
+        auto now = std::chrono::steady_clock::now();
+        if (!st.first_change) st.first_change = now;
+        if (!st.cfg.env->settled() && now - *st.first_change < std::chrono::milliseconds(2)) {
+          self->delayed_send(self, std::chrono::microseconds(50), decide_now_atom::value);
+          return;
+        }
+        st.first_change.reset();
         st.decide_pending = false;
         if (st.ended) return;
         act(self, choose(candidates(st, true), st.busy_resources, &st.team));

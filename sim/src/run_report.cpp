@@ -56,12 +56,20 @@ run_report make_report(actors::run_env& env, const task::task_tree& tree, const 
   report.result = result;
   report.reason = std::move(reason);
   report.trace = env.log().sorted();
+  // The task ends when its last root is done (or the first fails).
   report.makespan = env.now();
-  for (const auto& e : report.trace)
-    if (e.node >= 0 && tree.at(e.node).parent < 0 && (e.event == "done" || e.event == "failed")) {
-      report.makespan = e.t;
-      break;
-    }
+  std::map<int, double> root_done;
+  double failed_at = -1;
+  for (const auto& e : report.trace) {
+    if (e.node < 0 || tree.at(e.node).parent >= 0) continue;
+    if (e.event == "done" && !root_done.count(e.node)) root_done[e.node] = e.t;
+    if (e.event == "failed" && failed_at < 0) failed_at = e.t;
+  }
+  if (failed_at >= 0) report.makespan = failed_at;
+  else if (root_done.size() == tree.roots().size()) {
+    report.makespan = 0;
+    for (const auto& [root, t] : root_done) report.makespan = std::max(report.makespan, t);
+  }
   for (const auto& e : report.trace)
     if (e.node < 0 && e.robot >= 0 && e.event == "lost") report.lost.push_back({e.detail, e.t});
   report.messages_local = env.messages_local();

@@ -155,6 +155,12 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     }
     report.rss_spawned_kib = current_rss_kib();
     report.rss_before_kib = rss_before;
+    // No robot starts before every node actor of the team is initialized (in its peer group).
+    for (size_t ready = 0; ready < robot_actors.size();)
+      driver->receive([&](ready_atom) { ++ready; },
+                      [&](const caf::down_msg& dm) {
+                        throw std::runtime_error("a robot actor ended while starting: " + sys.render(dm.reason));
+                      });
     env.start_wall_clock();
     auto run_start = std::chrono::steady_clock::now();
     // Hold the run busy while it is set up, so the clock cannot see a quiet moment midway.

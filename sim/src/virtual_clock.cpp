@@ -58,17 +58,20 @@ void on_quiescent(caf::stateful_actor<clock_state>* self) {
     }
     case clock_state::phase::deciding:
       if (!st.to_act.empty()) {
-        std::sort(st.to_act.begin(), st.to_act.end());
+        // The better-placed robot acts first, so that a job goes to it (§5: suitability).
+        std::sort(st.to_act.begin(), st.to_act.end(), [](const auto& a, const auto& b) {
+          return a.first != b.first ? a.first > b.first : a.second < b.second;
+        });
         st.now = clock_state::phase::acting;
         st.acting = 0;
-        st.env->send(self, st.robots[static_cast<size_t>(st.to_act[0])], act_msg{st.round});
+        st.env->send(self, st.robots[static_cast<size_t>(st.to_act[0].second)], act_msg{st.round});
       } else {
         deliver_next(self);
       }
       return;
     case clock_state::phase::acting:
       if (++st.acting < st.to_act.size()) {
-        st.env->send(self, st.robots[static_cast<size_t>(st.to_act[st.acting])], act_msg{st.round});
+        st.env->send(self, st.robots[static_cast<size_t>(st.to_act[st.acting].second)], act_msg{st.round});
         return;
       }
       start_round(self);
@@ -109,7 +112,7 @@ caf::behavior virtual_clock(caf::stateful_actor<clock_state>* self, run_env* env
       },
       [self](const decided_msg& m) {
         auto g = self->state.env->guard();
-        if (m.changed) self->state.to_act.push_back(m.robot);
+        if (m.changed) self->state.to_act.emplace_back(m.score, m.robot);
       },
       [self](const explanation_msg& m) {
         auto g = self->state.env->guard();

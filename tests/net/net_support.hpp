@@ -119,32 +119,36 @@ public:
   /// Writes a file into the temporary directory; returns its path.
   std::string write(const std::string& name, const std::string& text) const { return dir_.write(name, text); }
 
-  /// A team file `name` (robots with default ports), `task` a path; `extra` more top-level YAML.
+  /// A team file `name`, `task` a path; a robot is an id (default port) or a YAML flow map;
+  /// `extra` is more top-level YAML.
   std::string write_team(const std::string& name, const std::string& team, const std::string& task,
                          const std::vector<std::string>& robots, double speed, const std::string& predicates = "{}",
-                         const std::string& extra = "") const {
+                         const std::string& extra = "", const std::string& objects = "{}") const {
     std::ostringstream y;
     y << "team: " << team << "\n"
       << "task: " << task << "\n"
       << "robots:\n";
-    for (const auto& r : robots) y << "  - {id: " << r << "}\n";
+    for (const auto& r : robots) y << "  - " << (r.rfind('{', 0) == 0 ? r : "{id: " + r + "}") << "\n";
     y << "world:\n"
       << "  host: 127.0.0.1\n"
       << "  port: " << base_ << "\n"
       << "  predicates: " << predicates << "\n"
-      << "  objects: {}\n"
+      << "  objects: " << objects << "\n"
       << "clock: {kind: real, speed: " << speed << "}\n"
       << "seed: 1\n"
       << extra;
     return write(name, y.str());
   }
 
-  /// The tea-and-sandwich team file (the world of configs/team_tea_3robots.yaml).
-  std::string write_tea_team(const std::string& name, const std::string& team, double speed,
-                             const std::vector<std::string>& robots = {"r1", "r2", "r3"},
+  /// The tea-and-sandwich team file (robots and world of configs/team_tea_3robots.yaml; a
+  /// fourth robot r4 stands at [0, 2]).
+  std::string write_tea_team(const std::string& name, const std::string& team, double speed, int robots = 3,
                              const std::string& task = tea_task_path()) const {
-    return write_team(name, team, task, robots, speed,
-                      "{cup_on_table: false, bread_down: false, meat_in_fridge: true}");
+    const std::vector<std::string> all{"{id: r1, position: [0, 0]}", "{id: r2, position: [-2, 1]}",
+                                       "{id: r3, position: [2, 0]}", "{id: r4, position: [0, 2]}"};
+    return write_team(name, team, task, std::vector<std::string>(all.begin(), all.begin() + robots), speed,
+                      "{cup_on_table: false, bread_down: false, meat_in_fridge: true}", "",
+                      "{cup: [1, 0], sugar: [2, 1], teapot: [2, -1], bread: [-1, 0], fridge: [-3, 2]}");
   }
 
   /// Starts `teamtree ARGS...`; its output goes to <tag>.out and <tag>.err in the directory.
@@ -233,5 +237,55 @@ private:
 
 /// Lines printed are rounded to 0.01 world seconds.
 inline constexpr double line_eps = 0.011;
+
+/// Tea-and-sandwich done once: every behavior completed exactly once over `counts`, exactly one
+/// of meat and lettuce, nothing else.
+inline void check_tea_once(const std::map<std::string, int>& counts) {
+  INFO("completions: " << describe(counts));
+  const auto& n = tea_nodes();
+  for (const char* b : {"cup", "sugar", "tea", "left_bread", "right_bread"}) {
+    INFO("behavior " << b);
+    CHECK(counts.count(n.at(b)) == 1);
+    if (counts.count(n.at(b))) CHECK(counts.at(n.at(b)) == 1);
+  }
+  int meat = counts.count(n.at("meat")) ? counts.at(n.at("meat")) : 0;
+  int lettuce = counts.count(n.at("lettuce")) ? counts.at(n.at("lettuce")) : 0;
+  CHECK(meat + lettuce == 1);
+  CHECK(counts.size() == 6);
+}
+
+/// THEN order of tea-and-sandwich in the live lines of every robot: no start (kept or aborted)
+/// of a later step before the end of the step before it, on any robot.
+inline void check_tea_order(const std::vector<live_event>& ev) {
+  auto end_of = [&](const std::string& b) -> std::optional<double> {
+    auto e = events_of(ev, "end", b);
+    if (e.empty()) return std::nullopt;
+    return e.front().t;
+  };
+  auto cup = end_of("cup"), bread = end_of("left_bread");
+  auto filling = end_of("meat") ? end_of("meat") : end_of("lettuce");
+  REQUIRE(cup);
+  REQUIRE(bread);
+  REQUIRE(filling);
+  for (const auto& s : events_of(ev, "start")) {
+    INFO(s.robot << " start " << s.label << " at " << s.t);
+    if (s.label == "sugar" || s.label == "tea") CHECK(s.t >= *cup - line_eps);
+    if (s.label == "meat" || s.label == "lettuce") CHECK(s.t >= *bread - line_eps);
+    if (s.label == "right_bread") CHECK(s.t >= *filling - line_eps);
+  }
+}
+
+/// The end lines of `robot` by node id, from its output.
+inline std::vector<std::string> ended_nodes(const std::vector<live_event>& ev, const std::string& robot) {
+  std::vector<std::string> out;
+  for (const auto& e : ev)
+    if (e.event == "end" && e.robot == robot) out.push_back(e.node);
+  return out;
+}
+
+inline std::vector<std::string> sorted(std::vector<std::string> v) {
+  std::sort(v.begin(), v.end());
+  return v;
+}
 
 }  // namespace teamtree::testing

@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -66,15 +67,22 @@ public:
     for (auto& a : argv_) args.push_back(a.data());
     args.push_back(nullptr);
     pid_t parent = ::getpid();
+    static const char exec_failed[] = "process_helper: execv failed (is the binary being rebuilt?) errno ";
     pid_ = ::fork();
     if (pid_ < 0) throw std::runtime_error("process: fork failed");
     if (pid_ == 0) {  // only async-signal-safe calls from here to exec
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-      if (::getppid() != parent) ::_exit(127);
+      if (::getppid() != parent) ::_exit(126);
       ::dup2(in_fd, STDIN_FILENO);
       ::dup2(out_fd, STDOUT_FILENO);
       ::dup2(err_fd, STDERR_FILENO);
       ::execv(args[0], args.data());
+      int e = errno;
+      char num[4] = {static_cast<char>('0' + e / 100 % 10), static_cast<char>('0' + e / 10 % 10),
+                     static_cast<char>('0' + e % 10), '\n'};
+      ssize_t w = ::write(STDERR_FILENO, exec_failed, sizeof exec_failed - 1);
+      w = ::write(STDERR_FILENO, num, sizeof num);
+      (void)w;
       ::_exit(127);
     }
     ::close(in_fd);

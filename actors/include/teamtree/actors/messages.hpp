@@ -129,6 +129,7 @@ struct act_msg {
 struct decided_msg {
   std::int32_t robot = 0;
   bool changed = false;
+  double score = 0;  // of its best choice: the better-placed robot acts first
 };
 
 /// Clock → robots at a stall, and the robots' answer: what each blocked node waits for.
@@ -227,7 +228,7 @@ typename Inspector::result_type inspect(Inspector& f, act_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, decided_msg& x) {
-  return f(caf::meta::type_name("decided_msg"), x.robot, x.changed);
+  return f(caf::meta::type_name("decided_msg"), x.robot, x.changed, x.score);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, explain_msg&) {

@@ -3,6 +3,8 @@
 // the roots their activation, keeps its view of the world, owns its resources and capabilities,
 // and arbitrates between eligible leaves (arbiter.hpp).
 //
+// Its driver hears ready_atom once every node actor is initialized (in its peer group): no robot
+// of a team may start before, or its first claims would reach nobody.
 // With the virtual clock it decides in rounds: decide_msg computes the choice at a quiescent
 // point (nothing is sent), act_msg carries it out. With the real clock it decides at once after
 // each change (after the messages already queued, so a burst is one decision).
@@ -62,6 +64,8 @@ struct robot_state {
   std::vector<task::node_index> chosen;
   std::optional<std::chrono::steady_clock::time_point> last_end;
   bool decide_pending = false;
+  std::optional<std::chrono::steady_clock::time_point> first_change;  // real clock: since when a decision waits
+  size_t ready_nodes = 0;
   bool ended = false;
   team_view team;
   caf::group team_group;  // every robot: idle state on change

@@ -15,6 +15,8 @@ namespace teamtree::actors {
 using quiescent_atom = caf::atom_constant<caf::atom("quiescent")>;
 using go_atom = caf::atom_constant<caf::atom("tt_go")>;
 using quiet_atom = caf::atom_constant<caf::atom("tt_quiet")>;
+/// Node → its robot once initialized (joined its peer group); robot → driver when all are.
+using ready_atom = caf::atom_constant<caf::atom("tt_ready")>;
 
 class run_env {
 public:

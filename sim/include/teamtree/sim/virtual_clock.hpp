@@ -3,8 +3,8 @@
 // jumps to the next scheduled event only when the run is quiescent: the in-flight count of
 // run_env is zero, which is exact, not guessed. At each quiescent point:
 //   after events:        robots decide (decide_msg: each computes its choice, sends nothing)
-//   after deciding:      the robots that chose something act (act_msg), one at a time in robot-id
-//                        order, each followed by quiescence, then all decide again; if nobody
+//   after deciding:      the robots that chose something act (act_msg), one at a time, the best
+//                        score first (ties: robot-id order), each followed by quiescence, then all decide again; if nobody
 //                        chose anything, the next event (timer or world event) is delivered: one
 //                        at a time, in (time, robot, node, token) order
 // Acting one robot at a time keeps every wave of consequences (claims, refusals, joins) free of
@@ -33,7 +33,7 @@ struct clock_state {
   std::map<std::pair<caf::actor_addr, std::uint64_t>, key> index;  // for unschedule
   phase now = phase::events;
   std::uint64_t round = 0;
-  std::vector<std::int32_t> to_act;  // robots that chose something this round, in id order
+  std::vector<std::pair<double, std::int32_t>> to_act;  // (score, robot) of those that chose something
   size_t acting = 0;
   size_t explanations = 0;
   std::vector<std::string> waits;

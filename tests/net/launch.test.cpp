@@ -1,0 +1,152 @@
+// `teamtree launch TEAM.yaml` (DESIGN.md §6, §8): the world and every robot as child processes,
+// their lines prefixed, one merged team report; and no child left behind — when the task is
+// done, when it stalls, on SIGINT, and when the launcher itself is killed.
+
+#include <catch2/catch.hpp>
+
+#include "net_support.hpp"
+
+using namespace teamtree::testing;
+using namespace std::chrono_literals;
+
+namespace {
+
+std::vector<std::string> launch_args(const std::string& team, const std::string& json,
+                                     const std::vector<std::string>& extra = {}) {
+  std::vector<std::string> a{"launch", team, "--json", json};
+  a.insert(a.end(), extra.begin(), extra.end());
+  return a;
+}
+
+// No process mentions the team's directory right now (the launcher has already reaped them).
+void check_no_child_now(const net_team& t) {
+  auto left = processes_mentioning(t.dir().string());
+  std::string pids;
+  for (auto p : left) pids += std::to_string(p) + " ";
+  INFO("left behind: " << pids);
+  CHECK(left.empty());
+}
+
+}  // namespace
+
+SCENARIO("launch runs the team to the end and merges the reports", "[net][processes][launch]") {
+  GIVEN("the tea team file at speed 4") {
+    net_team t;
+    auto team = t.write_tea_team("team.yaml", "tea_launch", 4);
+    auto json = (t.dir() / "team-report.json").string();
+    WHEN("it is launched") {
+      auto& l = t.start("launch", launch_args(team, json));
+      auto code = l.wait(40s);
+      INFO(t.output("launch"));
+      REQUIRE(code.has_value());
+      THEN("it exits 0 with no child left, each child's lines prefixed") {
+        CHECK(*code == 0);
+        check_no_child_now(t);
+        const std::string out = l.out();
+        CHECK(process::find_line(out, std::regex("^\\[world\\] world of team 'tea_launch' listening on 127\\.0\\.0\\.1:" +
+                                                 std::to_string(t.world_port()) + "$")));
+        for (const char* id : {"r1", "r2", "r3"})
+          CHECK(process::find_line(out, std::regex(std::string("^\\[") + id + "\\] robot '" + id + "' of team 'tea_launch' listening on")));
+        CHECK(process::find_line(out, std::regex(R"(^\[r[123]\] \[\s*[0-9.]+\] r[123] start )")));
+        AND_THEN("the merged report: done, duplicates 0, every robot present, every behavior once") {
+          auto r = read_json(json);
+          REQUIRE(r.is_object());
+          CHECK(r.value("outcome", "") == "done");
+          CHECK(r.value("duplicates", -1) == 0);
+          CHECK(r.value("makespan", 0.0) > 0);
+          CHECK(r.contains("conflicts"));
+          CHECK(r.contains("messages"));
+          CHECK(r.contains("lost"));
+          CHECK(r.value("reports", 0) == 3);
+          std::vector<std::vector<std::string>> nodes;
+          for (const char* id : {"r1", "r2", "r3"}) {
+            INFO("robot " << id << ": " << r["robots"].dump());
+            REQUIRE(r["robots"].contains(id));
+            CHECK(!r["robots"][id].contains("report"));  // "report": "none" marks a robot without one
+            CHECK(r["robots"][id].contains("behaviors"));
+            CHECK(r["robots"][id].contains("busy"));
+            std::vector<std::string> n;
+            for (const auto& x : r["robots"][id].value("nodes", nlohmann::json::array())) n.push_back(x.get<std::string>());
+            nodes.push_back(n);
+          }
+          check_tea_once(count_nodes(nodes));
+        }
+      }
+      t.check_clean();
+    }
+  }
+}
+
+SCENARIO("launch of a team whose task stalls ends non-zero, names the block, leaves no child",
+         "[net][processes][launch][stall]") {
+  GIVEN("a team file with stall_timeout 0.5 whose second step waits for a predicate never true") {
+    net_team t;
+    t.write("stuck.yaml",
+            "task: stuck\n"
+            "tree: \"a THEN b\"\n"
+            "behaviors:\n"
+            "  a: {duration: 1}\n"
+            "  b: {duration: 1, preconditions: [never_true]}\n");
+    auto team = t.write_team("team.yaml", "stuck_launch", "stuck.yaml", {"r1", "r2", "r3"}, 4, "{never_true: false}",
+                             "stall_timeout: 0.5\n");
+    auto json = (t.dir() / "team-report.json").string();
+    WHEN("it is launched") {
+      auto started = clock_type::now();
+      auto& l = t.start("launch", launch_args(team, json));
+      auto code = l.wait(40s);
+      double took = seconds_d(clock_type::now() - started).count();
+      INFO(t.output("launch"));
+      REQUIRE(code.has_value());
+      THEN("it exits non-zero within a bounded time, with no child left") {
+        CHECK(*code != 0);
+        CHECK(*code != 130);
+        CHECK(took < 15);
+        check_no_child_now(t);
+        AND_THEN("the merged report says stalled and what b waits for") {
+          auto r = read_json(json);
+          REQUIRE(r.is_object());
+          CHECK(r.value("outcome", "") == "stalled");
+          CHECK(r.value("reason", "").find("never_true") != std::string::npos);
+        }
+      }
+      t.check_clean();
+    }
+  }
+}
+
+SCENARIO("SIGINT to launch mid-run stops every child and exits 130", "[net][processes][launch][signal]") {
+  GIVEN("the tea team launched at speed 0.5 (a run of ~14 s)") {
+    net_team t;
+    auto team = t.write_tea_team("team.yaml", "tea_sigint", 0.5);
+    auto json = (t.dir() / "team-report.json").string();
+    auto& l = t.start("launch", launch_args(team, json));
+    bool working = l.wait_for_line(std::regex(R"(^\[r[123]\] \[\s*[0-9.]+\] r[123] start )"), seconds_d(15)).has_value();
+    {
+      INFO(t.output("launch"));
+      REQUIRE(working);
+    }
+    REQUIRE(processes_mentioning(t.dir().string()).size() >= 5);  // launch, world, r1, r2, r3
+
+    WHEN("it gets SIGINT") {
+      auto sent = clock_type::now();
+      l.signal(SIGINT);
+      auto code = l.wait(10s);
+      double took = seconds_d(clock_type::now() - sent).count();
+      INFO(t.output("launch"));
+      REQUIRE(code.has_value());
+      THEN("it exits 130 quickly and no world or robot process of the team remains") {
+        CHECK(*code == 130);
+        CHECK(took < 5);
+        check_no_child_now(t);
+        t.check_clean();
+      }
+    }
+    WHEN("it gets SIGKILL") {
+      l.signal(SIGKILL);
+      REQUIRE(l.wait(5s));
+      THEN("its children die with it (PR_SET_PDEATHSIG)") {
+        t.check_clean();
+      }
+    }
+  }
+}
