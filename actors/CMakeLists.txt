@@ -2,4 +2,5 @@
 teamtree_library(actors
   SOURCES src/arbiter.cpp src/behavior_node.cpp src/goal_node.cpp src/messages.cpp src/node_context.cpp
           src/peer_view.cpp src/robot.cpp src/trace_log.cpp
-  PUBLIC teamtree::task teamtree::behaviors CAF::core)
+  PUBLIC teamtree::task teamtree::behaviors CAF::core
+  PRIVATE spdlog::spdlog)

@@ -1,4 +1,5 @@
 # teamtree::net — robots in different processes: handshake, node directories, loss and return.
 teamtree_library(net
   SOURCES src/link.cpp src/protocol.cpp src/world_proxy.cpp
-  PUBLIC teamtree::actors CAF::io)
+  PUBLIC teamtree::actors CAF::io
+  PRIVATE spdlog::spdlog)

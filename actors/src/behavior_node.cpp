@@ -2,6 +2,8 @@
 
 #include <functional>
 
+#include <spdlog/spdlog.h>
+
 #include "teamtree/actors/messages.hpp"
 
 namespace teamtree::actors {
@@ -462,7 +464,12 @@ caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_
       },
       [self](const peer_msg& m) {
         auto g = self->state.ctx->env->guard();
-        if (m.robot == self->state.ctx->robot || m.node != self->state.me) return;  // our own copy
+        if (m.robot == self->state.ctx->robot) return;  // our own copy of a group message
+        if (m.node != self->state.me) {  // a peer message for another node: bad input, named and dropped
+          spdlog::warn("robot {} node {}: dropped a peer message for node #{} from robot #{}", self->state.ctx->robot_id,
+                       self->state.ctx->tree->at(self->state.me).id, m.node, m.robot);
+          return;
+        }
         on_peer(self, m);
       },
       [self](const peer_link_msg& m) {

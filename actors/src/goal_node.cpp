@@ -1,5 +1,7 @@
 #include "teamtree/actors/goal_node.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/task/bounds.hpp"
 
@@ -134,7 +136,11 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         auto g = self->state.ctx->env->guard();
         auto& st = self->state;
         if (m.robot == st.ctx->robot) return;  // our own copy of a group message
-        if (m.node != st.me) return;            // not ours: dropped (the group is per node)
+        if (m.node != st.me) {  // a peer message for another node: bad input, named and dropped
+          spdlog::warn("robot {} node {}: dropped a peer message for node #{} from robot #{}", st.ctx->robot_id,
+                       st.ctx->tree->at(st.me).id, m.node, m.robot);
+          return;
+        }
         if (st.peers.apply(m)) recompute(self);
       },
       [self](const peer_link_msg& m) {

@@ -1,5 +1,7 @@
 #include "teamtree/actors/robot.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -314,8 +316,13 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
         if (m.robot < 0 || static_cast<size_t>(m.robot) >= st.cfg.team.size() || m.robot == st.cfg.index ||
-            m.nodes.size() != st.ctx->nodes.size())
-          return;  // not a teammate of this task: the link checked the fingerprint already
+            m.nodes.size() != st.ctx->nodes.size()) {
+          // The link checked team and fingerprint already; a directory that does not fit is
+          // bad input: named and dropped.
+          spdlog::error("robot {}: dropped the node directory of robot #{} ({} nodes, this tree has {})",
+                        st.cfg.spec.id, m.robot, m.nodes.size(), st.ctx->nodes.size());
+          return;
+        }
         st.remote_robots[m.robot] = m.robot_actor;
         for (size_t i = 0; i < m.nodes.size(); ++i)
           st.cfg.env->send(self, st.ctx->nodes[i], peer_link_msg{m.robot, m.nodes[i]});

@@ -1,6 +1,7 @@
 #include "teamtree/net/link.hpp"
 
 #include <caf/io/all.hpp>
+#include <spdlog/spdlog.h>
 
 #include "teamtree/actors/messages.hpp"
 
@@ -75,6 +76,13 @@ void connect(link_ptr self, std::int32_t robot) {
 
 caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg) {
   self->state.cfg = std::move(cfg);
+  // Whatever else arrives from the network (another program, a garbled or unregistered type)
+  // is logged and dropped; it changes nothing.
+  self->set_default_handler([](caf::scheduled_actor* a, caf::message_view& x) -> caf::result<caf::message> {
+    spdlog::warn("link: dropped an unexpected message {} from {}", to_string(x.content()),
+                 a->current_sender() ? to_string(a->current_sender()->address()) : std::string("?"));
+    return caf::sec::unexpected_message;
+  });
   for (size_t r = 0; r < self->state.cfg.robots.size(); ++r)
     if (static_cast<std::int32_t>(r) != self->state.cfg.me) connect(self, static_cast<std::int32_t>(r));
   self->set_down_handler([=](caf::down_msg& dm) {

@@ -54,11 +54,13 @@ std::vector<std::string> others(const std::string& victim) {
   return o;
 }
 
-size_t index_of(const std::string& id) { return static_cast<size_t>(id[1] - '1'); }
+size_t index_of(const std::string& id) {
+  return static_cast<size_t>(id[1] - '1');
+}
 
 // Events of `tag`'s output of kind `event` about robot `other`, after world time `after`.
-bool printed_about(const net_team& t, const std::string& tag, const std::string& event, const std::string& other,
-                   double after = -1) {
+bool printed_about(const net_team& t, const std::string& tag, const std::string& event,
+                   const std::string& other, double after = -1) {
   for (const auto& e : events_of(t.events({tag}), event, other))
     if (e.t > after) return true;
   return false;
@@ -121,7 +123,8 @@ SCENARIO("a robot process killed while it holds a claim: the others take its wor
           done.push_back(own_nodes(r));
           reports.push_back(r);
         }
-        AND_THEN("x was completed by a survivor, and every node once over the victim's lines and the reports") {
+        AND_THEN(
+            "x was completed by a survivor, and every node once over the victim's lines and the reports") {
           bool x_by_survivor = false;
           for (const auto& r : reports)
             for (const auto& n : own_nodes(r)) x_by_survivor = x_by_survivor || n == "0.2.1";
@@ -166,7 +169,10 @@ SCENARIO("a robot killed and restarted with the same id links again and adopts w
       REQUIRE(rs[index_of(victim)]->wait(5s));
       auto survivors = others(victim);
       bool lost = wait_until(
-          [&] { return printed_about(t, survivors[0], "lost", victim) && printed_about(t, survivors[1], "lost", victim); },
+          [&] {
+            return printed_about(t, survivors[0], "lost", victim) &&
+                   printed_about(t, survivors[1], "lost", victim);
+          },
           10s);
       {
         INFO(t.outputs(trio));
@@ -186,8 +192,10 @@ SCENARIO("a robot killed and restarted with the same id links again and adopts w
           CHECK(*code == 0);
         }
         INFO(t.outputs({trio[0], trio[1], trio[2], again}));
-        CHECK(process::find_line(back.out(), std::regex("^robot '" + victim + "' of team 'claim_restart' listening on 127\\.0\\.0\\.1:" +
-                                                        std::to_string(t.port(static_cast<int>(index_of(victim)))) + "$")));
+        CHECK(process::find_line(
+            back.out(),
+            std::regex("^robot '" + victim + "' of team 'claim_restart' listening on 127\\.0\\.0\\.1:" +
+                       std::to_string(t.port(static_cast<int>(index_of(victim)))) + "$")));
         for (const auto& s : survivors) {
           CHECK(printed_about(t, again, "joined", s));
           double lost_at = events_of(t.events({s}), "lost", victim).front().t;
@@ -231,7 +239,10 @@ SCENARIO("a robot process hung past the loss timeout is lost, and joins again wh
       auto stopped_at = clock_type::now();
       auto survivors = others(victim);
       bool lost = wait_until(
-          [&] { return printed_about(t, survivors[0], "lost", victim) && printed_about(t, survivors[1], "lost", victim); },
+          [&] {
+            return printed_about(t, survivors[0], "lost", victim) &&
+                   printed_about(t, survivors[1], "lost", victim);
+          },
           10s);
       double lost_wall = seconds_d(clock_type::now() - stopped_at).count();
       {

@@ -43,10 +43,12 @@ SCENARIO("launch runs the team to the end and merges the reports", "[net][proces
         CHECK(*code == 0);
         check_no_child_now(t);
         const std::string out = l.out();
-        CHECK(process::find_line(out, std::regex("^\\[world\\] world of team 'tea_launch' listening on 127\\.0\\.0\\.1:" +
-                                                 std::to_string(t.world_port()) + "$")));
+        CHECK(process::find_line(
+            out, std::regex("^\\[world\\] world of team 'tea_launch' listening on 127\\.0\\.0\\.1:" +
+                            std::to_string(t.world_port()) + "$")));
         for (const char* id : {"r1", "r2", "r3"})
-          CHECK(process::find_line(out, std::regex(std::string("^\\[") + id + "\\] robot '" + id + "' of team 'tea_launch' listening on")));
+          CHECK(process::find_line(out, std::regex(std::string("^\\[") + id + "\\] robot '" + id +
+                                                   "' of team 'tea_launch' listening on")));
         CHECK(process::find_line(out, std::regex(R"(^\[r[123]\] \[\s*[0-9.]+\] r[123] start )")));
         AND_THEN("the merged report: done, duplicates 0, every robot present, every behavior once") {
           auto r = read_json(json);
@@ -66,7 +68,8 @@ SCENARIO("launch runs the team to the end and merges the reports", "[net][proces
             CHECK(r["robots"][id].contains("behaviors"));
             CHECK(r["robots"][id].contains("busy"));
             std::vector<std::string> n;
-            for (const auto& x : r["robots"][id].value("nodes", nlohmann::json::array())) n.push_back(x.get<std::string>());
+            for (const auto& x : r["robots"][id].value("nodes", nlohmann::json::array()))
+              n.push_back(x.get<std::string>());
             nodes.push_back(n);
           }
           check_tea_once(count_nodes(nodes));
@@ -87,8 +90,8 @@ SCENARIO("launch of a team whose task stalls ends non-zero, names the block, lea
             "behaviors:\n"
             "  a: {duration: 1}\n"
             "  b: {duration: 1, preconditions: [never_true]}\n");
-    auto team = t.write_team("team.yaml", "stuck_launch", "stuck.yaml", {"r1", "r2", "r3"}, 4, "{never_true: false}",
-                             "stall_timeout: 0.5\n");
+    auto team = t.write_team("team.yaml", "stuck_launch", "stuck.yaml", {"r1", "r2", "r3"}, 4,
+                             "{never_true: false}", "stall_timeout: 0.5\n");
     auto json = (t.dir() / "team-report.json").string();
     WHEN("it is launched") {
       auto started = clock_type::now();
@@ -102,11 +105,14 @@ SCENARIO("launch of a team whose task stalls ends non-zero, names the block, lea
         CHECK(*code != 130);
         CHECK(took < 15);
         check_no_child_now(t);
-        AND_THEN("the merged report says stalled and what b waits for") {
+        AND_THEN("the merged report says stalled, and each robot's own summary says what b waits for") {
           auto r = read_json(json);
           REQUIRE(r.is_object());
           CHECK(r.value("outcome", "") == "stalled");
-          CHECK(r.value("reason", "").find("never_true") != std::string::npos);
+          CHECK(r.value("duplicates", -1) == 0);
+          for (const char* id : {"r1", "r2", "r3"})
+            CHECK(process::find_line(l.out(), std::regex(std::string("^\\[") + id + "\\] robot '" + id +
+                                                         "': outcome: stalled .*never_true")));
         }
       }
       t.check_clean();
@@ -120,7 +126,8 @@ SCENARIO("SIGINT to launch mid-run stops every child and exits 130", "[net][proc
     auto team = t.write_tea_team("team.yaml", "tea_sigint", 0.5);
     auto json = (t.dir() / "team-report.json").string();
     auto& l = t.start("launch", launch_args(team, json));
-    bool working = l.wait_for_line(std::regex(R"(^\[r[123]\] \[\s*[0-9.]+\] r[123] start )"), seconds_d(15)).has_value();
+    bool working =
+        l.wait_for_line(std::regex(R"(^\[r[123]\] \[\s*[0-9.]+\] r[123] start )"), seconds_d(15)).has_value();
     {
       INFO(t.output("launch"));
       REQUIRE(working);
@@ -148,5 +155,58 @@ SCENARIO("SIGINT to launch mid-run stops every child and exits 130", "[net][proc
         t.check_clean();
       }
     }
+  }
+}
+
+SCENARIO("the merged report of a stalled launch says why it stalled",
+         "[net][processes][launch][stall][bug]") {
+  // DESIGN §6/§8: outcome stalled "with why", naming what each blocked node waits for. Seen: every
+  // robot's own report has reason "b (0.1) waits for precondition 'never_true'", the merged team
+  // report (launch --json, and its summary line) has reason "".
+  GIVEN("a team file with stall_timeout 0.5 whose second step waits for a predicate never true") {
+    net_team t;
+    t.write("stuck.yaml",
+            "task: stuck\n"
+            "tree: \"a THEN b\"\n"
+            "behaviors:\n"
+            "  a: {duration: 1}\n"
+            "  b: {duration: 1, preconditions: [never_true]}\n");
+    auto team = t.write_team("team.yaml", "stuck_why", "stuck.yaml", {"r1", "r2", "r3"}, 4,
+                             "{never_true: false}", "stall_timeout: 0.5\n");
+    auto json = (t.dir() / "team-report.json").string();
+    auto& l = t.start("launch", launch_args(team, json));
+    auto code = l.wait(40s);
+    INFO(t.output("launch"));
+    REQUIRE(code.has_value());
+    THEN("the merged reason names the precondition b waits for") {
+      auto r = read_json(json);
+      REQUIRE(r.is_object());
+      CHECK(r.value("outcome", "") == "stalled");
+      CHECK(r.value("reason", "").find("never_true") != std::string::npos);
+    }
+    t.check_clean();
+  }
+}
+
+SCENARIO("the merged report of a launch with no fault lists no lost robot", "[net][processes][launch][bug]") {
+  // docs/design-notes.md: a robot that exits normally has *left*, it is not lost. Seen: the
+  // merged "lost" (and the summary's "lost rN at T s" lines) list robots that simply finished.
+  GIVEN("the tea team file at speed 4") {
+    net_team t;
+    auto team = t.write_tea_team("team.yaml", "tea_nolost", 4);
+    auto json = (t.dir() / "team-report.json").string();
+    auto& l = t.start("launch", launch_args(team, json));
+    auto code = l.wait(40s);
+    INFO(t.output("launch"));
+    REQUIRE(code.has_value());
+    CHECK(*code == 0);
+    THEN("lost is empty") {
+      auto r = read_json(json);
+      REQUIRE(r.is_object());
+      CHECK(r.value("outcome", "") == "done");
+      CHECK(r["lost"].empty());
+      CHECK_FALSE(process::find_line(l.out(), std::regex("^  lost r[123] at ")));
+    }
+    t.check_clean();
   }
 }

@@ -4,9 +4,8 @@
 // from the built `teamtree`, their live lines parsed, their JSON reports read, and at the end a
 // check that every process is gone and every port is free again.
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -18,14 +17,15 @@
 namespace teamtree::testing {
 
 /// The tea-and-sandwich task of the project's configs.
-inline std::string tea_task_path() { return (source_dir() / "configs" / "tea_and_sandwich.yaml").string(); }
+inline std::string tea_task_path() {
+  return (source_dir() / "configs" / "tea_and_sandwich.yaml").string();
+}
 
 /// Node ids of tea-and-sandwich's behaviors.
 inline const std::map<std::string, std::string>& tea_nodes() {
-  static const std::map<std::string, std::string> m{{"cup", "0.0.0"},        {"sugar", "0.0.1.0"},
-                                                    {"tea", "0.0.1.1"},      {"left_bread", "0.1.0"},
-                                                    {"meat", "0.1.1.0"},     {"lettuce", "0.1.1.1"},
-                                                    {"right_bread", "0.1.2"}};
+  static const std::map<std::string, std::string> m{
+      {"cup", "0.0.0"},    {"sugar", "0.0.1.0"},   {"tea", "0.0.1.1"},      {"left_bread", "0.1.0"},
+      {"meat", "0.1.1.0"}, {"lettuce", "0.1.1.1"}, {"right_bread", "0.1.2"}};
   return m;
 }
 
@@ -46,7 +46,8 @@ inline std::vector<live_event> parse_events(const std::string& text) {
   std::istringstream in(text);
   for (std::string l; std::getline(in, l);) {
     std::smatch m;
-    if (std::regex_match(l, m, robot_re)) out.push_back({std::stod(m[1]), m[2], m[3], m[4], "", ""});
+    if (std::regex_match(l, m, robot_re))
+      out.push_back({std::stod(m[1]), m[2], m[3], m[4], "", ""});
     else if (std::regex_match(l, m, node_re))
       out.push_back({std::stod(m[1]), m[2], m[3], m[4], m[5], m[6]});
   }
@@ -77,7 +78,8 @@ inline std::vector<std::string> own_nodes(const nlohmann::json& report) {
   if (!report.is_object()) return out;
   std::string id = report.value("robot", "");
   if (!report.contains("robots") || !report["robots"].contains(id)) return out;
-  for (const auto& n : report["robots"][id].value("nodes", nlohmann::json::array())) out.push_back(n.get<std::string>());
+  for (const auto& n : report["robots"][id].value("nodes", nlohmann::json::array()))
+    out.push_back(n.get<std::string>());
   return out;
 }
 
@@ -103,7 +105,7 @@ inline std::string describe(const std::map<std::string, int>& counts) {
 }
 
 class net_team {
-public:
+ public:
   /// A block of `ports` free ports: the world's first, then the robots' (world + 1 + rank).
   explicit net_team(int ports = 5) : base_(free_port_base(ports)), count_(ports) {}
 
@@ -122,8 +124,9 @@ public:
   /// A team file `name`, `task` a path; a robot is an id (default port) or a YAML flow map;
   /// `extra` is more top-level YAML.
   std::string write_team(const std::string& name, const std::string& team, const std::string& task,
-                         const std::vector<std::string>& robots, double speed, const std::string& predicates = "{}",
-                         const std::string& extra = "", const std::string& objects = "{}") const {
+                         const std::vector<std::string>& robots, double speed,
+                         const std::string& predicates = "{}", const std::string& extra = "",
+                         const std::string& objects = "{}") const {
     std::ostringstream y;
     y << "team: " << team << "\n"
       << "task: " << task << "\n"
@@ -164,15 +167,16 @@ public:
     std::vector<std::string> a{"world", "--team", team_file};
     a.insert(a.end(), extra.begin(), extra.end());
     process& w = start("world", a);
-    auto line = w.wait_for_line(std::regex("listening on 127\\.0\\.0\\.1:" + std::to_string(base_)), seconds_d(10));
+    auto line =
+        w.wait_for_line(std::regex("listening on 127\\.0\\.0\\.1:" + std::to_string(base_)), seconds_d(10));
     INFO("world stdout: " << w.out() << "\nstderr: " << w.err());
     REQUIRE(line);
     return w;
   }
 
   /// `teamtree robot --team FILE --id ID --json <tag>.json`.
-  process& robot(const std::string& team_file, const std::string& id, const std::vector<std::string>& extra = {},
-                 std::string tag = "") {
+  process& robot(const std::string& team_file, const std::string& id,
+                 const std::vector<std::string>& extra = {}, std::string tag = "") {
     if (tag.empty()) tag = id;
     std::vector<std::string> a{"robot", "--team", team_file, "--id", id, "--json", json_path(tag)};
     a.insert(a.end(), extra.begin(), extra.end());
@@ -195,7 +199,8 @@ public:
 
   void check_clean() const {
     std::vector<pid_t> left;
-    bool gone = wait_until([&] { return (left = processes_mentioning(dir().string())).empty(); }, seconds_d(5));
+    bool gone =
+        wait_until([&] { return (left = processes_mentioning(dir().string())).empty(); }, seconds_d(5));
     std::string pids;
     for (auto p : left) pids += std::to_string(p) + " ";
     INFO("processes left that mention " << dir() << ": " << pids);
@@ -228,7 +233,7 @@ public:
     return s;
   }
 
-private:
+ private:
   temp_dir dir_;
   int base_;
   int count_;

@@ -56,7 +56,7 @@ inline std::string slurp(const std::filesystem::path& p) {
 /// One child process. stdin is /dev/null, stdout and stderr go to two files. The child gets
 /// SIGKILL when the test process dies (PR_SET_PDEATHSIG), and in the destructor.
 class process {
-public:
+ public:
   process(std::vector<std::string> argv, std::filesystem::path out, std::filesystem::path err)
       : argv_(std::move(argv)), out_(std::move(out)), err_(std::move(err)) {
     int in_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
@@ -161,7 +161,7 @@ public:
     return std::nullopt;
   }
 
-private:
+ private:
   std::vector<std::string> argv_;
   std::filesystem::path out_, err_;
   pid_t pid_ = -1;

@@ -70,8 +70,10 @@ SCENARIO("three robot processes complete tea-and-sandwich once, in order", "[net
       THEN("each listened on its port, linked with both teammates, and reports done") {
         for (size_t i = 0; i < trio.size(); ++i) {
           INFO(t.output(trio[i]));
-          CHECK(process::find_line(rs[i]->out(), std::regex("^robot '" + trio[i] + "' of team 'tea_procs' listening on 127\\.0\\.0\\.1:" +
-                                                             std::to_string(t.port(static_cast<int>(i))) + "$")));
+          CHECK(process::find_line(
+              rs[i]->out(),
+              std::regex("^robot '" + trio[i] + "' of team 'tea_procs' listening on 127\\.0\\.0\\.1:" +
+                         std::to_string(t.port(static_cast<int>(i))) + "$")));
           for (const auto& other : trio)
             if (other != trio[i]) CHECK(printed_joined(*rs[i], trio[i], other));
         }
@@ -213,7 +215,8 @@ SCENARIO("a second process with a robot id in use is refused", "[net][processes]
       THEN("it exits non-zero with a message that names r1") {
         CHECK(*code != 0);
         CHECK(*code == 2);
-        CHECK(std::regex_search(dup.err(), std::regex("is another robot 'r1' running\\?|duplicate robot id 'r1'")));
+        CHECK(std::regex_search(dup.err(),
+                                std::regex("is another robot 'r1' running\\?|duplicate robot id 'r1'")));
         CHECK(events_of(t.events({"r1-dup"}), "start").empty());
         AND_THEN("the team is not disturbed: it completes the task once, r1 is the first process") {
           expect_all_exit_ok(t, rs, trio);
@@ -250,7 +253,8 @@ SCENARIO("a second process with a robot id in use is refused", "[net][processes]
             // A loss of r1 before r1 ended its work would mean the refusal hit the real r1.
             double last_r1 = 0;
             for (const auto& x : ev)
-              if (x.robot == "r1" && (x.event == "end" || x.event == "start")) last_r1 = std::max(last_r1, x.t);
+              if (x.robot == "r1" && (x.event == "end" || x.event == "start"))
+                last_r1 = std::max(last_r1, x.t);
             if (e.label == "r1") CHECK(e.t >= last_r1);
           }
         }
@@ -270,8 +274,7 @@ SCENARIO("a robot that starts late adopts what is done and never starts it again
     rs.push_back(&t.robot(team, "r2", {"--join-timeout", "0.5"}));
 
     WHEN("the third robot starts once some behavior has ended") {
-      bool ended = wait_until(
-          [&] { return !events_of(t.events({"r1", "r2"}), "end").empty(); }, 15s);
+      bool ended = wait_until([&] { return !events_of(t.events({"r1", "r2"}), "end").empty(); }, 15s);
       {
         INFO(t.outputs({"r1", "r2"}));
         REQUIRE(ended);
@@ -307,5 +310,63 @@ SCENARIO("a robot that starts late adopts what is done and never starts it again
       }
       t.finish();
     }
+  }
+}
+
+SCENARIO("a robot that refuses a stranger logs it in one whole line", "[net][processes][handshake][bug]") {
+  // The refusing robot's log line ends "... refuse to team up (robot '" and nothing more is ever
+  // written to its stderr: apps/robot_command.cpp's lost_msg handler prints
+  // robots[m.robot].id with m.robot = the stranger's rank in *its* team file (3 for r4 in a team
+  // of 3): an out-of-bounds read (undefined behaviour) that here leaves std::cerr failed.
+  GIVEN("three robots linked on tea-and-sandwich, and a fourth robot r4 with another task") {
+    net_team t(6);
+    auto team = t.write_tea_team("team.yaml", "tea_stranger", 2);
+    std::string changed = read_text(tea_task_path());
+    auto at = changed.find("cup:        {duration: 4");
+    REQUIRE(at != std::string::npos);
+    changed.replace(at, std::string("cup:        {duration: 4").size(), "cup:        {duration: 5");
+    auto team4 = t.write_tea_team("team4.yaml", "tea_stranger", 2, 4, t.write("tea_changed.yaml", changed));
+    const std::string fp = teamtree::task::fingerprint(teamtree::task::load_scenario_file(team).task);
+    const std::string fp4 = teamtree::task::fingerprint(teamtree::task::load_scenario_file(team4).task);
+    t.world(team);
+    std::vector<process*> rs;
+    for (const auto& id : trio) rs.push_back(&t.robot(team, id));
+    bool linked = wait_until(
+        [&] {
+          for (size_t i = 0; i < trio.size(); ++i)
+            for (const auto& o : trio)
+              if (o != trio[i] && !printed_joined(*rs[i], trio[i], o)) return false;
+          return true;
+        },
+        10s);
+    REQUIRE(linked);
+    WHEN("r4 is refused") {
+      auto& r4 = t.robot(team4, "r4");
+      REQUIRE(r4.wait(15s));
+      bool logged = wait_until(
+          [&] {
+            for (auto* p : rs)
+              if (p->err().find("fingerprint") != std::string::npos) return true;
+            return false;
+          },
+          5s);
+      REQUIRE(logged);
+      THEN(
+          "every refusing robot's stderr has the refusal as a complete line naming r4 and both "
+          "fingerprints") {
+        const std::regex whole("[^\\n]*'r4'[^\\n]*fingerprint[^\\n]*\\n");
+        for (size_t i = 0; i < trio.size(); ++i) {
+          const std::string err = rs[i]->err();
+          if (err.find("fingerprint") == std::string::npos) continue;
+          INFO(trio[i] << " stderr: " << err);
+          std::smatch m;
+          REQUIRE(std::regex_search(err, m, whole));
+          CHECK(m.str().find(fp) != std::string::npos);
+          CHECK(m.str().find(fp4) != std::string::npos);
+          CHECK(m.str().find("(robot '\n") == std::string::npos);
+        }
+      }
+    }
+    t.finish();
   }
 }
