@@ -229,7 +229,8 @@ int run_robot(const robot_options& o) {
             }
           });
     }
-    // Let the last messages (our DONE) leave before the process does.
+    // Say bye (we leave, we are not lost), and let the last messages leave before we do.
+    self->send(link, net::leave_atom::value);
     auto flush_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
     while (std::chrono::steady_clock::now() < flush_until)
       self->receive([&](const net::linked_msg&) {}, [&](const net::lost_msg&) {}, [&](const actors::task_end_msg&) {},

@@ -24,6 +24,7 @@ void accept(link_ptr self, const hello_msg& h) {
   if (p.alive && p.link == h.link) return;
   p.link = h.link;
   p.alive = true;
+  p.left = false;
   p.backoff_ms = 50;
   self->monitor(h.link);
   self->send(self->state.cfg.robot, actors::team_link_msg{h.robot, h.robot_actor, h.nodes});
@@ -33,6 +34,7 @@ void accept(link_ptr self, const hello_msg& h) {
 void retry_later(link_ptr self, std::int32_t robot) {
   auto& p = self->state.peers[robot];
   p.connecting = false;
+  if (p.left) return;
   self->delayed_send(self, std::chrono::milliseconds(p.backoff_ms), retry_atom::value, robot);
   p.backoff_ms = std::min(p.backoff_ms * 2, 1000);
 }
@@ -114,6 +116,18 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
         return hello_reply{true, {}, my_hello(self)};
       },
       [=](retry_atom, std::int32_t robot) { connect(self, robot); },
+      [=](leave_atom) {
+        for (auto& [r, p] : self->state.peers)
+          if (p.alive) self->send(p.link, bye_msg{self->state.cfg.me});
+      },
+      [=](const bye_msg& m) {
+        auto it = self->state.peers.find(m.robot);
+        if (it == self->state.peers.end() || !it->second.alive) return;
+        it->second.alive = false;
+        it->second.left = true;
+        self->demonitor(it->second.link);
+        self->send(self->state.cfg.robot, actors::peer_lost_msg{m.robot, true});
+      },
   };
 }
 

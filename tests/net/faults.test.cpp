@@ -1,7 +1,8 @@
 // Faults of a team across processes (DESIGN.md §4, §6): a robot process killed (SIGKILL) or
 // hung (SIGSTOP past the loss timeout) while it holds a claim. Its teammates lose it, drop its
 // claim and take the work; what it finished stays done; a process that comes back (SIGCONT, or
-// a restart with the same id) links again and nothing is completed twice.
+// a restart with the same id) links again and nothing is completed twice. Robots stopped by
+// SIGTERM/SIGINT exit 130 and the one left finishes the task.
 //
 // The task keeps two robots busy with long1 and long2 while the third does prep and then x: so
 // the robot that starts x is the only one free to, it holds x without a conflict, and the fault
@@ -333,5 +334,54 @@ SCENARIO("a hung robot whose behavior ran out while it was stopped does not comp
       }
       t.finish();
     }
+  }
+}
+
+SCENARIO("robot processes stopped by SIGTERM and SIGINT exit 130, the last one finishes alone",
+         "[net][processes][faults][signal]") {
+  GIVEN("three robot processes working on tea-and-sandwich, speed 4") {
+    net_team t;
+    auto team = t.write_tea_team("team.yaml", "tea_quit", 4);
+    t.world(team);
+    std::vector<process*> rs;
+    for (const auto& id : trio) rs.push_back(&t.robot(team, id));
+
+    WHEN("r1 and r2 have started a behavior, then r1 gets SIGTERM and r2 SIGINT") {
+      bool working = wait_until(
+          [&] {
+            return !events_of(t.events({"r1"}), "start").empty() &&
+                   !events_of(t.events({"r2"}), "start").empty();
+          },
+          15s);
+      {
+        INFO(t.outputs(trio));
+        REQUIRE(working);
+      }
+      auto sent = clock_type::now();
+      rs[0]->signal(SIGTERM);
+      rs[1]->signal(SIGINT);
+      auto c1 = rs[0]->wait(5s);
+      auto c2 = rs[1]->wait(5s);
+      double took = seconds_d(clock_type::now() - sent).count();
+      INFO(t.outputs(trio));
+      REQUIRE(c1.has_value());
+      REQUIRE(c2.has_value());
+
+      THEN("both exit 130 at once; r3 takes over their dropped claims and completes the rest, once") {
+        CHECK(*c1 == 130);
+        CHECK(*c2 == 130);
+        CHECK(took < 3);
+        auto c3 = rs[2]->wait(30s);
+        REQUIRE(c3.has_value());
+        CHECK(*c3 == 0);
+        auto ev = t.events(trio);
+        auto r3 = t.report("r3");
+        REQUIRE(r3.is_object());
+        CHECK(r3.value("outcome", "") == "done");
+        check_tea_once(count_nodes({ended_nodes(ev, "r1"), ended_nodes(ev, "r2"), own_nodes(r3)}));
+        check_tea_order(ev);
+      }
+    }
+    t.finish();
   }
 }

@@ -148,12 +148,26 @@ SCENARIO("SIGINT to launch mid-run stops every child and exits 130", "[net][proc
         t.check_clean();
       }
     }
+    WHEN("it gets SIGTERM") {
+      l.signal(SIGTERM);
+      auto code = l.wait(10s);
+      INFO(t.output("launch"));
+      REQUIRE(code.has_value());
+      THEN("it exits 130 and no world or robot process of the team remains") {
+        CHECK(*code == 130);
+        check_no_child_now(t);
+        t.check_clean();
+      }
+    }
     WHEN("it gets SIGKILL") {
       l.signal(SIGKILL);
       REQUIRE(l.wait(5s));
       THEN("its children die with it (PR_SET_PDEATHSIG)") {
         t.check_clean();
       }
+      // A killed launcher cannot remove its scratch directory of reports: the test does.
+      std::error_code ec;
+      fs::remove_all(fs::temp_directory_path() / ("teamtree-launch-" + std::to_string(l.pid())), ec);
     }
   }
 }

@@ -54,6 +54,38 @@ bool printed_joined(const process& p, const std::string& me, const std::string& 
   return process::find_line(p.out(), std::regex("\\] " + me + " joined robot " + other + "$")).has_value();
 }
 
+// Every robot of `rs` (tags `trio`) printed "joined robot" for both others, within `timeout`.
+bool all_linked(const std::vector<process*>& rs, seconds_d timeout) {
+  return wait_until(
+      [&] {
+        for (size_t i = 0; i < trio.size(); ++i)
+          for (const auto& o : trio)
+            if (o != trio[i] && !printed_joined(*rs[i], trio[i], o)) return false;
+        return true;
+      },
+      timeout);
+}
+
+// The team file of `team` (r1..r3 on tea-and-sandwich, speed 2) and one of the same team and
+// ports with a fourth robot r4 whose task has cup's duration changed from 4 to 5; fingerprints.
+struct stranger_files {
+  std::string team, team4, fp, fp4;
+};
+stranger_files write_stranger_files(const net_team& t, const std::string& team_name) {
+  stranger_files f;
+  f.team = t.write_tea_team("team.yaml", team_name, 2);
+  std::string changed = read_text(tea_task_path());
+  const std::string cup = "cup:        {duration: 4";
+  auto at = changed.find(cup);
+  REQUIRE(at != std::string::npos);
+  changed.replace(at, cup.size(), "cup:        {duration: 5");
+  f.team4 = t.write_tea_team("team4.yaml", team_name, 2, 4, t.write("tea_changed.yaml", changed));
+  f.fp = teamtree::task::fingerprint(teamtree::task::load_scenario_file(f.team).task);
+  f.fp4 = teamtree::task::fingerprint(teamtree::task::load_scenario_file(f.team4).task);
+  REQUIRE(f.fp != f.fp4);
+  return f;
+}
+
 }  // namespace
 
 SCENARIO("three robot processes complete tea-and-sandwich once, in order", "[net][processes][team]") {
@@ -123,28 +155,11 @@ SCENARIO("teammates that finish their task have left, they are not lost", "[net]
 SCENARIO("a robot with another task fingerprint is refused, and says why", "[net][processes][handshake]") {
   GIVEN("three robots working on tea-and-sandwich, and a fourth whose task has another cup duration") {
     net_team t(6);
-    auto team = t.write_tea_team("team.yaml", "tea_fp", 2);
-    std::string changed = read_text(tea_task_path());
-    auto at = changed.find("cup:        {duration: 4");
-    REQUIRE(at != std::string::npos);
-    changed.replace(at, std::string("cup:        {duration: 4").size(), "cup:        {duration: 5");
-    auto changed_task = t.write("tea_changed.yaml", changed);
-    auto team4 = t.write_tea_team("team4.yaml", "tea_fp", 2, 4, changed_task);
-    const std::string fp = teamtree::task::fingerprint(teamtree::task::load_scenario_file(team).task);
-    const std::string fp4 = teamtree::task::fingerprint(teamtree::task::load_scenario_file(team4).task);
-    REQUIRE(fp != fp4);
-
+    auto [team, team4, fp, fp4] = write_stranger_files(t, "tea_fp");
     t.world(team);
     std::vector<process*> rs;
     for (const auto& id : trio) rs.push_back(&t.robot(team, id));
-    bool linked = wait_until(
-        [&] {
-          for (size_t i = 0; i < trio.size(); ++i)
-            for (const auto& o : trio)
-              if (o != trio[i] && !printed_joined(*rs[i], trio[i], o)) return false;
-          return true;
-        },
-        10s);
+    bool linked = all_linked(rs, 10s);
     {
       INFO(t.outputs(trio));
       REQUIRE(linked);
@@ -320,26 +335,11 @@ SCENARIO("a robot that refuses a stranger logs it in one whole line", "[net][pro
   // of 3): an out-of-bounds read (undefined behaviour) that here leaves std::cerr failed.
   GIVEN("three robots linked on tea-and-sandwich, and a fourth robot r4 with another task") {
     net_team t(6);
-    auto team = t.write_tea_team("team.yaml", "tea_stranger", 2);
-    std::string changed = read_text(tea_task_path());
-    auto at = changed.find("cup:        {duration: 4");
-    REQUIRE(at != std::string::npos);
-    changed.replace(at, std::string("cup:        {duration: 4").size(), "cup:        {duration: 5");
-    auto team4 = t.write_tea_team("team4.yaml", "tea_stranger", 2, 4, t.write("tea_changed.yaml", changed));
-    const std::string fp = teamtree::task::fingerprint(teamtree::task::load_scenario_file(team).task);
-    const std::string fp4 = teamtree::task::fingerprint(teamtree::task::load_scenario_file(team4).task);
+    auto [team, team4, fp, fp4] = write_stranger_files(t, "tea_stranger");
     t.world(team);
     std::vector<process*> rs;
     for (const auto& id : trio) rs.push_back(&t.robot(team, id));
-    bool linked = wait_until(
-        [&] {
-          for (size_t i = 0; i < trio.size(); ++i)
-            for (const auto& o : trio)
-              if (o != trio[i] && !printed_joined(*rs[i], trio[i], o)) return false;
-          return true;
-        },
-        10s);
-    REQUIRE(linked);
+    REQUIRE(all_linked(rs, 10s));
     WHEN("r4 is refused") {
       auto& r4 = t.robot(team4, "r4");
       REQUIRE(r4.wait(15s));

@@ -31,6 +31,7 @@ struct link_state {
   struct peer {
     caf::actor link;
     bool alive = false;
+    bool left = false;  // said bye: its task was done; not knocked on again
     bool connecting = false;
     int backoff_ms = 50;
   };

@@ -32,6 +32,13 @@ struct hello_reply {
   hello_msg me;
 };
 
+/// Link → link: this robot's task is done and its process is about to end (left, not lost).
+struct bye_msg {
+  std::int32_t robot = 0;
+};
+/// Process → its link: say bye to every teammate.
+using leave_atom = caf::atom_constant<caf::atom("tt_leave")>;
+
 /// Link → its process: a teammate joined, was lost, or this robot was refused (fatal).
 struct linked_msg {
   std::int32_t robot = 0;
@@ -52,6 +59,10 @@ typename Inspector::result_type inspect(Inspector& f, hello_msg& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, hello_reply& x) {
   return f(caf::meta::type_name("hello_reply"), x.accepted, x.reason, x.me);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, bye_msg& x) {
+  return f(caf::meta::type_name("bye_msg"), x.robot);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, linked_msg& x) {
