@@ -118,7 +118,7 @@ void stop_all(std::vector<child>& cs, bool quiet) {
 nlohmann::json merge(const std::vector<nlohmann::json>& reports, const std::vector<task::robot_spec>& robots,
                      const task::task_tree& tree, double wall_s) {
   nlohmann::json t;
-  bool any_done = false, any_failed = false;
+  bool any_done = false, any_failed = false, failed_reason = false;
   std::string reason;
   double makespan = 0;
   std::uint64_t local = 0, remote = 0;
@@ -133,9 +133,13 @@ nlohmann::json merge(const std::vector<nlohmann::json>& reports, const std::vect
     std::string id = r.value("robot", "");
     std::string outcome = r.value("outcome", "");
     any_done = any_done || outcome == "done";
-    if (outcome == "failed") {
-      any_failed = true;
-      if (reason.empty()) reason = r.value("reason", "");
+    if (outcome == "failed") any_failed = true;
+    // The first failure's reason wins over a stall's (a stall names what each node waits for).
+    if (outcome == "failed" && (reason.empty() || !failed_reason)) {
+      reason = r.value("reason", "");
+      failed_reason = true;
+    } else if (outcome == "stalled" && reason.empty()) {
+      reason = r.value("reason", "");
     }
     if (outcome == "done") makespan = std::max(makespan, r.value("makespan", 0.0));
     local += r["messages"].value("local", 0ull);

@@ -68,6 +68,7 @@ int run_robot(const robot_options& o) {
   caf::actor_system_config cfg;
   configure_for_team(cfg, o);
   actors::run_env env(false, team.clock.speed, false);
+  env.frozen_after_s = o.loss_timeout;
   std::mutex out;
   const std::string& my_id = robots[static_cast<size_t>(me)].id;
   if (!o.quiet)
@@ -157,11 +158,11 @@ int run_robot(const robot_options& o) {
           [&](const net::linked_msg& m) { live.insert(m.robot); },
           [&](const net::lost_msg& m) {
             live.erase(m.robot);
-            std::cerr << "robot '" << my_id << "': " << m.why << "\n";
+            std::cerr << "robot '" << my_id << "': lost robot '" << robots[static_cast<size_t>(m.robot)].id << "': " << m.why << std::endl;
           },
           [&](const net::refused_msg& m) {
-            std::cerr << "error: robot '" << my_id << "': " << m.reason << "\n";
-            refused = true;
+            std::cerr << (m.fatal ? "error: robot '" : "robot '") << my_id << "': " << m.reason << std::endl;
+            refused = refused || m.fatal;
           },
           caf::after(std::chrono::milliseconds(50)) >> [] {});
     }
@@ -187,10 +188,13 @@ int run_robot(const robot_options& o) {
           [&](const net::linked_msg& m) { live.insert(m.robot); },
           [&](const net::lost_msg& m) {
             live.erase(m.robot);
-            if (!o.quiet) std::cerr << "robot '" << my_id << "': " << m.why << " (robot '" << robots[static_cast<size_t>(m.robot)].id << "')\n";
+            if (!o.quiet)
+              std::cerr << "robot '" << my_id << "': lost robot '" << robots[static_cast<size_t>(m.robot)].id << "': " << m.why
+                        << std::endl;
           },
           [&](const net::refused_msg& m) {
-            std::cerr << "error: robot '" << my_id << "': " << m.reason << "\n";
+            std::cerr << (m.fatal ? "error: robot '" : "robot '") << my_id << "': " << m.reason << std::endl;
+            if (!m.fatal) return;  // we refused a stranger: logged, we go on
             result = sim::outcome::failed;
             reason = m.reason;
             rc = bad_input;
@@ -233,7 +237,8 @@ int run_robot(const robot_options& o) {
     self->send(link, net::leave_atom::value);
     auto flush_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
     while (std::chrono::steady_clock::now() < flush_until)
-      self->receive([&](const net::linked_msg&) {}, [&](const net::lost_msg&) {}, [&](const actors::task_end_msg&) {},
+      self->receive([&](const net::linked_msg&) {}, [&](const net::lost_msg&) {}, [&](const net::refused_msg&) {},
+                    [&](const actors::task_end_msg&) {},
                     caf::after(std::chrono::milliseconds(20)) >> [] {});
     report = sim::make_report(env, *tree, robots, result, reason);
     shutdown();

@@ -51,6 +51,7 @@ public:
                               self_->state.me, token(id)});
     } else {
       env().begin_timer();
+      due_[id] = std::chrono::steady_clock::now() + env().wall_for(world_seconds);
       self_->delayed_send(self_, env().wall_for(world_seconds), timer_msg{token(id)});
     }
     return id;
@@ -81,16 +82,27 @@ public:
   double speed() const override { return self_->state.ctx->speed; }
   std::mt19937_64& rng() override { return rng_; }
 
-  /// A timer or job of this run came due; false when it belongs to an older run.
-  bool fire(std::uint64_t tok) {
-    if ((tok >> 32) != generation_) return false;
+  /// A timer of this run came due (one of an older run or a cancelled one is ignored). Real
+  /// clock across processes: nothing when it came so late that this process must have been
+  /// frozen (see run_env::frozen_after_s); then `frozen` says for how long.
+  void fire(std::uint64_t tok, double& frozen) {
+    frozen = 0;
+    if ((tok >> 32) != generation_) return;
     auto id = tok & 0xffffffffull;
     auto it = timers_.find(id);
-    if (it == timers_.end()) return false;
+    if (it == timers_.end()) return;
+    auto due = due_.find(id);
+    if (due != due_.end()) {
+      std::chrono::duration<double> late = std::chrono::steady_clock::now() - due->second;
+      due_.erase(due);
+      if (env().frozen_after_s > 0 && late.count() > env().frozen_after_s) {
+        frozen = late.count();
+        return;
+      }
+    }
     auto fn = std::move(it->second);
     timers_.erase(it);
     fn();
-    return true;
   }
   bool finish_job(const job_done_msg& m) {
     if ((m.token >> 32) != generation_) return false;
@@ -109,6 +121,7 @@ public:
         env().send(self_, env().clock(), unschedule_msg{caf::actor_cast<caf::actor>(self_), token(id)});
     }
     timers_.clear();
+    due_.clear();
     jobs_.clear();
     closed_ = true;
   }
@@ -122,6 +135,7 @@ private:
   std::uint64_t generation_;
   behaviors::timer_id next_timer_ = 0;
   std::map<behaviors::timer_id, std::function<void()>> timers_;
+  std::map<behaviors::timer_id, std::chrono::steady_clock::time_point> due_;  // real clock
   std::map<behaviors::timer_id, std::function<void(std::optional<std::string>)>> jobs_;
   std::mt19937_64 rng_;
   bool closed_ = false;
@@ -449,7 +463,16 @@ caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_
       [self](const timer_msg& m) {
         auto g = self->state.ctx->env->guard();
         self->state.ctx->env->timer_done();
-        if (self->state.run) guarded(self, "a timer", [&] { self->state.run->fire(m.token); });
+        auto& st = self->state;
+        if (!st.run) return;
+        double frozen = 0;
+        guarded(self, "a timer", [&] { st.run->fire(m.token, frozen); });
+        if (frozen > 0 && st.running) {
+          // Our teammates counted us lost and may have taken this: give it up, unfinished; the
+          // state they send when we link again says whether it is still to do.
+          abort_run(self, "this robot was frozen for " + std::to_string(frozen) + " s: its claim may have been taken");
+          report(self);
+        }
       },
       [self](const job_done_msg& m) {
         auto g = self->state.ctx->env->guard();

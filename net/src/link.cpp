@@ -109,7 +109,7 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
           why = "duplicate robot id '" + h.robot_id + "': a live process already is '" + h.robot_id + "'";
         if (!why.empty()) {
           // Logged here, and the other side is told: both say which robot and why.
-          self->send(c.driver, lost_msg{h.robot, "refused a process claiming to be '" + h.robot_id + "': " + why});
+          self->send(c.driver, refused_msg{"refused a process claiming to be '" + h.robot_id + "': " + why, false});
           return hello_reply{false, why, my_hello(self)};
         }
         accept(self, h);
@@ -117,8 +117,10 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
       },
       [=](retry_atom, std::int32_t robot) { connect(self, robot); },
       [=](leave_atom) {
+        // Every teammate we ever linked, also those that left before us: they may still be
+        // finishing and would take our exit for a loss.
         for (auto& [r, p] : self->state.peers)
-          if (p.alive) self->send(p.link, bye_msg{self->state.cfg.me});
+          if (p.link) self->send(p.link, bye_msg{self->state.cfg.me});
       },
       [=](const bye_msg& m) {
         auto it = self->state.peers.find(m.robot);

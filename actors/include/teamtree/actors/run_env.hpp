@@ -123,6 +123,10 @@ public:
 
   /// Set by the robot that sees the task end; the virtual clock then stops at the next quiet point.
   std::atomic<bool> ended{false};
+  /// A team across processes: a timer that fires this much (wall seconds) past its time means
+  /// this process was frozen (SIGSTOP, a debugger) long enough for its teammates to count it
+  /// lost and take its work; the behavior then gives up instead of completing (0: off).
+  double frozen_after_s = 0;
   /// Robots with a running behavior; the real clock's stall watchdog reads it.
   std::atomic<int> busy_robots{0};
   /// World time of the last trace event (progress), for the real clock's watchdog.

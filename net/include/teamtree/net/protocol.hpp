@@ -47,8 +47,10 @@ struct lost_msg {
   std::int32_t robot = 0;
   std::string why;
 };
+/// This robot was refused (fatal), or it refused a stranger (logged, not fatal: fatal = false).
 struct refused_msg {
   std::string reason;
+  bool fatal = true;
 };
 
 template <class Inspector>
@@ -74,7 +76,7 @@ typename Inspector::result_type inspect(Inspector& f, lost_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, refused_msg& x) {
-  return f(caf::meta::type_name("refused_msg"), x.reason);
+  return f(caf::meta::type_name("refused_msg"), x.reason, x.fatal);
 }
 
 /// Every type that crosses processes: the actors' messages and these (one place, all processes).
