@@ -233,13 +233,19 @@ int run_robot(const robot_options& o) {
             }
           });
     }
-    // Say bye (we leave, we are not lost), and let the last messages leave before we do.
-    self->send(link, net::leave_atom::value);
-    auto flush_until = std::chrono::steady_clock::now() + std::chrono::milliseconds(300);
-    while (std::chrono::steady_clock::now() < flush_until)
+    // Stop working (claims withdrawn), say bye (we leave, we are not lost), and let the last
+    // messages leave before we do.
+    self->send(robot, actors::halt_atom::value);
+    auto flush = [&](int ms) {
+      auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
+      while (std::chrono::steady_clock::now() < until)
       self->receive([&](const net::linked_msg&) {}, [&](const net::lost_msg&) {}, [&](const net::refused_msg&) {},
                     [&](const actors::task_end_msg&) {},
                     caf::after(std::chrono::milliseconds(20)) >> [] {});
+    };
+    flush(100);
+    self->send(link, net::leave_atom::value);
+    flush(200);
     report = sim::make_report(env, *tree, robots, result, reason);
     shutdown();
   }

@@ -498,6 +498,7 @@ caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_
       [self](const peer_link_msg& m) {
         auto g = self->state.ctx->env->guard();
         auto& st = self->state;
+        st.peers.revive(m.robot);
         if (!st.links.add(m.robot, m.node)) return;
         // The whole state at once to the new (or returning) copy; a conflict it reveals is
         // settled by the usual rule on both sides.

@@ -146,6 +146,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
       [self](const peer_link_msg& m) {
         auto g = self->state.ctx->env->guard();
         auto& st = self->state;
+        st.peers.revive(m.robot);
         if (!st.links.add(m.robot, m.node)) return;
         // The whole state at once to the new (or returning) copy: what is done, what is held.
         auto s = st.status;

@@ -24,6 +24,7 @@ bool peer_view::apply(const peer_msg& m) {
       failed_ = true;
       return true;
     case node_status::active:
+      if (std::find(gone_.begin(), gone_.end(), m.robot) != gone_.end()) return false;
       if (present) {
         if (it->level == m.level && it->suitability == m.suitability) return false;
         it->level = m.level;
@@ -40,7 +41,10 @@ bool peer_view::apply(const peer_msg& m) {
   return false;
 }
 
+void peer_view::revive(int robot) { gone_.erase(std::remove(gone_.begin(), gone_.end(), robot), gone_.end()); }
+
 bool peer_view::drop_robot(int robot) {
+  if (std::find(gone_.begin(), gone_.end(), robot) == gone_.end()) gone_.push_back(robot);
   auto it = std::find_if(claims_.begin(), claims_.end(), [robot](const claim& c) { return c.robot == robot; });
   if (it == claims_.end()) return false;
   claims_.erase(it);

@@ -312,6 +312,14 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
         changed(self);
       },
       [self](directory_atom) { return self->state.ctx->nodes; },
+      [self](halt_atom) {
+        auto& st = self->state;
+        st.ended = true;
+        for (const auto& [n, res] : st.held) {
+          (void)res;
+          st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(n)], abort_msg{n, "robot stopping"});
+        }
+      },
       [self](const team_link_msg& m) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;

@@ -8,7 +8,9 @@
 // the robot that starts x is the only one free to, it holds x without a conflict, and the fault
 // hits it while it runs x.
 
+#include <atomic>
 #include <catch2/catch.hpp>
+#include <thread>
 
 #include "net_support.hpp"
 
@@ -337,51 +339,103 @@ SCENARIO("a hung robot whose behavior ran out while it was stopped does not comp
   }
 }
 
-SCENARIO("robot processes stopped by SIGTERM and SIGINT exit 130, the last one finishes alone",
+// Starts world + r1..r3 on tea-and-sandwich (speed 4); once r1 and r2 have each started a
+// behavior, SIGTERM to r1 and SIGINT to r2. Returns their exit codes and the wall seconds
+// until both had exited.
+struct interrupted {
+  std::optional<int> c1, c2;
+  double took = 0;
+};
+interrupted interrupt_two(net_team& t, std::vector<process*>& rs) {
+  auto team = t.write_tea_team("team.yaml", "tea_quit", 4);
+  t.world(team);
+  for (const auto& id : trio) rs.push_back(&t.robot(team, id));
+  bool working = wait_until(
+      [&] {
+        return !events_of(t.events({"r1"}), "start").empty() && !events_of(t.events({"r2"}), "start").empty();
+      },
+      15s);
+  {
+    INFO(t.outputs(trio));
+    REQUIRE(working);
+  }
+  auto sent = clock_type::now();
+  rs[0]->signal(SIGTERM);
+  rs[1]->signal(SIGINT);
+  interrupted r;
+  r.c1 = rs[0]->wait(5s);
+  r.c2 = rs[1]->wait(5s);
+  r.took = seconds_d(clock_type::now() - sent).count();
+  return r;
+}
+
+// Busy threads in this process for as long as it lives: the bug below shows under CPU load.
+class cpu_load {
+ public:
+  explicit cpu_load(int threads) {
+    for (int i = 0; i < threads; ++i)
+      threads_.emplace_back([this] {
+        while (!stop_.load(std::memory_order_relaxed)) {
+        }
+      });
+  }
+  ~cpu_load() {
+    stop_ = true;
+    for (auto& t : threads_) t.join();
+  }
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::vector<std::thread> threads_;
+};
+
+SCENARIO("robot processes stopped by SIGTERM and SIGINT exit 130 at once",
          "[net][processes][faults][signal]") {
   GIVEN("three robot processes working on tea-and-sandwich, speed 4") {
     net_team t;
-    auto team = t.write_tea_team("team.yaml", "tea_quit", 4);
-    t.world(team);
     std::vector<process*> rs;
-    for (const auto& id : trio) rs.push_back(&t.robot(team, id));
-
     WHEN("r1 and r2 have started a behavior, then r1 gets SIGTERM and r2 SIGINT") {
-      bool working = wait_until(
-          [&] {
-            return !events_of(t.events({"r1"}), "start").empty() &&
-                   !events_of(t.events({"r2"}), "start").empty();
-          },
-          15s);
-      {
-        INFO(t.outputs(trio));
-        REQUIRE(working);
-      }
-      auto sent = clock_type::now();
-      rs[0]->signal(SIGTERM);
-      rs[1]->signal(SIGINT);
-      auto c1 = rs[0]->wait(5s);
-      auto c2 = rs[1]->wait(5s);
-      double took = seconds_d(clock_type::now() - sent).count();
+      auto r = interrupt_two(t, rs);
       INFO(t.outputs(trio));
-      REQUIRE(c1.has_value());
-      REQUIRE(c2.has_value());
-
-      THEN("both exit 130 at once; r3 takes over their dropped claims and completes the rest, once") {
-        CHECK(*c1 == 130);
-        CHECK(*c2 == 130);
-        CHECK(took < 3);
-        auto c3 = rs[2]->wait(30s);
-        REQUIRE(c3.has_value());
-        CHECK(*c3 == 0);
-        auto ev = t.events(trio);
-        auto r3 = t.report("r3");
-        REQUIRE(r3.is_object());
-        CHECK(r3.value("outcome", "") == "done");
-        check_tea_once(count_nodes({ended_nodes(ev, "r1"), ended_nodes(ev, "r2"), own_nodes(r3)}));
-        check_tea_order(ev);
+      REQUIRE(r.c1.has_value());
+      REQUIRE(r.c2.has_value());
+      THEN("both exit 130 within a few seconds") {
+        CHECK(*r.c1 == 130);
+        CHECK(*r.c2 == 130);
+        CHECK(r.took < 3);
+        CHECK(rs[2]->running());
       }
     }
+    t.finish();
+  }
+}
+
+SCENARIO("the robot left alone after SIGTERM and SIGINT of its teammates finishes the task",
+         "[net][processes][faults][signal][bug]") {
+  // DESIGN §6: the claims of a robot that is gone are dropped, so its work becomes available; a
+  // team that can make no progress says so within a bounded time. Seen (about 1 run in 8 under
+  // CPU load, hence attempts with busy threads): right after the signal the interrupted r2
+  // starts a behavior again (e.g. "[0.32] r2 abort left_bread: conflict: robot #0 ranks higher",
+  // "[0.51] r2 start left_bread", r1 holding it); both exit 130; r3 finishes its own work and
+  // then waits forever — it never takes left_bread, prints no "lost", never reports stalled.
+  cpu_load load(2);
+  for (int attempt = 1; attempt <= 6; ++attempt) {
+    net_team t;
+    std::vector<process*> rs;
+    auto r = interrupt_two(t, rs);
+    INFO("attempt " << attempt);
+    REQUIRE(r.c1 == std::optional<int>(130));
+    REQUIRE(r.c2 == std::optional<int>(130));
+    auto c3 = rs[2]->wait(20s);
+    INFO(t.outputs(trio));
+    CHECK(c3 == std::optional<int>(0));
+    if (c3 != std::optional<int>(0)) break;
+    auto ev = t.events(trio);
+    auto r3 = t.report("r3");
+    REQUIRE(r3.is_object());
+    CHECK(r3.value("outcome", "") == "done");
+    check_tea_once(count_nodes({ended_nodes(ev, "r1"), ended_nodes(ev, "r2"), own_nodes(r3)}));
+    check_tea_order(ev);
     t.finish();
   }
 }

@@ -20,8 +20,10 @@ public:
 
   /// Takes a peer's message; false when it changes nothing.
   bool apply(const peer_msg& m);
-  /// Drops every claim of a robot that was lost; DONE results stay.
+  /// Drops every claim of a robot that was lost or left; DONE results stay. Until it is linked
+  /// again (revive), claims still in flight from it are ignored: nobody would drop them.
   bool drop_robot(int robot);
+  void revive(int robot);
 
   bool done() const { return done_; }
   bool failed() const { return failed_; }
@@ -36,6 +38,7 @@ private:
   bool done_ = false;
   bool failed_ = false;
   std::vector<claim> claims_;  // sorted by robot
+  std::vector<int> gone_;      // robots lost or left, not linked again
 };
 
 /// Peer copies reached directly (in other processes), by robot.

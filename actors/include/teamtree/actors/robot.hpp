@@ -74,6 +74,9 @@ struct robot_state {
 };
 
 using directory_atom = caf::atom_constant<caf::atom("tt_dir")>;
+/// Driver → robot: stop working (the process ends): running behaviors are aborted, so their
+/// claims are withdrawn, and nothing new starts.
+using halt_atom = caf::atom_constant<caf::atom("tt_halt")>;
 
 caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config cfg);
 
