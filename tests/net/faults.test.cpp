@@ -350,6 +350,18 @@ interrupted interrupt_two(net_team& t, std::vector<process*>& rs) {
   auto team = t.write_tea_team("team.yaml", "tea_quit", 4);
   t.world(team);
   for (const auto& id : trio) rs.push_back(&t.robot(team, id));
+  bool linked = wait_until(
+      [&] {
+        for (const auto& me : trio)
+          for (const auto& other : trio)
+            if (me != other && !printed_about(t, me, "joined", other)) return false;
+        return true;
+      },
+      10s);
+  {
+    INFO("the three robots did not all link with each other\n" << t.outputs(trio));
+    REQUIRE(linked);
+  }
   bool working = wait_until(
       [&] {
         return !events_of(t.events({"r1"}), "start").empty() && !events_of(t.events({"r2"}), "start").empty();
