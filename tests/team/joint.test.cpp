@@ -62,7 +62,10 @@ SCENARIO("a joint behavior with min_agents 2 makes progress only while two robot
           }
           auto end = r.first("carry", "end");
           REQUIRE(end.has_value());
-          CHECK(*end >= second_start + 4.0);
+          // With the real clock a robot learns of its teammates' engagement a few milliseconds
+          // late (claims travel as messages); at speed 20, 0.1 world s is 5 ms of wall time.
+          double slack = clock == virtual_clock ? 0.0 : 0.1;
+          CHECK(*end >= second_start + 4.0 - slack);
           // r1 waited alone, then went on when r2 joined.
           CHECK(r.count("carry", "wait") >= 1);
           CHECK(r.count("carry", "join") >= 1);
