@@ -94,11 +94,22 @@ int run_robot(const robot_options& o) {
       return run_failed;
     }
     std::int64_t epoch = 0;
+    std::string world_team;
     self->request(*world, std::chrono::seconds(5), sim::epoch_atom::value)
-        .receive([&](std::int64_t ns) { epoch = ns; }, [&](caf::error&) {});
+        .receive(
+            [&](const std::string& t, std::int64_t ns) {
+              world_team = t;
+              epoch = ns;
+            },
+            [&](caf::error&) {});
     if (epoch == 0) {
       std::cerr << "error: robot '" << my_id << "': the world did not answer\n";
       return run_failed;
+    }
+    if (world_team != team.team) {
+      std::cerr << "error: robot '" << my_id << "': the world at " << team.world_host << ":" << team.world_port
+                << " belongs to team '" << world_team << "', not '" << team.team << "'\n";
+      return bad_input;
     }
     env.set_epoch_ns(epoch);
     // Robots talk to the world through a local proxy that finds it again after a loss.

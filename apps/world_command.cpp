@@ -41,7 +41,7 @@ int run_world(const world_options& o) {
   {
     caf::actor_system sys{cfg};
     caf::scoped_actor self{sys};
-    auto world = sys.spawn(sim::world_actor, &env, team.predicates, team.events, true);
+    auto world = sys.spawn(sim::world_actor, &env, team.predicates, team.events, true, team.team);
     auto port = sys.middleman().publish(world, static_cast<std::uint16_t>(team.world_port), team.world_host.c_str(), true);
     if (!port) {
       std::cerr << "error: world of team '" << team.team << "': cannot listen on " << team.world_host << ":"

@@ -130,7 +130,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
         opt.on_event(e, e.robot >= 0 ? robots[static_cast<size_t>(e.robot)].id : "world", *tree);
       });
     caf::scoped_actor driver{sys};
-    auto world = sys.spawn(world_actor, &env, scenario.predicates, scenario.events, false);
+    auto world = sys.spawn(world_actor, &env, scenario.predicates, scenario.events, false, std::string());
     std::vector<caf::actor> robot_actors;
     for (size_t i = 0; i < robots.size(); ++i) {
       robot_config rc;

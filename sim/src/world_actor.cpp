@@ -22,8 +22,9 @@ void set(caf::stateful_actor<world_state>* self, const std::string& p, bool v) {
 }  // namespace
 
 caf::behavior world_actor(caf::stateful_actor<world_state>* self, run_env* env, std::map<std::string, bool> predicates,
-                          std::vector<task::world_event> events, bool send_state_on_subscribe) {
+                          std::vector<task::world_event> events, bool send_state_on_subscribe, std::string team) {
   self->state.send_state = send_state_on_subscribe;
+  self->state.team = std::move(team);
   self->state.env = env;
   self->state.predicates = std::move(predicates);
   self->state.events = std::move(events);
@@ -37,7 +38,7 @@ caf::behavior world_actor(caf::stateful_actor<world_state>* self, run_env* env, 
         if (st.send_state)
           for (const auto& [p, v] : st.predicates) st.env->send(self, m.subscriber, world_update_msg{p, v});
       },
-      [self](epoch_atom) { return self->state.env->epoch_ns(); },
+      [self](epoch_atom) { return caf::make_message(self->state.team, self->state.env->epoch_ns()); },
       [self](const world_set_msg& m) {
         auto g = self->state.env->guard();
         set(self, m.predicate, m.value);

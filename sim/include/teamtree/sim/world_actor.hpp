@@ -19,13 +19,15 @@ struct world_state {
   std::vector<task::world_event> events;  // scheduled by index (timer token)
   std::vector<caf::actor> subscribers;
   bool send_state = false;  // tell a new subscriber the whole world (robots that join late)
+  std::string team;         // whose world it is (robots in other processes check it)
 };
 
-/// Asked of the world by robots in other processes: world time 0, ns since the system epoch.
+/// Asked of the world by robots in other processes: its team's name and world time 0, in ns
+/// since the system epoch.
 using epoch_atom = caf::atom_constant<caf::atom("tt_epoch")>;
 
 caf::behavior world_actor(caf::stateful_actor<world_state>* self, actors::run_env* env,
                           std::map<std::string, bool> predicates, std::vector<task::world_event> events,
-                          bool send_state_on_subscribe = false);
+                          bool send_state_on_subscribe = false, std::string team = {});
 
 }  // namespace teamtree::sim
