@@ -95,15 +95,15 @@ int run_robot(const robot_options& o) {
     }
     std::int64_t epoch = 0;
     std::string world_team;
-    self->request(*world, std::chrono::seconds(5), sim::epoch_atom::value)
+    self->request(*world, std::chrono::seconds(10), sim::epoch_atom::value)
         .receive(
             [&](const std::string& t, std::int64_t ns) {
               world_team = t;
               epoch = ns;
             },
-            [&](caf::error&) {});
+            [&](caf::error& e) { world_team = sys.render(e); });
     if (epoch == 0) {
-      std::cerr << "error: robot '" << my_id << "': the world did not answer\n";
+      std::cerr << "error: robot '" << my_id << "': the world did not answer (" << world_team << ")\n";
       return run_failed;
     }
     if (world_team != team.team) {

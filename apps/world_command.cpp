@@ -50,7 +50,8 @@ int run_world(const world_options& o) {
       return run_failed;
     }
     for (size_t i = 0; i < team.events.size(); ++i)
-      self->delayed_send(world, env.wall_for(team.events[i].at), actors::timer_msg{i});
+      // Anonymous: a pending event must not keep this scoped actor alive at exit.
+      caf::delayed_anon_send(world, env.wall_for(team.events[i].at), actors::timer_msg{i});
     std::cout << "world of team '" << team.team << "' listening on " << team.world_host << ":" << *port << std::endl;
     install_stop_handlers();
     while (stop_signal.load() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));

@@ -172,7 +172,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
         env.send(driver.ptr(), clock, schedule_msg{ev.at, world, -1, static_cast<std::int64_t>(i), i});
       else {
         env.begin_timer();
-        driver->delayed_send(world, env.wall_for(ev.at), timer_msg{i});
+        caf::delayed_anon_send(world, env.wall_for(ev.at), timer_msg{i});  // not holding the driver
       }
     }
     for (const auto& r : robot_actors) env.send(driver.ptr(), r, go_atom::value);

@@ -38,7 +38,9 @@ caf::behavior world_actor(caf::stateful_actor<world_state>* self, run_env* env, 
         if (st.send_state)
           for (const auto& [p, v] : st.predicates) st.env->send(self, m.subscriber, world_update_msg{p, v});
       },
-      [self](epoch_atom) { return caf::make_message(self->state.team, self->state.env->epoch_ns()); },
+      [self](epoch_atom) -> caf::result<std::string, std::int64_t> {
+        return {self->state.team, self->state.env->epoch_ns()};
+      },
       [self](const world_set_msg& m) {
         auto g = self->state.env->guard();
         set(self, m.predicate, m.value);
