@@ -11,7 +11,7 @@ function(teamtree_test name)
   endif()
   add_test(NAME ${name} COMMAND ${name} --order rand --warn NoAssertions)
   set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT}
-    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp")
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${PROJECT_SOURCE_DIR}/tests/lsan.supp")
 endfunction()
 
 add_library(teamtree_catch_main STATIC catch_main.cpp)
