@@ -13,55 +13,24 @@
 #include <string>
 #include <vector>
 
+#include "../cli_runner.hpp"
 #include "../test_support.hpp"
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/fingerprint.hpp"
 #include "teamtree/task/loader.hpp"
 #include "teamtree/task/task_tree.hpp"
 
-extern char** environ;
 
 using teamtree::testing::data_file;
+using teamtree::testing::cli_result;
 using teamtree::testing::read_text;
+using teamtree::testing::run_cli;
 using teamtree::testing::temp_dir;
 namespace fs = std::filesystem;
 namespace tt = teamtree::task;
 
 namespace {
 
-struct run_result {
-  int code = -1;
-  std::string out;
-  std::string err;
-};
-
-// Runs the built teamtree with `args`, capturing stdout, stderr and the exit code.
-run_result run(const std::vector<std::string>& args) {
-  temp_dir dir;
-  const std::string out = (dir.path() / "stdout").string();
-  const std::string err = (dir.path() / "stderr").string();
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> all{TEAMTREE_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  int rc = posix_spawn(&pid, TEAMTREE_BINARY, &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  REQUIRE(rc == 0);
-  int status = 0;
-  REQUIRE(waitpid(pid, &status, 0) == pid);
-  run_result r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = read_text(out);
-  r.err = read_text(err);
-  return r;
-}
 
 std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
 
@@ -86,7 +55,7 @@ const std::regex error_start(R"(^[^:\s]+:[0-9]+:[0-9]+: error: .+)");
 TEST_CASE("cli/check on a valid task file exits 0 and prints the tree, fingerprint and node count",
           "[cli]") {
   const std::string path = data_file("good/tea_task.yaml");
-  auto r = run({"check", path});
+  auto r = run_cli({"check", path});
   INFO(r.err);
   REQUIRE(r.code == 0);
   const auto spec = tt::load_task_file(path);
@@ -103,20 +72,20 @@ TEST_CASE("cli/check on a valid task file exits 0 and prints the tree, fingerpri
 }
 
 TEST_CASE("cli/check on a file without problems writes nothing to stderr", "[cli]") {
-  auto r = run({"check", data_file("good/several_roots.yaml")});
+  auto r = run_cli({"check", data_file("good/several_roots.yaml")});
   CHECK(r.code == 0);
   CHECK(r.err.empty());
   CHECK(has_line(r.out, "nodes 6 (2 goals, 4 behaviors)"));
 }
 
 TEST_CASE("cli/check on a scenario shows it and bounds for its team", "[cli]") {
-  auto r = run({"check", data_file("good/scenarios/two_robots.yaml")});
+  auto r = run_cli({"check", data_file("good/scenarios/two_robots.yaml")});
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK(first_line(r.out) == "task tea_and_sandwich (scenario two_robots_tea, 2 robots)");
   CHECK(has_line(r.out, "lower bound 6 s for 2 robots"));
   // The fingerprint is the task's, however it was reached.
-  auto direct = run({"check", data_file("good/tea_task.yaml")});
+  auto direct = run_cli({"check", data_file("good/tea_task.yaml")});
   auto fp_line = [](const std::string& out) {
     for (const auto& l : lines_of(out))
       if (l.rfind("fingerprint ", 0) == 0) return l;
@@ -134,7 +103,7 @@ TEST_CASE("cli/check on every bad file exits 2 and stderr starts with FILE:LINE:
   REQUIRE(files.size() >= 40);
   for (const auto& f : files) {
     const std::string expected = first_line(read_text(f)).substr(std::string("# expect: ").size());
-    auto r = run({"check", f.string()});
+    auto r = run_cli({"check", f.string()});
     INFO(f.string() << "\nstderr:\n" << r.err);
     CHECK(r.code == 2);
     CHECK(r.out.empty());
@@ -145,24 +114,24 @@ TEST_CASE("cli/check on every bad file exits 2 and stderr starts with FILE:LINE:
 
 TEST_CASE("cli/check names the exact file:line:col of a mixed-operator error in a file", "[cli]") {
   const std::string path = data_file("bad/bad_mixed_ops.yaml");
-  auto r = run({"check", path});
+  auto r = run_cli({"check", path});
   CHECK(r.code == 2);
   CHECK(r.err == path + ":3:14: error: mixed THEN and OR at 3:14: add parentheses\n");
 }
 
 TEST_CASE("cli/check --expr with mixed operators exits 2 with the exact message", "[cli]") {
-  auto r = run({"check", "--expr", "a THEN b OR c"});
+  auto r = run_cli({"check", "--expr", "a THEN b OR c"});
   CHECK(r.code == 2);
   CHECK(r.out.empty());
   CHECK(r.err == "<expr>:1:8: error: mixed THEN and OR at 1:8: add parentheses\n");
-  auto w = run({"check", "-e", "a WHILE b WHILE c"});
+  auto w = run_cli({"check", "-e", "a WHILE b WHILE c"});
   CHECK(w.code == 2);
   CHECK(first_line(w.err) ==
         "<expr>:1:3: error: WHILE at 1:3 takes exactly two operands (x WHILE c), got 3: add parentheses");
 }
 
 TEST_CASE("cli/check --expr on a valid expression exits 0", "[cli]") {
-  auto r = run({"check", "--expr", "a THEN ((b OR c) AND (d THEN e THEN (f WHILE g)))"});
+  auto r = run_cli({"check", "--expr", "a THEN ((b OR c) AND (d THEN e THEN (f WHILE g)))"});
   INFO(r.err);
   CHECK(r.code == 0);
   CHECK(has_line(r.out, "nodes 12 (5 goals, 7 behaviors)"));
@@ -172,22 +141,22 @@ TEST_CASE("cli/check --expr on a valid expression exits 0", "[cli]") {
 }
 
 TEST_CASE("cli/check --format prefix and infix print each root on a line", "[cli]") {
-  auto p = run({"check", "--expr", "a THEN ((b OR c) AND (d THEN e THEN (f WHILE g)))", "--format", "prefix"});
+  auto p = run_cli({"check", "--expr", "a THEN ((b OR c) AND (d THEN e THEN (f WHILE g)))", "--format", "prefix"});
   CHECK(p.code == 0);
   CHECK(p.out == "(THEN a (AND (OR b c) (THEN d e (WHILE f g))))\n");
-  auto i = run({"check", "--expr", "(THEN a (AND (THEN b c) (OR d e (WHILE f g))))", "-f", "infix"});
+  auto i = run_cli({"check", "--expr", "(THEN a (AND (THEN b c) (OR d e (WHILE f g))))", "-f", "infix"});
   CHECK(i.code == 0);
   CHECK(i.out == "a THEN ((b THEN c) AND (d OR e OR (f WHILE g)))\n");
-  auto roots = run({"check", data_file("good/several_roots.yaml"), "--format", "prefix"});
+  auto roots = run_cli({"check", data_file("good/several_roots.yaml"), "--format", "prefix"});
   CHECK(roots.code == 0);
   CHECK(roots.out == "(THEN a b)\n(OR c d)\n");
-  auto roots_infix = run({"check", data_file("good/several_roots.yaml"), "--format", "infix"});
+  auto roots_infix = run_cli({"check", data_file("good/several_roots.yaml"), "--format", "infix"});
   CHECK(roots_infix.out == "a THEN b\nc OR d\n");
 }
 
 TEST_CASE("cli/check --format json describes the task as JSON", "[cli]") {
   const std::string path = data_file("good/tea_task.yaml");
-  auto r = run({"check", path, "--format", "json"});
+  auto r = run_cli({"check", path, "--format", "json"});
   INFO(r.err);
   REQUIRE(r.code == 0);
   nlohmann::json j;
@@ -220,14 +189,14 @@ TEST_CASE("cli/check --format json describes the task as JSON", "[cli]") {
 
 TEST_CASE("cli/check --robots sets the team size of the lower bound", "[cli]") {
   const std::string expr = "a AND b AND c AND d";  // unit durations: cp 1, work 4
-  CHECK(has_line(run({"check", "--expr", expr}).out, "lower bound 4 s for 1 robot"));
-  CHECK(has_line(run({"check", "--expr", expr, "--robots", "2"}).out, "lower bound 2 s for 2 robots"));
-  CHECK(has_line(run({"check", "--expr", expr, "-n", "8"}).out, "lower bound 1 s for 8 robots"));
-  auto j = nlohmann::json::parse(run({"check", "--expr", expr, "-n", "4", "-f", "json"}).out);
+  CHECK(has_line(run_cli({"check", "--expr", expr}).out, "lower bound 4 s for 1 robot"));
+  CHECK(has_line(run_cli({"check", "--expr", expr, "--robots", "2"}).out, "lower bound 2 s for 2 robots"));
+  CHECK(has_line(run_cli({"check", "--expr", expr, "-n", "8"}).out, "lower bound 1 s for 8 robots"));
+  auto j = nlohmann::json::parse(run_cli({"check", "--expr", expr, "-n", "4", "-f", "json"}).out);
   CHECK(j.at("robots") == 4);
   CHECK(j.at("lower_bound") == 1.0);
   // --robots overrides the scenario's team.
-  auto s = run({"check", data_file("good/scenarios/two_robots.yaml"), "--robots", "7"});
+  auto s = run_cli({"check", data_file("good/scenarios/two_robots.yaml"), "--robots", "7"});
   CHECK(has_line(s.out, "lower bound 6 s for 7 robots"));
 }
 
@@ -237,12 +206,12 @@ TEST_CASE("cli/check reports a joint behavior short of robots as an infeasible b
                         "task: j\ntree: a AND carry\nbehaviors:\n"
                         "  carry: {duration: 6, collaboration: joint, min_agents: 3}\n"
                         "  a: {duration: 4}\n");
-  auto one = run({"check", path});
+  auto one = run_cli({"check", path});
   CHECK(one.code == 0);
   CHECK(has_line(one.out, "lower bound infeasible for 1 robot"));
-  auto j = nlohmann::json::parse(run({"check", path, "-n", "2", "-f", "json"}).out);
+  auto j = nlohmann::json::parse(run_cli({"check", path, "-n", "2", "-f", "json"}).out);
   CHECK(j.at("lower_bound").is_null());
-  auto three = nlohmann::json::parse(run({"check", path, "-n", "3", "-f", "json"}).out);
+  auto three = nlohmann::json::parse(run_cli({"check", path, "-n", "3", "-f", "json"}).out);
   CHECK(three.at("lower_bound").get<double>() == Approx(22.0 / 3));
   // The joint leaf shows its agent counts in the JSON.
   bool seen = false;
@@ -257,53 +226,53 @@ TEST_CASE("cli/check reports a joint behavior short of robots as an infeasible b
 }
 
 TEST_CASE("cli/bad option values exit non-zero", "[cli]") {
-  CHECK(run({"check", "--expr", "a", "--robots", "0"}).code != 0);
-  CHECK(run({"check", "--expr", "a", "--robots", "-1"}).code != 0);
-  CHECK(run({"check", "--expr", "a", "--robots", "many"}).code != 0);
-  CHECK(run({"check", "--expr", "a", "--format", "xml"}).code != 0);
+  CHECK(run_cli({"check", "--expr", "a", "--robots", "0"}).code != 0);
+  CHECK(run_cli({"check", "--expr", "a", "--robots", "-1"}).code != 0);
+  CHECK(run_cli({"check", "--expr", "a", "--robots", "many"}).code != 0);
+  CHECK(run_cli({"check", "--expr", "a", "--format", "xml"}).code != 0);
   // A file and an expression at once.
-  CHECK(run({"check", data_file("good/tea_task.yaml"), "--expr", "a"}).code != 0);
+  CHECK(run_cli({"check", data_file("good/tea_task.yaml"), "--expr", "a"}).code != 0);
 }
 
 TEST_CASE("cli/missing arguments exit non-zero", "[cli]") {
-  auto none = run({});
+  auto none = run_cli({});
   CHECK(none.code != 0);
   CHECK_FALSE(none.err.empty());
-  auto check = run({"check"});
+  auto check = run_cli({"check"});
   CHECK(check.code != 0);
   CHECK_FALSE(check.err.empty());
-  CHECK(run({"dot"}).code != 0);
-  CHECK(run({"check", "--expr"}).code != 0);
-  CHECK(run({"frobnicate"}).code != 0);
+  CHECK(run_cli({"dot"}).code != 0);
+  CHECK(run_cli({"check", "--expr"}).code != 0);
+  CHECK(run_cli({"frobnicate"}).code != 0);
 }
 
 TEST_CASE("cli/check on a missing file exits 2 naming the file", "[cli]") {
-  auto r = run({"check", "/nonexistent/none.yaml"});
+  auto r = run_cli({"check", "/nonexistent/none.yaml"});
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::StartsWith("/nonexistent/none.yaml"));
   CHECK_THAT(r.err, Catch::Contains("error: cannot open"));
 }
 
 TEST_CASE("cli/--help and --version exit 0", "[cli]") {
-  auto help = run({"--help"});
+  auto help = run_cli({"--help"});
   CHECK(help.code == 0);
   CHECK_THAT(help.out, Catch::Contains("check"));
   CHECK_THAT(help.out, Catch::Contains("dot"));
-  auto version = run({"--version"});
+  auto version = run_cli({"--version"});
   CHECK(version.code == 0);
   CHECK(std::regex_search(version.out, std::regex(R"(\d+\.\d+\.\d+)")));
-  auto check_help = run({"check", "--help"});
+  auto check_help = run_cli({"check", "--help"});
   CHECK(check_help.code == 0);
   CHECK_THAT(check_help.out, Catch::Contains("--expr"));
   CHECK_THAT(check_help.out, Catch::Contains("--format"));
   CHECK_THAT(check_help.out, Catch::Contains("--robots"));
-  auto dot_help = run({"dot", "--help"});
+  auto dot_help = run_cli({"dot", "--help"});
   CHECK(dot_help.code == 0);
   CHECK_THAT(dot_help.out, Catch::Contains("-o"));
 }
 
 TEST_CASE("cli/dot writes the DOT graph to stdout", "[cli][dot]") {
-  auto r = run({"dot", data_file("good/several_roots.yaml")});
+  auto r = run_cli({"dot", data_file("good/several_roots.yaml")});
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK_THAT(r.out, Catch::StartsWith("digraph \"two_roots\" {"));
@@ -312,24 +281,24 @@ TEST_CASE("cli/dot writes the DOT graph to stdout", "[cli][dot]") {
   CHECK_THAT(r.out, Catch::Contains("\"n1\" -> \"n1.1\""));
   CHECK_THAT(r.out, Catch::Contains("shape=box"));
   CHECK_THAT(r.out, Catch::Contains("shape=ellipse"));
-  auto e = run({"dot", "--expr", "a THEN b"});
+  auto e = run_cli({"dot", "--expr", "a THEN b"});
   CHECK(e.code == 0);
   CHECK_THAT(e.out, Catch::StartsWith("digraph"));
   // '-' is stdout too.
-  CHECK(run({"dot", "--expr", "a THEN b", "-o", "-"}).out == e.out);
+  CHECK(run_cli({"dot", "--expr", "a THEN b", "-o", "-"}).out == e.out);
 }
 
 TEST_CASE("cli/dot -o x.dot writes the graph to the file", "[cli][dot]") {
   temp_dir dir;
   const std::string out = (dir.path() / "x.dot").string();
-  auto r = run({"dot", data_file("good/tea_task.yaml"), "-o", out});
+  auto r = run_cli({"dot", data_file("good/tea_task.yaml"), "-o", out});
   INFO(r.err);
   REQUIRE(r.code == 0);
   CHECK(r.out.empty());
   REQUIRE(fs::exists(out));
-  CHECK(read_text(out) == run({"dot", data_file("good/tea_task.yaml")}).out);
+  CHECK(read_text(out) == run_cli({"dot", data_file("good/tea_task.yaml")}).out);
   // A place it cannot write is an error, not a crash.
-  auto bad = run({"dot", data_file("good/tea_task.yaml"), "-o", (dir.path() / "no/such/dir/x.dot").string()});
+  auto bad = run_cli({"dot", data_file("good/tea_task.yaml"), "-o", (dir.path() / "no/such/dir/x.dot").string()});
   CHECK(bad.code != 0);
   CHECK_FALSE(bad.err.empty());
 }
@@ -337,7 +306,7 @@ TEST_CASE("cli/dot -o x.dot writes the graph to the file", "[cli][dot]") {
 TEST_CASE("cli/dot -o x.svg renders with Graphviz", "[cli][dot]") {
   temp_dir dir;
   const std::string out = (dir.path() / "x.svg").string();
-  auto r = run({"dot", data_file("good/tea_task.yaml"), "-o", out});
+  auto r = run_cli({"dot", data_file("good/tea_task.yaml"), "-o", out});
   if (!have_graphviz()) {
     // Without Graphviz it says so and fails.
     CHECK(r.code == 1);
@@ -361,7 +330,7 @@ TEST_CASE("cli/dot -o x.svg renders with Graphviz", "[cli][dot]") {
 
 TEST_CASE("cli/dot on a bad file exits 2 with FILE:LINE:COL: error:", "[cli][dot]") {
   const std::string path = data_file("bad/bad_dup_goal.yaml");
-  auto r = run({"dot", path});
+  auto r = run_cli({"dot", path});
   CHECK(r.code == 2);
   CHECK(r.out.empty());
   CHECK_THAT(r.err, Catch::StartsWith(path + ":6:3: error: duplicate goal name 'prep'"));
@@ -370,7 +339,7 @@ TEST_CASE("cli/dot on a bad file exits 2 with FILE:LINE:COL: error:", "[cli][dot
 TEST_CASE("cli/check --expr with an empty expression says the expression is empty", "[cli][bug]") {
   // The parser's message is "empty expression: ..."; the CLI instead treats "" as no --expr
   // and tries to open a file named "", printing "error: cannot open file".
-  auto r = run({"check", "--expr", ""});
+  auto r = run_cli({"check", "--expr", ""});
   CHECK(r.code == 2);
   CHECK_THAT(r.err, Catch::Contains("empty expression"));
 }
@@ -384,7 +353,7 @@ TEST_CASE("cli/every configs/*.yaml passes teamtree check", "[cli][configs]") {
   std::sort(files.begin(), files.end());
   REQUIRE_FALSE(files.empty());
   for (const auto& f : files) {
-    auto r = run({"check", f.string()});
+    auto r = run_cli({"check", f.string()});
     INFO(f.string() << "\nstderr:\n" << r.err);
     CHECK(r.code == 0);
   }
