@@ -58,11 +58,7 @@ int run_robot(const robot_options& o) {
   auto registry = behaviors::registry::with_builtins();
   auto tree = std::make_shared<const task::task_tree>(task::task_tree::build(team.task));
   std::vector<int> ports;
-  for (size_t i = 0; i < robots.size(); ++i) {
-    task::scenario_spec t = team;
-    t.robots = robots;
-    ports.push_back(net::port_of(t, i));
-  }
+  for (size_t i = 0; i < robots.size(); ++i) ports.push_back(net::port_of(team, robots, i));
   double stall_timeout = o.stall_timeout >= 0 ? o.stall_timeout : team.stall_timeout_s;
 
   caf::actor_system_config cfg;
@@ -158,31 +154,35 @@ int run_robot(const robot_options& o) {
     if (!o.quiet) std::cout << "robot '" << my_id << "' of team '" << team.team << "' listening on " << host << ":" << *port
                             << std::endl;
 
-    // Meet the team before working, so nothing done is redone (a late joiner learns it here).
-    size_t linked = 0;
-    bool refused = false;
+    // Team news, the same while meeting the team and while working.
     std::set<int> live;
+    auto on_linked = [&](const net::linked_msg& m) { live.insert(m.robot); };
+    auto lost = [&](const net::lost_msg& m, bool print) {
+      live.erase(m.robot);
+      if (print)
+        std::cerr << "robot '" << my_id << "': lost robot '" << robots[static_cast<size_t>(m.robot)].id << "': " << m.why
+                  << std::endl;
+    };
+    // Logs a refusal; true when it is this robot that was refused (fatal).
+    auto refusal = [&](const net::refused_msg& m) {
+      std::cerr << (m.fatal ? "error: robot '" : "robot '") << my_id << "': " << m.reason << std::endl;
+      return m.fatal;
+    };
+
+    // Meet the team before working, so nothing done is redone (a late joiner learns it here).
+    bool refused = false;
     auto join_deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.join_timeout);
     while (!refused && live.size() + 1 < robots.size() && std::chrono::steady_clock::now() < join_deadline &&
            stop_signal.load() == 0) {
-      self->receive(
-          [&](const net::linked_msg& m) { live.insert(m.robot); },
-          [&](const net::lost_msg& m) {
-            live.erase(m.robot);
-            std::cerr << "robot '" << my_id << "': lost robot '" << robots[static_cast<size_t>(m.robot)].id << "': " << m.why << std::endl;
-          },
-          [&](const net::refused_msg& m) {
-            std::cerr << (m.fatal ? "error: robot '" : "robot '") << my_id << "': " << m.reason << std::endl;
-            refused = refused || m.fatal;
-          },
-          caf::after(std::chrono::milliseconds(50)) >> [] {});
+      self->receive(on_linked, [&](const net::lost_msg& m) { lost(m, true); },
+                    [&](const net::refused_msg& m) { refused = refusal(m) || refused; },
+                    caf::after(std::chrono::milliseconds(50)) >> [] {});
     }
-    linked = live.size();
     if (refused) {
       shutdown();
       return bad_input;
     }
-    spdlog::info("robot '{}' starts with {} of {} teammates", my_id, linked, robots.size() - 1);
+    spdlog::info("robot '{}' starts with {} of {} teammates", my_id, live.size(), robots.size() - 1);
     self->send(robot, actors::go_atom::value);
 
     bool running = true;
@@ -196,16 +196,9 @@ int run_robot(const robot_options& o) {
             reason = m.reason;
             running = false;
           },
-          [&](const net::linked_msg& m) { live.insert(m.robot); },
-          [&](const net::lost_msg& m) {
-            live.erase(m.robot);
-            if (!o.quiet)
-              std::cerr << "robot '" << my_id << "': lost robot '" << robots[static_cast<size_t>(m.robot)].id << "': " << m.why
-                        << std::endl;
-          },
+          on_linked, [&](const net::lost_msg& m) { lost(m, !o.quiet); },
           [&](const net::refused_msg& m) {
-            std::cerr << (m.fatal ? "error: robot '" : "robot '") << my_id << "': " << m.reason << std::endl;
-            if (!m.fatal) return;  // we refused a stranger: logged, we go on
+            if (!refusal(m)) return;  // we refused a stranger: logged, we go on
             result = sim::outcome::failed;
             reason = m.reason;
             rc = bad_input;

@@ -29,8 +29,8 @@ std::string check_hello(const hello_msg& h, const std::string& team, const std::
   return {};
 }
 
-int port_of(const task::scenario_spec& team, size_t rank) {
-  int p = team.robots[rank].port;
+int port_of(const task::scenario_spec& team, const std::vector<task::robot_spec>& robots, size_t rank) {
+  int p = robots[rank].port;
   return p > 0 ? p : team.world_port + 1 + static_cast<int>(rank);
 }
 

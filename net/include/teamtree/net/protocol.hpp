@@ -86,7 +86,8 @@ void register_net_messages(caf::actor_system_config& cfg);
 std::string check_hello(const hello_msg& h, const std::string& team, const std::string& fingerprint,
                         const std::vector<task::robot_spec>& robots, std::int32_t me);
 
-/// A robot's port: its own, or the world's port + 1 + its rank.
-int port_of(const task::scenario_spec& team, size_t rank);
+/// A robot's port: its own, or the world's port + 1 + its rank in `robots` (the team that runs,
+/// which --robots N may make other than the file's).
+int port_of(const task::scenario_spec& team, const std::vector<task::robot_spec>& robots, size_t rank);
 
 }  // namespace teamtree::net
