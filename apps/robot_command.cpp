@@ -56,6 +56,12 @@ int run_robot(const robot_options& o) {
     return bad_input;
   }
   auto registry = behaviors::registry::with_builtins();
+  try {
+    sim::check_behavior_kinds(team, registry);
+  } catch (const std::exception& e) {
+    print_errors(e);
+    return bad_input;
+  }
   auto tree = std::make_shared<const task::task_tree>(task::task_tree::build(team.task));
   std::vector<int> ports;
   for (size_t i = 0; i < robots.size(); ++i) ports.push_back(net::port_of(team, robots, i));

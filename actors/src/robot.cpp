@@ -207,11 +207,7 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
           return std::find(r.capabilities.begin(), r.capabilities.end(), c) != r.capabilities.end();
         });
       l.urgency = task::urgency(tree, idx, measures);
-      l.probe = st.cfg.registry->contains(n.behavior.kind) ? st.cfg.registry->create(n.behavior)
-                                                           : st.cfg.registry->create([] {
-                                                               task::behavior_spec b;
-                                                               return b;
-                                                             }());
+      l.probe = st.cfg.registry->create(n.behavior);  // kinds were checked before the run
       st.leaf_of[idx] = st.leaves.size();
       st.leaves.push_back(std::move(l));
     } else {

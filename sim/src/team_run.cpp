@@ -22,20 +22,6 @@ using namespace teamtree::actors;
 
 namespace {
 
-// Every behavior kind of the task must be known before anything runs.
-void check_kinds(const task::scenario_spec& s, const behaviors::registry& reg) {
-  std::vector<task::diagnostic> errors;
-  for (const auto& [name, b] : s.task.behaviors) {
-    if (reg.contains(b.kind)) continue;
-    std::string msg = "behavior '" + name + "' has unknown kind '" + b.kind + "'";
-    std::string near = task::closest_match(b.kind, reg.kinds());
-    msg += near.empty() ? " (registered kinds:" : ": did you mean '" + near + "'? (registered kinds:";
-    for (const auto& k : reg.kinds()) msg += " " + k;
-    msg += ")";
-    errors.push_back({task::severity::error, s.task.file, b.pos.line, b.pos.col, msg});
-  }
-  if (!errors.empty()) throw task::task_error(errors);
-}
 
 long current_rss_kib() {
   std::ifstream f("/proc/self/status");
@@ -76,6 +62,20 @@ bool natural_less(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+void check_behavior_kinds(const task::scenario_spec& s, const behaviors::registry& reg) {
+  std::vector<task::diagnostic> errors;
+  for (const auto& [name, b] : s.task.behaviors) {
+    if (reg.contains(b.kind)) continue;
+    std::string msg = "behavior '" + name + "' has unknown kind '" + b.kind + "'";
+    std::string near = task::closest_match(b.kind, reg.kinds());
+    msg += near.empty() ? " (registered kinds:" : ": did you mean '" + near + "'? (registered kinds:";
+    for (const auto& k : reg.kinds()) msg += " " + k;
+    msg += ")";
+    errors.push_back({task::severity::error, s.task.file, b.pos.line, b.pos.col, msg});
+  }
+  if (!errors.empty()) throw task::task_error(errors);
+}
+
 std::vector<task::robot_spec> team_of(const task::scenario_spec& s, int count) {
   std::vector<task::robot_spec> robots = s.robots;
   if (count > 0 || robots.empty()) {
@@ -100,7 +100,7 @@ std::vector<task::robot_spec> team_of(const task::scenario_spec& s, int count) {
 }
 
 run_report run_scenario(const task::scenario_spec& scenario, const run_options& opt, const behaviors::registry& registry) {
-  check_kinds(scenario, registry);
+  check_behavior_kinds(scenario, registry);
   auto tree = std::make_shared<const task::task_tree>(task::task_tree::build(scenario.task));
   auto robots = team_of(scenario, opt.robots);
   bool virt = opt.clock.value_or(scenario.clock.kind) == task::clock_kind::virtual_clock;

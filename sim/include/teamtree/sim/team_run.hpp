@@ -26,6 +26,10 @@ struct run_options {
 /// order (numbers in ids compare as numbers), which is also their rank.
 std::vector<task::robot_spec> team_of(const task::scenario_spec& scenario, int count = 0);
 
+/// Every behavior kind of the task must be registered before anything runs; throws
+/// task::task_error naming each unknown one, where it is described, and the registered kinds.
+void check_behavior_kinds(const task::scenario_spec& scenario, const behaviors::registry& registry);
+
 /// Runs the scenario; throws task::task_error for a scenario that cannot run (unknown
 /// behavior kind), with the place named.
 run_report run_scenario(const task::scenario_spec& scenario, const run_options& options,
