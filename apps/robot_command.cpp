@@ -12,6 +12,7 @@
 #include "live_output.hpp"
 #include "net_setup.hpp"
 #include "task_input.hpp"
+#include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/robot.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/net/link.hpp"
@@ -71,6 +72,7 @@ int run_robot(const robot_options& o) {
   configure_for_team(cfg, o);
   actors::run_env env(false, team.clock.speed, false);
   env.frozen_after_s = o.loss_timeout;
+  env.set_claim_window(actors::default_remote_claim_window_s * team.clock.speed);
   std::mutex out;
   const std::string& my_id = robots[static_cast<size_t>(me)].id;
   if (!o.quiet)
@@ -130,7 +132,7 @@ int run_robot(const robot_options& o) {
     rc_cfg.driver = caf::actor_cast<caf::actor>(self);
     rc_cfg.team = robots;
     rc_cfg.in_process_team = false;
-    auto robot = sys.spawn(actors::robot_actor, std::move(rc_cfg));
+    auto robot = actors::spawn_robot(sys, std::move(rc_cfg));
     self->monitor(robot);
     // Every node initialized before anyone can reach them.
     self->receive([](actors::ready_atom) {}, caf::after(std::chrono::seconds(30)) >> [] {});
@@ -198,7 +200,7 @@ int run_robot(const robot_options& o) {
     while (running) {
       self->receive(
           [&](const actors::task_end_msg& m) {
-            result = m.outcome == 0 ? sim::outcome::done : sim::outcome::failed;
+            result = m.outcome;
             reason = m.reason;
             running = false;
           },
@@ -212,8 +214,7 @@ int run_robot(const robot_options& o) {
           },
           [&](const actors::explanation_msg& m) {
             result = sim::outcome::stalled;
-            for (size_t i = 0; i < m.waits.size(); ++i) reason += (i ? "; " : "") + m.waits[i];
-            if (reason.empty()) reason = "nothing is eligible and nothing runs";
+            reason = sim::stall_reason(m.blocks, *tree, robots);
             running = false;
           },
           [&](const caf::down_msg& dm) {
@@ -232,7 +233,7 @@ int run_robot(const robot_options& o) {
             // Stalled: nothing runs anywhere in the team, and no progress for stall_timeout.
             double p = env.last_progress.load();
             auto now = std::chrono::steady_clock::now();
-            if (p != last_progress || env.busy_robots.load() > 0) {
+            if (p != last_progress || env.working_robots.load() > 0) {
               last_progress = p;
               last_progress_wall = now;
               return;

@@ -11,6 +11,8 @@ teamtree_library(task
   src/parser.cpp
   src/printer.cpp
   src/rules/activation.cpp
+  src/rules/choice_rules.cpp
+  src/rules/peer_rules.cpp
   src/rules/and_rule.cpp
   src/rules/or_rule.cpp
   src/rules/then_rule.cpp

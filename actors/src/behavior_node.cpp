@@ -1,158 +1,28 @@
 #include "teamtree/actors/behavior_node.hpp"
 
-#include <functional>
-
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
+
+#include "leaf_context.hpp"
+#include "leaf_state.hpp"
 #include "teamtree/actors/messages.hpp"
 
 namespace teamtree::actors {
 
 using task::node_status;
-
-namespace {
-// A blocking job on its own thread (a detached actor); its result goes back to the leaf.
-void run_job(caf::blocking_actor* worker, std::function<std::optional<std::string>()> job, caf::actor leaf,
-             std::uint64_t tok) {
-  job_done_msg m{tok, false, {}};
-  try {
-    if (auto failure = job()) m = job_done_msg{tok, true, *failure};
-  } catch (const std::exception& e) {
-    m = job_done_msg{tok, true, std::string("exception: ") + e.what()};
-  }
-  worker->send(leaf, m);
-}
-}  // namespace
-
-/// The behavior_context of one run of the leaf's behavior.
-class leaf_context : public behaviors::behavior_context {
-public:
-  leaf_context(caf::stateful_actor<leaf_state>* self, std::uint64_t generation)
-      : self_(self), generation_(generation) {
-    const auto& ctx = *self->state.ctx;
-    // Seeded per run, robot, node and attempt: reproducible whatever the thread count.
-    std::uint64_t s = ctx.seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(ctx.robot) << 40) ^
-                      (static_cast<std::uint64_t>(self->state.me) << 16) ^ static_cast<std::uint64_t>(self->state.attempts);
-    rng_.seed(s);
-  }
-
-  double now() const override { return env().now(); }
-  bool holds(const std::string& p) const override {
-    auto it = self_->state.world.find(p);
-    return it != self_->state.world.end() && it->second;
-  }
-  behaviors::timer_id after(double world_seconds, std::function<void()> fn) override {
-    behaviors::timer_id id = ++next_timer_;
-    timers_[id] = std::move(fn);
-    const auto& ctx = *self_->state.ctx;
-    if (env().virtual_clock()) {
-      env().send(self_, env().clock(),
-                 schedule_msg{env().now() + world_seconds, caf::actor_cast<caf::actor>(self_), ctx.robot,
-                              self_->state.me, token(id)});
-    } else {
-      env().begin_timer();
-      due_[id] = std::chrono::steady_clock::now() + env().wall_for(world_seconds);
-      self_->delayed_send(self_, env().wall_for(world_seconds), timer_msg{token(id)});
-    }
-    return id;
-  }
-  void cancel_timer(behaviors::timer_id id) override {
-    if (!timers_.erase(id)) return;
-    if (env().virtual_clock())
-      env().send(self_, env().clock(), unschedule_msg{caf::actor_cast<caf::actor>(self_), token(id)});
-  }
-  void set(const std::string& p, bool v) override {
-    self_->state.world[p] = v;
-    env().send(self_, self_->state.world_actor, world_set_msg{p, v});
-  }
-  void run_blocking(std::function<std::optional<std::string>()> job,
-                    std::function<void(std::optional<std::string>)> done) override {
-    behaviors::timer_id id = ++next_timer_;
-    jobs_[id] = std::move(done);
-    env().begin_work();  // counted until job_done_msg is handled
-    auto leaf = caf::actor_cast<caf::actor>(self_);
-    std::uint64_t tok = token(id);
-    // Arguments go through spawn: CAF 0.17 dereferences a null tuple for argument-less functors.
-    self_->spawn<caf::detached>(run_job, std::move(job), leaf, tok);
-  }
-  void succeed() override;
-  void fail(std::string reason) override;
-  void achieved(bool h) override;
-  const task::behavior_spec& spec() const override { return self_->state.ctx->tree->at(self_->state.me).behavior; }
-  double speed() const override { return self_->state.ctx->speed; }
-  std::mt19937_64& rng() override { return rng_; }
-
-  /// A timer of this run came due (one of an older run or a cancelled one is ignored). Real
-  /// clock across processes: nothing when it came so late that this process must have been
-  /// frozen (see run_env::frozen_after_s); then `frozen` says for how long.
-  void fire(std::uint64_t tok, double& frozen) {
-    frozen = 0;
-    if ((tok >> 32) != generation_) return;
-    auto id = tok & 0xffffffffull;
-    auto it = timers_.find(id);
-    if (it == timers_.end()) return;
-    auto due = due_.find(id);
-    if (due != due_.end()) {
-      std::chrono::duration<double> late = std::chrono::steady_clock::now() - due->second;
-      due_.erase(due);
-      if (env().frozen_after_s > 0 && late.count() > env().frozen_after_s) {
-        frozen = late.count();
-        return;
-      }
-    }
-    auto fn = std::move(it->second);
-    timers_.erase(it);
-    fn();
-  }
-  bool finish_job(const job_done_msg& m) {
-    if ((m.token >> 32) != generation_) return false;
-    auto it = jobs_.find(m.token & 0xffffffffull);
-    if (it == jobs_.end()) return false;
-    auto done = std::move(it->second);
-    jobs_.erase(it);
-    done(m.failed ? std::optional<std::string>(m.reason) : std::nullopt);
-    return true;
-  }
-  /// Ends the run: its timers and jobs are void from now on.
-  void close() {
-    for (auto& [id, fn] : timers_) {
-      (void)fn;
-      if (env().virtual_clock())
-        env().send(self_, env().clock(), unschedule_msg{caf::actor_cast<caf::actor>(self_), token(id)});
-    }
-    timers_.clear();
-    due_.clear();
-    jobs_.clear();
-    closed_ = true;
-  }
-  bool closed() const { return closed_; }
-
-private:
-  run_env& env() const { return *self_->state.ctx->env; }
-  std::uint64_t token(behaviors::timer_id id) const { return (generation_ << 32) | id; }
-
-  caf::stateful_actor<leaf_state>* self_;
-  std::uint64_t generation_;
-  behaviors::timer_id next_timer_ = 0;
-  std::map<behaviors::timer_id, std::function<void()>> timers_;
-  std::map<behaviors::timer_id, std::chrono::steady_clock::time_point> due_;  // real clock
-  std::map<behaviors::timer_id, std::function<void(std::optional<std::string>)>> jobs_;
-  std::mt19937_64 rng_;
-  bool closed_ = false;
-};
+using task::collaboration;
 
 leaf_state::~leaf_state() = default;
 
 namespace {
 
-using task::collaboration;
-
-void fail_on_exception(caf::stateful_actor<leaf_state>* self, const std::string& where, const std::string& what);
+void fail_on_exception(leaf_ptr self, const std::string& where, const std::string& what);
 
 // Runs user behavior code; an exception is a bug in it: the behavior fails at once (FAILED,
 // no retries) with the reason, and the robot goes on (no crash, no hang).
 template <class F>
-void guarded(caf::stateful_actor<leaf_state>* self, const char* where, F&& f) {
+void guarded(leaf_ptr self, const char* where, F&& f) {
   try {
     f();
   } catch (const std::exception& e) {
@@ -162,7 +32,9 @@ void guarded(caf::stateful_actor<leaf_state>* self, const char* where, F&& f) {
   }
 }
 
+const task::behavior_spec& spec_of(const leaf_state& st) { return st.ctx->tree->at(st.me).behavior; }
 bool is_exclusive(const leaf_state& st) { return st.ctx->tree->at(st.me).collab == collaboration::exclusive; }
+task::rank my_rank(const leaf_state& st) { return task::rank{st.score, st.ctx->robot}; }
 
 // The level the arbiter sees: our parent's, plus what shared or joint peers add (§4).
 double team_level(const leaf_state& st) {
@@ -170,14 +42,13 @@ double team_level(const leaf_state& st) {
   return st.input.level + st.peers.level_sum();
 }
 
-// Claimed for the arbiter: exclusive and a peer holds it; joint and it is full.
-bool claimed(const leaf_state& st) {
-  const auto& b = st.ctx->tree->at(st.me).behavior;
-  if (is_exclusive(st)) return st.peers.claimed();
-  return static_cast<int>(st.peers.claims().size()) >= b.max_agents;
+leaf_phase phase_of(const leaf_state& st) {
+  if (!st.running) return leaf_phase::idle;
+  if (st.impl_paused) return leaf_phase::paused;
+  return st.run && st.run->pending() ? leaf_phase::working : leaf_phase::holding;
 }
 
-void report(caf::stateful_actor<leaf_state>* self) {
+void report(leaf_ptr self) {
   auto& st = self->state;
   const auto& ctx = *st.ctx;
   const task::tree_node& n = ctx.tree->at(st.me);
@@ -185,21 +56,23 @@ void report(caf::stateful_actor<leaf_state>* self) {
   node_status ps = st.running ? node_status::active
                               : (st.status == node_status::active ? node_status::inactive : st.status);
   double pl = ps == node_status::active && !is_exclusive(st) ? st.input.level : 0;
-  if (st.told.news(ps, pl)) ctx.tell_peers(self, st.me, ps, pl, st.suitability, st.links);
+  bool pa = ps == node_status::active && st.achieved;
+  if (st.told.news(ps, pl, pa))
+    ctx.tell_peers(self, peer_msg{st.me, ctx.robot, ps, pl, st.score, st.started_at, pa}, st.links);
 
   task::child_view v;
   v.status = st.status;
   v.active_here = st.running;
   v.active_elsewhere = st.peers.claimed() && st.status != node_status::done;
-  v.achieved = st.achieved;
+  // WHILE's "c is achieved" is team knowledge: here, or at a peer that maintains it.
+  v.achieved = st.status != node_status::done && (st.achieved || st.peers.achieved());
   v.remaining = st.status == node_status::done ? 0 : n.behavior.duration;
   if (!st.reported || v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
       v.active_elsewhere != st.last_view.active_elsewhere || v.achieved != st.last_view.achieved ||
       (st.remaining_matters && v.remaining != st.last_view.remaining)) {
     st.reported = true;
     st.last_view = v;
-    status_msg m{ctx.slot_of(st.me), static_cast<std::uint8_t>(v.status), v.active_here, v.active_elsewhere,
-                 v.achieved, v.remaining, {}};
+    status_msg m{ctx.slot_of(st.me), v.status, v.active_here, v.active_elsewhere, v.achieved, v.remaining, {}};
     if (v.status == node_status::failed)
       m.fail_path = n.label() + "(" + n.id + "): " +
                     (!st.fail_reason.empty() ? st.fail_reason
@@ -207,12 +80,28 @@ void report(caf::stateful_actor<leaf_state>* self) {
                                              : "failed at a teammate");
     ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
   }
-  leaf_msg l{st.me, team_level(st), st.input.enabled, static_cast<std::uint8_t>(st.status), claimed(st), st.running};
+  leaf_msg l;
+  l.node = st.me;
+  l.level = team_level(st);
+  l.enabled = st.input.enabled;
+  l.status = st.status;
+  l.phase = phase_of(st);
+  if (is_exclusive(st)) {
+    auto s = st.peers.summary();
+    l.claims = s.any;
+    l.claim_score = s.strongest.score;
+    l.claim_robot = s.strongest.robot;
+    l.claim_since = s.oldest_since;
+  } else {
+    l.full = static_cast<int>(st.peers.claims().size()) >= n.behavior.max_agents;
+  }
   // The arbiter needs a level only while the leaf is enabled: a later THEN step's level
   // changing (it sees the task coming) is no news for it.
-  bool level_news = l.level != st.last_leaf.level && (l.enabled || st.last_leaf.enabled);
-  if (!st.leaf_reported || level_news || l.enabled != st.last_leaf.enabled || l.status != st.last_leaf.status ||
-      l.running != st.last_leaf.running || l.claimed != st.last_leaf.claimed) {
+  const leaf_msg& o = st.last_leaf;
+  bool level_news = l.level != o.level && (l.enabled || o.enabled);
+  if (!st.leaf_reported || level_news || l.enabled != o.enabled || l.status != o.status || l.phase != o.phase ||
+      l.full != o.full || l.claims != o.claims || l.claim_score != o.claim_score || l.claim_robot != o.claim_robot ||
+      l.claim_since != o.claim_since) {
     st.leaf_reported = true;
     st.last_leaf = l;
     ctx.env->send_node(self, ctx.robot_actor, l);
@@ -220,7 +109,7 @@ void report(caf::stateful_actor<leaf_state>* self) {
 }
 
 // The run ended (done, failed, aborted): the behavior's timers are void.
-void end_run(caf::stateful_actor<leaf_state>* self) {
+void end_run(leaf_ptr self) {
   auto& st = self->state;
   if (st.run) st.run->close();
   st.running = false;
@@ -230,17 +119,18 @@ void end_run(caf::stateful_actor<leaf_state>* self) {
   st.achieved = false;
 }
 
-void abort_run(caf::stateful_actor<leaf_state>* self, const std::string& why) {
+void abort_run(leaf_ptr self, const std::string& why) {
   auto& st = self->state;
   if (!st.running) return;
-  st.impl->cancel(*st.run);
+  guarded(self, "cancel()", [&] { st.impl->cancel(*st.run); });
+  if (!st.running) return;  // cancel() threw: the node failed
   end_run(self);
   st.status = node_status::inactive;
   st.ctx->trace(st.me, "abort", why);
 }
 
 // Pauses or resumes the behavior so that it runs only while enabled and (joint) with enough agents.
-void update_pause(caf::stateful_actor<leaf_state>* self) {
+void update_pause(leaf_ptr self) {
   auto& st = self->state;
   if (!st.running) return;
   bool pause = st.suspended || st.waiting;
@@ -252,7 +142,7 @@ void update_pause(caf::stateful_actor<leaf_state>* self) {
   });
 }
 
-void on_activation(caf::stateful_actor<leaf_state>* self) {
+void on_activation(leaf_ptr self) {
   auto& st = self->state;
   if (st.running) {
     if (st.input.level <= 0) {
@@ -276,53 +166,54 @@ void on_activation(caf::stateful_actor<leaf_state>* self) {
   report(self);
 }
 
-// Joint: engaged = this robot and every peer ACTIVE on it. Over max_agents the lowest-ranked
-// (suitability, then robot id) withdraw; under min_agents nobody progresses.
-void check_joint(caf::stateful_actor<leaf_state>* self) {
+// Joint: engaged = this robot and every peer ACTIVE on it (task::joint_engagement).
+void check_joint(leaf_ptr self) {
   auto& st = self->state;
-  const auto& b = st.ctx->tree->at(st.me).behavior;
+  const auto& b = spec_of(st);
   if (!st.running || b.collab == collaboration::exclusive) return;
-  const auto& claims = st.peers.claims();
-  int engaged = 1 + static_cast<int>(claims.size());
-  if (engaged > b.max_agents) {
-    int ahead = 0;
-    for (const auto& c : claims)
-      ahead += c.suitability > st.suitability || (c.suitability == st.suitability && c.robot < st.ctx->robot);
-    if (ahead >= b.max_agents) {
-      st.ctx->env->log().conflict(st.ctx->env->now() - st.started_at);
-      abort_run(self, "joint behavior has " + std::to_string(engaged) + " agents, max_agents " +
-                          std::to_string(b.max_agents) + ": withdraws");
-      return;
-    }
+  auto v = task::joint_engagement(st.peers, my_rank(st), b.min_agents, b.max_agents);
+  if (v.withdraw) {
+    st.ctx->env->log().conflict(st.ctx->env->now() - st.started_at);
+    abort_run(self, "joint behavior has " + std::to_string(v.engaged) + " agents, max_agents " +
+                        std::to_string(b.max_agents) + ": " + st.ctx->robot_id + " ranks lowest and withdraws");
+    return;
   }
-  bool short_of_agents = engaged < b.min_agents;
-  if (short_of_agents != st.waiting) {
-    st.waiting = short_of_agents;
-    st.ctx->trace(st.me, short_of_agents ? "wait" : "join",
-                  std::to_string(engaged) + " of " + std::to_string(b.min_agents) + " agents engaged");
+  if (v.short_of_agents != st.waiting) {
+    st.waiting = v.short_of_agents;
+    st.ctx->trace(st.me, v.short_of_agents ? "wait" : "join",
+                  std::to_string(v.engaged) + " of " + std::to_string(b.min_agents) + " agents engaged");
     update_pause(self);
   }
 }
 
-// Exclusive: two robots ACTIVE on it resolve to the same winner on both sides (§5).
-void check_conflict(caf::stateful_actor<leaf_state>* self) {
-  auto& st = self->state;
-  if (!st.running || !is_exclusive(st)) return;
-  for (const auto& c : st.peers.claims()) {
-    bool peer_wins = c.suitability > st.suitability || (c.suitability == st.suitability && c.robot < st.ctx->robot);
-    if (!peer_wins) continue;
-    st.ctx->env->log().conflict(st.ctx->env->now() - st.started_at);
-    abort_run(self, "conflict: robot #" + std::to_string(c.robot) + " ranks higher and keeps it");
-    return;
-  }
+std::string score_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", s);
+  return buf;
 }
 
-void on_peer(caf::stateful_actor<leaf_state>* self, const peer_msg& m) {
+// Exclusive: two robots ACTIVE on it resolve to the same winner on both sides (§5).
+void check_conflict(leaf_ptr self) {
   auto& st = self->state;
-  if (!st.peers.apply(m)) return;
+  if (!st.running || !is_exclusive(st)) return;
+  const task::claim* winner = task::exclusive_loser(st.peers, my_rank(st));
+  if (!winner) return;
+  const auto& ctx = *st.ctx;
+  std::string why = winner->score != st.score
+                        ? ctx.robot_name(winner->robot) + " is better placed (score " + score_text(winner->score) +
+                              " against " + score_text(st.score) + " here)"
+                        : ctx.robot_name(winner->robot) + " is as well placed (score " + score_text(st.score) +
+                              ") and comes first in robot order";
+  ctx.env->log().conflict(ctx.env->now() - st.started_at);
+  abort_run(self, "conflict: " + why + ": it keeps it");
+}
+
+void on_peer(leaf_ptr self, const peer_msg& m) {
+  auto& st = self->state;
+  if (!st.peers.apply(task::peer_report{m.robot, m.status, m.level, m.score, m.since, m.achieved})) return;
   if (st.peers.done() && st.status != node_status::done) {
     if (st.running) {
-      st.impl->cancel(*st.run);
+      guarded(self, "cancel()", [&] { st.impl->cancel(*st.run); });
       end_run(self);
     }
     st.status = node_status::done;
@@ -330,7 +221,7 @@ void on_peer(caf::stateful_actor<leaf_state>* self, const peer_msg& m) {
     st.ctx->trace(st.me, "done", "by a teammate");
   } else if (st.peers.failed() && st.status != node_status::done && st.status != node_status::failed) {
     if (st.running) {
-      st.impl->cancel(*st.run);
+      guarded(self, "cancel()", [&] { st.impl->cancel(*st.run); });
       end_run(self);
     }
     st.status = node_status::failed;
@@ -343,24 +234,30 @@ void on_peer(caf::stateful_actor<leaf_state>* self, const peer_msg& m) {
   report(self);
 }
 
-void start_run(caf::stateful_actor<leaf_state>* self, const start_msg& m) {
+void start_run(leaf_ptr self, const start_msg& m) {
   auto& st = self->state;
-  if (st.running || st.status == node_status::done || st.status == node_status::failed || st.input.level <= 0 ||
-      (is_exclusive(st) && st.peers.claimed()) || claimed(st)) {
+  const auto& ctx = *st.ctx;
+  const auto& spec = spec_of(st);
+  task::rank me{st.input.level * m.suitability, ctx.robot};
+  bool taken = is_exclusive(st)
+                   ? !task::may_contest(st.peers.summary(), me, ctx.env->now(), ctx.env->claim_window())
+                   : static_cast<int>(st.peers.claims().size()) >= spec.max_agents;
+  if (st.running || st.status == node_status::done || st.status == node_status::failed || st.input.level <= 0 || taken) {
     st.leaf_reported = false;  // a stale order: the arbiter's view was older; it learns ours
     report(self);
     return;
   }
-  const auto& ctx = *st.ctx;
   st.world.clear();
   for (const auto& p : m.world_true) st.world[p] = true;
   st.suitability = m.suitability;
+  st.score = me.score;
   ++st.attempts;
   try {
-    st.impl = ctx.registry->create(ctx.tree->at(st.me).behavior);
+    st.impl = ctx.registry->create(spec);
   } catch (const std::exception& e) {
-    st.failures = ctx.tree->at(st.me).behavior.max_retries + 1;
+    st.failures = spec.max_retries + 1;
     st.status = node_status::failed;
+    st.fail_reason = e.what();
     ctx.trace(st.me, "fail", e.what());
     report(self);
     return;
@@ -378,17 +275,16 @@ void start_run(caf::stateful_actor<leaf_state>* self, const start_msg& m) {
   guarded(self, "start()", [&] { st.impl->start(*st.run); });
   if (!st.running) return;
   if (st.suspended) ctx.trace(st.me, "suspend");
+  check_conflict(self);  // a claim we contested: the verdict may already be known
   check_joint(self);
-  if (st.suspended && !st.impl_paused) {
+  if (st.running && st.suspended && !st.impl_paused) {
     st.impl_paused = true;
-    st.impl->pause(*st.run);
+    guarded(self, "pause()", [&] { st.impl->pause(*st.run); });
   }
+  report(self);
 }
 
-}  // namespace
-
-namespace {
-void fail_on_exception(caf::stateful_actor<leaf_state>* self, const std::string& where, const std::string& what) {
+void fail_on_exception(leaf_ptr self, const std::string& where, const std::string& what) {
   auto& st = self->state;
   if (st.run) st.run->close();
   st.running = false;
@@ -399,45 +295,15 @@ void fail_on_exception(caf::stateful_actor<leaf_state>* self, const std::string&
   st.ctx->trace(st.me, "failed", st.fail_reason);
   report(self);
 }
-}  // namespace
 
-void leaf_context::succeed() {
-  if (closed_) return;
-  auto& st = self_->state;
-  end_run(self_);
-  st.status = node_status::done;
-  st.ctx->trace(st.me, "end");
-  report(self_);
+// After any call into the behavior: its progress (timers pending or not) is news for the robot.
+template <class F>
+void into_behavior(leaf_ptr self, const char* where, F&& f) {
+  guarded(self, where, std::forward<F>(f));
+  report(self);
 }
 
-void leaf_context::fail(std::string reason) {
-  if (closed_) return;
-  auto& st = self_->state;
-  end_run(self_);
-  ++st.failures;
-  const auto& spec = st.ctx->tree->at(st.me).behavior;
-  st.ctx->trace(st.me, "fail", reason);
-  if (st.failures > spec.max_retries) {
-    st.status = node_status::failed;
-    st.fail_reason = "failed " + std::to_string(st.failures) + " times, last: " + reason;
-    st.ctx->trace(st.me, "failed", "after " + std::to_string(st.failures) + " tries: " + reason);
-  } else {
-    st.status = node_status::inactive;  // retried when the arbiter picks it again
-  }
-  report(self_);
-}
-
-void leaf_context::achieved(bool h) {
-  if (closed_) return;
-  auto& st = self_->state;
-  if (st.achieved == h) return;
-  st.achieved = h;
-  st.ctx->trace(st.me, h ? "achieved" : "lost");
-  report(self_);
-}
-
-caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_ptr ctx, task::node_index me,
-                            caf::actor world) {
+caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_index me, caf::actor world) {
   self->state.ctx = std::move(ctx);
   self->state.me = me;
   self->state.world_actor = std::move(world);
@@ -466,7 +332,7 @@ caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_
         auto& st = self->state;
         if (!st.run) return;
         double frozen = 0;
-        guarded(self, "a timer", [&] { st.run->fire(m.token, frozen); });
+        into_behavior(self, "a timer", [&] { st.run->fire(m.token, frozen); });
         if (frozen > 0 && st.running) {
           // Our teammates counted us lost and may have taken this: give it up, unfinished; the
           // state they send when we link again says whether it is still to do.
@@ -476,21 +342,25 @@ caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_
       },
       [self](const job_done_msg& m) {
         auto g = self->state.ctx->env->guard();
-        if (self->state.run) guarded(self, "a job's completion", [&] { self->state.run->finish_job(m); });
+        self->state.ctx->env->job_done();
+        if (self->state.run) into_behavior(self, "a job's completion", [&] { self->state.run->job_ended(m); });
       },
       [self](const world_update_msg& m) {
         auto g = self->state.ctx->env->guard();
         auto& st = self->state;
         if (!st.running) return;
         st.world[m.predicate] = m.value;
-        if (!st.impl_paused) guarded(self, "world_changed()", [&] { st.impl->world_changed(*st.run, m.predicate, m.value); });
+        if (!st.impl_paused)
+          into_behavior(self, "world_changed()", [&] { st.impl->world_changed(*st.run, m.predicate, m.value); });
       },
       [self](const peer_msg& m) {
         auto g = self->state.ctx->env->guard();
-        if (m.robot == self->state.ctx->robot) return;  // our own copy of a group message
-        if (m.node != self->state.me) {  // a peer message for another node: bad input, named and dropped
-          spdlog::warn("robot {} node {}: dropped a peer message for node #{} from robot #{}", self->state.ctx->robot_id,
-                       self->state.ctx->tree->at(self->state.me).id, m.node, m.robot);
+        auto& st = self->state;
+        if (m.robot == st.ctx->robot) return;  // our own copy of a group message
+        if (m.node != st.me || m.robot < 0 || m.robot >= st.ctx->team_size || m.status > node_status::failed) {
+          // Bad input (an unknown node or robot, a status out of range): named and dropped.
+          spdlog::warn("robot {} node {}: dropped a malformed peer message (node #{}, robot #{})", st.ctx->robot_id,
+                       st.ctx->tree->at(st.me).id, m.node, m.robot);
           return;
         }
         on_peer(self, m);
@@ -506,7 +376,8 @@ caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_
         if (s == node_status::done || s == node_status::failed || s == node_status::active) {
           double lvl = s == node_status::active && !is_exclusive(st) ? st.input.level : 0;
           st.ctx->env->send_remote(self, m.node,
-                                   peer_msg{st.me, st.ctx->robot, static_cast<std::uint8_t>(s), lvl, st.suitability});
+                                   peer_msg{st.me, st.ctx->robot, s, lvl, st.score, st.started_at,
+                                            s == node_status::active && st.achieved});
         }
       },
       [self](const peer_lost_msg& m) {
@@ -519,6 +390,40 @@ caf::behavior behavior_node(caf::stateful_actor<leaf_state>* self, node_context_
         }
       },
   };
+}
+
+}  // namespace
+
+void on_run_succeeded(leaf_ptr self) {
+  auto& st = self->state;
+  end_run(self);
+  st.status = node_status::done;
+  st.ctx->trace(st.me, "end");
+  report(self);
+}
+
+void on_run_failed(leaf_ptr self, std::string reason) {
+  auto& st = self->state;
+  end_run(self);
+  ++st.failures;
+  const auto& spec = spec_of(st);
+  st.ctx->trace(st.me, "fail", reason);
+  if (st.failures > spec.max_retries) {
+    st.status = node_status::failed;
+    st.fail_reason = "failed " + std::to_string(st.failures) + " times, last: " + reason;
+    st.ctx->trace(st.me, "failed", "after " + std::to_string(st.failures) + " tries: " + reason);
+  } else {
+    st.status = node_status::inactive;  // retried when the arbiter picks it again
+  }
+  report(self);
+}
+
+void on_run_achieved(leaf_ptr self, bool h) {
+  auto& st = self->state;
+  if (st.achieved == h) return;
+  st.achieved = h;
+  st.ctx->trace(st.me, h ? "achieved" : "lost");
+  report(self);
 }
 
 caf::actor spawn_behavior_node(caf::event_based_actor* robot, node_context_ptr ctx, task::node_index me,

@@ -4,12 +4,32 @@
 
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/task/bounds.hpp"
+#include "teamtree/task/peers.hpp"
 
 namespace teamtree::actors {
 
 namespace {
 
 using task::node_status;
+
+struct goal_state {
+  static inline const char* name = "teamtree.goal";
+  node_context_ptr ctx;
+  task::node_index me = 0;
+  task::activation input;
+  std::vector<task::child_view> children;
+  std::vector<task::activation> sent;
+  std::vector<std::string> child_fail_paths;
+  node_status status = node_status::inactive;
+  bool claimed_here = false;  // exclusive goal: stays ACTIVE here between its children
+  bool reported = false;
+  task::child_view last_view;
+  task::peer_state peers;
+  task::peer_news told;
+  bool remaining_matters = false;
+  bool peers_care = true;  // whether its claims mean anything to its peer copies
+  peer_links links;        // peer copies in other processes
+};
 
 void recompute(caf::stateful_actor<goal_state>* self) {
   auto& st = self->state;
@@ -23,8 +43,7 @@ void recompute(caf::stateful_actor<goal_state>* self) {
   task::activation in = st.input;
   if (n.collab == task::collaboration::exclusive) {
     // Claimed by a peer that ranks before us (or any peer, if we hold no claim): yield.
-    bool yield = st.peers.claimed() && (!st.claimed_here || st.peers.first_claimant() < ctx.robot);
-    if (yield) {
+    if (task::exclusive_goal_yields(st.peers, st.claimed_here, ctx.robot)) {
       st.claimed_here = false;
       in = task::activation{};
     } else {
@@ -53,8 +72,8 @@ void recompute(caf::stateful_actor<goal_state>* self) {
     // Only joint goals ask for help with their level; a shared goal's claim says "active here",
     // which is all an OR above it needs (see docs/design-notes.md: levels of shared goals).
     double told_level = n.collab == task::collaboration::joint ? st.input.level : 0;
-    if (st.told.news(st.status, st.status == node_status::active ? told_level : 0))
-      ctx.tell_peers(self, st.me, st.status, st.status == node_status::active ? told_level : 0, 0, st.links);
+    double lvl = st.status == node_status::active ? told_level : 0;
+    if (st.told.news(st.status, lvl)) ctx.tell_peers(self, peer_msg{st.me, ctx.robot, st.status, lvl, 0, 0, false}, st.links);
   }
 
   task::child_view v;
@@ -74,8 +93,7 @@ void recompute(caf::stateful_actor<goal_state>* self) {
   if (!changed) return;
   st.reported = true;
   st.last_view = v;
-  status_msg m{ctx.slot_of(st.me), static_cast<std::uint8_t>(v.status), v.active_here, v.active_elsewhere,
-               v.achieved, v.remaining, {}};
+  status_msg m{ctx.slot_of(st.me), v.status, v.active_here, v.active_elsewhere, v.achieved, v.remaining, {}};
   if (v.status == node_status::failed) {
     m.fail_path = n.label() + "(" + n.id + ")";
     for (size_t i = 0; i < st.children.size(); ++i)
@@ -87,8 +105,6 @@ void recompute(caf::stateful_actor<goal_state>* self) {
   }
   ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
 }
-
-}  // namespace
 
 caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr ctx, task::node_index me) {
   auto& st = self->state;
@@ -122,9 +138,9 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
       [self](const status_msg& m) {
         auto g = self->state.ctx->env->guard();
         auto& st = self->state;
-        if (m.slot < 0 || static_cast<size_t>(m.slot) >= st.children.size()) return;
+        if (m.slot < 0 || static_cast<size_t>(m.slot) >= st.children.size() || m.status > node_status::failed) return;
         auto& c = st.children[static_cast<size_t>(m.slot)];
-        c.status = static_cast<node_status>(m.status);
+        c.status = m.status;
         c.active_here = m.active_here;
         c.active_elsewhere = m.active_elsewhere;
         c.achieved = m.achieved;
@@ -136,12 +152,13 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         auto g = self->state.ctx->env->guard();
         auto& st = self->state;
         if (m.robot == st.ctx->robot) return;  // our own copy of a group message
-        if (m.node != st.me) {  // a peer message for another node: bad input, named and dropped
-          spdlog::warn("robot {} node {}: dropped a peer message for node #{} from robot #{}", st.ctx->robot_id,
+        if (m.node != st.me || m.robot < 0 || m.robot >= st.ctx->team_size || m.status > node_status::failed) {
+          // Bad input (an unknown node or robot, a status out of range): named and dropped.
+          spdlog::warn("robot {} node {}: dropped a malformed peer message (node #{}, robot #{})", st.ctx->robot_id,
                        st.ctx->tree->at(st.me).id, m.node, m.robot);
           return;
         }
-        if (st.peers.apply(m)) recompute(self);
+        if (st.peers.apply(task::peer_report{m.robot, m.status, m.level, m.score, m.since, m.achieved})) recompute(self);
       },
       [self](const peer_link_msg& m) {
         auto g = self->state.ctx->env->guard();
@@ -152,7 +169,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         auto s = st.status;
         if (s == node_status::done || s == node_status::failed || (s == node_status::active && st.peers_care)) {
           double lvl = s == node_status::active && st.ctx->tree->at(st.me).collab == task::collaboration::joint ? st.input.level : 0;
-          st.ctx->env->send_remote(self, m.node, peer_msg{st.me, st.ctx->robot, static_cast<std::uint8_t>(s), lvl, 0});
+          st.ctx->env->send_remote(self, m.node, peer_msg{st.me, st.ctx->robot, s, lvl, 0, 0, false});
         }
       },
       [self](const peer_lost_msg& m) {
@@ -162,6 +179,12 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         if (st.peers.drop_robot(m.robot)) recompute(self);
       },
   };
+}
+
+}  // namespace
+
+caf::actor spawn_goal_node(caf::event_based_actor* robot, node_context_ptr ctx, task::node_index me) {
+  return robot->spawn<caf::linked>(goal_node, std::move(ctx), me);
 }
 
 }  // namespace teamtree::actors

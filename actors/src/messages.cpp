@@ -2,13 +2,41 @@
 
 namespace teamtree::actors {
 
+std::string to_string(task_outcome o) {
+  switch (o) {
+    case task_outcome::done: return "done";
+    case task_outcome::failed: return "failed";
+    case task_outcome::stalled: return "stalled";
+  }
+  return "?";
+}
+
+std::string to_string(leaf_phase p) {
+  switch (p) {
+    case leaf_phase::idle: return "idle";
+    case leaf_phase::working: return "working";
+    case leaf_phase::holding: return "holding";
+    case leaf_phase::paused: return "paused";
+  }
+  return "?";
+}
+
+std::string to_string(robot_activity a) {
+  switch (a) {
+    case robot_activity::idle: return "idle";
+    case robot_activity::working: return "working";
+    case robot_activity::holding: return "holding";
+  }
+  return "?";
+}
+
 void register_messages(caf::actor_system_config& cfg) {
   cfg.add_message_type<activation_msg>("teamtree.activation_msg");
   cfg.add_message_type<status_msg>("teamtree.status_msg");
   cfg.add_message_type<leaf_msg>("teamtree.leaf_msg");
   cfg.add_message_type<start_msg>("teamtree.start_msg");
   cfg.add_message_type<peer_msg>("teamtree.peer_msg");
-  cfg.add_message_type<robot_idle_msg>("teamtree.robot_idle_msg");
+  cfg.add_message_type<robot_state_msg>("teamtree.robot_state_msg");
   cfg.add_message_type<peer_link_msg>("teamtree.peer_link_msg");
   cfg.add_message_type<peer_lost_msg>("teamtree.peer_lost_msg");
   cfg.add_message_type<team_link_msg>("teamtree.team_link_msg");
@@ -25,6 +53,7 @@ void register_messages(caf::actor_system_config& cfg) {
   cfg.add_message_type<decided_msg>("teamtree.decided_msg");
   cfg.add_message_type<explain_msg>("teamtree.explain_msg");
   cfg.add_message_type<explanation_msg>("teamtree.explanation_msg");
+  cfg.add_message_type<std::vector<task::leaf_block>>("teamtree.leaf_blocks");
   cfg.add_message_type<task_end_msg>("teamtree.task_end_msg");
   cfg.add_message_type<job_done_msg>("teamtree.job_done_msg");
 }

@@ -16,6 +16,11 @@ bool node_context::remaining_matters(task::node_index i) const {
   return false;
 }
 
+std::string node_context::robot_name(int index) const {
+  if (index >= 0 && static_cast<size_t>(index) < team_ids.size()) return team_ids[static_cast<size_t>(index)];
+  return "#" + std::to_string(index);
+}
+
 void node_context::trace(task::node_index node, std::string event, std::string detail) const {
   double t = env->now();
   env->last_progress.store(t);

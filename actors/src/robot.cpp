@@ -4,31 +4,63 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <set>
 
 #include "teamtree/actors/behavior_node.hpp"
+#include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/goal_node.hpp"
+#include "teamtree/actors/messages.hpp"
+#include "teamtree/actors/node_context.hpp"
 #include "teamtree/task/bounds.hpp"
+#include "teamtree/task/choice.hpp"
+#include "teamtree/task/peers.hpp"
 
 namespace teamtree::actors {
 
 using task::node_status;
 using decide_now_atom = caf::atom_constant<caf::atom("tt_decide")>;
-
-double suitability_for(const task::behavior_spec& b, const task::robot_spec& r,
-                       const std::map<std::string, std::array<double, 2>>& objects) {
-  auto o = r.suitability.find(b.name);
-  double s = o != r.suitability.end() ? o->second : b.suitability;
-  if (!b.object.empty() && r.position) {
-    auto it = objects.find(b.object);
-    if (it != objects.end()) {
-      double dx = it->second[0] - (*r.position)[0], dy = it->second[1] - (*r.position)[1];
-      s /= 1 + std::sqrt(dx * dx + dy * dy);
-    }
-  }
-  return s;
-}
+using decide_deadline_atom = caf::atom_constant<caf::atom("tt_ddline")>;
 
 namespace {
+
+struct robot_leaf {
+  task::node_index node = 0;
+  leaf_msg last;
+  bool capable = true;
+  std::vector<std::string> missing_capabilities;
+  double suitability = 1;
+  double urgency = 0;
+  int able_in_team = 1;  // robots of the team with the capabilities (joint: need min_agents)
+  std::unique_ptr<behaviors::behavior> probe;  // asked for preconditions_hold
+};
+
+struct robot_state {
+  static inline const char* name = "teamtree.robot";
+  robot_config cfg;
+  std::shared_ptr<node_context> ctx;
+  std::vector<robot_leaf> leaves;
+  std::map<task::node_index, size_t> leaf_of;
+  std::set<size_t> wanted;  // leaves enabled with a level, not finished, not full (by place)
+  std::map<size_t, std::chrono::steady_clock::time_point> wanted_since;
+  std::map<std::string, bool> world;
+  std::set<std::string> busy_resources;
+  std::map<task::node_index, std::vector<std::string>> held;  // started leaf → its resources
+  std::vector<node_status> roots;
+  std::vector<task::node_index> chosen;
+  std::optional<std::chrono::steady_clock::time_point> last_end;
+  bool decide_pending = false;  // real clock: a decision is due
+  std::uint64_t decision = 0;   // real clock: which decision a deadline belongs to
+  size_t ready_nodes = 0;
+  bool ended = false;
+  task::team_availability team;
+  caf::group team_group;  // every robot: its activity on change
+  robot_activity activity = robot_activity::idle;
+  std::vector<robot_activity> teammates;    // by index: what each last said
+  std::map<int, caf::actor> remote_robots;  // teammates in other processes, by index
+};
+
+using robot_ptr = caf::stateful_actor<robot_state>*;
 
 class view_adapter : public behaviors::world_view {
 public:
@@ -45,32 +77,40 @@ private:
 // Every leaf (for explanations, aligned with st.leaves), or only the wanted ones: enabled with
 // a level and not finished, which the robot keeps track of so that a decision costs what is
 // wanted, not the size of the tree.
-std::vector<candidate> candidates(robot_state& st, bool wanted_only) {
+std::vector<task::candidate> candidates(robot_state& st, bool wanted_only) {
   view_adapter view(st.world);
-  std::vector<candidate> out;
+  std::vector<task::candidate> out;
   out.reserve(wanted_only ? st.wanted.size() : st.leaves.size());
-  std::vector<size_t> all;
-  if (!wanted_only) {
-    all.resize(st.leaves.size());
-    for (size_t i = 0; i < all.size(); ++i) all[i] = i;
+  std::vector<size_t> places;
+  if (wanted_only) {
+    places.assign(st.wanted.begin(), st.wanted.end());
+  } else {
+    places.resize(st.leaves.size());
+    for (size_t i = 0; i < places.size(); ++i) places[i] = i;
   }
-  for (size_t i : wanted_only ? std::vector<size_t>(st.wanted.begin(), st.wanted.end()) : all) {
+  double now = st.cfg.env->now();
+  double window = st.cfg.env->claim_window();
+  for (size_t i : places) {
     auto& l = st.leaves[i];
     const auto& spec = st.ctx->tree->at(l.node).behavior;
-    candidate c;
+    task::candidate c;
     c.node = l.node;
     c.level = l.last.level;
     c.enabled = l.last.enabled;
-    auto s = static_cast<node_status>(l.last.status);
-    c.finished = s == node_status::done || s == node_status::failed;
-    c.claimed = l.last.claimed;
-    c.running = l.last.running || st.held.count(l.node);
+    c.finished = l.last.status == node_status::done || l.last.status == node_status::failed;
+    c.suitability = l.suitability;
+    if (spec.collab == task::collaboration::exclusive) {
+      task::claims_summary claims{l.last.claims, task::rank{l.last.claim_score, l.last.claim_robot}, l.last.claim_since};
+      c.claimed = !task::may_contest(claims, task::rank{c.score(), st.cfg.index}, now, window);
+    } else {
+      c.claimed = l.last.full;
+    }
+    c.running = l.last.phase != leaf_phase::idle || st.held.count(l.node);
     c.capable = l.capable;
     c.preconditions = !c.enabled || c.level <= 0 || c.finished || l.probe->preconditions_hold(spec, view);
     c.resources = &spec.resources;
-    c.suitability = l.suitability;
     c.urgency = l.urgency;
-    c.capabilities = &spec.capabilities;
+    c.spec = &spec;
     // A joint behavior the team cannot staff is not started (the stall report names it).
     if (spec.collab != task::collaboration::exclusive && l.able_in_team < spec.min_agents) c.capable = false;
     out.push_back(c);
@@ -78,24 +118,42 @@ std::vector<candidate> candidates(robot_state& st, bool wanted_only) {
   return out;
 }
 
-// Robot-level state to the team, on change: idle robots take part in spreading ties.
-template <class Self>
-void tell_idle(Self* self) {
+void tell_team(robot_ptr self, const robot_state_msg& m) {
   auto& st = self->state;
-  // Idle means no behavior confirmed running: a start the leaf refuses never makes news.
-  bool idle = true;
-  for (const auto& l : st.leaves) idle = idle && !l.last.running;
-  if (idle == st.told_idle || st.cfg.team.size() <= 1) return;
-  st.told_idle = idle;
-  st.team.idle[static_cast<size_t>(st.cfg.index)] = idle;
-  if (st.team_group) st.cfg.env->send_peers(self, st.team_group, static_cast<int>(st.cfg.team.size()), robot_idle_msg{st.cfg.index, idle});
+  if (st.team_group)
+    st.cfg.env->send_peers(self, st.team_group, static_cast<int>(st.cfg.team.size()), m);
   for (const auto& [r, a] : st.remote_robots) {
     (void)r;
-    st.cfg.env->send_remote(self, a, robot_idle_msg{st.cfg.index, idle});
+    st.cfg.env->send_remote(self, a, m);
   }
 }
 
-void act(caf::stateful_actor<robot_state>* self, const std::vector<task::node_index>& chosen) {
+// Robot-level state to the team, on change: idle robots take part in spreading ties, and the
+// stall watchdog waits while anyone works. Only what leaves confirm counts: a start that the
+// leaf refuses never makes news.
+void update_activity(robot_ptr self) {
+  auto& st = self->state;
+  robot_activity a = robot_activity::idle;
+  for (const auto& l : st.leaves) {
+    if (l.last.phase == leaf_phase::working) {
+      a = robot_activity::working;
+      break;
+    }
+    if (l.last.phase != leaf_phase::idle) a = robot_activity::holding;
+  }
+  if (a == st.activity) return;
+  if (a == robot_activity::working) st.cfg.env->working_robots.fetch_add(1);
+  if (st.activity == robot_activity::working) st.cfg.env->working_robots.fetch_sub(1);
+  bool idle_changed = (a == robot_activity::idle) != (st.activity == robot_activity::idle);
+  st.activity = a;
+  st.team.idle[static_cast<size_t>(st.cfg.index)] = a == robot_activity::idle;
+  if (st.cfg.team.size() <= 1) return;
+  // Across processes the watchdog needs every change; in one process the run counts workers
+  // itself, and teammates need only idle/busy.
+  if (idle_changed || !st.cfg.in_process_team) tell_team(self, robot_state_msg{st.cfg.index, a});
+}
+
+void act(robot_ptr self, const std::vector<task::node_index>& chosen) {
   auto& st = self->state;
   std::vector<std::string> world_true;
   for (const auto& [p, v] : st.world)
@@ -104,7 +162,6 @@ void act(caf::stateful_actor<robot_state>* self, const std::vector<task::node_in
     const auto& res = st.ctx->tree->at(n).behavior.resources;
     bool free = std::none_of(res.begin(), res.end(), [&](const std::string& r) { return st.busy_resources.count(r); });
     if (!free || st.held.count(n)) continue;
-    if (st.held.empty()) st.cfg.env->busy_robots.fetch_add(1);
     st.held[n] = res;
     st.busy_resources.insert(res.begin(), res.end());
     // Decision latency: from the later of "this robot became free" and "this leaf became
@@ -128,36 +185,91 @@ void release(robot_state& st, task::node_index n) {
   if (it == st.held.end()) return;
   for (const auto& r : it->second) st.busy_resources.erase(r);
   st.held.erase(it);
-  if (st.held.empty()) st.cfg.env->busy_robots.fetch_sub(1);
   st.last_end = std::chrono::steady_clock::now();
 }
 
-// Real clock: decide after the messages already queued have been handled.
-void changed(caf::stateful_actor<robot_state>* self) {
+void decide(robot_ptr self) {
+  auto& st = self->state;
+  st.decide_pending = false;
+  if (st.ended) return;
+  act(self, task::choose(candidates(st, true), st.busy_resources, &st.team));
+}
+
+// Real clock: decide after the messages already queued have been handled — siblings activated
+// together arrive as a burst, and a decision on the first alone would send a robot to the
+// farther of two jobs.
+void changed(robot_ptr self) {
   auto& st = self->state;
   if (st.cfg.env->virtual_clock() || st.decide_pending || st.ended) return;
-  // Decide after what is already queued: siblings activated together arrive as a burst, and a
-  // decision on the first alone would send a robot to the farther of two jobs.
   st.decide_pending = true;
   self->send(self, decide_now_atom::value);
 }
 
-void on_root_status(caf::stateful_actor<robot_state>* self, const status_msg& m) {
+void on_root_status(robot_ptr self, const status_msg& m) {
   auto& st = self->state;
   if (m.slot < 0 || static_cast<size_t>(m.slot) >= st.roots.size() || st.ended) return;
-  st.roots[static_cast<size_t>(m.slot)] = static_cast<node_status>(m.status);
+  st.roots[static_cast<size_t>(m.slot)] = m.status;
   bool all_done = std::all_of(st.roots.begin(), st.roots.end(), [](node_status s) { return s == node_status::done; });
   bool any_failed = std::any_of(st.roots.begin(), st.roots.end(), [](node_status s) { return s == node_status::failed; });
   if (!all_done && !any_failed) return;
   st.ended = true;
   st.cfg.env->ended.store(true);
-  self->send(st.cfg.driver, task_end_msg{st.cfg.index, static_cast<std::uint8_t>(all_done ? 0 : 1),
+  self->send(st.cfg.driver, task_end_msg{st.cfg.index, all_done ? task_outcome::done : task_outcome::failed,
                                          all_done ? std::string() : "task failed: " + m.fail_path});
 }
 
-}  // namespace
+// What blocks each wanted leaf on this robot, for the team's stall report.
+std::vector<task::leaf_block> explain(robot_state& st) {
+  auto cs = candidates(st, false);
+  std::vector<std::vector<std::string>> pre(cs.size()), caps(cs.size());
+  std::vector<std::string> joint(cs.size()), busy_with(cs.size());
+  view_adapter view(st.world);
+  for (size_t i = 0; i < cs.size(); ++i) {
+    const auto& spec = st.ctx->tree->at(cs[i].node).behavior;
+    for (const auto& p : spec.preconditions) {
+      auto l = task::parse_literal(p);
+      if (view.holds(l.predicate) != l.value) pre[i].push_back(p);
+    }
+    caps[i] = st.leaves[i].missing_capabilities;
+    for (const auto& [n, res] : st.held) {
+      bool overlap = std::any_of(res.begin(), res.end(), [&](const std::string& r) {
+        return std::find(spec.resources.begin(), spec.resources.end(), r) != spec.resources.end();
+      });
+      if (overlap) busy_with[i] += (busy_with[i].empty() ? "" : ", ") + st.ctx->tree->at(n).label() + " (" +
+                                   st.ctx->tree->at(n).id + ")";
+    }
+    if (spec.collab == task::collaboration::exclusive) continue;
+    if (st.leaves[i].able_in_team < spec.min_agents)
+      joint[i] = "needs " + std::to_string(spec.min_agents) + ", the team has " +
+                 std::to_string(st.leaves[i].able_in_team) + " able";
+    else if (st.leaves[i].last.phase == leaf_phase::paused || cs[i].claimed)
+      joint[i] = "needs " + std::to_string(spec.min_agents) + " engaged at once";
+  }
+  return task::blocks_of(cs, st.cfg.index, pre, caps, joint, busy_with);
+}
 
-caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config cfg) {
+void on_leaf(robot_ptr self, const leaf_msg& m) {
+  auto& st = self->state;
+  auto it = st.leaf_of.find(m.node);
+  if (it == st.leaf_of.end()) return;
+  auto& l = st.leaves[it->second];
+  bool was_running = l.last.phase != leaf_phase::idle;
+  l.last = m;
+  bool finished = m.status == node_status::done || m.status == node_status::failed;
+  if (m.enabled && m.level > 0 && !finished && !m.full) {
+    if (st.wanted.insert(it->second).second) st.wanted_since[it->second] = std::chrono::steady_clock::now();
+  } else {
+    st.wanted.erase(it->second);
+    st.wanted_since.erase(it->second);
+  }
+  bool running = m.phase != leaf_phase::idle;
+  // A start that the leaf refused also lands here: it reports not running.
+  if (!running && (was_running || st.held.count(m.node))) release(st, m.node);
+  update_activity(self);
+  changed(self);
+}
+
+caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
   auto& st = self->state;
   st.cfg = std::move(cfg);
   st.world = st.cfg.world;
@@ -175,9 +287,15 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
   for (const auto& m : measures) ctx->total_work.push_back(m.total_work);
   if (st.cfg.team.empty()) st.cfg.team.push_back(st.cfg.spec);
   ctx->team_size = static_cast<int>(st.cfg.team.size());
+  for (const auto& r : st.cfg.team) ctx->team_ids.push_back(r.id);
   st.team.me = st.cfg.index;
-  st.team.idle.assign(st.cfg.team.size(), true);
-  for (const auto& r : st.cfg.team) st.team.capabilities.push_back(&r.capabilities);
+  // Teammates in other processes are not available until they link (they then say what they
+  // do); a lost one is not available either: it must not hold a place in spreading ties.
+  st.team.idle.assign(st.cfg.team.size(), st.cfg.in_process_team);
+  st.team.idle[static_cast<size_t>(st.cfg.index)] = true;
+  st.teammates.assign(st.cfg.team.size(), robot_activity::idle);
+  st.team.robots = &st.cfg.team;
+  st.team.objects = &st.cfg.objects;
   if (ctx->team_size > 1 && st.cfg.in_process_team) {
     // One group per node: the copies of that node on every robot of the team.
     auto& groups = self->system().groups();
@@ -191,53 +309,35 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
   for (size_t i = 0; i < tree.size(); ++i) {
     auto idx = static_cast<task::node_index>(i);
     const task::tree_node& n = tree.at(idx);
-    if (n.is_leaf()) {
-      ctx->nodes[i] = spawn_behavior_node(self, node_context_ptr(ctx), idx, st.cfg.world_actor);
-      robot_leaf l;
-      l.node = idx;
-      l.last.node = idx;
-      for (const auto& cap : n.behavior.capabilities)
-        if (std::find(st.cfg.spec.capabilities.begin(), st.cfg.spec.capabilities.end(), cap) == st.cfg.spec.capabilities.end())
-          l.missing_capabilities.push_back(cap);
-      l.capable = l.missing_capabilities.empty();
-      l.suitability = suitability_for(n.behavior, st.cfg.spec, st.cfg.objects);
-      l.able_in_team = 0;
-      for (const auto& r : st.cfg.team)
-        l.able_in_team += std::all_of(n.behavior.capabilities.begin(), n.behavior.capabilities.end(), [&](const std::string& c) {
-          return std::find(r.capabilities.begin(), r.capabilities.end(), c) != r.capabilities.end();
-        });
-      l.urgency = task::urgency(tree, idx, measures);
-      l.probe = st.cfg.registry->create(n.behavior);  // kinds were checked before the run
-      st.leaf_of[idx] = st.leaves.size();
-      st.leaves.push_back(std::move(l));
-    } else {
-      ctx->nodes[i] = self->spawn<caf::linked>(goal_node, node_context_ptr(ctx), idx);
+    if (!n.is_leaf()) {
+      ctx->nodes[i] = spawn_goal_node(self, node_context_ptr(ctx), idx);
+      continue;
     }
+    ctx->nodes[i] = spawn_behavior_node(self, node_context_ptr(ctx), idx, st.cfg.world_actor);
+    robot_leaf l;
+    l.node = idx;
+    l.last.node = idx;
+    for (const auto& cap : n.behavior.capabilities)
+      if (std::find(st.cfg.spec.capabilities.begin(), st.cfg.spec.capabilities.end(), cap) == st.cfg.spec.capabilities.end())
+        l.missing_capabilities.push_back(cap);
+    l.capable = l.missing_capabilities.empty();
+    l.suitability = task::suitability_for(n.behavior, st.cfg.spec, st.cfg.objects);
+    l.able_in_team = 0;
+    for (const auto& r : st.cfg.team)
+      l.able_in_team += std::all_of(n.behavior.capabilities.begin(), n.behavior.capabilities.end(), [&](const std::string& c) {
+        return std::find(r.capabilities.begin(), r.capabilities.end(), c) != r.capabilities.end();
+      });
+    l.urgency = task::urgency(tree, idx, measures);
+    l.probe = st.cfg.registry->create(n.behavior);  // kinds were checked before the run
+    st.leaf_of[idx] = st.leaves.size();
+    st.leaves.push_back(std::move(l));
   }
   st.roots.assign(tree.roots().size(), node_status::inactive);
 
   return {
       [self](const leaf_msg& m) {
         auto g = self->state.cfg.env->guard();
-        auto& st = self->state;
-        auto it = st.leaf_of.find(m.node);
-        if (it == st.leaf_of.end()) return;
-        auto& l = st.leaves[it->second];
-        bool was_running = l.last.running;
-        l.last = m;
-        auto s = static_cast<node_status>(m.status);
-        if (m.enabled && m.level > 0 && s != node_status::done && s != node_status::failed && !m.claimed) {
-          if (st.wanted.insert(it->second).second) st.wanted_since[it->second] = std::chrono::steady_clock::now();
-        } else {
-          st.wanted.erase(it->second);
-          st.wanted_since.erase(it->second);
-        }
-        if (!m.running && (was_running || st.held.count(m.node))) {
-          // A start that the leaf refused also lands here: it reports not running.
-          release(st, m.node);
-        }
-        if (m.running != was_running) tell_idle(self);
-        changed(self);
+        on_leaf(self, m);
       },
       [self](ready_atom) {
         auto& st = self->state;
@@ -263,11 +363,10 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
         }
         changed(self);
       },
-      [self](const decide_msg& m) {
+      [self](const decide_msg&) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
-        st.chosen = st.ended ? std::vector<task::node_index>{} : choose(candidates(st, true), st.busy_resources, &st.team);
-        (void)m;
+        st.chosen = st.ended ? std::vector<task::node_index>{} : task::choose(candidates(st, true), st.busy_resources, &st.team);
         double best = 0;
         if (!st.chosen.empty()) {
           const auto& l = st.leaves[st.leaf_of[st.chosen.front()]];
@@ -284,27 +383,33 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
       },
       [self](decide_now_atom) {
         auto& st = self->state;
-        // In one process the run counts what is in flight: wait (2 ms at most) until the wave
-        // that triggered this decision has settled, so that siblings activated together are
-        // weighed together.
-        auto now = std::chrono::steady_clock::now();
-        if (!st.first_change) st.first_change = now;
-        if (!st.cfg.env->settled() && now - *st.first_change < std::chrono::milliseconds(2)) {
-          self->delayed_send(self, std::chrono::microseconds(50), decide_now_atom::value);
-          return;
-        }
-        st.first_change.reset();
-        st.decide_pending = false;
-        if (st.ended) return;
-        act(self, choose(candidates(st, true), st.busy_resources, &st.team));
+        if (!st.decide_pending) return;
+        if (st.cfg.env->settled()) return decide(self);
+        // In one process: wait (told, 2 ms at most) until the wave that triggered this
+        // decision has settled, so that siblings activated together are weighed together.
+        st.cfg.env->notify_when_settled(caf::actor_cast<caf::actor>(self));
+        self->delayed_send(self, settle_deadline, decide_deadline_atom::value, ++st.decision);
       },
-      [self](const robot_idle_msg& m) {
+      [self](settled_atom) {
+        if (self->state.decide_pending) decide(self);
+      },
+      [self](decide_deadline_atom, std::uint64_t n) {
+        if (self->state.decide_pending && n == self->state.decision) decide(self);
+      },
+      [self](const robot_state_msg& m) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
-        if (m.robot == st.cfg.index || m.robot < 0 || static_cast<size_t>(m.robot) >= st.team.idle.size()) return;
-        if (!st.cfg.in_process_team && st.team.idle[static_cast<size_t>(m.robot)] != m.idle)
-          st.cfg.env->busy_robots.fetch_add(m.idle ? -1 : 1);  // a team across processes: count them here
-        st.team.idle[static_cast<size_t>(m.robot)] = m.idle;
+        if (m.robot == st.cfg.index || m.robot < 0 || static_cast<size_t>(m.robot) >= st.team.idle.size() ||
+            m.activity > robot_activity::holding)
+          return;
+        auto& was = st.teammates[static_cast<size_t>(m.robot)];
+        if (!st.cfg.in_process_team && was != m.activity) {
+          // A team across processes: this process's watchdog counts its teammates' work too.
+          if (m.activity == robot_activity::working) st.cfg.env->working_robots.fetch_add(1);
+          if (was == robot_activity::working) st.cfg.env->working_robots.fetch_sub(1);
+        }
+        was = m.activity;
+        st.team.idle[static_cast<size_t>(m.robot)] = m.activity == robot_activity::idle;
         changed(self);
       },
       [self](directory_atom) { return self->state.ctx->nodes; },
@@ -330,16 +435,18 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
         st.remote_robots[m.robot] = m.robot_actor;
         for (size_t i = 0; i < m.nodes.size(); ++i)
           st.cfg.env->send(self, st.ctx->nodes[i], peer_link_msg{m.robot, m.nodes[i]});
-        st.cfg.env->send_remote(self, m.robot_actor, robot_idle_msg{st.cfg.index, st.told_idle});
+        st.cfg.env->send_remote(self, m.robot_actor, robot_state_msg{st.cfg.index, st.activity});
         st.ctx->trace(-1, "joined", st.cfg.team[static_cast<size_t>(m.robot)].id);
       },
       [self](const peer_lost_msg& m) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
         if (!st.remote_robots.erase(m.robot)) return;
-        if (static_cast<size_t>(m.robot) < st.team.idle.size()) {
-          if (!st.team.idle[static_cast<size_t>(m.robot)]) st.cfg.env->busy_robots.fetch_sub(1);
-          st.team.idle[static_cast<size_t>(m.robot)] = true;  // lost: runs nothing of ours
+        if (static_cast<size_t>(m.robot) < st.teammates.size()) {
+          auto& was = st.teammates[static_cast<size_t>(m.robot)];
+          if (was == robot_activity::working) st.cfg.env->working_robots.fetch_sub(1);
+          was = robot_activity::idle;  // gone: runs nothing of ours, takes nothing new
+          st.team.idle[static_cast<size_t>(m.robot)] = false;
         }
         for (const auto& n : st.ctx->nodes) st.cfg.env->send(self, n, m);
         st.ctx->trace(-1, m.finished ? "left" : "lost", st.cfg.team[static_cast<size_t>(m.robot)].id);
@@ -348,34 +455,15 @@ caf::behavior robot_actor(caf::stateful_actor<robot_state>* self, robot_config c
       [self](const explain_msg&) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
-        auto cs = candidates(st, false);
-        std::vector<std::vector<std::string>> pre(cs.size()), caps(cs.size());
-        view_adapter view(st.world);
-        for (size_t i = 0; i < cs.size(); ++i) {
-          const auto& spec = st.ctx->tree->at(cs[i].node).behavior;
-          for (const auto& p : spec.preconditions) {
-            auto l = task::parse_literal(p);
-            if (view.holds(l.predicate) != l.value) pre[i].push_back(p);
-          }
-          caps[i] = st.leaves[i].missing_capabilities;
-        }
-        std::vector<std::string> joint(cs.size());
-        for (size_t i = 0; i < cs.size(); ++i) {
-          const auto& spec = st.ctx->tree->at(cs[i].node).behavior;
-          if (spec.collab == task::collaboration::exclusive) continue;
-          if (st.leaves[i].able_in_team < spec.min_agents)
-            joint[i] = "is a joint behavior short of agents: needs " + std::to_string(spec.min_agents) + ", the team has " +
-                       std::to_string(st.leaves[i].able_in_team) + " able";
-          else if (cs[i].running || cs[i].claimed)
-            joint[i] = "is a joint behavior short of agents: needs " + std::to_string(spec.min_agents) + " engaged at once";
-        }
-        auto waits = explain_waits(cs, *st.ctx->tree, st.cfg.spec.id, pre, caps, joint);
-        if (st.cfg.env->virtual_clock())
-          st.cfg.env->send(self, st.cfg.env->clock(), explanation_msg{st.cfg.index, waits});
-        else
-          self->send(st.cfg.driver, explanation_msg{st.cfg.index, waits});
+        explanation_msg m{st.cfg.index, explain(st)};
+        if (st.cfg.env->virtual_clock()) st.cfg.env->send(self, st.cfg.env->clock(), std::move(m));
+        else self->send(st.cfg.driver, std::move(m));
       },
   };
 }
+
+}  // namespace
+
+caf::actor spawn_robot(caf::actor_system& sys, robot_config cfg) { return sys.spawn(robot_actor, std::move(cfg)); }
 
 }  // namespace teamtree::actors

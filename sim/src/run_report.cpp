@@ -6,19 +6,11 @@
 #include <cmath>
 
 #include "teamtree/task/bounds.hpp"
+#include "teamtree/task/choice.hpp"
 #include <iomanip>
 #include <set>
 
 namespace teamtree::sim {
-
-std::string_view to_string(outcome o) {
-  switch (o) {
-    case outcome::done: return "done";
-    case outcome::failed: return "failed";
-    case outcome::stalled: return "stalled";
-  }
-  return "?";
-}
 
 void summarize_trace(run_report& r, const task::task_tree& tree) {
   std::map<std::pair<int, int>, double> since;  // (robot, node) → when work (re)started
@@ -97,6 +89,17 @@ run_report make_report(actors::run_env& env, const task::task_tree& tree, const 
   getrusage(RUSAGE_SELF, &ru);
   report.peak_rss_kib = ru.ru_maxrss;
   return report;
+}
+
+std::string stall_reason(const std::vector<task::leaf_block>& blocks, const task::task_tree& tree,
+                         const std::vector<task::robot_spec>& robots) {
+  std::vector<std::string> ids;
+  for (const auto& r : robots) ids.push_back(r.id);
+  auto reasons = task::stall_reasons(blocks, tree, ids);
+  if (reasons.empty()) return "nothing is eligible and nothing runs";
+  std::string out;
+  for (size_t i = 0; i < reasons.size(); ++i) out += (i ? "; " : "") + reasons[i];
+  return out;
 }
 
 nlohmann::json to_json(const run_report& r) {

@@ -4,12 +4,12 @@
 
 #include <algorithm>
 #include <cctype>
-#include <thread>
 #include <cstdlib>
 #include <fstream>
 #include <set>
 #include <caf/all.hpp>
 
+#include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/robot.hpp"
 #include "teamtree/sim/virtual_clock.hpp"
@@ -114,16 +114,13 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
   cfg.add_message_type<stalled_msg>("teamtree.stalled_msg");
   cfg.set("scheduler.max-threads", static_cast<std::size_t>(std::max(1, opt.threads)));
   cfg.set("logger.verbosity", caf::atom("quiet"));
-  if (const char* e = std::getenv("TT_SPIN")) {
-    cfg.set("work-stealing.moderate-sleep-duration", caf::timespan{std::atoll(e)});
-    cfg.set("work-stealing.relaxed-sleep-duration", caf::timespan{std::atoll(e)});
-  }
   auto start_wall = std::chrono::steady_clock::now();
   run_report report;
   end_state end;
   {
     // The env outlives the actor system: ~actor_system waits for actors still writing into it.
     run_env env(virt, speed);
+    if (!virt) env.set_claim_window(opt.claim_window_s.value_or(default_claim_window_s) * speed);
     caf::actor_system sys{cfg};
     if (opt.on_event)
       env.log().observe([&](const trace_event& e) {
@@ -145,12 +142,12 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
       rc.world_actor = world;
       rc.driver = caf::actor_cast<caf::actor>(driver);
       rc.team = robots;
-      robot_actors.push_back(sys.spawn(robot_actor, std::move(rc)));
+      robot_actors.push_back(spawn_robot(sys, std::move(rc)));
       driver->monitor(robot_actors.back());
     }
     caf::actor clock;
     if (virt) {
-      clock = sys.spawn(virtual_clock, &env, robot_actors, caf::actor_cast<caf::actor>(driver), 0.0);
+      clock = sys.spawn(virtual_clock, &env, robot_actors, caf::actor_cast<caf::actor>(driver));
       env.set_clock(clock);
     }
     report.rss_spawned_kib = current_rss_kib();
@@ -182,58 +179,49 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     auto last_progress_wall = std::chrono::steady_clock::now();
     double last_progress = 0;
     size_t explanations = 0;
-    std::vector<std::string> waits;
+    std::vector<task::leaf_block> blocks;
     bool explaining = false;
     bool end_seen = false;
     double last_event_at = 0;
     for (const auto& ev : scenario.events) last_event_at = std::max(last_event_at, ev.at);
+    auto stalled = [&](const std::vector<task::leaf_block>& bs) {
+      end.result = outcome::stalled;
+      end.reason = stall_reason(bs, *tree, robots);
+      running = false;
+    };
     while (running) {
       driver->receive(
           [&](const task_end_msg& m) {
             if (end_seen) return;  // every robot reports; the first tells
             end_seen = true;
-            end.result = m.outcome == 0 ? outcome::done : outcome::failed;
+            end.result = m.outcome;
             end.reason = m.reason;
             running = virt;  // the virtual clock says when the end has settled
             if (!virt) {
               // Real clock: let the end's consequences (releases, adoptions) be handled too.
-              auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
-              while (!env.settled() && std::chrono::steady_clock::now() < deadline)
-                std::this_thread::sleep_for(std::chrono::microseconds(200));
+              env.notify_when_settled(caf::actor_cast<caf::actor>(driver));
+              driver->receive([](settled_atom) {}, caf::after(end_settle_deadline) >> [] {});
             }
           },
           [&](quiet_atom) { running = false; },
-          [&](const stalled_msg& m) {
-            end.result = outcome::stalled;
-            auto w = m.waits;
-            std::sort(w.begin(), w.end());
-            w.erase(std::unique(w.begin(), w.end()), w.end());
-            end.reason = w.empty() ? "nothing is eligible and nothing runs" : "";
-            for (size_t i = 0; i < w.size(); ++i) end.reason += (i ? "; " : "") + w[i];
-            running = false;
-          },
+          [&](const stalled_msg& m) { stalled(m.blocks); },
           [&](const explanation_msg& m) {
-            for (const auto& w : m.waits) waits.push_back(w);
-            if (++explanations == robot_actors.size()) {
-              std::sort(waits.begin(), waits.end());
-              waits.erase(std::unique(waits.begin(), waits.end()), waits.end());
-              end.result = outcome::stalled;
-              end.reason = waits.empty() ? "nothing is eligible and nothing runs" : "";
-              for (size_t i = 0; i < waits.size(); ++i) end.reason += (i ? "; " : "") + waits[i];
-              running = false;
-            }
+            blocks.insert(blocks.end(), m.blocks.begin(), m.blocks.end());
+            if (++explanations == robot_actors.size()) stalled(blocks);
           },
           [&](const caf::down_msg& dm) {
             end.result = outcome::failed;
             end.reason = "a robot actor ended: " + sys.render(dm.reason);
             running = false;
           },
-          caf::after(std::chrono::milliseconds(virt ? 1000 : 50)) >> [&] {
+          caf::after(virt ? std::chrono::milliseconds(1000) : watchdog_period) >> [&] {
             if (virt || explaining) return;
-            // Real clock: stalled when nothing runs, no event is due, and no progress is made.
+            // Real clock: stalled when nothing makes progress (nobody works: a maintenance
+            // behavior holding its condition or a joint one short of agents does not count),
+            // no world event is still due, and no event was traced for stall_timeout.
             double p = env.last_progress.load();
             auto now = std::chrono::steady_clock::now();
-            if (p != last_progress || env.busy_robots.load() > 0 || env.now() < last_event_at) {
+            if (p != last_progress || env.working_robots.load() > 0 || env.now() < last_event_at) {
               last_progress = p;
               last_progress_wall = now;
               return;

@@ -18,10 +18,12 @@ void start_round(caf::stateful_actor<clock_state>* self) {
 
 void deliver_next(caf::stateful_actor<clock_state>* self) {
   auto& st = self->state;
-  if (st.queue.empty() || (st.until > 0 && std::get<0>(st.queue.begin()->first) > st.until)) {
+  // A blocking job still runs: time stands still until it ends (its result is then scheduled
+  // at the world time it took, and may come before the next event).
+  if (st.env->jobs() > 0) return;
+  if (st.queue.empty()) {
     st.now = clock_state::phase::explaining;
-    st.explanations = 0;
-    st.waits.clear();
+    st.blocks.clear();
     for (const auto& r : st.robots) st.env->send(self, r, explain_msg{});
     return;
   }
@@ -38,7 +40,7 @@ void deliver_next(caf::stateful_actor<clock_state>* self) {
 
 void on_quiescent(caf::stateful_actor<clock_state>* self) {
   auto& st = self->state;
-  if (st.env->in_flight() != 0) return;  // a late notice: someone is busy again
+  if (!st.env->settled()) return;  // a late notice: someone is busy again
   if (st.env->ended.load() && st.now != clock_state::phase::stopped) {
     // The task ended and its consequences have settled: time stops here.
     st.now = clock_state::phase::stopped;
@@ -78,7 +80,7 @@ void on_quiescent(caf::stateful_actor<clock_state>* self) {
       return;
     case clock_state::phase::explaining:
       st.now = clock_state::phase::stopped;
-      self->send(st.driver, stalled_msg{st.waits});
+      self->send(st.driver, stalled_msg{st.blocks});
       return;
     case clock_state::phase::stopped: return;
   }
@@ -87,12 +89,11 @@ void on_quiescent(caf::stateful_actor<clock_state>* self) {
 }  // namespace
 
 caf::behavior virtual_clock(caf::stateful_actor<clock_state>* self, run_env* env, std::vector<caf::actor> robots,
-                            caf::actor driver, double until) {
+                            caf::actor driver) {
   auto& st = self->state;
   st.env = env;
   st.robots = std::move(robots);
   st.driver = std::move(driver);
-  st.until = until;
   return {
       [self](quiescent_atom) { on_quiescent(self); },
       [self](const schedule_msg& m) {
@@ -117,7 +118,7 @@ caf::behavior virtual_clock(caf::stateful_actor<clock_state>* self, run_env* env
       [self](const explanation_msg& m) {
         auto g = self->state.env->guard();
         auto& st = self->state;
-        for (const auto& w : m.waits) st.waits.push_back(w);
+        st.blocks.insert(st.blocks.end(), m.blocks.begin(), m.blocks.end());
       },
   };
 }

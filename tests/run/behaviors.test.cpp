@@ -138,16 +138,20 @@ robots: [{id: r1}]
 )Y"),
                  {}, reg);
     INFO(r.dump());
-    THEN("the job runs once with its spec and ends before world time moves on; the task is done") {
+    THEN("the job runs once with its spec and takes the world time it really took; the task is done") {
       CHECK(r.report.result == ts::outcome::done);
       CHECK(calls == 1);
       CHECK(names == std::vector<std::string>{"fetch"});
       CHECK(r.times("fetch", "start") == std::vector<double>{0.0});
-      // World time stands still while the job is in flight: it ends at t=0, not after tick.
-      CHECK(r.times("fetch", "end") == std::vector<double>{0.0});
+      // World time stands still while the job runs, then its end comes at start + its wall
+      // time (150 ms at speed 1): before tick's end at 1 s.
+      auto fetch_end = r.times("fetch", "end");
+      REQUIRE(fetch_end.size() == 1);
+      CHECK(fetch_end[0] >= 0.15);
+      CHECK(fetch_end[0] < 1.0);
       CHECK(r.times("tick", "end") == std::vector<double>{1.0});
-      CHECK(r.times("after", "start") == std::vector<double>{0.0});
-      CHECK(r.report.makespan == Approx(2.0));
+      CHECK(r.times("after", "start") == fetch_end);
+      CHECK(r.report.makespan == Approx(fetch_end[0] + 2.0));
     }
   }
 }

@@ -74,9 +74,15 @@ void check_conflicts_resolved(const run_result& r) {
                    << lr.closed_by << " (" << lr.detail << ")");
     CHECK(!lr.closed_by.empty());
     if (lr.closed_by != "abort" || lr.detail.rfind("conflict", 0) != 0) continue;
-    auto hash = lr.detail.find('#');
-    REQUIRE(hash != std::string::npos);
-    int winner = std::stoi(lr.detail.substr(hash + 1));
+    // "conflict: r2 is better placed ...": the winner is named by its robot id.
+    const std::string lead = "conflict: ";
+    auto is = lr.detail.find(" is ");
+    REQUIRE(is != std::string::npos);
+    std::string winner_id = lr.detail.substr(lead.size(), is - lead.size());
+    int winner = -1;
+    for (size_t i = 0; i < r.report.robots.size(); ++i)
+      if (r.report.robots[i].id == winner_id) winner = static_cast<int>(i);
+    REQUIRE(winner >= 0);
     CHECK(winner < lr.robot);
     bool winner_running = false;
     for (const auto& w : runs)

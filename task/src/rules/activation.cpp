@@ -5,7 +5,7 @@
 
 namespace teamtree::task {
 
-std::string_view to_string(node_status s) {
+std::string to_string(node_status s) {
   switch (s) {
     case node_status::inactive: return "inactive";
     case node_status::active: return "active";

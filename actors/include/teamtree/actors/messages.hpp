@@ -8,7 +8,34 @@
 #include <string>
 #include <vector>
 
+#include "teamtree/task/activation.hpp"
+#include "teamtree/task/choice.hpp"
+
+namespace teamtree::task {
+// Task-model types that travel in messages (found by argument-dependent lookup).
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, leaf_block& x) {
+  return f(caf::meta::type_name("leaf_block"), x.node, x.robot, x.kind, x.detail);
+}
+}  // namespace teamtree::task
+
 namespace teamtree::actors {
+
+/// How the task ended on a robot's view, and for a run.
+enum class task_outcome : std::uint8_t { done, failed, stalled };
+std::string to_string(task_outcome o);
+
+/// A leaf on its robot: not running; running and making progress (a timer or a job of its
+/// behavior is pending); running with nothing pending (a maintenance behavior holding its
+/// condition, a condition behavior waiting for the world); running but paused (its WHILE's
+/// condition is lost, or a joint behavior short of agents).
+enum class leaf_phase : std::uint8_t { idle, working, holding, paused };
+std::string to_string(leaf_phase p);
+
+/// A robot for its teammates: runs nothing (takes part in spreading ties), runs something that
+/// makes progress, or only holds or waits (the stall watchdog needs the difference).
+enum class robot_activity : std::uint8_t { idle, working, holding };
+std::string to_string(robot_activity a);
 
 /// Parent → child (and robot → root): the activation level and whether it may run now.
 struct activation_msg {
@@ -19,7 +46,7 @@ struct activation_msg {
 /// Child → parent (and root → robot), on change: the child's team view.
 struct status_msg {
   std::int32_t slot = 0;     // the child's place among its parent's children
-  std::uint8_t status = 0;   // task::node_status
+  task::node_status status = task::node_status::inactive;
   bool active_here = false;
   bool active_elsewhere = false;
   bool achieved = false;
@@ -32,20 +59,28 @@ struct leaf_msg {
   std::int32_t node = 0;
   double level = 0;
   bool enabled = false;
-  std::uint8_t status = 0;
-  bool claimed = false;   // a peer holds it (exclusive)
-  bool running = false;   // its behavior runs on this robot
+  task::node_status status = task::node_status::inactive;
+  leaf_phase phase = leaf_phase::idle;
+  bool full = false;  // joint: max_agents peers are engaged
+  // Exclusive: the peers' claims, so that the robot can tell whether it may contest them.
+  bool claims = false;
+  double claim_score = 0;     // of the strongest claim
+  std::int32_t claim_robot = 0;
+  double claim_since = 0;     // of the oldest claim
 };
 
-/// Node copy → its peer copies on the other robots (DESIGN.md §4), on change:
+/// Node copy → its peer copies on the other robots (docs/semantics.md §4), on change:
 ///   DONE (level 0): peers adopt it; FAILED (0): likewise; ACTIVE exclusive (0): claimed;
-///   ACTIVE shared or joint (a): peers add a; INACTIVE (0), once, when it leaves ACTIVE.
+///   ACTIVE shared or joint (a): peers add a; INACTIVE (0), once, when it leaves ACTIVE;
+///   a maintenance leaf's claim also says whether its condition is achieved.
 struct peer_msg {
   std::int32_t node = 0;
   std::int32_t robot = 0;
-  std::uint8_t status = 0;
+  task::node_status status = task::node_status::inactive;
   double level = 0;
-  double suitability = 0;  // of the claimant, for the §5 conflict rule
+  double score = 0;       // the claimant's level × suitability, for the §5 verdict
+  double since = 0;       // world time the claim began
+  bool achieved = false;  // maintenance: the condition holds there
 };
 
 /// Robot → node: a peer copy of this node on another robot, reached directly (across
@@ -70,10 +105,11 @@ struct team_link_msg {
   std::vector<caf::actor> nodes;  // its node directory, by node index
 };
 
-/// Robot → its teammates, on change: whether it runs nothing (for spreading ties, §5).
-struct robot_idle_msg {
+/// Robot → its teammates, on change: what it is doing (idle robots take part in spreading
+/// ties, §5; the stall watchdog waits while anyone is working).
+struct robot_state_msg {
   std::int32_t robot = 0;
-  bool idle = true;
+  robot_activity activity = robot_activity::idle;
 };
 
 /// Robot → leaf: start the behavior; or stop it (abort).
@@ -132,25 +168,26 @@ struct decided_msg {
   double score = 0;  // of its best choice: the better-placed robot acts first
 };
 
-/// Clock → robots at a stall, and the robots' answer: what each blocked node waits for.
+/// Clock → robots at a stall, and the robots' answer: what blocks each wanted leaf there.
 struct explain_msg {};
 struct explanation_msg {
   std::int32_t robot = 0;
-  std::vector<std::string> waits;
+  std::vector<task::leaf_block> blocks;
 };
 
 /// Robot → run driver: the task ended on this robot's view.
 struct task_end_msg {
   std::int32_t robot = 0;
-  std::uint8_t outcome = 0;  // 0 done, 1 failed, 2 stalled
+  task_outcome outcome = task_outcome::done;
   std::string reason;
 };
 
-/// A blocking job's result, worker → leaf.
+/// A blocking job's result, worker → leaf; wall_s is how long it took.
 struct job_done_msg {
   std::uint64_t token = 0;
   bool failed = false;
   std::string reason;
+  double wall_s = 0;
 };
 
 template <class Inspector>
@@ -164,11 +201,12 @@ typename Inspector::result_type inspect(Inspector& f, status_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, leaf_msg& x) {
-  return f(caf::meta::type_name("leaf_msg"), x.node, x.level, x.enabled, x.status, x.claimed, x.running);
+  return f(caf::meta::type_name("leaf_msg"), x.node, x.level, x.enabled, x.status, x.phase, x.full, x.claims,
+           x.claim_score, x.claim_robot, x.claim_since);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_msg& x) {
-  return f(caf::meta::type_name("peer_msg"), x.node, x.robot, x.status, x.level, x.suitability);
+  return f(caf::meta::type_name("peer_msg"), x.node, x.robot, x.status, x.level, x.score, x.since, x.achieved);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_link_msg& x) {
@@ -183,8 +221,8 @@ typename Inspector::result_type inspect(Inspector& f, team_link_msg& x) {
   return f(caf::meta::type_name("team_link_msg"), x.robot, x.robot_actor, x.nodes);
 }
 template <class Inspector>
-typename Inspector::result_type inspect(Inspector& f, robot_idle_msg& x) {
-  return f(caf::meta::type_name("robot_idle_msg"), x.robot, x.idle);
+typename Inspector::result_type inspect(Inspector& f, robot_state_msg& x) {
+  return f(caf::meta::type_name("robot_state_msg"), x.robot, x.activity);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, start_msg& x) {
@@ -236,7 +274,7 @@ typename Inspector::result_type inspect(Inspector& f, explain_msg&) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, explanation_msg& x) {
-  return f(caf::meta::type_name("explanation_msg"), x.robot, x.waits);
+  return f(caf::meta::type_name("explanation_msg"), x.robot, x.blocks);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, task_end_msg& x) {
@@ -244,7 +282,7 @@ typename Inspector::result_type inspect(Inspector& f, task_end_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, job_done_msg& x) {
-  return f(caf::meta::type_name("job_done_msg"), x.token, x.failed, x.reason);
+  return f(caf::meta::type_name("job_done_msg"), x.token, x.failed, x.reason, x.wall_s);
 }
 
 /// Registers every message type of this module with the actor system's config.

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "teamtree/actors/messages.hpp"
-#include "teamtree/actors/peer_view.hpp"
+#include "teamtree/actors/peer_links.hpp"
 #include "teamtree/actors/run_env.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/task/task_tree.hpp"
@@ -25,6 +25,7 @@ struct node_context {
   caf::actor robot_actor;
   std::vector<caf::actor> nodes;  // by node index
   int team_size = 1;
+  std::vector<std::string> team_ids;  // robot ids by index, for messages people read
   std::vector<double> total_work;  // per node: task::measure_all(tree)[i].total_work
   /// Per node index: the group of that node's copies on every robot of the team.
   std::vector<caf::group> peer_groups;
@@ -42,14 +43,15 @@ struct node_context {
 
   void trace(task::node_index node, std::string event, std::string detail = {}) const;
 
-  /// Sends the §4 message of node i to its peer copies: the in-process group and the copies
+  /// A robot's id for people ("#3" for an index outside the team).
+  std::string robot_name(int index) const;
+
+  /// Sends a §4 message to the node's peer copies: the in-process group and the copies
   /// linked in other processes.
   template <class Self>
-  void tell_peers(Self* self, task::node_index i, task::node_status s, double level, double suitability,
-                  const peer_links& links) const {
-    peer_msg m{i, robot, static_cast<std::uint8_t>(s), level, suitability};
+  void tell_peers(Self* self, const peer_msg& m, const peer_links& links) const {
     if (team_size > 1 && !peer_groups.empty())
-      env->send_peers(self, peer_groups[static_cast<size_t>(i)], team_size, m);
+      env->send_peers(self, peer_groups[static_cast<size_t>(m.node)], team_size, m);
     for (const auto& [r, node] : links.all()) {
       (void)r;
       env->send_remote(self, node, m);

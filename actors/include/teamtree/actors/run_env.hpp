@@ -6,6 +6,8 @@
 #include <atomic>
 #include <caf/all.hpp>
 #include <chrono>
+#include <mutex>
+#include <vector>
 
 #include "teamtree/actors/trace_log.hpp"
 #include "teamtree/task/activation.hpp"
@@ -17,6 +19,8 @@ using go_atom = caf::atom_constant<caf::atom("tt_go")>;
 using quiet_atom = caf::atom_constant<caf::atom("tt_quiet")>;
 /// Node → its robot once initialized (joined its peer group); robot → driver when all are.
 using ready_atom = caf::atom_constant<caf::atom("tt_ready")>;
+/// Env → an actor that asked: nothing but timers and jobs is in flight (the wave settled).
+using settled_atom = caf::atom_constant<caf::atom("tt_settle")>;
 
 class run_env {
 public:
@@ -84,29 +88,55 @@ public:
     messages_remote_.fetch_add(static_cast<std::uint64_t>(members - 1), std::memory_order_relaxed);
     self->send(to, std::forward<Ts>(xs)...);
   }
-  /// Marks work as begun outside a message (the driver's first kick, a blocking job).
+  /// Marks work as begun outside a message (the driver's first kick).
   void begin_work() {
     if (counting_) in_flight_.fetch_add(1, std::memory_order_acq_rel);
   }
   /// Real clock: a timer (delayed message) is pending; its handler ends it with timer_done().
-  /// Pending timers count as in flight, so the end of a run can wait for everything else.
+  /// A blocking job likewise, ended by job_done(). Both count as in flight, so the end of a run
+  /// can wait for everything else, but neither keeps the run from settling: they are pending
+  /// work, not consequences still spreading.
   void begin_timer() {
     if (!counting_) return;
-    timers_.fetch_add(1, std::memory_order_acq_rel);
+    pending_.fetch_add(1, std::memory_order_acq_rel);
     in_flight_.fetch_add(1, std::memory_order_acq_rel);
   }
   void timer_done() {
-    if (!virtual_ && counting_) timers_.fetch_sub(1, std::memory_order_acq_rel);
+    if (!virtual_ && counting_) pending_.fetch_sub(1, std::memory_order_acq_rel);
   }
-  /// Nothing but pending timers in flight: every consequence so far has been handled.
-  bool settled() const { return in_flight_.load(std::memory_order_acquire) <= timers_.load(std::memory_order_acquire); }
-  /// Called when a counted message has been handled (or counted work ended); the last one
-  /// tells the virtual clock that the run is quiet.
+  void begin_job() {
+    jobs_.fetch_add(1, std::memory_order_acq_rel);
+    if (!counting_) return;
+    pending_.fetch_add(1, std::memory_order_acq_rel);
+    in_flight_.fetch_add(1, std::memory_order_acq_rel);
+  }
+  void job_done() {
+    jobs_.fetch_sub(1, std::memory_order_acq_rel);
+    if (counting_) pending_.fetch_sub(1, std::memory_order_acq_rel);
+  }
+  /// Blocking jobs running now (the virtual clock does not move time on while one runs).
+  std::int64_t jobs() const { return jobs_.load(std::memory_order_acquire); }
+  /// Nothing but pending timers and jobs in flight: every consequence so far has been handled.
+  bool settled() const { return in_flight_.load(std::memory_order_acquire) <= pending_.load(std::memory_order_acquire); }
+  /// Called when a counted message has been handled; when the run settles, the virtual clock
+  /// hears that it is quiet and the actors waiting for it (notify_when_settled) are told.
   void handled() {
-    if (counting_ && in_flight_.fetch_sub(1, std::memory_order_acq_rel) == 1 && virtual_)
-      caf::anon_send(clock_, quiescent_atom::value);
+    if (!counting_) return;
+    auto left = in_flight_.fetch_sub(1, std::memory_order_acq_rel) - 1;
+    if (left > pending_.load(std::memory_order_acquire)) return;
+    if (virtual_) caf::anon_send(clock_, quiescent_atom::value);
+    if (waiting_.load(std::memory_order_acquire) > 0) notify_settled();
   }
   std::int64_t in_flight() const { return in_flight_.load(std::memory_order_acquire); }
+  /// Tells `who` (settled_atom, once) when the run has settled; at once if it has.
+  void notify_when_settled(const caf::actor& who) {
+    {
+      std::lock_guard<std::mutex> lock(waiters_mutex_);
+      waiters_.push_back(who);
+      waiting_.fetch_add(1, std::memory_order_acq_rel);
+    }
+    if (settled()) notify_settled();  // it settled before we were in the list
+  }
 
   /// RAII: handled() when a handler of a counted message returns.
   struct handler_guard {
@@ -120,6 +150,12 @@ public:
 
   trace_log& log() { return log_; }
   const task::rule_params& params() const { return params_; }
+  void set_params(const task::rule_params& p) { params_ = p; }
+
+  /// World seconds within which a claim may still be contested by a better-placed robot
+  /// (docs/semantics.md §5); 0 (the virtual clock): claims are firm at once.
+  double claim_window() const { return claim_window_; }
+  void set_claim_window(double world_seconds) { claim_window_ = world_seconds; }
 
   /// Set by the robot that sees the task end; the virtual clock then stops at the next quiet point.
   std::atomic<bool> ended{false};
@@ -127,12 +163,23 @@ public:
   /// this process was frozen (SIGSTOP, a debugger) long enough for its teammates to count it
   /// lost and take its work; the behavior then gives up instead of completing (0: off).
   double frozen_after_s = 0;
-  /// Robots with a running behavior; the real clock's stall watchdog reads it.
-  std::atomic<int> busy_robots{0};
+  /// Robots whose behaviors make progress (robot_activity::working); the real clock's stall
+  /// watchdog waits while any does.
+  std::atomic<int> working_robots{0};
   /// World time of the last trace event (progress), for the real clock's watchdog.
   std::atomic<double> last_progress{0};
 
 private:
+  void notify_settled() {
+    std::vector<caf::actor> who;
+    {
+      std::lock_guard<std::mutex> lock(waiters_mutex_);
+      who.swap(waiters_);
+      waiting_.store(0, std::memory_order_release);
+    }
+    for (const auto& a : who) caf::anon_send(a, settled_atom::value);
+  }
+
   bool virtual_;
   bool counting_;
   double speed_;
@@ -141,7 +188,12 @@ private:
   std::atomic<double> virtual_now_{0};
   std::atomic<std::uint64_t> round_{0};
   std::atomic<std::int64_t> in_flight_{0};
-  std::atomic<std::int64_t> timers_{0};
+  std::atomic<std::int64_t> pending_{0};  // timers and jobs counted in in_flight_
+  std::atomic<std::int64_t> jobs_{0};
+  std::mutex waiters_mutex_;
+  std::vector<caf::actor> waiters_;
+  std::atomic<int> waiting_{0};
+  double claim_window_ = 0;
   std::atomic<std::uint64_t> messages_local_{0};
   std::atomic<std::uint64_t> messages_remote_{0};
   caf::actor clock_;

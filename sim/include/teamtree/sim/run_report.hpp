@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/run_env.hpp"
 #include "teamtree/actors/trace_log.hpp"
 #include "teamtree/task/scenario_spec.hpp"
@@ -14,8 +15,8 @@
 
 namespace teamtree::sim {
 
-enum class outcome { done, failed, stalled };
-std::string_view to_string(outcome o);
+using outcome = actors::task_outcome;
+using actors::to_string;
 
 struct robot_report {
   std::string id;
@@ -58,6 +59,10 @@ run_report make_report(actors::run_env& env, const task::task_tree& tree, const 
 
 /// Fills the figures that follow from the trace: behaviors and busy time per robot, duplicates.
 void summarize_trace(run_report& r, const task::task_tree& tree);
+
+/// The reason of a stall from every robot's blocks (task::stall_reasons), one line.
+std::string stall_reason(const std::vector<task::leaf_block>& blocks, const task::task_tree& tree,
+                         const std::vector<task::robot_spec>& robots);
 
 nlohmann::json to_json(const run_report& r);
 /// The trace as JSON lines, one event a line, in world-time and canonical order.

@@ -16,6 +16,9 @@ struct run_options {
   std::optional<double> speed;            // real clock
   std::optional<std::uint64_t> seed;
   std::optional<double> stall_timeout_s;  // real clock
+  /// Real clock: wall seconds within which a claim may be contested by a better-placed robot
+  /// (default actors::default_claim_window_s).
+  std::optional<double> claim_window_s;
   int threads = 2;                        // CAF scheduler threads
   int robots = 0;                         // > 0: that many identical robots instead of the scenario's
   /// Live: called for every trace event as it happens (e.g. to print start/end lines).

@@ -9,6 +9,7 @@
 //                        at a time, in (time, robot, node, token) order
 // Acting one robot at a time keeps every wave of consequences (claims, refusals, joins) free of
 // races between robots, so even the transient states in the trace are reproducible.
+//   a blocking job runs: time stands still until it ends (rounds at this instant go on)
 //   nothing scheduled:   the run is stalled: robots explain what they wait for
 // So a run depends on the scenario and seed alone, not on threads or timing.
 
@@ -35,21 +36,19 @@ struct clock_state {
   std::uint64_t round = 0;
   std::vector<std::pair<double, std::int32_t>> to_act;  // (score, robot) of those that chose something
   size_t acting = 0;
-  size_t explanations = 0;
-  std::vector<std::string> waits;
-  double until = 0;  // stop at this world time (0: no limit)
+  std::vector<task::leaf_block> blocks;  // the robots' explanations of a stall
 };
 
 caf::behavior virtual_clock(caf::stateful_actor<clock_state>* self, actors::run_env* env,
-                            std::vector<caf::actor> robots, caf::actor driver, double until);
+                            std::vector<caf::actor> robots, caf::actor driver);
 
-/// The driver is told about a stall with this message (and the waits).
+/// The driver is told about a stall with this message: what blocks each wanted leaf, per robot.
 struct stalled_msg {
-  std::vector<std::string> waits;
+  std::vector<task::leaf_block> blocks;
 };
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, stalled_msg& x) {
-  return f(caf::meta::type_name("stalled_msg"), x.waits);
+  return f(caf::meta::type_name("stalled_msg"), x.blocks);
 }
 
 }  // namespace teamtree::sim

@@ -3,15 +3,17 @@
 // and the status it reports upward, from what its children report. The node actors call these;
 // they hold no rule of their own.
 
+#include <cstdint>
+#include <string_view>
 #include <vector>
 
 #include "teamtree/task/expr.hpp"
 
 namespace teamtree::task {
 
-enum class node_status { inactive, active, done, failed };
+enum class node_status : std::uint8_t { inactive, active, done, failed };
 
-std::string_view to_string(node_status s);
+std::string to_string(node_status s);
 
 /// An activation message: level a ≥ 0 and whether the receiver may run now.
 struct activation {

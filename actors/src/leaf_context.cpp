@@ -1,0 +1,144 @@
+#include "leaf_context.hpp"
+
+namespace teamtree::actors {
+
+namespace {
+// A blocking job on its own thread (a detached actor); its result goes back to the leaf.
+void run_job(caf::blocking_actor* worker, std::function<std::optional<std::string>()> job, caf::actor leaf,
+             std::uint64_t tok) {
+  auto t0 = std::chrono::steady_clock::now();
+  job_done_msg m{tok, false, {}, 0};
+  try {
+    if (auto failure = job()) m = job_done_msg{tok, true, *failure, 0};
+  } catch (const std::exception& e) {
+    m = job_done_msg{tok, true, std::string("exception: ") + e.what(), 0};
+  }
+  m.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  worker->send(leaf, m);
+}
+}  // namespace
+
+leaf_context::leaf_context(self_ptr self, std::uint64_t generation) : self_(self), generation_(generation) {
+  const auto& ctx = *self->state.ctx;
+  // Seeded per run, robot, node and attempt: reproducible whatever the thread count.
+  std::uint64_t s = ctx.seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(ctx.robot) << 40) ^
+                    (static_cast<std::uint64_t>(self->state.me) << 16) ^ static_cast<std::uint64_t>(self->state.attempts);
+  rng_.seed(s);
+}
+
+run_env& leaf_context::env() const { return *self_->state.ctx->env; }
+double leaf_context::now() const { return env().now(); }
+
+bool leaf_context::holds(const std::string& p) const {
+  auto it = self_->state.world.find(p);
+  return it != self_->state.world.end() && it->second;
+}
+
+behaviors::timer_id leaf_context::after(double world_seconds, std::function<void()> fn) {
+  behaviors::timer_id id = ++next_timer_;
+  timers_[id] = std::move(fn);
+  const auto& ctx = *self_->state.ctx;
+  if (env().virtual_clock()) {
+    env().send(self_, env().clock(),
+               schedule_msg{env().now() + world_seconds, caf::actor_cast<caf::actor>(self_), ctx.robot, self_->state.me,
+                            token(id)});
+  } else {
+    env().begin_timer();
+    due_[id] = std::chrono::steady_clock::now() + env().wall_for(world_seconds);
+    self_->delayed_send(self_, env().wall_for(world_seconds), timer_msg{token(id)});
+  }
+  return id;
+}
+
+void leaf_context::cancel_timer(behaviors::timer_id id) {
+  if (!timers_.erase(id)) return;
+  due_.erase(id);
+  if (env().virtual_clock())
+    env().send(self_, env().clock(), unschedule_msg{caf::actor_cast<caf::actor>(self_), token(id)});
+}
+
+void leaf_context::set(const std::string& p, bool v) {
+  self_->state.world[p] = v;
+  env().send(self_, self_->state.world_actor, world_set_msg{p, v});
+}
+
+void leaf_context::run_blocking(std::function<std::optional<std::string>()> job,
+                                std::function<void(std::optional<std::string>)> done) {
+  behaviors::timer_id id = ++next_timer_;
+  jobs_[id] = std::move(done);
+  env().begin_job();  // pending until job_done_msg is handled: like a timer, not a message
+  auto leaf = caf::actor_cast<caf::actor>(self_);
+  // Arguments go through spawn: CAF 0.17 dereferences a null tuple for argument-less functors.
+  self_->spawn<caf::detached>(run_job, std::move(job), leaf, token(id));
+}
+
+void leaf_context::job_ended(const job_done_msg& m) {
+  if ((m.token >> 32) != generation_) return;
+  behaviors::timer_id id = m.token & 0xffffffffull;
+  if (!jobs_.count(id)) return;
+  if (!env().virtual_clock()) return finish_job(id, m.failed, m.reason);
+  // World time stood still while the job ran; it ends when the time it really took has passed.
+  bool failed = m.failed;
+  std::string reason = m.reason;
+  auto done = std::move(jobs_[id]);
+  jobs_.erase(id);
+  jobs_[++next_timer_] = {};  // still pending until its result is delivered
+  behaviors::timer_id pending = next_timer_;
+  after(m.wall_s * env().speed(), [this, pending, failed, reason, done = std::move(done)] {
+    jobs_.erase(pending);
+    done(failed ? std::optional<std::string>(reason) : std::nullopt);
+  });
+}
+
+void leaf_context::finish_job(behaviors::timer_id id, bool failed, std::string reason) {
+  auto done = std::move(jobs_[id]);
+  jobs_.erase(id);
+  done(failed ? std::optional<std::string>(std::move(reason)) : std::nullopt);
+}
+
+void leaf_context::fire(std::uint64_t tok, double& frozen) {
+  frozen = 0;
+  if ((tok >> 32) != generation_) return;
+  auto id = tok & 0xffffffffull;
+  auto it = timers_.find(id);
+  if (it == timers_.end()) return;
+  auto due = due_.find(id);
+  if (due != due_.end()) {
+    std::chrono::duration<double> late = std::chrono::steady_clock::now() - due->second;
+    due_.erase(due);
+    if (env().frozen_after_s > 0 && late.count() > env().frozen_after_s) {
+      frozen = late.count();
+      return;
+    }
+  }
+  auto fn = std::move(it->second);
+  timers_.erase(it);
+  fn();
+}
+
+void leaf_context::close() {
+  for (auto& [id, fn] : timers_) {
+    (void)fn;
+    if (env().virtual_clock())
+      env().send(self_, env().clock(), unschedule_msg{caf::actor_cast<caf::actor>(self_), token(id)});
+  }
+  timers_.clear();
+  due_.clear();
+  jobs_.clear();
+  closed_ = true;
+}
+
+void leaf_context::succeed() {
+  if (!closed_) on_run_succeeded(self_);
+}
+void leaf_context::fail(std::string reason) {
+  if (!closed_) on_run_failed(self_, std::move(reason));
+}
+void leaf_context::achieved(bool h) {
+  if (!closed_) on_run_achieved(self_, h);
+}
+
+const task::behavior_spec& leaf_context::spec() const { return self_->state.ctx->tree->at(self_->state.me).behavior; }
+double leaf_context::speed() const { return self_->state.ctx->speed; }
+
+}  // namespace teamtree::actors

@@ -1,0 +1,59 @@
+#pragma once
+// The state of a behavior node actor (behavior_node.cpp): private to the actors library.
+
+#include <caf/all.hpp>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "teamtree/actors/messages.hpp"
+#include "teamtree/actors/node_context.hpp"
+#include "teamtree/behaviors/behavior.hpp"
+#include "teamtree/task/peers.hpp"
+
+namespace teamtree::actors {
+
+class leaf_context;
+
+struct leaf_state {
+  static inline const char* name = "teamtree.behavior";
+  node_context_ptr ctx;
+  task::node_index me = 0;
+  task::activation input;
+  task::node_status status = task::node_status::inactive;
+  // A run: started, possibly paused for either of two reasons, possibly holding its condition.
+  bool running = false;
+  bool suspended = false;    // WHILE's condition lost: not enabled
+  bool waiting = false;      // joint: short of agents
+  bool impl_paused = false;  // the behavior is paused (suspended or waiting)
+  bool achieved = false;     // maintenance: its condition holds here
+  double suitability = 1;    // this robot's, from the arbiter
+  double score = 0;          // level × suitability when the run started: our rank's score
+  double started_at = 0;
+  int failures = 0;
+  std::string fail_reason;
+  int attempts = 0;
+  std::unique_ptr<behaviors::behavior> impl;
+  std::unique_ptr<leaf_context> run;  // the context of the current run
+  std::map<std::string, bool> world;  // the robot's view, while running
+  caf::actor world_actor;
+  // What was last reported, so that only changes are sent.
+  bool reported = false;
+  task::child_view last_view;
+  leaf_msg last_leaf;
+  bool leaf_reported = false;
+  task::peer_state peers;
+  task::peer_news told;
+  peer_links links;  // peer copies in other processes
+  bool remaining_matters = false;
+  ~leaf_state();
+};
+
+using leaf_ptr = caf::stateful_actor<leaf_state>*;
+
+// What a run's context tells its leaf (behavior_node.cpp).
+void on_run_succeeded(leaf_ptr self);
+void on_run_failed(leaf_ptr self, std::string reason);
+void on_run_achieved(leaf_ptr self, bool holds);
+
+}  // namespace teamtree::actors

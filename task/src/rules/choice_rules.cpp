@@ -1,0 +1,207 @@
+// A robot's choice (docs/semantics.md §5) and the team's stall reasons (§6).
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "teamtree/task/choice.hpp"
+#include "teamtree/task/peers.hpp"
+
+namespace teamtree::task {
+
+double suitability_for(const behavior_spec& b, const robot_spec& r, const object_places& objects) {
+  auto o = r.suitability.find(b.name);
+  double s = o != r.suitability.end() ? o->second : b.suitability;
+  if (!b.object.empty() && r.position) {
+    auto it = objects.find(b.object);
+    if (it != objects.end()) {
+      double dx = it->second[0] - (*r.position)[0], dy = it->second[1] - (*r.position)[1];
+      s /= 1 + std::sqrt(dx * dx + dy * dy);
+    }
+  }
+  return s;
+}
+
+namespace {
+bool able(const robot_spec& r, const behavior_spec& b) {
+  for (const auto& c : b.capabilities)
+    if (std::find(r.capabilities.begin(), r.capabilities.end(), c) == r.capabilities.end()) return false;
+  return true;
+}
+
+// How many idle teammates able to run `b` are better placed for it than this robot: they take
+// the tied leaves before it.
+size_t place_in_team(const team_availability& t, const behavior_spec& b) {
+  static const object_places none;
+  const auto& objects = t.objects ? *t.objects : none;
+  const auto& robots = *t.robots;
+  rank me{suitability_for(b, robots[static_cast<size_t>(t.me)], objects), t.me};
+  size_t place = 0;
+  for (size_t r = 0; r < t.idle.size() && r < robots.size(); ++r) {
+    if (static_cast<int>(r) == t.me || !t.idle[r] || !able(robots[r], b)) continue;
+    place += outranks(rank{suitability_for(b, robots[r], objects), static_cast<int>(r)}, me);
+  }
+  return place;
+}
+}  // namespace
+
+std::string to_string(block_kind k) {
+  switch (k) {
+    case block_kind::precondition: return "precondition";
+    case block_kind::capability: return "capability";
+    case block_kind::resources: return "resources";
+    case block_kind::team_too_small: return "team_too_small";
+    case block_kind::short_engaged: return "short_engaged";
+    case block_kind::not_enabled: return "not_enabled";
+  }
+  return "?";
+}
+
+bool eligible(const candidate& c) {
+  return c.enabled && c.level > 0 && !c.finished && !c.claimed && !c.running && c.preconditions && c.capable;
+}
+
+std::vector<node_index> choose(const std::vector<candidate>& leaves, std::set<std::string> busy,
+                               const team_availability* team) {
+  std::vector<const candidate*> best;
+  for (const auto& c : leaves)
+    if (eligible(c)) best.push_back(&c);
+  std::sort(best.begin(), best.end(), [](const candidate* a, const candidate* b) {
+    if (a->score() != b->score()) return a->score() > b->score();
+    if (a->urgency != b->urgency) return a->urgency > b->urgency;
+    return a->node < b->node;
+  });
+  if (team && team->robots && !best.empty() && busy.empty() && best.front()->spec) {
+    // Spread ties among the idle robots that are able (this one is idle: nothing is busy).
+    auto tied_end = std::find_if(best.begin(), best.end(), [&](const candidate* c) {
+      return c->score() != best.front()->score() || c->urgency != best.front()->urgency;
+    });
+    // One tied leaf is spread too: two idle robots must not both reach for it.
+    size_t tied = static_cast<size_t>(tied_end - best.begin());
+    std::sort(best.begin(), tied_end, [](const candidate* a, const candidate* b) { return a->node < b->node; });
+    size_t place = place_in_team(*team, *best.front()->spec);
+    if (place >= tied) return {};
+    std::rotate(best.begin(), best.begin() + static_cast<long>(place), best.begin() + static_cast<long>(place) + 1);
+  }
+  std::vector<node_index> out;
+  for (const candidate* c : best) {
+    bool free = true;
+    if (c->resources)
+      for (const auto& r : *c->resources) free = free && !busy.count(r);
+    if (!free) continue;
+    if (c->resources) busy.insert(c->resources->begin(), c->resources->end());
+    out.push_back(c->node);
+  }
+  return out;
+}
+
+std::vector<leaf_block> blocks_of(const std::vector<candidate>& leaves, int robot,
+                                  const std::vector<std::vector<std::string>>& false_pre,
+                                  const std::vector<std::vector<std::string>>& missing_caps,
+                                  const std::vector<std::string>& joint_short, const std::vector<std::string>& busy_with) {
+  std::vector<leaf_block> out;
+  for (size_t i = 0; i < leaves.size(); ++i) {
+    const candidate& c = leaves[i];
+    if (c.level <= 0 || c.finished) continue;
+    if (c.running || c.claimed) {
+      // Under way here or at a teammate; only a joint behavior short of agents is stuck.
+      if (!joint_short[i].empty()) out.push_back({c.node, robot, block_kind::short_engaged, joint_short[i]});
+      continue;
+    }
+    if (!c.enabled) {
+      out.push_back({c.node, robot, block_kind::not_enabled, {}});
+      continue;
+    }
+    for (const auto& p : false_pre[i]) out.push_back({c.node, robot, block_kind::precondition, p});
+    for (const auto& cap : missing_caps[i]) out.push_back({c.node, robot, block_kind::capability, cap});
+    if (!joint_short[i].empty()) out.push_back({c.node, robot, block_kind::team_too_small, joint_short[i]});
+    if (false_pre[i].empty() && missing_caps[i].empty() && joint_short[i].empty())
+      out.push_back({c.node, robot, block_kind::resources, busy_with[i]});
+  }
+  return out;
+}
+
+namespace {
+
+std::string who(const task_tree& tree, node_index n) { return tree.at(n).label() + " (" + tree.at(n).id + ")"; }
+
+// A leaf that no robot may run yet: the WHILE whose condition it waits for, if that is why.
+// THEN steps that wait for an earlier step are not named: the earlier step explains itself.
+std::string not_enabled_reason(const task_tree& tree, node_index leaf) {
+  node_index child = leaf;
+  for (node_index p = tree.at(leaf).parent; p >= 0; child = p, p = tree.at(p).parent) {
+    const tree_node& pn = tree.at(p);
+    if (pn.kind == node_kind::while_node && pn.children.size() == 2 && pn.children[0] == child)
+      return who(tree, leaf) + " is not enabled anywhere: its WHILE (" + pn.id + ") waits for " +
+             who(tree, pn.children[1]) + ", achieved by nobody";
+    if (pn.kind == node_kind::then_node && pn.children.front() != child) return {};
+  }
+  return {};
+}
+
+std::string join(const std::vector<std::string>& xs, const std::string& sep) {
+  std::string out;
+  for (size_t i = 0; i < xs.size(); ++i) out += (i ? sep : "") + xs[i];
+  return out;
+}
+
+}  // namespace
+
+std::vector<std::string> stall_reasons(const std::vector<leaf_block>& blocks, const task_tree& tree,
+                                       const std::vector<std::string>& robot_ids) {
+  std::map<node_index, std::vector<const leaf_block*>> by_node;
+  for (const auto& b : blocks) by_node[b.node].push_back(&b);
+  auto robot_name = [&](int r) {
+    return r >= 0 && static_cast<size_t>(r) < robot_ids.size() ? robot_ids[static_cast<size_t>(r)] : "#" + std::to_string(r);
+  };
+  std::vector<std::string> out;
+  for (const auto& [node, bs] : by_node) {
+    std::set<int> robots, not_enabled;
+    for (const auto* b : bs) {
+      robots.insert(b->robot);
+      if (b->kind == block_kind::not_enabled) not_enabled.insert(b->robot);
+    }
+    if (not_enabled.size() == robots.size()) {
+      // Nowhere enabled: named only when a WHILE's condition is why.
+      auto r = not_enabled_reason(tree, node);
+      if (!r.empty()) out.push_back(r);
+      continue;
+    }
+    // Reasons shared by every robot that has the node enabled are said once, for the team.
+    std::map<std::pair<block_kind, std::string>, std::vector<int>> groups;
+    size_t enabled_robots = robots.size() - not_enabled.size();
+    for (const auto* b : bs)
+      if (b->kind != block_kind::not_enabled) groups[{b->kind, b->detail}].push_back(b->robot);
+    std::vector<std::string> parts;
+    for (const auto& [key, rs] : groups) {
+      const auto& [kind, detail] = key;
+      bool all = rs.size() == enabled_robots;
+      std::vector<std::string> names;
+      for (int r : rs) names.push_back(robot_name(r));
+      std::string on = all && enabled_robots > 1 ? "every robot" : join(names, ", ");
+      switch (kind) {
+        case block_kind::precondition: parts.push_back("waits for precondition '" + detail + "'"); break;
+        case block_kind::capability:
+          parts.push_back(all ? "needs capability '" + detail + "' that " +
+                                    (enabled_robots > 1 ? "no robot has" : "robot " + on + " lacks")
+                              : "needs capability '" + detail + "' that " + on + " lack" + (rs.size() == 1 ? "s" : ""));
+          break;
+        case block_kind::resources:
+          parts.push_back(std::string("waits for resources busy on ") + (rs.size() == 1 ? "robot " : "robots ") + join(names, ", ") +
+                          (detail.empty() ? "" : " (" + detail + ")"));
+          break;
+        case block_kind::team_too_small: parts.push_back("is a joint behavior short of agents: " + detail); break;
+        case block_kind::short_engaged:
+          parts.push_back("is a joint behavior short of agents: " + detail + " (engaged: " + on + ")");
+          break;
+        case block_kind::not_enabled: break;
+      }
+    }
+    // A precondition is the world's, the same for all: say it once.
+    std::sort(parts.begin(), parts.end());
+    parts.erase(std::unique(parts.begin(), parts.end()), parts.end());
+    out.push_back(who(tree, node) + " " + join(parts, "; and "));
+  }
+  return out;
+}
+
+}  // namespace teamtree::task
