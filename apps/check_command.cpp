@@ -7,6 +7,7 @@
 
 #include "commands.hpp"
 #include "task_input.hpp"
+#include "teamtree/behaviors/registry.hpp"
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/fingerprint.hpp"
 #include "teamtree/task/printer.hpp"
@@ -83,9 +84,21 @@ int run_check(const check_options& o) {
   auto loaded = load_or_report(o.src);
   if (!loaded) return bad_input;
   task_input& in = *loaded;
+  try {
+    // What run would refuse, check refuses too.
+    behaviors::registry::with_builtins().check_kinds(in.task);
+  } catch (const std::exception& e) {
+    print_errors(e);
+    return bad_input;
+  }
   task::task_tree tree = task::task_tree::build(in.task);
   int robots = o.robots > 0 ? o.robots : (in.scenario && !in.scenario->robots.empty() ? static_cast<int>(in.scenario->robots.size()) : 1);
-  double bound = task::lower_bound(tree, robots);
+  double fastest = 1;
+  if (in.scenario && !in.scenario->robots.empty()) {
+    fastest = 0;
+    for (const auto& r : in.scenario->robots) fastest = std::max(fastest, r.speed);
+  }
+  double bound = task::lower_bound(tree, robots, fastest);
   if (o.format == "prefix" || o.format == "infix") {
     for (const auto& r : in.task.roots) std::cout << (o.format == "prefix" ? task::to_prefix(r) : task::to_infix(r)) << "\n";
     return ok;

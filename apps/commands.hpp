@@ -6,8 +6,13 @@
 
 namespace teamtree::cli {
 
-/// Exit codes shared by every command.
-enum exit_code : int { ok = 0, run_failed = 1, bad_input = 2 };
+/// Exit codes shared by every command: done; failed or stalled; bad input; done but with
+/// duplicate completions of exclusive behaviors (a bug, said on the last line).
+enum exit_code : int { ok = 0, run_failed = 1, bad_input = 2, duplicate_work = 3 };
+
+/// The exit code of a run from its outcome and its count of duplicate completions; prints the
+/// last line that names the bug when there are duplicates.
+int run_exit_code(bool done, int duplicates);
 
 /// Registers a subcommand; the returned function runs it after parsing.
 using command = std::function<int()>;

@@ -16,6 +16,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <tuple>
 
 #include "commands.hpp"
 #include "live_output.hpp"
@@ -30,6 +31,7 @@ namespace {
 
 struct launch_options : team_options {
   std::string json;
+  std::string trace;
   double timeout = 600;
   bool quiet = false;
 };
@@ -171,7 +173,9 @@ nlohmann::json merge(const std::vector<nlohmann::json>& reports, const std::vect
   t["outcome"] = any_done ? "done" : any_failed ? "failed" : "stalled";
   t["reason"] = any_done ? "" : reason;
   t["makespan"] = makespan;
-  double bound = task::lower_bound(tree, static_cast<int>(robots.size()));
+  double fastest = 0;
+  for (const auto& r : robots) fastest = std::max(fastest, r.speed);
+  double bound = task::lower_bound(tree, static_cast<int>(robots.size()), fastest > 0 ? fastest : 1);
   t["lower_bound"] = std::isinf(bound) ? nlohmann::json(nullptr) : nlohmann::json(bound);
   t["efficiency"] = any_done && makespan > 0 && !std::isinf(bound) ? bound / makespan : 0.0;
   t["conflicts"] = conflicts;
@@ -183,6 +187,41 @@ nlohmann::json merge(const std::vector<nlohmann::json>& reports, const std::vect
   t["wall_s"] = wall_s;
   t["reports"] = static_cast<int>(reports.size());
   return t;
+}
+
+// The team's trace from every process's own: world-time order, and within an instant the
+// canonical order of an in-process run (round, robot rank with the world first, node index).
+bool write_merged_trace(const std::string& path, const std::filesystem::path& dir,
+                        const std::vector<task::robot_spec>& robots, const task::task_tree& tree) {
+  struct line {
+    double t;
+    int robot;
+    int node;
+    size_t seq;
+    std::string text;
+  };
+  std::map<std::string, int> rank{{"world", -1}};
+  for (size_t i = 0; i < robots.size(); ++i) rank[robots[i].id] = static_cast<int>(i);
+  std::vector<line> lines;
+  std::vector<std::string> files{"world"};
+  for (const auto& r : robots) files.push_back(r.id);
+  for (const auto& who : files) {
+    std::ifstream f(dir / (who + ".trace.jsonl"));
+    std::string text;
+    while (std::getline(f, text)) {
+      nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+      if (j.is_discarded() || !j.is_object()) continue;
+      auto r = rank.find(j.value("robot", "world"));
+      int node = j.contains("node") ? tree.find(j.value("node", "")) : -1;
+      lines.push_back({j.value("t", 0.0), r == rank.end() ? -1 : r->second, node, lines.size(), text});
+    }
+  }
+  std::stable_sort(lines.begin(), lines.end(), [](const line& a, const line& b) {
+    return std::tie(a.t, a.robot, a.node) < std::tie(b.t, b.robot, b.node);
+  });
+  std::ofstream out(path);
+  for (const auto& l : lines) out << l.text << "\n";
+  return static_cast<bool>(out);
 }
 
 int run_launch(const launch_options& o) {
@@ -207,9 +246,11 @@ int run_launch(const launch_options& o) {
   try {
     std::vector<std::string> w{exe, "world"};
     w.insert(w.end(), common.begin(), common.end());
+    if (!o.trace.empty()) w.insert(w.end(), {"--trace", (dir / "world.trace.jsonl").string()});
     cs.push_back(start("world", w));
     for (const auto& r : robots) {
       std::vector<std::string> a{exe, "robot", "--id", r.id, "--json", (dir / (r.id + ".json")).string()};
+      if (!o.trace.empty()) a.insert(a.end(), {"--trace", (dir / (r.id + ".trace.jsonl")).string()});
       a.insert(a.end(), common.begin(), common.end());
       if (o.robots > 0) a.insert(a.end(), {"--robots", std::to_string(o.robots)});
       cs.push_back(start(r.id, a));
@@ -257,6 +298,10 @@ int run_launch(const launch_options& o) {
     } catch (const std::exception&) {
     }
   }
+  if (!o.trace.empty() && !write_merged_trace(o.trace, dir, robots, tree)) {
+    std::cerr << "error: cannot write " << o.trace << "\n";
+    rc = rc == ok ? run_failed : rc;
+  }
   std::filesystem::remove_all(dir);
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_wall).count();
   auto t = merge(reports, robots, tree, wall);
@@ -275,7 +320,7 @@ int run_launch(const launch_options& o) {
   }
   if (!o.json.empty()) std::ofstream(o.json) << t.dump(2) << "\n";
   if (rc != ok) return rc;
-  return t["outcome"] == "done" ? ok : run_failed;
+  return run_exit_code(t["outcome"] == "done", t["duplicates"].get<int>());
 }
 
 }  // namespace
@@ -290,6 +335,7 @@ command add_launch_command(CLI::App& app) {
   sub->add_option("--loss-timeout", o->loss_timeout, "Seconds without heartbeats before a robot counts as lost")
       ->check(CLI::PositiveNumber);
   sub->add_option("--json", o->json, "Write the team report as JSON to this file");
+  sub->add_option("--trace", o->trace, "Write the team's merged trace (every process's events) as JSON lines");
   sub->add_option("--scheduler", o->scheduler, "CAF scheduler policy of the processes: sharing (default) or stealing")
       ->check(CLI::IsMember({"sharing", "stealing"}));
   sub->add_option("--timeout", o->timeout, "Stop the team after this many wall seconds (default 600)")

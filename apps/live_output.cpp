@@ -1,7 +1,10 @@
 #include "live_output.hpp"
 
 #include <iomanip>
+#include <iostream>
 #include <sstream>
+
+#include "commands.hpp"
 
 namespace teamtree::cli {
 
@@ -35,6 +38,16 @@ std::string live_line(const actors::trace_event& e, const std::string& robot, co
   else line << e.event << " " << tree.at(e.node).label() << " (" << tree.at(e.node).id << ")";
   if (!world && e.node >= 0 && !e.detail.empty()) line << ": " << e.detail;
   return line.str();
+}
+
+int run_exit_code(bool done, int duplicates) {
+  if (duplicates > 0) {
+    std::cout << std::flush;
+    std::cerr << "BUG: done, but " << duplicates << " exclusive behavior completion(s) were duplicated "
+              << "(exit 3): please report this run with its trace\n";
+    return duplicate_work;
+  }
+  return done ? ok : run_failed;
 }
 
 }  // namespace teamtree::cli

@@ -1,12 +1,17 @@
 // teamtree: the command-line entry point. Each subcommand lives in its own file.
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <cstdio>
 #include <iostream>
 
 #include "commands.hpp"
 
 int main(int argc, char** argv) {
   using namespace teamtree::cli;
+  // Redirected or piped, a run keeps every line it printed even if it is killed.
+  if (!isatty(STDOUT_FILENO)) setvbuf(stdout, nullptr, _IOLBF, 0);
   CLI::App app{"teamtree: a team of robots executes one task tree together, without a central planner"};
   app.set_version_flag("--version", std::string("teamtree ") + TEAMTREE_VERSION);
   app.require_subcommand(1);

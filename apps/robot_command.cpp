@@ -273,7 +273,7 @@ int run_robot(const robot_options& o) {
   }
   if (!o.trace.empty()) std::ofstream(o.trace) << sim::trace_jsonl(report, *tree);
   if (rc != ok) return rc;
-  return result == sim::outcome::done ? ok : run_failed;
+  return run_exit_code(result == sim::outcome::done, report.duplicates);
 }
 
 }  // namespace

@@ -27,6 +27,7 @@ struct run_cli_options {
   int robots = 0;
   long long seed = -1;
   double stall_timeout = -1;
+  double claim_window = -1;
   std::string json;
   std::string trace;
   bool verbose = false;
@@ -57,6 +58,7 @@ int run_run(const run_cli_options& o) {
   if (o.speed > 0) opt.speed = o.speed;
   if (o.seed >= 0) opt.seed = static_cast<std::uint64_t>(o.seed);
   if (o.stall_timeout >= 0) opt.stall_timeout_s = o.stall_timeout;
+  if (o.claim_window >= 0) opt.claim_window_s = o.claim_window;
   opt.threads = o.threads;
   opt.robots = o.robots;
   std::mutex out_mutex;
@@ -76,8 +78,6 @@ int run_run(const run_cli_options& o) {
     print_errors(e);
     return bad_input;
   }
-  if (report.duplicates > 0)
-    spdlog::error("BUG: {} duplicate completion(s) of exclusive behaviors", report.duplicates);
   if (!o.quiet) sim::print_summary(std::cout, report);
   if (!o.json.empty()) {
     std::ofstream f(o.json);
@@ -95,7 +95,7 @@ int run_run(const run_cli_options& o) {
     }
     f << sim::trace_jsonl(report, task::task_tree::build(scenario.task));
   }
-  return report.result == sim::outcome::done ? ok : run_failed;
+  return run_exit_code(report.result == sim::outcome::done, report.duplicates);
 }
 
 }  // namespace
@@ -113,6 +113,10 @@ command add_run_command(CLI::App& app) {
   sub->add_option("--seed", o->seed, "Random seed (default: the scenario's)")->check(CLI::NonNegativeNumber);
   sub->add_option("--stall-timeout", o->stall_timeout,
                   "Real clock: wall seconds without progress before the run is called stalled (default 5)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--claim-window", o->claim_window,
+                  "Real clock: wall seconds within which a better-placed robot may still contest a claim "
+                  "(default 0.01; 0: first come, first served)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--json", o->json, "Write the report as JSON to this file");
   sub->add_option("--trace", o->trace, "Write the trace as JSON lines to this file");

@@ -1,6 +1,7 @@
 // `teamtree world --team TEAM.yaml`: the world of a team across processes. Robots read and
 // write it over the network; its events fire on the real clock, from its start.
 
+#include <fstream>
 #include <iostream>
 #include <thread>
 
@@ -9,6 +10,7 @@
 #include "net_setup.hpp"
 #include "task_input.hpp"
 #include "teamtree/actors/messages.hpp"
+#include "teamtree/sim/run_report.hpp"
 #include "teamtree/sim/world_actor.hpp"
 
 namespace teamtree::cli {
@@ -17,6 +19,7 @@ namespace {
 
 struct world_options : team_options {
   bool verbose = false;
+  std::string trace;
 };
 
 int run_world(const world_options& o) {
@@ -58,6 +61,12 @@ int run_world(const world_options& o) {
     sys.middleman().unpublish(world, *port);
     self->send_exit(world, caf::exit_reason::kill);
   }
+  if (!o.trace.empty()) {
+    // The world's own events (world changes), in the same JSON lines as a robot's trace.
+    sim::run_report r;
+    r.trace = env.log().sorted();
+    std::ofstream(o.trace) << sim::trace_jsonl(r, tree);
+  }
   return rc;
 }
 
@@ -74,6 +83,7 @@ command add_world_command(CLI::App& app) {
   sub->add_option("--scheduler", o->scheduler, "CAF scheduler policy: sharing (default) or stealing")
       ->check(CLI::IsMember({"sharing", "stealing"}));
   sub->add_flag("--verbose,-v", o->verbose, "Print every world change");
+  sub->add_option("--trace", o->trace, "Write the world's events as JSON lines to this file at exit");
   return [o] { return run_world(*o); };
 }
 

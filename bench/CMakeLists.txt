@@ -12,3 +12,8 @@ add_executable(claim_latency claim_latency.cpp)
 target_link_libraries(claim_latency PRIVATE teamtree_bench_support CAF::io nlohmann_json::nlohmann_json teamtree_warnings)
 target_compile_definitions(claim_latency PRIVATE TEAMTREE_BINARY="$<TARGET_FILE:teamtree>")
 add_dependencies(claim_latency teamtree)
+
+add_executable(contest contest.cpp)
+target_link_libraries(contest PRIVATE teamtree::sim nlohmann_json::nlohmann_json teamtree_warnings)
+target_compile_definitions(contest PRIVATE TEAMTREE_BINARY="$<TARGET_FILE:teamtree>")
+add_dependencies(contest teamtree)

@@ -122,10 +122,8 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
   st.sent.resize(n.children.size());
   st.child_fail_paths.resize(n.children.size());
   // Until a child reports, it needs its whole work.
-  for (size_t i = 0; i < n.children.size(); ++i) {
-    const task::tree_node& c = st.ctx->tree->at(n.children[i]);
-    st.children[i].remaining = c.is_leaf() ? c.behavior.duration : st.ctx->total_work[static_cast<size_t>(n.children[i])];
-  }
+  for (size_t i = 0; i < n.children.size(); ++i)
+    st.children[i].remaining = st.ctx->initial_remaining[static_cast<size_t>(n.children[i])];
   if (st.ctx->team_size > 1 && !st.ctx->peer_groups.empty()) self->join(st.ctx->peer_groups[static_cast<size_t>(me)]);
   // Initialized (and in its peer group): the robot starts no work before every node is.
   self->send(st.ctx->robot_actor, ready_atom::value);

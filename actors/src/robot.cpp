@@ -284,7 +284,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
   ctx->robot_actor = caf::actor_cast<caf::actor>(self);
   const auto& tree = *st.cfg.tree;
   auto measures = task::measure_all(tree);
-  for (const auto& m : measures) ctx->total_work.push_back(m.total_work);
+  ctx->initial_remaining = task::initial_remaining(tree);
   if (st.cfg.team.empty()) st.cfg.team.push_back(st.cfg.spec);
   ctx->team_size = static_cast<int>(st.cfg.team.size());
   for (const auto& r : st.cfg.team) ctx->team_ids.push_back(r.id);

@@ -58,4 +58,18 @@ std::unique_ptr<behavior> registry::create(const task::behavior_spec& spec) cons
   return it->second(spec);
 }
 
+void registry::check_kinds(const task::task_spec& task) const {
+  std::vector<task::diagnostic> errors;
+  for (const auto& [name, b] : task.behaviors) {
+    if (contains(b.kind)) continue;
+    std::string msg = "behavior '" + name + "' has unknown kind '" + b.kind + "'";
+    std::string near = task::closest_match(b.kind, kinds());
+    msg += near.empty() ? " (registered kinds:" : ": did you mean '" + near + "'? (registered kinds:";
+    for (const auto& k : kinds()) msg += " " + k;
+    msg += ")";
+    errors.push_back({task::severity::error, task.file, b.pos.line, b.pos.col, msg});
+  }
+  if (!errors.empty()) throw task::task_error(errors);
+}
+
 }  // namespace teamtree::behaviors

@@ -15,25 +15,36 @@ namespace teamtree::sim {
 void summarize_trace(run_report& r, const task::task_tree& tree) {
   std::map<std::pair<int, int>, double> since;  // (robot, node) → when work (re)started
   std::map<int, int> ends;                      // exclusive leaf → completions
+  // Busy time is time with at least one behavior running (behaviors on different resources
+  // overlap); work is the sum of the behaviors' run times.
+  std::vector<int> running(r.robots.size(), 0);
+  std::vector<double> busy_from(r.robots.size(), 0);
+  for (auto& rb : r.robots) rb.busy = rb.work = 0;
+  auto until = [&](double t) { return r.result == outcome::done ? std::min(t, r.makespan) : t; };
   for (const auto& e : r.trace) {
     if (e.robot < 0 || e.node < 0 || static_cast<size_t>(e.robot) >= r.robots.size()) continue;
     const auto& n = tree.at(e.node);
     if (!n.is_leaf()) continue;
+    auto& rb = r.robots[static_cast<size_t>(e.robot)];
     auto key = std::make_pair(e.robot, e.node);
     if (e.event == "start" || e.event == "resume") {
+      if (since.count(key)) continue;
       since[key] = e.t;
+      if (running[static_cast<size_t>(e.robot)]++ == 0) busy_from[static_cast<size_t>(e.robot)] = e.t;
     } else if (e.event == "end" || e.event == "fail" || e.event == "abort" || e.event == "suspend" ||
                e.event == "done") {
       auto it = since.find(key);
       bool was_running = it != since.end();
       if (was_running) {
-        r.robots[static_cast<size_t>(e.robot)].busy += e.t - it->second;
+        rb.work += std::max(0.0, until(e.t) - until(it->second));
         since.erase(it);
+        if (--running[static_cast<size_t>(e.robot)] == 0)
+          rb.busy += std::max(0.0, until(e.t) - until(busy_from[static_cast<size_t>(e.robot)]));
       }
       // A joint behavior's helpers took part: it is theirs too.
       if (e.event == "end" || (e.event == "done" && was_running && n.collab != task::collaboration::exclusive)) {
-        r.robots[static_cast<size_t>(e.robot)].behaviors.push_back(n.name);
-        r.robots[static_cast<size_t>(e.robot)].nodes.push_back(n.id);
+        rb.behaviors.push_back(n.name);
+        rb.nodes.push_back(n.id);
         if (n.collab == task::collaboration::exclusive) ++ends[e.node];
       }
     }
@@ -81,7 +92,9 @@ run_report make_report(actors::run_env& env, const task::task_tree& tree, const 
     report.robots.push_back(rr);
   }
   summarize_trace(report, tree);
-  report.lower_bound = task::lower_bound(tree, static_cast<int>(robots.size()));
+  double fastest = 0;
+  for (const auto& r : robots) fastest = std::max(fastest, r.speed);
+  report.lower_bound = task::lower_bound(tree, static_cast<int>(robots.size()), fastest > 0 ? fastest : 1);
   report.efficiency = report.result == outcome::done && report.makespan > 0 && !std::isinf(report.lower_bound)
                           ? report.lower_bound / report.makespan
                           : (report.result == outcome::done ? 1.0 : 0.0);
@@ -110,7 +123,7 @@ nlohmann::json to_json(const run_report& r) {
   j["lower_bound"] = std::isinf(r.lower_bound) ? nlohmann::json(nullptr) : nlohmann::json(r.lower_bound);
   j["efficiency"] = r.efficiency;
   j["robots"] = nlohmann::json::object();
-  for (const auto& rb : r.robots) j["robots"][rb.id] = {{"behaviors", rb.behaviors}, {"nodes", rb.nodes}, {"busy", rb.busy}};
+  for (const auto& rb : r.robots) j["robots"][rb.id] = {{"behaviors", rb.behaviors}, {"nodes", rb.nodes}, {"busy", rb.busy}, {"work", rb.work}};
   j["conflicts"] = r.conflicts;
   j["duplicates"] = r.duplicates;
   j["wasted"] = r.wasted;

@@ -62,19 +62,7 @@ bool natural_less(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-void check_behavior_kinds(const task::scenario_spec& s, const behaviors::registry& reg) {
-  std::vector<task::diagnostic> errors;
-  for (const auto& [name, b] : s.task.behaviors) {
-    if (reg.contains(b.kind)) continue;
-    std::string msg = "behavior '" + name + "' has unknown kind '" + b.kind + "'";
-    std::string near = task::closest_match(b.kind, reg.kinds());
-    msg += near.empty() ? " (registered kinds:" : ": did you mean '" + near + "'? (registered kinds:";
-    for (const auto& k : reg.kinds()) msg += " " + k;
-    msg += ")";
-    errors.push_back({task::severity::error, s.task.file, b.pos.line, b.pos.col, msg});
-  }
-  if (!errors.empty()) throw task::task_error(errors);
-}
+void check_behavior_kinds(const task::scenario_spec& s, const behaviors::registry& reg) { reg.check_kinds(s.task); }
 
 std::vector<task::robot_spec> team_of(const task::scenario_spec& s, int count) {
   std::vector<task::robot_spec> robots = s.robots;

@@ -5,8 +5,17 @@
 namespace teamtree::task {
 
 namespace {
+// The work a leaf takes: its duration (rules), or for the lower bound only what it surely
+// takes: a condition waits for the world, a maintenance behavior may find its condition true.
+enum class leaf_work { duration, surely };
 // One node from its children's measures.
-work_measure combine(const task_tree& tree, node_index node, const std::vector<work_measure>& m);
+work_measure combine(const task_tree& tree, node_index node, const std::vector<work_measure>& m, leaf_work w);
+std::vector<work_measure> measure_all(const task_tree& tree, leaf_work w) {
+  std::vector<work_measure> m(tree.size());
+  // Pre-order puts children after their parent: walk backwards.
+  for (size_t i = tree.size(); i-- > 0;) m[i] = combine(tree, static_cast<node_index>(i), m, w);
+  return m;
+}
 }  // namespace
 
 work_measure measure(const task_tree& tree, node_index node) {
@@ -14,19 +23,16 @@ work_measure measure(const task_tree& tree, node_index node) {
   return all[static_cast<size_t>(node)];
 }
 
-std::vector<work_measure> measure_all(const task_tree& tree) {
-  std::vector<work_measure> m(tree.size());
-  // Pre-order puts children after their parent: walk backwards.
-  for (size_t i = tree.size(); i-- > 0;) m[i] = combine(tree, static_cast<node_index>(i), m);
-  return m;
-}
+std::vector<work_measure> measure_all(const task_tree& tree) { return measure_all(tree, leaf_work::duration); }
 
 namespace {
-work_measure combine(const task_tree& tree, node_index node, const std::vector<work_measure>& all) {
+work_measure combine(const task_tree& tree, node_index node, const std::vector<work_measure>& all, leaf_work w) {
   const tree_node& n = tree.at(node);
   if (n.is_leaf()) {
     double agents = n.collab == collaboration::joint ? n.behavior.min_agents : 1;
-    work_measure m{n.behavior.duration, n.behavior.duration * agents, {}};
+    bool waits = n.behavior.kind == "condition" || n.behavior.kind == "maintain";
+    double d = w == leaf_work::surely && waits ? 0 : n.behavior.duration;
+    work_measure m{d, d * agents, {}};
     for (const auto& r : n.behavior.resources) m.work_by_resource[r] += m.total_work;
     return m;
   }
@@ -82,20 +88,21 @@ int agents_needed(const task_tree& tree, node_index node) {
 }
 }  // namespace
 
-double lower_bound(const task_tree& tree, int robots) {
-  if (robots < 1) return infeasible;
+double lower_bound(const task_tree& tree, int robots, double max_speed) {
+  if (robots < 1 || max_speed <= 0) return infeasible;
   double cp = 0;
   std::map<std::string, double> work;
-  auto all = measure_all(tree);
+  auto all = measure_all(tree, leaf_work::surely);
   for (node_index r : tree.roots()) {
     if (agents_needed(tree, r) > robots) return infeasible;
     const work_measure& m = all[static_cast<size_t>(r)];
     cp = std::max(cp, m.critical_path);
     for (const auto& [res, w] : m.work_by_resource) work[res] += w;
   }
+  // No robot works faster than the fastest: durations shrink by max_speed at most.
   double bound = cp;
   for (const auto& [res, w] : work) bound = std::max(bound, w / robots);
-  return bound;
+  return bound / max_speed;
 }
 
 double urgency(const task_tree& tree, node_index leaf) { return urgency(tree, leaf, measure_all(tree)); }

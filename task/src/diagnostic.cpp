@@ -28,7 +28,6 @@ std::string join_messages(const std::vector<diagnostic>& diags) {
 task_error::task_error(std::vector<diagnostic> diags)
     : std::runtime_error(join_messages(diags)), diags_(std::move(diags)) {}
 
-namespace {
 size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<size_t> prev(b.size() + 1), cur(b.size() + 1);
   for (size_t j = 0; j <= b.size(); ++j) prev[j] = j;
@@ -42,7 +41,6 @@ size_t edit_distance(const std::string& a, const std::string& b) {
   }
   return prev[b.size()];
 }
-}  // namespace
 
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
   std::string best;

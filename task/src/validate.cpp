@@ -77,7 +77,41 @@ struct checker {
         error(p, b.kind + " behavior '" + name + "' needs a 'condition' (a world predicate)");
       if (scenario && scenario->strict && !b.described)
         error(u->second, "behavior '" + name + "' is used in the tree but not described (the scenario is strict)");
+      else if (!b.described && name.size() >= 3)
+        // One edit from a described behavior: most likely a typo that would run with defaults.
+        for (const auto& [other, ob] : task.behaviors)
+          if (ob.described && edit_distance(name, other) == 1) {
+            warning(u->second, "behavior '" + name + "' is used in the tree but not described (it runs with the "
+                               "defaults): did you mean '" + other + "'?");
+            break;
+          }
     }
+  }
+
+  // A precondition that nothing can make hold: not the initial world, not an event, not an
+  // effect, not a maintenance behavior. The behavior could never start.
+  void check_preconditions() {
+    if (!scenario) return;
+    std::set<std::pair<std::string, bool>> can;  // (predicate, value) that some source sets
+    for (const auto& [p, v] : scenario->predicates) can.insert({p, v});
+    for (const auto& ev : scenario->events)
+      for (const auto& [p, v] : ev.set) can.insert({p, v});
+    for (const auto& [name, b] : task.behaviors) {
+      for (const auto& e : b.effects) {
+        literal l = parse_literal(e);
+        can.insert({l.predicate, l.value});
+      }
+      if (b.kind == "maintain" && !b.condition.empty()) can.insert({b.condition, true});
+    }
+    for (const auto& [name, b] : task.behaviors)
+      for (const auto& text : b.preconditions) {
+        literal l = parse_literal(text);
+        bool initially = scenario->predicates.count(l.predicate) ? scenario->predicates.at(l.predicate) == l.value : !l.value;
+        if (initially || can.count({l.predicate, l.value})) continue;
+        warning(b.pos, "behavior '" + name + "' has precondition '" + text +
+                                                        "' that nothing can make hold (not the world, an event, an "
+                                                        "effect or a maintenance behavior): it can never start");
+      }
   }
 
   void check_team() {
@@ -108,6 +142,7 @@ std::vector<diagnostic> validate(const task_spec& task, const scenario_spec* sce
   c.check_goals(tree);
   c.check_behaviors(tree);
   c.check_team();
+  c.check_preconditions();
   return c.out;
 }
 

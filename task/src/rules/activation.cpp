@@ -73,4 +73,20 @@ double remaining_work(node_kind k, const std::vector<child_view>& children) {
   return sum;
 }
 
+std::vector<double> initial_remaining(const task_tree& tree) {
+  std::vector<double> out(tree.size());
+  // Pre-order puts children after their parent: walk backwards.
+  for (size_t i = tree.size(); i-- > 0;) {
+    const tree_node& n = tree.at(static_cast<node_index>(i));
+    if (n.is_leaf()) {
+      out[i] = n.behavior.duration;
+      continue;
+    }
+    std::vector<child_view> cs(n.children.size());
+    for (size_t c = 0; c < cs.size(); ++c) cs[c].remaining = out[static_cast<size_t>(n.children[c])];
+    out[i] = remaining_work(n.kind, cs);
+  }
+  return out;
+}
+
 }  // namespace teamtree::task

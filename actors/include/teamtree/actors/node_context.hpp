@@ -26,7 +26,7 @@ struct node_context {
   std::vector<caf::actor> nodes;  // by node index
   int team_size = 1;
   std::vector<std::string> team_ids;  // robot ids by index, for messages people read
-  std::vector<double> total_work;  // per node: task::measure_all(tree)[i].total_work
+  std::vector<double> initial_remaining;  // per node: task::initial_remaining(tree)
   /// Per node index: the group of that node's copies on every robot of the team.
   std::vector<caf::group> peer_groups;
 

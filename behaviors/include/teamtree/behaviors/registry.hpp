@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "teamtree/behaviors/behavior.hpp"
+#include "teamtree/task/task_spec.hpp"
 
 namespace teamtree::behaviors {
 
@@ -30,6 +31,9 @@ public:
   std::vector<std::string> kinds() const;
   /// Throws std::out_of_range naming the kind (and the closest known one) if unknown.
   std::unique_ptr<behavior> create(const task::behavior_spec& spec) const;
+  /// Every behavior kind of the task must be registered before anything runs; throws
+  /// task::task_error naming each unknown one, where it is described, and the registered kinds.
+  void check_kinds(const task::task_spec& task) const;
 
 private:
   std::map<std::string, behavior_factory> factories_;

@@ -22,7 +22,8 @@ struct robot_report {
   std::string id;
   std::vector<std::string> behaviors;  // names of the behaviors it completed, in order
   std::vector<std::string> nodes;      // their node ids
-  double busy = 0;                     // world seconds spent running behaviors
+  double busy = 0;  // world seconds with at least one behavior running (≤ the makespan)
+  double work = 0;  // world seconds of behaviors run, summed (parallel behaviors count twice)
 };
 
 struct run_report {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "teamtree/task/expr.hpp"
+#include "teamtree/task/task_tree.hpp"
 
 namespace teamtree::task {
 
@@ -51,6 +52,10 @@ node_status goal_status(node_kind k, const std::vector<child_view>& children);
 
 /// Work still needed: THEN, AND, WHILE sum their children; OR takes its cheapest live child.
 double remaining_work(node_kind k, const std::vector<child_view>& children);
+
+/// Every node's remaining work before anything is done (leaves: their duration), by index:
+/// what a goal assumes of a child until the child reports.
+std::vector<double> initial_remaining(const task_tree& tree);
 
 namespace rules {
 std::vector<activation> then_rule(activation in, const std::vector<child_view>& c, const rule_params& p);

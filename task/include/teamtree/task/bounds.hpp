@@ -29,7 +29,9 @@ work_measure measure(const task_tree& tree, node_index node);
 std::vector<work_measure> measure_all(const task_tree& tree);
 
 /// Over all roots (roots run in parallel). Infinity when a joint behavior needs more robots.
-double lower_bound(const task_tree& tree, int robots);
+/// Only the work a behavior surely takes counts (a condition behavior waits for the world, a
+/// maintenance behavior may find its condition holding: both 0), at the fastest robot's speed.
+double lower_bound(const task_tree& tree, int robots, double max_speed = 1);
 
 /// A leaf's urgency: its duration plus the work that must follow it (later THEN steps of every
 /// ancestor): the longest chain of work that starts with it. Ties between leaves go to the higher.

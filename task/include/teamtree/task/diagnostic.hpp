@@ -31,6 +31,9 @@ private:
   std::vector<diagnostic> diags_;
 };
 
+/// Levenshtein distance: insertions, deletions and substitutions of one character.
+size_t edit_distance(const std::string& a, const std::string& b);
+
 /// The candidate closest to `word` by edit distance, if it is close enough to be a likely typo.
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
 
