@@ -1,5 +1,5 @@
 #pragma once
-// What a team run reports (DESIGN.md §8), made from the trace and the run's counters.
+// What a team run reports (docs/semantics.md §9), made from the trace and the run's counters.
 
 #include <map>
 #include <nlohmann/json.hpp>

@@ -1,5 +1,5 @@
 #pragma once
-// The virtual clock (DESIGN.md §5a). World time stands still while messages are in flight and
+// The virtual clock (docs/semantics.md §7). World time stands still while messages are in flight and
 // jumps to the next scheduled event only when the run is quiescent: the in-flight count of
 // run_env is zero, which is exact, not guessed. At each quiescent point:
 //   after events:        robots decide (decide_msg: each computes its choice, sends nothing)

@@ -1,5 +1,5 @@
 #pragma once
-// The activation rules of DESIGN.md §3 as pure functions: what a goal node sends each child,
+// The activation rules of docs/semantics.md §2–§3 as pure functions: what a goal node sends each child,
 // and the status it reports upward, from what its children report. The node actors call these;
 // they hold no rule of their own.
 
