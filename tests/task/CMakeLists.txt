@@ -1,3 +1,16 @@
 teamtree_test(task_parser_test SOURCES parser.test.cpp LIBS teamtree::task)
 teamtree_test(task_loader_test SOURCES loader.test.cpp LIBS teamtree::task)
 teamtree_test(task_model_test SOURCES model.test.cpp LIBS teamtree::task)
+
+# The rules of docs/semantics.md as pure functions, one rule family a file, fed hand-made views.
+teamtree_test(task_rules_then_test SOURCES rules_then.test.cpp LIBS teamtree::task)
+teamtree_test(task_rules_or_test SOURCES rules_or.test.cpp LIBS teamtree::task)
+teamtree_test(task_rules_and_test SOURCES rules_and.test.cpp LIBS teamtree::task)
+teamtree_test(task_rules_while_test SOURCES rules_while.test.cpp LIBS teamtree::task)
+teamtree_test(task_rules_status_test SOURCES rules_status.test.cpp LIBS teamtree::task)
+teamtree_test(task_rules_peers_test SOURCES rules_peers.test.cpp LIBS teamtree::task)
+teamtree_test(task_rules_verdict_test SOURCES rules_verdict.test.cpp LIBS teamtree::task)
+teamtree_test(task_rules_joint_test SOURCES rules_joint.test.cpp LIBS teamtree::task)
+teamtree_test(task_rules_choice_test SOURCES rules_choice.test.cpp LIBS teamtree::task)
+teamtree_test(task_rules_stall_test SOURCES rules_stall.test.cpp LIBS teamtree::task)
+teamtree_test(task_rules_bounds_test SOURCES rules_bounds.test.cpp LIBS teamtree::task)
