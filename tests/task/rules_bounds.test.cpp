@@ -151,6 +151,15 @@ TEST_CASE("bounds/an infeasible alternative of an OR does not make the task infe
   CHECK(lb <= 5);
 }
 
+TEST_CASE("bounds/an infeasible cheapest alternative still leaves a bound below the makespan", "[rules][bounds]") {
+  // (j AND a) OR b, j needing 3 of 2 robots: only b can be done, optimal 5.
+  auto s = spec_of("(j AND a) OR b", {{"j", 1}, {"a", 1}, {"b", 5}});
+  make_joint(s, "j", 3, 3);
+  double lb = bound(s, 2);
+  CHECK_FALSE(std::isinf(lb));
+  CHECK(lb <= 5);
+}
+
 TEST_CASE("bounds/an OR counts its cheapest alternative", "[rules][bounds]") {
   auto s = spec_of("a OR b", {{"a", 5}, {"b", 2}});
   CHECK(bound(s, 1) == 2);  // optimal: 2

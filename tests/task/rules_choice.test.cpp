@@ -217,6 +217,17 @@ SCENARIO("choice/two tied leaves are spread over two idle robots in node order",
   }
 }
 
+TEST_CASE("choice/leaves that are not eligible take no part in the tie", "[rules][choice][spread]") {
+  // A claimed leaf with a higher score does not make the two eligible leaves "not the best".
+  team t{{robot("r1"), robot("r2")}, {}};
+  auto b = behavior("pick");
+  auto held = of_behavior(ready(1, 2.0), b);
+  held.claimed = true;
+  std::vector<candidate> leaves{held, of_behavior(ready(3), b), of_behavior(ready(5), b)};
+  auto at = t.as(1, {true, true});
+  CHECK(choose(leaves, {}, &at) == std::vector<node_index>{5});
+}
+
 TEST_CASE("choice/a third idle robot past two tied leaves starts nothing", "[rules][choice][spread]") {
   team t{{robot("r1"), robot("r2"), robot("r3")}, {}};
   auto b = behavior("pick");
@@ -251,6 +262,16 @@ SCENARIO("choice/the better-placed idle teammate goes first", "[rules][choice][s
       THEN("it takes the leaf") { CHECK(choose(leaves, {}, &at) == std::vector<node_index>{1}); }
     }
   }
+}
+
+TEST_CASE("choice/a lower robot index does not outrank a better suitability", "[rules][choice][spread]") {
+  // Robot 0 is less suited to 'pick' (override 0.5): robot 1 is placed first.
+  team t{{robot("r1", {}, {{"pick", 0.5}}), robot("r2")}, {}};
+  auto b = behavior("pick");
+  auto at0 = t.as(0, {true, true});
+  auto at1 = t.as(1, {true, true});
+  CHECK(choose({of_behavior(ready(1), b, 0.5)}, {}, &at0).empty());
+  CHECK(choose({of_behavior(ready(1), b, 1.0)}, {}, &at1) == std::vector<node_index>{1});
 }
 
 TEST_CASE("choice/a teammate closer to the object is better placed", "[rules][choice][spread]") {

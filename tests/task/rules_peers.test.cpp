@@ -200,6 +200,15 @@ TEST_CASE("peers/a lost robot's DONE stays", "[rules][peers]") {
   CHECK(s.done());
 }
 
+TEST_CASE("peers/a DONE from a lost robot still in flight is adopted", "[rules][peers]") {
+  // Only its claims are ignored until it links again (§4); DONE only grows.
+  peer_state s;
+  s.apply(claim_of(2));
+  s.drop_robot(2);
+  CHECK(s.apply(done_by(2)));
+  CHECK(s.done());
+}
+
 TEST_CASE("peers/dropping one robot keeps the others' claims", "[rules][peers]") {
   peer_state s;
   s.apply(claim_of(1));

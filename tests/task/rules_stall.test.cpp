@@ -146,6 +146,19 @@ TEST_CASE("stall/a joint leaf engaged here and short of agents is blocked", "[ru
   CHECK(f.blocks(0) == std::vector<leaf_block>{block(2, 0, block_kind::short_engaged, "needs 2 engaged at once")});
 }
 
+TEST_CASE("stall/a joint leaf whose team has too few able robots is blocked as such", "[rules][stall]") {
+  robot_facts f;
+  f.add(wanted(2), {}, {}, "needs 3, the team has 2 able");
+  CHECK(f.blocks(0) == std::vector<leaf_block>{block(2, 0, block_kind::team_too_small, "needs 3, the team has 2 able")});
+}
+
+TEST_CASE("stall/every false precondition of a leaf is a block of its own", "[rules][stall]") {
+  robot_facts f;
+  f.add(lacking_precondition(2), {"door_open", "!busy"});
+  CHECK(f.blocks(0) == std::vector<leaf_block>{block(2, 0, block_kind::precondition, "door_open"),
+                                               block(2, 0, block_kind::precondition, "!busy")});
+}
+
 TEST_CASE("stall/leaves the task does not want are not blocks", "[rules][stall]") {
   robot_facts f;
   auto zero = lacking_precondition(1);
@@ -236,7 +249,8 @@ TEST_CASE("stall/one sentence per node, in node order", "[rules][stall]") {
         std::vector<std::string>{"a (0.0) waits for precondition 'p'", "c (0.2) waits for precondition 'q'"});
 }
 
-TEST_CASE("stall/reasons that differ by robot merge into one sentence naming each robot", "[rules][stall]") {
+TEST_CASE("stall/reasons that differ by robot merge into one sentence for the node", "[rules][stall]") {
+  // r1 lacks the arm, r2 has it but waits for the door: one sentence, the capability tied to r1.
   auto t = tree_of("a AND lift");
   node_index lift = at(t, "0.1");
   std::vector<leaf_block> blocks{block(lift, 0, block_kind::capability, "arm"),
@@ -245,13 +259,64 @@ TEST_CASE("stall/reasons that differ by robot merge into one sentence naming eac
   REQUIRE(reasons.size() == 1);
   const std::string& s = reasons.front();
   INFO(s);
-  CHECK(s.rfind("lift (0.1)", 0) == 0);
-  CHECK(s.find("r1") != std::string::npos);
-  CHECK(s.find("r2") != std::string::npos);
-  CHECK(s.find("'arm'") != std::string::npos);
-  CHECK(s.find("'door_open'") != std::string::npos);
+  CHECK(s.rfind("lift (0.1) ", 0) == 0);
+  CHECK(s.find("'arm' that r1 lacks") != std::string::npos);
+  CHECK(s.find("waits for precondition 'door_open'") != std::string::npos);
   // r2 is not blocked by the capability: it is not one "no robot has".
   CHECK(s.find("no robot has") == std::string::npos);
+}
+
+SCENARIO("stall/a WHILE that is itself a later THEN step is not named for its condition", "[rules][stall][bug]") {
+  GIVEN("a THEN (pour WHILE hold): a waits for p; pour and hold not enabled on both robots") {
+    auto t = tree_of("a THEN (pour WHILE hold)");
+    node_index a = at(t, "0.0");
+    node_index pour = at(t, "0.1.0");
+    node_index hold = at(t, "0.1.1");
+    std::vector<leaf_block> blocks;
+    for (int r : {0, 1}) {
+      blocks.push_back(block(a, r, block_kind::precondition, "p"));
+      blocks.push_back(block(pour, r, block_kind::not_enabled));
+      blocks.push_back(block(hold, r, block_kind::not_enabled));
+    }
+    THEN("only a is named: pour and hold wait for their earlier THEN step, not for each other") {
+      CHECK(stall_reasons(blocks, t, two_robots) == std::vector<std::string>{"a (0.0) waits for precondition 'p'"});
+    }
+  }
+}
+
+SCENARIO("stall/a THEN step whose earlier step is finished is named for its WHILE", "[rules][stall][bug]") {
+  GIVEN("(x THEN y) WHILE hold: x DONE (no block), y not enabled on both robots, hold waiting for p") {
+    auto t = tree_of("(x THEN y) WHILE hold");
+    node_index y = at(t, "0.0.1");
+    node_index hold = at(t, "0.1");
+    std::vector<leaf_block> blocks;
+    for (int r : {0, 1}) {
+      blocks.push_back(block(y, r, block_kind::not_enabled));
+      blocks.push_back(block(hold, r, block_kind::precondition, "p"));
+    }
+    THEN("y waits for hold, not for x: it is named, as pour is in §8") {
+      CHECK(stall_reasons(blocks, t, two_robots) ==
+            std::vector<std::string>{
+                "y (0.0.1) is not enabled anywhere: its WHILE (0) waits for hold (0.1), achieved by nobody",
+                "hold (0.1) waits for precondition 'p'"});
+    }
+  }
+}
+
+TEST_CASE("stall/two reasons for one node make one sentence", "[rules][stall]") {
+  auto t = tree_of("a AND b");
+  node_index b = at(t, "0.1");
+  std::vector<leaf_block> blocks;
+  for (int r : {0, 1}) {
+    blocks.push_back(block(b, r, block_kind::precondition, "door_open"));
+    blocks.push_back(block(b, r, block_kind::precondition, "lights_on"));
+  }
+  auto reasons = stall_reasons(blocks, t, two_robots);
+  REQUIRE(reasons.size() == 1);
+  INFO(reasons.front());
+  CHECK(reasons.front().rfind("b (0.1) ", 0) == 0);
+  CHECK(reasons.front().find("'door_open'") != std::string::npos);
+  CHECK(reasons.front().find("'lights_on'") != std::string::npos);
 }
 
 TEST_CASE("stall/no blocks, no reasons", "[rules][stall]") {

@@ -185,7 +185,7 @@ TEST_CASE("verdict/a claim older than the window is firm", "[rules][verdict]") {
   CHECK_FALSE(may_contest(sum, rank{0.9, 0}, 1.060, 0.050));
 }
 
-TEST_CASE("verdict/a claim exactly as old as the window is no longer younger than it", "[rules][verdict]") {
+TEST_CASE("verdict/a claim exactly as old as the window is no longer younger than it", "[rules][verdict][bug]") {
   auto sum = one_claim(1, 0.5, 0.0);
   CHECK_FALSE(may_contest(sum, rank{0.9, 0}, 0.5, 0.5));
   CHECK(may_contest(sum, rank{0.9, 0}, 0.25, 0.5));
