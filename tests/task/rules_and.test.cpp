@@ -79,6 +79,11 @@ TEST_CASE("and/every child active here is boosted", "[rules][and]") {
   CHECK(out == std::vector<activation>{enabled(1.5), enabled(1.5)});
 }
 
+TEST_CASE("and/with every child DONE none is activated", "[rules][and]") {
+  auto out = and_of(full(), {done(), done()});
+  CHECK(out == std::vector<activation>{nothing(), nothing()});
+}
+
 TEST_CASE("and/an AND that may not run yet enables no child", "[rules][and]") {
   // §3 THEN: nothing under a later step starts early.
   auto out = and_of(waiting(0.5), {inactive(), inactive()});

@@ -9,6 +9,8 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <numeric>
 #include <vector>
 
 #include "rules_views.hpp"
@@ -140,4 +142,22 @@ TEST_CASE("joint/a re-reporting peer is engaged once", "[rules][joint]") {
   s.apply(engaged_peer(1, 0.5, 0.5));
   s.apply(engaged_peer(1, 0.5, 0.75));
   CHECK(joint_engagement(s, rank{1, 0}, 2, 2).engaged == 2);
+}
+
+TEST_CASE("joint/who withdraws does not depend on the order claims arrive in", "[rules][joint]") {
+  // Five robots engaged, max 3; order 1 (0.8), 4 (0.8), 2 (0.6), 3 (0.4), 0 (0.2): 3 and 0 withdraw.
+  std::vector<rank> team{{0.2, 0}, {0.8, 1}, {0.6, 2}, {0.4, 3}, {0.8, 4}};
+  for (const auto& me : team) {
+    std::vector<rank> others;
+    for (const auto& r : team)
+      if (r.robot != me.robot) others.push_back(r);
+    std::vector<size_t> order(others.size());
+    std::iota(order.begin(), order.end(), 0);
+    do {
+      peer_state s;
+      for (size_t i : order) s.apply(engaged_peer(others[i].robot, others[i].score));
+      INFO("robot " << me.robot);
+      CHECK(joint_engagement(s, me, 2, 3).withdraw == (me.robot == 0 || me.robot == 3));
+    } while (std::next_permutation(order.begin(), order.end()));
+  }
 }

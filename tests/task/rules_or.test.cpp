@@ -128,6 +128,12 @@ TEST_CASE("or/a taken alternative keeps it beside a FAILED one", "[rules][or]") 
   CHECK(out == std::vector<activation>{nothing(), enabled(1.0)});
 }
 
+TEST_CASE("or/with every alternative FAILED none is activated", "[rules][or]") {
+  // No child is not FAILED: no c_min, nothing to divide.
+  auto out = or_of(full(), {failed(1), failed(2)});
+  CHECK(out == std::vector<activation>{nothing(), nothing()});
+}
+
 TEST_CASE("or/an OR that may not run yet enables no alternative", "[rules][or]") {
   // §3 THEN: nothing under a later step starts early; an OR at such a step passes its level
   // down but enables nothing.

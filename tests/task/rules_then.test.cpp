@@ -128,6 +128,12 @@ TEST_CASE("then/the decay parameter sets the later step's level", "[rules][then]
   CHECK(out == std::vector<activation>{nothing(), enabled(1.0), waiting(0.25)});
 }
 
+TEST_CASE("then/with every step DONE no step is activated", "[rules][then]") {
+  // No first child not DONE: nothing to run, whatever status the caller passes.
+  auto out = then_of(full(), {done(), done()});
+  CHECK(out == std::vector<activation>{nothing(), nothing()});
+}
+
 TEST_CASE("then/a DONE goal gives every child nothing", "[rules][then]") {
   auto out = child_activations(node_kind::then_node, full(), node_status::done, {done(), done()});
   CHECK(out == std::vector<activation>{nothing(), nothing()});
