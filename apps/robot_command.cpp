@@ -70,8 +70,10 @@ int run_robot(const robot_options& o) {
 
   caf::actor_system_config cfg;
   configure_for_team(cfg, o);
-  actors::run_env env(false, team.clock.speed, false);
-  env.frozen_after_s = o.loss_timeout;
+  actors::run_env env(false, team.clock.speed, actors::run_env::counting::this_process);
+  // Frozen for half the loss timeout, teammates may already count us lost (their heartbeat
+  // clock started before ours stopped): be safe, quarantine.
+  env.freeze_after_s = o.loss_timeout / 2;
   env.set_claim_window(actors::default_remote_claim_window_s * team.clock.speed);
   std::mutex out;
   const std::string& my_id = robots[static_cast<size_t>(me)].id;
@@ -191,7 +193,7 @@ int run_robot(const robot_options& o) {
       return bad_input;
     }
     spdlog::info("robot '{}' starts with {} of {} teammates", my_id, live.size(), robots.size() - 1);
-    self->send(robot, actors::go_atom::value);
+    env.send(self.ptr(), robot, actors::go_atom::value);
 
     bool running = true;
     double last_progress = -1;
@@ -205,6 +207,11 @@ int run_robot(const robot_options& o) {
             running = false;
           },
           on_linked, [&](const net::lost_msg& m) { lost(m, !o.quiet); },
+          [&](actors::frozen_atom, double gap) {
+            if (!o.quiet) std::cerr << "robot '" << my_id << "': this process was frozen for " << gap
+                                    << " s: holding completions until the team's state is known" << std::endl;
+            self->send(link, net::resync_atom::value);
+          },
           [&](const net::refused_msg& m) {
             if (!refusal(m)) return;  // we refused a stranger: logged, we go on
             result = sim::outcome::failed;
@@ -240,9 +247,10 @@ int run_robot(const robot_options& o) {
             }
             if (std::chrono::duration<double>(now - last_progress_wall).count() >= stall_timeout) {
               explaining = true;
-              self->send(robot, actors::explain_msg{});
+              env.send(self.ptr(), robot, actors::explain_msg{});
             }
           });
+      env.alive();  // a sign of life: a long gap since the last one was a freeze
     }
     // Stop working (claims withdrawn), say bye (we leave, we are not lost), and let the last
     // messages leave before we do.

@@ -32,7 +32,7 @@ int run_world(const world_options& o) {
   }
   caf::actor_system_config cfg;
   configure_for_team(cfg, o);
-  actors::run_env env(false, team.clock.speed, false);
+  actors::run_env env(false, team.clock.speed, actors::run_env::counting::off);
   env.set_epoch_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
                        std::chrono::system_clock::now().time_since_epoch()).count());
   task::task_tree tree = task::task_tree::build(team.task);

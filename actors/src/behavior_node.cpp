@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
+#include <limits>
 
 #include "leaf_context.hpp"
 #include "leaf_state.hpp"
@@ -12,6 +13,7 @@ namespace teamtree::actors {
 
 using task::node_status;
 using task::collaboration;
+using confirm_atom = caf::atom_constant<caf::atom("tt_confirm")>;
 
 leaf_state::~leaf_state() = default;
 
@@ -44,6 +46,7 @@ double team_level(const leaf_state& st) {
 
 leaf_phase phase_of(const leaf_state& st) {
   if (!st.running) return leaf_phase::idle;
+  if (st.confirming) return leaf_phase::working;
   if (st.impl_paused) return leaf_phase::paused;
   return st.run && st.run->pending() ? leaf_phase::working : leaf_phase::holding;
 }
@@ -63,7 +66,7 @@ void report(leaf_ptr self) {
   task::child_view v;
   v.status = st.status;
   v.active_here = st.running;
-  v.active_elsewhere = st.peers.claimed() && st.status != node_status::done;
+  v.active_elsewhere = st.peers.claimed() && st.status != node_status::done && st.status != node_status::failed;
   // WHILE's "c is achieved" is team knowledge: here, or at a peer that maintains it.
   v.achieved = st.status != node_status::done && (st.achieved || st.peers.achieved());
   v.remaining = st.status == node_status::done ? 0 : n.behavior.duration;
@@ -86,6 +89,7 @@ void report(leaf_ptr self) {
   l.enabled = st.input.enabled;
   l.status = st.status;
   l.phase = phase_of(st);
+  l.order = st.order;
   if (is_exclusive(st)) {
     auto s = st.peers.summary();
     l.claims = s.any;
@@ -93,14 +97,15 @@ void report(leaf_ptr self) {
     l.claim_robot = s.strongest.robot;
     l.claim_since = s.oldest_since;
   } else {
-    l.full = static_cast<int>(st.peers.claims().size()) >= n.behavior.max_agents;
+    l.engaged = static_cast<std::int32_t>(st.peers.claims().size());
+    l.full = l.engaged >= n.behavior.max_agents;
   }
   // The arbiter needs a level only while the leaf is enabled: a later THEN step's level
   // changing (it sees the task coming) is no news for it.
   const leaf_msg& o = st.last_leaf;
   bool level_news = l.level != o.level && (l.enabled || o.enabled);
   if (!st.leaf_reported || level_news || l.enabled != o.enabled || l.status != o.status || l.phase != o.phase ||
-      l.full != o.full || l.claims != o.claims || l.claim_score != o.claim_score || l.claim_robot != o.claim_robot ||
+      l.order != o.order || l.full != o.full || l.engaged != o.engaged || l.claims != o.claims || l.claim_score != o.claim_score || l.claim_robot != o.claim_robot ||
       l.claim_since != o.claim_since) {
     st.leaf_reported = true;
     st.last_leaf = l;
@@ -113,6 +118,7 @@ void end_run(leaf_ptr self) {
   auto& st = self->state;
   if (st.run) st.run->close();
   st.running = false;
+  st.confirming = false;
   st.suspended = false;
   st.waiting = false;
   st.impl_paused = false;
@@ -236,6 +242,7 @@ void on_peer(leaf_ptr self, const peer_msg& m) {
 
 void start_run(leaf_ptr self, const start_msg& m) {
   auto& st = self->state;
+  st.order = std::max(st.order, m.order);
   const auto& ctx = *st.ctx;
   const auto& spec = spec_of(st);
   task::rank me{st.input.level * m.suitability, ctx.robot};
@@ -303,6 +310,25 @@ void into_behavior(leaf_ptr self, const char* where, F&& f) {
   report(self);
 }
 
+// Completions wait while this process is quarantined after a freeze, or while a teammate whose
+// state we wait for has not sent it: what we would complete may be theirs by now.
+bool held_back(const leaf_state& st) { return st.ctx->env->quarantined() || !st.awaiting_sync.empty(); }
+
+// The team's state is known again: what came due meanwhile happens now, unless a teammate's
+// DONE or stronger claim has ended the run in between (its timers are then void).
+void release_held(leaf_ptr self) {
+  auto& st = self->state;
+  if (held_back(st)) return;
+  auto timers = std::move(st.deferred_timers);
+  auto jobs = std::move(st.deferred_jobs);
+  st.deferred_timers.clear();
+  st.deferred_jobs.clear();
+  for (auto tok : timers)
+    if (st.run) into_behavior(self, "a timer", [&] { st.run->fire(tok); });
+  for (const auto& j : jobs)
+    if (st.run) into_behavior(self, "a job's completion", [&] { st.run->job_ended(j); });
+}
+
 caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_index me, caf::actor world) {
   self->state.ctx = std::move(ctx);
   self->state.me = me;
@@ -328,57 +354,78 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
       },
       [self](const timer_msg& m) {
         auto g = self->state.ctx->env->guard();
-        self->state.ctx->env->timer_done();
+        auto& env = *self->state.ctx->env;
+        env.timer_done();
+        env.alive();  // a timer that comes very late is how a frozen process may learn it first
         auto& st = self->state;
         if (!st.run) return;
-        double frozen = 0;
-        into_behavior(self, "a timer", [&] { st.run->fire(m.token, frozen); });
-        if (frozen > 0 && st.running) {
-          // Our teammates counted us lost and may have taken this: give it up, unfinished; the
-          // state they send when we link again says whether it is still to do.
-          abort_run(self, "this robot was frozen for " + std::to_string(frozen) + " s: its claim may have been taken");
-          report(self);
-        }
+        if (held_back(st)) return st.deferred_timers.push_back(m.token);
+        into_behavior(self, "a timer", [&] { st.run->fire(m.token); });
       },
       [self](const job_done_msg& m) {
         auto g = self->state.ctx->env->guard();
-        self->state.ctx->env->job_done();
-        if (self->state.run) into_behavior(self, "a job's completion", [&] { self->state.run->job_ended(m); });
+        auto& st = self->state;
+        st.ctx->env->job_done();
+        if (!st.run) return;
+        if (held_back(st)) return st.deferred_jobs.push_back(m);
+        into_behavior(self, "a job's completion", [&] { st.run->job_ended(m); });
+      },
+      [self](const quarantine_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        auto& st = self->state;
+        st.awaiting_sync.clear();
+        for (auto r : m.awaiting)
+          if (r != st.ctx->robot) st.awaiting_sync.insert(r);
+        // Our teammates may have taken what we run while we were frozen: we yield to any of
+        // their claims (the lowest rank), and say so when we link again.
+        // (The lowest finite score: CAF 0.17 cannot serialize an infinity — it loops forever.)
+        if (st.running) st.score = std::numeric_limits<double>::lowest();
+      },
+      [self](confirm_atom, int attempt) {
+        auto& st = self->state;
+        if (!st.confirming || attempt != st.attempts || !st.running) return;  // aborted or adopted meanwhile
+        st.confirming = false;
+        on_run_succeeded(self);
+      },
+      [self](const quarantine_over_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        if (m.force) self->state.awaiting_sync.clear();
+        release_held(self);
       },
       [self](const world_update_msg& m) {
         auto g = self->state.ctx->env->guard();
         auto& st = self->state;
         if (!st.running) return;
         st.world[m.predicate] = m.value;
-        if (!st.impl_paused)
-          into_behavior(self, "world_changed()", [&] { st.impl->world_changed(*st.run, m.predicate, m.value); });
+        // Also while paused: a maintenance behavior must know that its condition was lost.
+        into_behavior(self, "world_changed()", [&] { st.impl->world_changed(*st.run, m.predicate, m.value); });
       },
       [self](const peer_msg& m) {
-        auto g = self->state.ctx->env->guard();
+        auto g = self->state.ctx->env->remote_guard();
         auto& st = self->state;
         if (m.robot == st.ctx->robot) return;  // our own copy of a group message
-        if (m.node != st.me || m.robot < 0 || m.robot >= st.ctx->team_size || m.status > node_status::failed) {
+        if (!well_formed(m, st.me, st.ctx->team_size)) {
           // Bad input (an unknown node or robot, a status out of range): named and dropped.
           spdlog::warn("robot {} node {}: dropped a malformed peer message (node #{}, robot #{})", st.ctx->robot_id,
                        st.ctx->tree->at(st.me).id, m.node, m.robot);
           return;
         }
         on_peer(self, m);
+        if (m.sync && self->state.awaiting_sync.erase(m.robot)) release_held(self);
       },
       [self](const peer_link_msg& m) {
         auto g = self->state.ctx->env->guard();
         auto& st = self->state;
         st.peers.revive(m.robot);
-        if (!st.links.add(m.robot, m.node)) return;
-        // The whole state at once to the new (or returning) copy; a conflict it reveals is
-        // settled by the usual rule on both sides.
+        st.links.add(m.robot, m.node);
+        // The whole state at once to the new (or returning) copy, always (it may be waiting for
+        // it after a freeze); a conflict it reveals is settled by the usual rule on both sides.
         node_status s = st.running ? node_status::active : st.status;
-        if (s == node_status::done || s == node_status::failed || s == node_status::active) {
-          double lvl = s == node_status::active && !is_exclusive(st) ? st.input.level : 0;
-          st.ctx->env->send_remote(self, m.node,
-                                   peer_msg{st.me, st.ctx->robot, s, lvl, st.score, st.started_at,
-                                            s == node_status::active && st.achieved});
-        }
+        if (s != node_status::done && s != node_status::failed && s != node_status::active) s = node_status::inactive;
+        double lvl = s == node_status::active && !is_exclusive(st) ? st.input.level : 0;
+        st.ctx->env->send_remote(self, m.node,
+                                 peer_msg{st.me, st.ctx->robot, s, lvl, st.score, st.started_at,
+                                          s == node_status::active && st.achieved, true});
       },
       [self](const peer_lost_msg& m) {
         auto g = self->state.ctx->env->guard();
@@ -396,6 +443,17 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
 
 void on_run_succeeded(leaf_ptr self) {
   auto& st = self->state;
+  auto& env = *st.ctx->env;
+  double early = st.started_at + env.claim_window() - env.now();
+  if (!env.virtual_clock() && is_exclusive(st) && early > 0) {
+    // A success within the claim window of its start (an instant condition, a short job) waits
+    // the window out: a teammate's claim made at the same moment may still outrank ours, and a
+    // completion that the verdict then takes back would be a duplicate.
+    st.confirming = true;
+    self->delayed_send(self, env.wall_for(early), confirm_atom::value, st.attempts);
+    report(self);
+    return;
+  }
   end_run(self);
   st.status = node_status::done;
   st.ctx->trace(st.me, "end");

@@ -68,7 +68,11 @@ void recompute(caf::stateful_actor<goal_state>* self) {
 
   // Claims and levels go to the peers. DONE and FAILED do not: every copy derives them from
   // its children, whose leaves tell every robot (one message a robot instead of one per goal).
-  if (st.peers_care && (st.status == node_status::active || st.status == node_status::inactive)) {
+  if (st.peers_care && (st.status == node_status::done || st.status == node_status::failed)) {
+    // Leaving ACTIVE for good: peers drop our claim (they derive DONE and FAILED themselves).
+    if (st.told.news(node_status::inactive, 0))
+      ctx.tell_peers(self, peer_msg{st.me, ctx.robot, node_status::inactive, 0, 0, 0, false}, st.links);
+  } else if (st.peers_care) {
     // Only joint goals ask for help with their level; a shared goal's claim says "active here",
     // which is all an OR above it needs (see docs/design-notes.md: levels of shared goals).
     double told_level = n.collab == task::collaboration::joint ? st.input.level : 0;
@@ -79,7 +83,7 @@ void recompute(caf::stateful_actor<goal_state>* self) {
   task::child_view v;
   v.status = st.status;
   v.active_here = st.status == node_status::active;
-  v.active_elsewhere = st.peers.claimed() && st.status != node_status::done;
+  v.active_elsewhere = st.peers.claimed() && st.status != node_status::done && st.status != node_status::failed;
   v.achieved = st.status == node_status::done;
   v.remaining = st.status == node_status::done ? 0 : task::remaining_work(n.kind, st.children);
   bool changed = !st.reported || v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
@@ -147,10 +151,10 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         recompute(self);
       },
       [self](const peer_msg& m) {
-        auto g = self->state.ctx->env->guard();
+        auto g = self->state.ctx->env->remote_guard();
         auto& st = self->state;
         if (m.robot == st.ctx->robot) return;  // our own copy of a group message
-        if (m.node != st.me || m.robot < 0 || m.robot >= st.ctx->team_size || m.status > node_status::failed) {
+        if (!well_formed(m, st.me, st.ctx->team_size)) {
           // Bad input (an unknown node or robot, a status out of range): named and dropped.
           spdlog::warn("robot {} node {}: dropped a malformed peer message (node #{}, robot #{})", st.ctx->robot_id,
                        st.ctx->tree->at(st.me).id, m.node, m.robot);
@@ -162,7 +166,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         auto g = self->state.ctx->env->guard();
         auto& st = self->state;
         st.peers.revive(m.robot);
-        if (!st.links.add(m.robot, m.node)) return;
+        st.links.add(m.robot, m.node);  // the same copy again after a freeze: tell it again
         // The whole state at once to the new (or returning) copy: what is done, what is held.
         auto s = st.status;
         if (s == node_status::done || s == node_status::failed || (s == node_status::active && st.peers_care)) {

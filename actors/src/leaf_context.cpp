@@ -44,7 +44,6 @@ behaviors::timer_id leaf_context::after(double world_seconds, std::function<void
                             token(id)});
   } else {
     env().begin_timer();
-    due_[id] = std::chrono::steady_clock::now() + env().wall_for(world_seconds);
     self_->delayed_send(self_, env().wall_for(world_seconds), timer_msg{token(id)});
   }
   return id;
@@ -52,14 +51,13 @@ behaviors::timer_id leaf_context::after(double world_seconds, std::function<void
 
 void leaf_context::cancel_timer(behaviors::timer_id id) {
   if (!timers_.erase(id)) return;
-  due_.erase(id);
   if (env().virtual_clock())
     env().send(self_, env().clock(), unschedule_msg{caf::actor_cast<caf::actor>(self_), token(id)});
 }
 
 void leaf_context::set(const std::string& p, bool v) {
   self_->state.world[p] = v;
-  env().send(self_, self_->state.world_actor, world_set_msg{p, v});
+  env().send_world(self_, self_->state.world_actor, world_set_msg{p, v});
 }
 
 void leaf_context::run_blocking(std::function<std::optional<std::string>()> job,
@@ -96,21 +94,11 @@ void leaf_context::finish_job(behaviors::timer_id id, bool failed, std::string r
   done(failed ? std::optional<std::string>(std::move(reason)) : std::nullopt);
 }
 
-void leaf_context::fire(std::uint64_t tok, double& frozen) {
-  frozen = 0;
+void leaf_context::fire(std::uint64_t tok) {
   if ((tok >> 32) != generation_) return;
   auto id = tok & 0xffffffffull;
   auto it = timers_.find(id);
   if (it == timers_.end()) return;
-  auto due = due_.find(id);
-  if (due != due_.end()) {
-    std::chrono::duration<double> late = std::chrono::steady_clock::now() - due->second;
-    due_.erase(due);
-    if (env().frozen_after_s > 0 && late.count() > env().frozen_after_s) {
-      frozen = late.count();
-      return;
-    }
-  }
   auto fn = std::move(it->second);
   timers_.erase(it);
   fn();
@@ -123,7 +111,6 @@ void leaf_context::close() {
       env().send(self_, env().clock(), unschedule_msg{caf::actor_cast<caf::actor>(self_), token(id)});
   }
   timers_.clear();
-  due_.clear();
   jobs_.clear();
   closed_ = true;
 }

@@ -35,10 +35,8 @@ public:
   double speed() const override;
   std::mt19937_64& rng() override { return rng_; }
 
-  /// A timer of this run came due (one of an older run or a cancelled one is ignored). Real
-  /// clock across processes: nothing when it came so late that this process must have been
-  /// frozen (see run_env::frozen_after_s); then `frozen` says for how long.
-  void fire(std::uint64_t token, double& frozen);
+  /// A timer of this run came due (one of an older run or a cancelled one is ignored).
+  void fire(std::uint64_t token);
   /// A blocking job ended. With the virtual clock its result is delivered at the world time it
   /// really took (start + wall time × speed), through the clock; with the real clock at once.
   void job_ended(const job_done_msg& m);
@@ -57,7 +55,6 @@ private:
   std::uint64_t generation_;
   behaviors::timer_id next_timer_ = 0;
   std::map<behaviors::timer_id, std::function<void()>> timers_;
-  std::map<behaviors::timer_id, std::chrono::steady_clock::time_point> due_;  // real clock
   std::map<behaviors::timer_id, std::function<void(std::optional<std::string>)>> jobs_;
   std::mt19937_64 rng_;
   bool closed_ = false;

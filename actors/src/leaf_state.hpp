@@ -3,6 +3,8 @@
 
 #include <caf/all.hpp>
 #include <map>
+#include <set>
+#include <vector>
 #include <memory>
 #include <string>
 
@@ -30,6 +32,8 @@ struct leaf_state {
   double suitability = 1;    // this robot's, from the arbiter
   double score = 0;          // level × suitability when the run started: our rank's score
   double started_at = 0;
+  std::uint64_t order = 0;    // the last start order handled
+  bool confirming = false;    // real clock: an early success waits out the claim window
   int failures = 0;
   std::string fail_reason;
   int attempts = 0;
@@ -46,6 +50,11 @@ struct leaf_state {
   task::peer_news told;
   peer_links links;  // peer copies in other processes
   bool remaining_matters = false;
+  // After a freeze (docs/semantics.md §8): the teammates whose state we wait for, and the
+  // timers and jobs of the run that came due meanwhile, held back.
+  std::set<int> awaiting_sync;
+  std::vector<std::uint64_t> deferred_timers;
+  std::vector<job_done_msg> deferred_jobs;
   ~leaf_state();
 };
 

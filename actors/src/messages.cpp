@@ -1,5 +1,7 @@
 #include "teamtree/actors/messages.hpp"
 
+#include <cmath>
+
 namespace teamtree::actors {
 
 std::string to_string(task_outcome o) {
@@ -30,12 +32,19 @@ std::string to_string(robot_activity a) {
   return "?";
 }
 
+bool well_formed(const peer_msg& m, std::int32_t me, std::int32_t team_size) {
+  return m.node == me && m.robot >= 0 && m.robot < team_size && m.status <= task::node_status::failed &&
+         std::isfinite(m.level) && std::isfinite(m.score) && std::isfinite(m.since) && m.level >= 0;
+}
+
 void register_messages(caf::actor_system_config& cfg) {
   cfg.add_message_type<activation_msg>("teamtree.activation_msg");
   cfg.add_message_type<status_msg>("teamtree.status_msg");
   cfg.add_message_type<leaf_msg>("teamtree.leaf_msg");
   cfg.add_message_type<start_msg>("teamtree.start_msg");
   cfg.add_message_type<peer_msg>("teamtree.peer_msg");
+  cfg.add_message_type<quarantine_msg>("teamtree.quarantine_msg");
+  cfg.add_message_type<quarantine_over_msg>("teamtree.quarantine_over_msg");
   cfg.add_message_type<robot_state_msg>("teamtree.robot_state_msg");
   cfg.add_message_type<peer_link_msg>("teamtree.peer_link_msg");
   cfg.add_message_type<peer_lost_msg>("teamtree.peer_lost_msg");

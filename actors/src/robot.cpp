@@ -45,7 +45,14 @@ struct robot_state {
   std::map<size_t, std::chrono::steady_clock::time_point> wanted_since;
   std::map<std::string, bool> world;
   std::set<std::string> busy_resources;
-  std::map<task::node_index, std::vector<std::string>> held;  // started leaf → its resources
+  // Started leaves and the resources they hold, with the start order that took them: a report
+  // of the leaf older than that order does not release them.
+  struct hold {
+    std::vector<std::string> resources;
+    std::uint64_t order = 0;
+  };
+  std::map<task::node_index, hold> held;
+  std::uint64_t orders = 0;
   std::vector<node_status> roots;
   std::vector<task::node_index> chosen;
   std::optional<std::chrono::steady_clock::time_point> last_end;
@@ -58,6 +65,10 @@ struct robot_state {
   robot_activity activity = robot_activity::idle;
   std::vector<robot_activity> teammates;    // by index: what each last said
   std::map<int, caf::actor> remote_robots;  // teammates in other processes, by index
+  std::set<int> left;                       // teammates that said bye (their task was done)
+  // After a freeze: the teammates that have not linked again yet (docs/semantics.md §8).
+  std::set<int> awaiting;
+  std::uint64_t freezes = 0;
 };
 
 using robot_ptr = caf::stateful_actor<robot_state>*;
@@ -104,6 +115,7 @@ std::vector<task::candidate> candidates(robot_state& st, bool wanted_only) {
       c.claimed = !task::may_contest(claims, task::rank{c.score(), st.cfg.index}, now, window);
     } else {
       c.claimed = l.last.full;
+      c.slots = std::max(1, spec.min_agents - l.last.engaged);
     }
     c.running = l.last.phase != leaf_phase::idle || st.held.count(l.node);
     c.capable = l.capable;
@@ -162,7 +174,7 @@ void act(robot_ptr self, const std::vector<task::node_index>& chosen) {
     const auto& res = st.ctx->tree->at(n).behavior.resources;
     bool free = std::none_of(res.begin(), res.end(), [&](const std::string& r) { return st.busy_resources.count(r); });
     if (!free || st.held.count(n)) continue;
-    st.held[n] = res;
+    st.held[n] = robot_state::hold{res, ++st.orders};
     st.busy_resources.insert(res.begin(), res.end());
     // Decision latency: from the later of "this robot became free" and "this leaf became
     // wanted" to its start: the robot's reaction, not the time it waited for teammates.
@@ -176,14 +188,14 @@ void act(robot_ptr self, const std::vector<task::node_index>& chosen) {
     }
     st.last_end.reset();
     st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(n)],
-                          start_msg{n, world_true, st.leaves[st.leaf_of[n]].suitability});
+                          start_msg{n, st.orders, world_true, st.leaves[st.leaf_of[n]].suitability});
   }
 }
 
 void release(robot_state& st, task::node_index n) {
   auto it = st.held.find(n);
   if (it == st.held.end()) return;
-  for (const auto& r : it->second) st.busy_resources.erase(r);
+  for (const auto& r : it->second.resources) st.busy_resources.erase(r);
   st.held.erase(it);
   st.last_end = std::chrono::steady_clock::now();
 }
@@ -191,8 +203,8 @@ void release(robot_state& st, task::node_index n) {
 void decide(robot_ptr self) {
   auto& st = self->state;
   st.decide_pending = false;
-  if (st.ended) return;
-  act(self, task::choose(candidates(st, true), st.busy_resources, &st.team));
+  if (st.ended || st.cfg.env->quarantined()) return;  // after a freeze: nothing new before the team's state
+  act(self, task::choose(candidates(st, true), st.busy_resources, &st.team, st.ctx->tree.get()));
 }
 
 // Real clock: decide after the messages already queued have been handled — siblings activated
@@ -231,7 +243,8 @@ std::vector<task::leaf_block> explain(robot_state& st) {
       if (view.holds(l.predicate) != l.value) pre[i].push_back(p);
     }
     caps[i] = st.leaves[i].missing_capabilities;
-    for (const auto& [n, res] : st.held) {
+    for (const auto& [n, h] : st.held) {
+      const auto& res = h.resources;
       bool overlap = std::any_of(res.begin(), res.end(), [&](const std::string& r) {
         return std::find(spec.resources.begin(), spec.resources.end(), r) != spec.resources.end();
       });
@@ -248,12 +261,40 @@ std::vector<task::leaf_block> explain(robot_state& st) {
   return task::blocks_of(cs, st.cfg.index, pre, caps, joint, busy_with);
 }
 
+// Frozen (SIGSTOP, a debugger) long enough that teammates may have counted us lost and taken
+// our work: hold back every completion and start until each teammate has linked again and
+// sent its state, or until the deadline (those missing are then presumed gone).
+void on_frozen(robot_ptr self, double gap) {
+  auto& st = self->state;
+  st.ctx->trace(-1, "frozen", "for " + std::to_string(gap) + " s: waiting for the team's state");
+  ++st.freezes;
+  st.awaiting.clear();
+  for (int r = 0; r < static_cast<int>(st.cfg.team.size()); ++r)
+    if (r != st.cfg.index && !st.left.count(r)) st.awaiting.insert(r);
+  quarantine_msg q{std::vector<std::int32_t>(st.awaiting.begin(), st.awaiting.end())};
+  for (const auto& l : st.leaves) st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], q);
+  self->send(st.cfg.driver, frozen_atom::value, gap);  // the driver has the link relink everyone
+  auto deadline = std::max<std::chrono::steady_clock::duration>(
+      quarantine_min, std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>(quarantine_factor * st.cfg.env->freeze_after_s)));
+  self->delayed_send(self, deadline, quarantine_over_msg{true}, st.freezes);
+}
+
+void end_quarantine(robot_ptr self, bool force) {
+  auto& st = self->state;
+  if (!st.cfg.env->quarantined()) return;
+  st.cfg.env->end_quarantine();
+  st.ctx->trace(-1, "resynced", force ? "deadline passed: going on without the teammates missing" : "");
+  st.awaiting.clear();
+  for (const auto& l : st.leaves) st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], quarantine_over_msg{force});
+  changed(self);
+}
+
 void on_leaf(robot_ptr self, const leaf_msg& m) {
   auto& st = self->state;
   auto it = st.leaf_of.find(m.node);
   if (it == st.leaf_of.end()) return;
   auto& l = st.leaves[it->second];
-  bool was_running = l.last.phase != leaf_phase::idle;
   l.last = m;
   bool finished = m.status == node_status::done || m.status == node_status::failed;
   if (m.enabled && m.level > 0 && !finished && !m.full) {
@@ -263,8 +304,16 @@ void on_leaf(robot_ptr self, const leaf_msg& m) {
     st.wanted_since.erase(it->second);
   }
   bool running = m.phase != leaf_phase::idle;
-  // A start that the leaf refused also lands here: it reports not running.
-  if (!running && (was_running || st.held.count(m.node))) release(st, m.node);
+  auto h = st.held.find(m.node);
+  if (!running && h != st.held.end() && m.order >= h->second.order) {
+    // Ended, or a start that the leaf refused (it has seen the order and runs nothing).
+    release(st, m.node);
+  } else if (running && h == st.held.end()) {
+    // Running without a hold (it should not happen): hold its resources, as they are used.
+    const auto& res = st.ctx->tree->at(m.node).behavior.resources;
+    st.held[m.node] = robot_state::hold{res, m.order};
+    st.busy_resources.insert(res.begin(), res.end());
+  }
   update_activity(self);
   changed(self);
 }
@@ -333,6 +382,8 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
     st.leaves.push_back(std::move(l));
   }
   st.roots.assign(tree.roots().size(), node_status::inactive);
+  // One robot a process: it hears of its process's freezes.
+  if (st.cfg.env->freeze_after_s > 0) st.cfg.env->set_freeze_listener(caf::actor_cast<caf::actor>(self));
 
   return {
       [self](const leaf_msg& m) {
@@ -354,7 +405,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         on_root_status(self, m);
       },
       [self](const world_update_msg& m) {
-        auto g = self->state.cfg.env->guard();
+        auto g = self->state.cfg.env->remote_guard();
         auto& st = self->state;
         st.world[m.predicate] = m.value;
         for (const auto& [n, res] : st.held) {
@@ -366,7 +417,8 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
       [self](const decide_msg&) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
-        st.chosen = st.ended ? std::vector<task::node_index>{} : task::choose(candidates(st, true), st.busy_resources, &st.team);
+        st.chosen = st.ended ? std::vector<task::node_index>{}
+                             : task::choose(candidates(st, true), st.busy_resources, &st.team, st.ctx->tree.get());
         double best = 0;
         if (!st.chosen.empty()) {
           const auto& l = st.leaves[st.leaf_of[st.chosen.front()]];
@@ -397,7 +449,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         if (self->state.decide_pending && n == self->state.decision) decide(self);
       },
       [self](const robot_state_msg& m) {
-        auto g = self->state.cfg.env->guard();
+        auto g = self->state.cfg.env->remote_guard();
         auto& st = self->state;
         if (m.robot == st.cfg.index || m.robot < 0 || static_cast<size_t>(m.robot) >= st.team.idle.size() ||
             m.activity > robot_activity::holding)
@@ -422,7 +474,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         }
       },
       [self](const team_link_msg& m) {
-        auto g = self->state.cfg.env->guard();
+        auto g = self->state.cfg.env->remote_guard();
         auto& st = self->state;
         if (m.robot < 0 || static_cast<size_t>(m.robot) >= st.cfg.team.size() || m.robot == st.cfg.index ||
             m.nodes.size() != st.ctx->nodes.size()) {
@@ -436,12 +488,22 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         for (size_t i = 0; i < m.nodes.size(); ++i)
           st.cfg.env->send(self, st.ctx->nodes[i], peer_link_msg{m.robot, m.nodes[i]});
         st.cfg.env->send_remote(self, m.robot_actor, robot_state_msg{st.cfg.index, st.activity});
+        st.left.erase(m.robot);
         st.ctx->trace(-1, "joined", st.cfg.team[static_cast<size_t>(m.robot)].id);
+        if (st.awaiting.erase(m.robot) && st.awaiting.empty()) end_quarantine(self, false);
+      },
+      [self](frozen_atom, double gap) { on_frozen(self, gap); },
+      [self](const quarantine_over_msg& m, std::uint64_t freeze) {
+        if (freeze == self->state.freezes) end_quarantine(self, m.force);
       },
       [self](const peer_lost_msg& m) {
-        auto g = self->state.cfg.env->guard();
+        auto g = self->state.cfg.env->remote_guard();
         auto& st = self->state;
         if (!st.remote_robots.erase(m.robot)) return;
+        if (m.finished) {
+          st.left.insert(m.robot);
+          if (st.awaiting.erase(m.robot) && st.awaiting.empty()) end_quarantine(self, false);
+        }
         if (static_cast<size_t>(m.robot) < st.teammates.size()) {
           auto& was = st.teammates[static_cast<size_t>(m.robot)];
           if (was == robot_activity::working) st.cfg.env->working_robots.fetch_sub(1);

@@ -38,52 +38,74 @@ private:
   timer_id timer_ = 0;
 };
 
+// Succeeds once its condition holds; paused (suspended), it waits to be resumed.
 class condition : public behavior {
 public:
   void start(behavior_context& ctx) override {
+    paused_ = false;
     if (ctx.holds(ctx.spec().condition)) ctx.succeed();
   }
+  void pause(behavior_context&) override { paused_ = true; }
+  void resume(behavior_context& ctx) override { start(ctx); }
   void world_changed(behavior_context& ctx, const std::string& p, bool v) override {
-    if (p == ctx.spec().condition && v) ctx.succeed();
+    if (!paused_ && p == ctx.spec().condition && v) ctx.succeed();
   }
+
+private:
+  bool paused_ = false;
 };
 
+// Makes its condition true unless it holds, says achieved, and keeps it: a loss is reported at
+// once (also while paused) and restored (not while paused). Released, it is done.
 class maintain : public behavior {
 public:
-  void start(behavior_context& ctx) override { restore(ctx); }
-  void resume(behavior_context& ctx) override { restore(ctx); }
-  void pause(behavior_context& ctx) override { cancel(ctx); }
-  void cancel(behavior_context& ctx) override {
-    if (restoring_) ctx.cancel_timer(timer_);
-    restoring_ = false;
+  void start(behavior_context& ctx) override {
+    paused_ = false;
+    check(ctx);
   }
-  void world_changed(behavior_context& ctx, const std::string& p, bool v) override {
-    if (p != ctx.spec().condition) return;
-    if (!v && !restoring_) {
-      ctx.achieved(false);
-      restore(ctx);
-    }
+  void resume(behavior_context& ctx) override {
+    paused_ = false;
+    check(ctx);
+  }
+  void pause(behavior_context& ctx) override {
+    paused_ = true;
+    stop_restoring(ctx);  // restoring starts again, whole, when resumed
+  }
+  void cancel(behavior_context& ctx) override { stop_restoring(ctx); }
+  void world_changed(behavior_context& ctx, const std::string& p, bool) override {
+    if (p == ctx.spec().condition) check(ctx);
   }
   void release(behavior_context& ctx) override {
-    cancel(ctx);
+    stop_restoring(ctx);
     ctx.succeed();
   }
 
 private:
-  void restore(behavior_context& ctx) {
+  // The condition as it is now: achieved when it holds (someone else may have made it true
+  // meanwhile: the restoring stops), else lost and, unless paused, being restored.
+  void check(behavior_context& ctx) {
     const auto& cond = ctx.spec().condition;
     if (ctx.holds(cond)) {
-      ctx.achieved(true);
+      stop_restoring(ctx);
+      if (!achieved_) ctx.achieved(achieved_ = true);
       return;
     }
+    if (achieved_) ctx.achieved(achieved_ = false);
+    if (paused_ || restoring_) return;
     restoring_ = true;
     timer_ = ctx.after(ctx.spec().duration / ctx.speed(), [this, &ctx, cond] {
       restoring_ = false;
       ctx.set(cond, true);
-      ctx.achieved(true);
+      check(ctx);
     });
   }
+  void stop_restoring(behavior_context& ctx) {
+    if (restoring_) ctx.cancel_timer(timer_);
+    restoring_ = false;
+  }
+  bool paused_ = false;
   bool restoring_ = false;
+  bool achieved_ = false;
   timer_id timer_ = 0;
 };
 

@@ -23,6 +23,8 @@ void accept(link_ptr self, const hello_msg& h) {
   auto& p = self->state.peers[h.robot];
   if (p.alive && p.link == h.link) return;
   p.link = h.link;
+  p.robot_actor = h.robot_actor;
+  p.nodes = h.nodes;
   p.alive = true;
   p.left = false;
   p.backoff_ms = 50;
@@ -121,6 +123,20 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
         // finishing and would take our exit for a loss.
         for (auto& [r, p] : self->state.peers)
           if (p.link) self->send(p.link, bye_msg{self->state.cfg.me});
+      },
+      [=](resync_atom) {
+        // After our freeze: every teammate whose connection survived exchanges its state with
+        // us again (the others link anew, which does the same).
+        for (auto& [r, p] : self->state.peers) {
+          if (!p.alive) continue;
+          self->send(p.link, resync_msg{self->state.cfg.me});
+          self->send(self->state.cfg.robot, actors::team_link_msg{r, p.robot_actor, p.nodes});
+        }
+      },
+      [=](const resync_msg& m) {
+        auto it = self->state.peers.find(m.robot);
+        if (it == self->state.peers.end() || !it->second.alive) return;  // it will link anew
+        self->send(self->state.cfg.robot, actors::team_link_msg{m.robot, it->second.robot_actor, it->second.nodes});
       },
       [=](const bye_msg& m) {
         auto it = self->state.peers.find(m.robot);

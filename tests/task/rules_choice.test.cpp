@@ -320,12 +320,25 @@ TEST_CASE("choice/without a team there is no spreading", "[rules][choice][spread
   CHECK(choose({of_behavior(ready(3), b), of_behavior(ready(1), b)}, {}, nullptr) == std::vector<node_index>{1});
 }
 
-TEST_CASE("choice/the spread leaf comes first, then others whose resources are free", "[rules][choice][spread]") {
+TEST_CASE("choice/a tied leaf spread to a teammate is theirs, even on a free resource", "[rules][choice][spread]") {
+  // Two idle robots, two tied leaves on different resources: each takes its own. Taking the
+  // other's too would make both start it (an instant behavior then completes twice).
   team t{{robot("r1"), robot("r2")}, {}};
   auto b = behavior("pick");
   std::vector<candidate> leaves{of_behavior(ready(2, 1, body), b), of_behavior(ready(4, 1, arm), b)};
-  auto at = t.as(1, {true, true});
-  CHECK(choose(leaves, {}, &at) == std::vector<node_index>{4, 2});
+  auto second = t.as(1, {true, true});
+  auto first = t.as(0, {true, true});
+  CHECK(choose(leaves, {}, &second) == std::vector<node_index>{4});
+  CHECK(choose(leaves, {}, &first) == std::vector<node_index>{2});
+}
+
+TEST_CASE("choice/tied leaves beyond the idle robots are free for the walk", "[rules][choice][spread]") {
+  // One idle robot, two tied leaves on different resources: nobody else will take the second.
+  team t{{robot("r1"), robot("r2")}, {}};
+  auto b = behavior("pick");
+  std::vector<candidate> leaves{of_behavior(ready(2, 1, body), b), of_behavior(ready(4, 1, arm), b)};
+  auto alone = t.as(0, {true, false});
+  CHECK(choose(leaves, {}, &alone) == std::vector<node_index>{2, 4});
 }
 
 // --- suitability_for -----------------------------------------------------------------------

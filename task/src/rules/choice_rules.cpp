@@ -28,19 +28,24 @@ bool able(const robot_spec& r, const behavior_spec& b) {
   return true;
 }
 
-// How many idle teammates able to run `b` are better placed for it than this robot: they take
-// the tied leaves before it.
-size_t place_in_team(const team_availability& t, const behavior_spec& b) {
+// The idle teammates able to run `b`: how many are better placed for it than this robot (they
+// take the tied leaves before it), and how many there are with this one.
+struct team_places {
+  size_t ahead = 0;
+  size_t able = 1;
+};
+team_places place_in_team(const team_availability& t, const behavior_spec& b) {
   static const object_places none;
   const auto& objects = t.objects ? *t.objects : none;
   const auto& robots = *t.robots;
   rank me{suitability_for(b, robots[static_cast<size_t>(t.me)], objects), t.me};
-  size_t place = 0;
+  team_places p;
   for (size_t r = 0; r < t.idle.size() && r < robots.size(); ++r) {
     if (static_cast<int>(r) == t.me || !t.idle[r] || !able(robots[r], b)) continue;
-    place += outranks(rank{suitability_for(b, robots[r], objects), static_cast<int>(r)}, me);
+    ++p.able;
+    p.ahead += outranks(rank{suitability_for(b, robots[r], objects), static_cast<int>(r)}, me);
   }
-  return place;
+  return p;
 }
 }  // namespace
 
@@ -60,8 +65,20 @@ bool eligible(const candidate& c) {
   return c.enabled && c.level > 0 && !c.finished && !c.claimed && !c.running && c.preconditions && c.capable;
 }
 
+bool alternatives(const task_tree& tree, node_index a, node_index b) {
+  while (tree.at(a).depth > tree.at(b).depth) a = tree.at(a).parent;
+  while (tree.at(b).depth > tree.at(a).depth) b = tree.at(b).parent;
+  if (a == b) return false;  // one under the other: not alternatives
+  while (tree.at(a).parent != tree.at(b).parent) {
+    a = tree.at(a).parent;
+    b = tree.at(b).parent;
+  }
+  node_index lca = tree.at(a).parent;  // -1: different roots
+  return lca >= 0 && tree.at(lca).kind == node_kind::or_node;
+}
+
 std::vector<node_index> choose(const std::vector<candidate>& leaves, std::set<std::string> busy,
-                               const team_availability* team) {
+                               const team_availability* team, const task_tree* tree) {
   std::vector<const candidate*> best;
   for (const auto& c : leaves)
     if (eligible(c)) best.push_back(&c);
@@ -70,26 +87,46 @@ std::vector<node_index> choose(const std::vector<candidate>& leaves, std::set<st
     if (a->urgency != b->urgency) return a->urgency > b->urgency;
     return a->node < b->node;
   });
+  auto alternative_of_any = [&](const candidate* c, const std::vector<const candidate*>& taken) {
+    return tree && std::any_of(taken.begin(), taken.end(),
+                               [&](const candidate* t) { return alternatives(*tree, c->node, t->node); });
+  };
+  std::set<node_index> theirs;  // tied leaves spread to other robots
   if (team && team->robots && !best.empty() && busy.empty() && best.front()->spec) {
-    // Spread ties among the idle robots that are able (this one is idle: nothing is busy).
+    // Spread ties among the idle robots that are able (this one is idle: nothing is busy). One
+    // tied leaf is spread too: two idle robots must not both reach for it.
     auto tied_end = std::find_if(best.begin(), best.end(), [&](const candidate* c) {
       return c->score() != best.front()->score() || c->urgency != best.front()->urgency;
     });
-    // One tied leaf is spread too: two idle robots must not both reach for it.
-    size_t tied = static_cast<size_t>(tied_end - best.begin());
-    std::sort(best.begin(), tied_end, [](const candidate* a, const candidate* b) { return a->node < b->node; });
-    size_t place = place_in_team(*team, *best.front()->spec);
-    if (place >= tied) return {};
-    std::rotate(best.begin(), best.begin() + static_cast<long>(place), best.begin() + static_cast<long>(place) + 1);
+    std::vector<const candidate*> tied(best.begin(), tied_end);
+    std::sort(tied.begin(), tied.end(), [](const candidate* a, const candidate* b) { return a->node < b->node; });
+    std::vector<const candidate*> spread;
+    for (const candidate* c : tied)
+      if (!alternative_of_any(c, spread)) spread.push_back(c);
+    auto places = place_in_team(*team, *spread.front()->spec);
+    const candidate* mine = nullptr;
+    size_t first_place = 0;
+    for (const candidate* c : spread) {
+      size_t n = static_cast<size_t>(std::max(1, c->slots));
+      if (places.ahead >= first_place && places.ahead < first_place + n) mine = c;
+      else if (first_place < places.able) theirs.insert(c->node);
+      first_place += n;
+    }
+    if (!mine) return {};
+    std::stable_partition(best.begin(), best.end(), [&](const candidate* c) { return c == mine; });
   }
   std::vector<node_index> out;
+  std::vector<const candidate*> taken;
   for (const candidate* c : best) {
+    // Leaves spread to others are theirs; a second alternative of one OR would be aborted.
+    if (theirs.count(c->node) || alternative_of_any(c, taken)) continue;
     bool free = true;
     if (c->resources)
       for (const auto& r : *c->resources) free = free && !busy.count(r);
     if (!free) continue;
     if (c->resources) busy.insert(c->resources->begin(), c->resources->end());
     out.push_back(c->node);
+    taken.push_back(c);
   }
   return out;
 }
@@ -125,15 +162,24 @@ namespace {
 std::string who(const task_tree& tree, node_index n) { return tree.at(n).label() + " (" + tree.at(n).id + ")"; }
 
 // A leaf that no robot may run yet: the WHILE whose condition it waits for, if that is why.
-// THEN steps that wait for an earlier step are not named: the earlier step explains itself.
-std::string not_enabled_reason(const task_tree& tree, node_index leaf) {
+// A THEN step whose earlier step still has something blocked waits for that step, which is
+// named on its own; a THEN step whose earlier steps are all clear waits for something above.
+std::string not_enabled_reason(const task_tree& tree, node_index leaf, const std::set<node_index>& blocked) {
   node_index child = leaf;
+  for (node_index p = tree.at(leaf).parent; p >= 0; child = p, p = tree.at(p).parent) {
+    const tree_node& pn = tree.at(p);
+    if (pn.kind != node_kind::then_node) continue;
+    for (node_index sibling : pn.children) {
+      if (sibling == child) break;
+      if (blocked.count(sibling)) return {};
+    }
+  }
+  child = leaf;
   for (node_index p = tree.at(leaf).parent; p >= 0; child = p, p = tree.at(p).parent) {
     const tree_node& pn = tree.at(p);
     if (pn.kind == node_kind::while_node && pn.children.size() == 2 && pn.children[0] == child)
       return who(tree, leaf) + " is not enabled anywhere: its WHILE (" + pn.id + ") waits for " +
              who(tree, pn.children[1]) + ", achieved by nobody";
-    if (pn.kind == node_kind::then_node && pn.children.front() != child) return {};
   }
   return {};
 }
@@ -153,6 +199,11 @@ std::vector<std::string> stall_reasons(const std::vector<leaf_block>& blocks, co
   auto robot_name = [&](int r) {
     return r >= 0 && static_cast<size_t>(r) < robot_ids.size() ? robot_ids[static_cast<size_t>(r)] : "#" + std::to_string(r);
   };
+  // Nodes with something blocked in their subtree (a not-enabled leaf counts too: it waits).
+  std::set<node_index> blocked;
+  for (const auto& b : blocks)
+    for (node_index n = b.node; n >= 0 && blocked.insert(n).second; n = tree.at(n).parent) {
+    }
   std::vector<std::string> out;
   for (const auto& [node, bs] : by_node) {
     std::set<int> robots, not_enabled;
@@ -162,7 +213,7 @@ std::vector<std::string> stall_reasons(const std::vector<leaf_block>& blocks, co
     }
     if (not_enabled.size() == robots.size()) {
       // Nowhere enabled: named only when a WHILE's condition is why.
-      auto r = not_enabled_reason(tree, node);
+      auto r = not_enabled_reason(tree, node, blocked);
       if (!r.empty()) out.push_back(r);
       continue;
     }

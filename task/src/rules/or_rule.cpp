@@ -1,5 +1,5 @@
 // OR(c1…cn)
-//   a child ACTIVE (here or at a peer)  → the lowest-id such child ← (a, enabled); others ← 0
+//   a child ACTIVE (here or at a peer)  → the lowest-id such child not FAILED ← (a, enabled); others ← 0
 //   otherwise                          → every child not FAILED ← (a·c_min/c_i, enabled)
 //   c_i: the work child i still needs; the cheapest path draws the most activation, and
 //   whichever can run first still runs (opportunism). An OR completes one alternative.
@@ -13,6 +13,7 @@ namespace teamtree::task::rules {
 std::vector<activation> or_rule(activation in, const std::vector<child_view>& c, const rule_params&) {
   std::vector<activation> out(c.size());
   for (size_t i = 0; i < c.size(); ++i) {
+    if (c[i].status == node_status::failed) continue;  // a claim left on a failed child is void
     if (c[i].status == node_status::active || c[i].active_here || c[i].active_elsewhere) {
       out[i] = activation{in.level, in.enabled};
       return out;  // the lower id keeps it; the other path's holders get 0 and abort

@@ -113,7 +113,7 @@ const claim* exclusive_loser(const peer_state& peers, const rank& me) {
 
 bool may_contest(const claims_summary& claims, const rank& me, double now, double window) {
   if (!claims.any) return true;
-  if (window <= 0 || now - claims.oldest_since > window) return false;
+  if (window <= 0 || now - claims.oldest_since >= window) return false;  // younger than the window only
   return outranks(me, claims.strongest);
 }
 

@@ -18,6 +18,12 @@ inline constexpr auto end_settle_deadline = 2s;
 /// How often the real clock's stall watchdog looks at the run.
 inline constexpr auto watchdog_period = 50ms;
 
+/// A team across processes: a robot that was frozen waits this many freeze thresholds (at least
+/// quarantine_min) for its teammates to send their state again before it goes on without the
+/// missing ones (presumed gone).
+inline constexpr double quarantine_factor = 4;
+inline constexpr auto quarantine_min = 1s;
+
 /// Wall seconds within which a claim may still be contested by a better-placed robot
 /// (docs/semantics.md §5): claims cross a process in microseconds, but a robot decides only
 /// once the wave has settled, up to settle_deadline later, and scheduling adds jitter.

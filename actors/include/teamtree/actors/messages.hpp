@@ -61,7 +61,9 @@ struct leaf_msg {
   bool enabled = false;
   task::node_status status = task::node_status::inactive;
   leaf_phase phase = leaf_phase::idle;
-  bool full = false;  // joint: max_agents peers are engaged
+  std::uint64_t order = 0;  // the last start order the leaf has handled (start_msg::order)
+  bool full = false;        // joint: max_agents peers are engaged
+  std::int32_t engaged = 0; // joint: peers engaged in it
   // Exclusive: the peers' claims, so that the robot can tell whether it may contest them.
   bool claims = false;
   double claim_score = 0;     // of the strongest claim
@@ -81,6 +83,21 @@ struct peer_msg {
   double score = 0;       // the claimant's level × suitability, for the §5 verdict
   double since = 0;       // world time the claim began
   bool achieved = false;  // maintenance: the condition holds there
+  bool sync = false;      // the whole state, sent on (re)linking; INACTIVE when nothing to tell
+};
+
+/// A peer message that may be taken in by node `me` of a team of `team_size`: its node, a
+/// teammate's index, a status in range and finite numbers. Anything else is bad input.
+bool well_formed(const peer_msg& m, std::int32_t me, std::int32_t team_size);
+
+/// Robot → its leaves after this process was frozen: hold back every completion until each of
+/// these teammates has sent its state again (a sync peer_msg), or quarantine_over_msg says stop
+/// waiting (force: the deadline passed, the missing teammates are presumed gone).
+struct quarantine_msg {
+  std::vector<std::int32_t> awaiting;
+};
+struct quarantine_over_msg {
+  bool force = false;
 };
 
 /// Robot → node: a peer copy of this node on another robot, reached directly (across
@@ -115,6 +132,9 @@ struct robot_state_msg {
 /// Robot → leaf: start the behavior; or stop it (abort).
 struct start_msg {
   std::int32_t node = 0;
+  std::uint64_t order = 0;              // numbers the robot's starts: the leaf's reports say
+                                        // which it has seen, so a report older than a start
+                                        // does not release what the start holds
   std::vector<std::string> world_true;  // the predicates that hold, as the robot knows them
   double suitability = 1;               // this robot's, for conflicts with peers
 };
@@ -201,12 +221,21 @@ typename Inspector::result_type inspect(Inspector& f, status_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, leaf_msg& x) {
-  return f(caf::meta::type_name("leaf_msg"), x.node, x.level, x.enabled, x.status, x.phase, x.full, x.claims,
-           x.claim_score, x.claim_robot, x.claim_since);
+  return f(caf::meta::type_name("leaf_msg"), x.node, x.level, x.enabled, x.status, x.phase, x.order, x.full,
+           x.engaged, x.claims, x.claim_score, x.claim_robot, x.claim_since);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_msg& x) {
-  return f(caf::meta::type_name("peer_msg"), x.node, x.robot, x.status, x.level, x.score, x.since, x.achieved);
+  return f(caf::meta::type_name("peer_msg"), x.node, x.robot, x.status, x.level, x.score, x.since, x.achieved,
+           x.sync);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, quarantine_msg& x) {
+  return f(caf::meta::type_name("quarantine_msg"), x.awaiting);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, quarantine_over_msg& x) {
+  return f(caf::meta::type_name("quarantine_over_msg"), x.force);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_link_msg& x) {
@@ -226,7 +255,7 @@ typename Inspector::result_type inspect(Inspector& f, robot_state_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, start_msg& x) {
-  return f(caf::meta::type_name("start_msg"), x.node, x.world_true, x.suitability);
+  return f(caf::meta::type_name("start_msg"), x.node, x.order, x.world_true, x.suitability);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, abort_msg& x) {

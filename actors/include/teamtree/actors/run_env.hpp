@@ -21,13 +21,24 @@ using quiet_atom = caf::atom_constant<caf::atom("tt_quiet")>;
 using ready_atom = caf::atom_constant<caf::atom("tt_ready")>;
 /// Env → an actor that asked: nothing but timers and jobs is in flight (the wave settled).
 using settled_atom = caf::atom_constant<caf::atom("tt_settle")>;
+/// Env → robot: this process was frozen for this many wall seconds (a double follows).
+using frozen_atom = caf::atom_constant<caf::atom("tt_frozen")>;
 
 class run_env {
 public:
-  /// counting: track messages in flight (one process holds the whole run); off for a robot
-  /// whose peers live in other processes.
-  run_env(bool virtual_clock, double speed, bool counting = true)
-      : virtual_(virtual_clock), counting_(counting || virtual_clock), speed_(speed) {}
+  /// What the run counts of the messages in flight (the virtual clock advances only when
+  /// nothing is; a real-clock robot decides once its wave has settled):
+  ///   whole_run     one process holds the whole run: every message between its actors;
+  ///   this_process  one robot of a team across processes: the messages among this process's
+  ///                 actors; those from other processes are not counted (their handlers use
+  ///                 remote_guard), nor are writes to the world, which lives elsewhere;
+  ///   off           nothing (the world process).
+  enum class counting { whole_run, this_process, off };
+  run_env(bool virtual_clock, double speed, counting c = counting::whole_run)
+      : virtual_(virtual_clock),
+        counting_(c != counting::off || virtual_clock),
+        whole_run_(c == counting::whole_run || virtual_clock),
+        speed_(speed) {}
 
   bool virtual_clock() const { return virtual_; }
 
@@ -141,9 +152,20 @@ public:
   /// RAII: handled() when a handler of a counted message returns.
   struct handler_guard {
     run_env* env;
-    ~handler_guard() { env->handled(); }
+    ~handler_guard() {
+      if (env) env->handled();
+    }
   };
   handler_guard guard() { return handler_guard{this}; }
+  /// The same for a message that may come from another process (a peer's report, a
+  /// teammate's state, the link's news, the world's updates): counted only in a whole run.
+  handler_guard remote_guard() { return handler_guard{whole_run_ ? this : nullptr}; }
+  /// A write to the world: counted when the world is in this run's count.
+  template <class Self, class... Ts>
+  void send_world(Self* self, const caf::actor& world, Ts&&... xs) {
+    if (whole_run_) send(self, world, std::forward<Ts>(xs)...);
+    else self->send(world, std::forward<Ts>(xs)...);
+  }
 
   std::uint64_t messages_local() const { return messages_local_.load(); }
   std::uint64_t messages_remote() const { return messages_remote_.load(); }
@@ -159,10 +181,28 @@ public:
 
   /// Set by the robot that sees the task end; the virtual clock then stops at the next quiet point.
   std::atomic<bool> ended{false};
-  /// A team across processes: a timer that fires this much (wall seconds) past its time means
-  /// this process was frozen (SIGSTOP, a debugger) long enough for its teammates to count it
-  /// lost and take its work; the behavior then gives up instead of completing (0: off).
-  double frozen_after_s = 0;
+  /// A team across processes: a gap of this many wall seconds between two signs of life of
+  /// this process (the driver's ticks, timers) means it was frozen (SIGSTOP, a debugger), maybe
+  /// long enough for its teammates to count it lost and take its work (0: off). The robot then
+  /// quarantines itself until it has its teammates' state again (docs/semantics.md §8).
+  double freeze_after_s = 0;
+  /// Called on every sign of life; true when the gap since the last one was a freeze (the
+  /// listener, the robot, is then told, once per freeze).
+  bool alive() {
+    if (freeze_after_s <= 0) return false;
+    auto now = std::chrono::steady_clock::now().time_since_epoch().count();
+    auto last = last_alive_.exchange(now, std::memory_order_acq_rel);
+    double gap = static_cast<double>(now - last) * 1e-9;
+    if (last == 0 || gap < freeze_after_s) return false;
+    quarantined_.store(true, std::memory_order_release);
+    if (freeze_listener_) caf::anon_send(freeze_listener_, frozen_atom::value, gap);
+    return true;
+  }
+  void set_freeze_listener(caf::actor a) { freeze_listener_ = std::move(a); }
+  /// Since a freeze, until the robot has its teammates' state: nothing completes or starts.
+  bool quarantined() const { return quarantined_.load(std::memory_order_acquire); }
+  void end_quarantine() { quarantined_.store(false, std::memory_order_release); }
+
   /// Robots whose behaviors make progress (robot_activity::working); the real clock's stall
   /// watchdog waits while any does.
   std::atomic<int> working_robots{0};
@@ -182,6 +222,7 @@ private:
 
   bool virtual_;
   bool counting_;
+  bool whole_run_;
   double speed_;
   std::int64_t epoch_ns_ = 0;
   std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
@@ -194,6 +235,9 @@ private:
   std::vector<caf::actor> waiters_;
   std::atomic<int> waiting_{0};
   double claim_window_ = 0;
+  std::atomic<std::int64_t> last_alive_{0};
+  std::atomic<bool> quarantined_{false};
+  caf::actor freeze_listener_;
   std::atomic<std::uint64_t> messages_local_{0};
   std::atomic<std::uint64_t> messages_remote_{0};
   caf::actor clock_;

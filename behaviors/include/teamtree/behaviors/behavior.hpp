@@ -62,7 +62,7 @@ public:
   /// WHILE suspension: its condition was lost. By default the behavior keeps no progress.
   virtual void pause(behavior_context& ctx) { cancel(ctx); }
   virtual void resume(behavior_context& ctx) { start(ctx); }
-  /// A predicate of the world changed while the behavior ran.
+  /// A predicate of the world changed while the behavior ran (also while it is paused).
   virtual void world_changed(behavior_context& ctx, const std::string& predicate, bool value) {
     (void)ctx, (void)predicate, (void)value;
   }

@@ -30,6 +30,8 @@ struct link_state {
   link_config cfg;
   struct peer {
     caf::actor link;
+    caf::actor robot_actor;         // its robot and node directory, from its hello
+    std::vector<caf::actor> nodes;
     bool alive = false;
     bool left = false;  // said bye: its task was done; not knocked on again
     bool connecting = false;

@@ -38,6 +38,12 @@ struct bye_msg {
 };
 /// Process → its link: say bye to every teammate.
 using leave_atom = caf::atom_constant<caf::atom("tt_leave")>;
+/// Process → its link after a freeze: exchange the whole state with every teammate again, also
+/// with those whose connection survived (link → link: resync_msg).
+using resync_atom = caf::atom_constant<caf::atom("tt_resync")>;
+struct resync_msg {
+  std::int32_t robot = 0;
+};
 
 /// Link → its process: a teammate joined, was lost, or this robot was refused (fatal).
 struct linked_msg {
@@ -65,6 +71,10 @@ typename Inspector::result_type inspect(Inspector& f, hello_reply& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, bye_msg& x) {
   return f(caf::meta::type_name("bye_msg"), x.robot);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, resync_msg& x) {
+  return f(caf::meta::type_name("resync_msg"), x.robot);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, linked_msg& x) {

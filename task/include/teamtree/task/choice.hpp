@@ -38,6 +38,7 @@ struct candidate {
   double suitability = 1;
   double urgency = 0;
   const behavior_spec* spec = nullptr;
+  int slots = 1;  // places it takes in spreading: a joint behavior, the agents it still needs
   double score() const { return level * suitability; }
 };
 
@@ -52,14 +53,21 @@ struct team_availability {
   const object_places* objects = nullptr;
 };
 
+/// Two leaves under different children of an OR: only one of them can be of use.
+bool alternatives(const task_tree& tree, node_index a, node_index b);
+
 /// The leaves to start now, best first. With a team, the best leaves (those tied for the best
 /// score) are spread: the idle robots able to run them take them one each, in node-id order,
 /// the better placed for the first of them first (suitability, then robot id); a robot whose
 /// place is past the last tied leaf takes nothing now (the others' claims will change what it
 /// sees). So two idle robots never reach for the same leaf, and the better placed gets it.
-/// Spreading applies only while this robot runs nothing.
+/// A joint leaf takes as many places as it still needs agents, so helpers gather on one joint
+/// behavior instead of waiting on two. Of tied leaves that are alternatives of one OR only the
+/// first counts. The tied leaves spread to other robots are theirs: this robot does not take
+/// them too. Spreading applies only while this robot runs nothing.
+/// With a tree, a robot never starts two alternatives of one OR at once.
 std::vector<node_index> choose(const std::vector<candidate>& leaves, std::set<std::string> busy_resources,
-                               const team_availability* team = nullptr);
+                               const team_availability* team = nullptr, const task_tree* tree = nullptr);
 
 /// Why a leaf that the task wants does not run on one robot (for a stall report).
 enum class block_kind {
