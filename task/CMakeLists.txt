@@ -22,4 +22,6 @@ teamtree_library(task
   src/task_tree.cpp
   src/validate.cpp
   src/yaml_fields.cpp
+  src/yaml_input.cpp
+  src/yaml_nesting.cpp
   PRIVATE yaml-cpp)

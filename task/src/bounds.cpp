@@ -18,6 +18,17 @@ std::vector<work_measure> measure_all(const task_tree& tree) {
   std::vector<work_measure> m(tree.size());
   // Pre-order puts children after their parent: walk backwards.
   for (size_t i = tree.size(); i-- > 0;) m[i] = combine(tree, static_cast<node_index>(i), m);
+  // Then forwards, parents first: what follows a child of a THEN is what follows the THEN
+  // plus its later siblings (a suffix sum, so a long THEN costs its length, not its square).
+  for (size_t i = 0; i < tree.size(); ++i) {
+    const tree_node& n = tree.at(static_cast<node_index>(i));
+    double after = m[i].work_after;
+    for (size_t k = n.children.size(); k-- > 0;) {
+      auto c = static_cast<size_t>(n.children[k]);
+      m[c].work_after = after;
+      if (n.kind == node_kind::then_node) after += m[c].critical_path;
+    }
+  }
   return m;
 }
 
@@ -69,14 +80,22 @@ work_measure combine(const task_tree& tree, node_index node, const std::vector<w
 }  // namespace
 
 namespace {
-// The fewest agents some joint behavior on every path demands (OR may avoid one).
-int agents_needed(const task_tree& tree, node_index node) {
-  const tree_node& n = tree.at(node);
-  if (n.is_leaf()) return n.collab == collaboration::joint ? n.behavior.min_agents : 1;
-  int need = n.kind == node_kind::or_node ? std::numeric_limits<int>::max() : 1;
-  for (node_index c : n.children) {
-    int cn = agents_needed(tree, c);
-    need = n.kind == node_kind::or_node ? std::min(need, cn) : std::max(need, cn);
+// The fewest agents some joint behavior on every path demands (OR may avoid one), of every
+// node, children before parents (no recursion: a tree built in code may be deep).
+std::vector<int> agents_needed(const task_tree& tree) {
+  std::vector<int> need(tree.size(), 1);
+  for (size_t i = tree.size(); i-- > 0;) {
+    const tree_node& n = tree.at(static_cast<node_index>(i));
+    if (n.is_leaf()) {
+      need[i] = n.collab == collaboration::joint ? n.behavior.min_agents : 1;
+      continue;
+    }
+    int v = n.kind == node_kind::or_node ? std::numeric_limits<int>::max() : 1;
+    for (node_index c : n.children) {
+      int cn = need[static_cast<size_t>(c)];
+      v = n.kind == node_kind::or_node ? std::min(v, cn) : std::max(v, cn);
+    }
+    need[i] = v;
   }
   return need;
 }
@@ -87,8 +106,9 @@ double lower_bound(const task_tree& tree, int robots) {
   double cp = 0;
   std::map<std::string, double> work;
   auto all = measure_all(tree);
+  auto need = agents_needed(tree);
   for (node_index r : tree.roots()) {
-    if (agents_needed(tree, r) > robots) return infeasible;
+    if (need[static_cast<size_t>(r)] > robots) return infeasible;
     const work_measure& m = all[static_cast<size_t>(r)];
     cp = std::max(cp, m.critical_path);
     for (const auto& [res, w] : m.work_by_resource) work[res] += w;
@@ -101,18 +121,7 @@ double lower_bound(const task_tree& tree, int robots) {
 double urgency(const task_tree& tree, node_index leaf) { return urgency(tree, leaf, measure_all(tree)); }
 
 double urgency(const task_tree& tree, node_index leaf, const std::vector<work_measure>& measures) {
-  double u = tree.at(leaf).behavior.duration;
-  node_index child = leaf;
-  for (node_index p = tree.at(leaf).parent; p >= 0; child = p, p = tree.at(p).parent) {
-    const tree_node& pn = tree.at(p);
-    if (pn.kind != node_kind::then_node) continue;
-    bool after = false;
-    for (node_index c : pn.children) {
-      if (after) u += measures[static_cast<size_t>(c)].critical_path;
-      after = after || c == child;
-    }
-  }
-  return u;
+  return tree.at(leaf).behavior.duration + measures[static_cast<size_t>(leaf)].work_after;
 }
 
 }  // namespace teamtree::task

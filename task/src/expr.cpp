@@ -1,6 +1,7 @@
 #include "teamtree/task/expr.hpp"
 
 #include <cctype>
+#include <utility>
 
 namespace teamtree::task {
 
@@ -16,6 +17,7 @@ std::string_view to_string(node_kind k) {
 }
 
 std::optional<node_kind> operator_from_keyword(std::string_view word) {
+  if (word.size() > 5) return std::nullopt;  // longer than any keyword
   std::string up;
   for (char c : word) up += static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
   if (up == "THEN") return node_kind::then_node;
@@ -26,10 +28,14 @@ std::optional<node_kind> operator_from_keyword(std::string_view word) {
 }
 
 bool same_tree(const expr& a, const expr& b) {
-  if (a.kind != b.kind || a.name != b.name || a.children.size() != b.children.size())
-    return false;
-  for (size_t i = 0; i < a.children.size(); ++i)
-    if (!same_tree(a.children[i], b.children[i])) return false;
+  // Iterative: trees built in code may be deeper than the parser allows.
+  std::vector<std::pair<const expr*, const expr*>> todo{{&a, &b}};
+  while (!todo.empty()) {
+    auto [x, y] = todo.back();
+    todo.pop_back();
+    if (x->kind != y->kind || x->name != y->name || x->children.size() != y->children.size()) return false;
+    for (size_t i = 0; i < x->children.size(); ++i) todo.emplace_back(&x->children[i], &y->children[i]);
+  }
   return true;
 }
 

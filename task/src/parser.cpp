@@ -2,6 +2,9 @@
 
 #include <cctype>
 
+#include "teamtree/task/limits.hpp"
+#include "utf8.hpp"
+
 namespace teamtree::task {
 
 namespace {
@@ -10,21 +13,26 @@ bool ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) ||
 bool ident_char(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-';
 }
+bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+bool is_punct(char c) { return c == '(' || c == ')' || c == ','; }
 
 enum class tok { ident, op, lparen, rparen, comma, end };
 
 struct token {
   tok type = tok::end;
-  std::string text;
+  std::string_view text;  // into the parsed text
   node_kind op = node_kind::behavior;
   source_pos pos;
 };
 
-// Recursive descent over a token stream; positions are mapped to the enclosing file.
+// Recursive descent over tokens lexed on demand (two of lookahead), so that the first problem
+// in the text is the one reported and a runaway input stops at its first limit. Positions are
+// mapped to the enclosing file. Recursion is bounded: every level of it opens a '(', and
+// limits::max_depth of those is all the text may nest.
 class parser {
 public:
   parser(std::string_view text, const text_origin& origin) : text_(text), origin_(origin) {
-    tokenize();
+    ahead_.reserve(2);  // peek() hands out references: they must not move
   }
 
   expr parse() {
@@ -50,8 +58,8 @@ private:
 
   static std::string describe(const token& t) {
     switch (t.type) {
-      case tok::ident: return "'" + t.text + "'";
-      case tok::op: return "operator " + t.text;
+      case tok::ident: return quote(t.text);
+      case tok::op: return "operator " + std::string(t.text);
       case tok::lparen: return "'('";
       case tok::rparen: return "')'";
       case tok::comma: return "','";
@@ -60,63 +68,95 @@ private:
     return "token";
   }
 
-  void tokenize() {
-    int line = 1, col = 1;
-    size_t i = 0;
-    while (i < text_.size()) {
-      char c = text_[i];
-      if (c == '\n') {
-        ++line;
-        col = 1;
-        ++i;
-        continue;
-      }
-      if (std::isspace(static_cast<unsigned char>(c))) {
-        ++col;
-        ++i;
-        continue;
-      }
-      token t;
-      t.pos = at(line, col);
-      if (c == '(' || c == ')' || c == ',') {
-        t.type = c == '(' ? tok::lparen : c == ')' ? tok::rparen : tok::comma;
-        t.text = std::string(1, c);
-        ++i;
-        ++col;
-      } else if (ident_start(c)) {
-        size_t j = i;
-        while (j < text_.size() && ident_char(text_[j])) ++j;
-        t.text = std::string(text_.substr(i, j - i));
-        if (auto k = operator_from_keyword(t.text)) {
-          t.type = tok::op;
-          t.op = *k;
-        } else {
-          t.type = tok::ident;
-        }
-        col += static_cast<int>(j - i);
-        i = j;
+  // One token from the text at the cursor.
+  token lex() {
+    while (i_ < text_.size() && is_space(text_[i_])) {
+      if (text_[i_] == '\n') {
+        ++line_;
+        col_ = 1;
       } else {
-        fail(t.pos, std::string("unexpected character '") + c +
-                        "': expected a behavior name, an operator, '(' or ')'");
+        ++col_;
       }
-      tokens_.push_back(std::move(t));
+      ++i_;
     }
-    token end;
-    end.pos = at(line, col);
-    tokens_.push_back(end);
-  }
-
-  const token& peek(size_t ahead = 0) const {
-    size_t i = std::min(next_ + ahead, tokens_.size() - 1);
-    return tokens_[i];
-  }
-  token take() {
-    token t = peek();
-    if (next_ < tokens_.size() - 1) ++next_;
+    token t;
+    t.pos = at(line_, col_);
+    if (i_ == text_.size()) return t;
+    const char c = text_[i_];
+    if (is_punct(c)) {
+      t.type = c == '(' ? tok::lparen : c == ')' ? tok::rparen : tok::comma;
+      t.text = text_.substr(i_, 1);
+      ++i_;
+      ++col_;
+      return t;
+    }
+    // A word runs to the next space or bracket; it must be a name or an operator. Its length
+    // is checked first, so a long word with a stray character names the limit it broke.
+    size_t j = i_;
+    while (j < text_.size() && !is_space(text_[j]) && !is_punct(text_[j])) ++j;
+    const std::string_view word = text_.substr(i_, j - i_);
+    if (word.size() > limits::max_name_length && utf8_length(word) > limits::max_name_length)
+      fail(t.pos, "name longer than " + std::to_string(limits::max_name_length) + " characters (the limit): " +
+                      quote(word));
+    for (size_t k = 0; k < word.size(); ++k) {
+      if (k == 0 ? ident_start(word[k]) : ident_char(word[k])) continue;
+      const size_t n = detail::utf8_sequence(word, k);
+      fail(at(line_, col_ + static_cast<int>(k)),
+           "unexpected character " + quote(word.substr(k, n == 0 ? 1 : n)) +
+               ": expected a behavior name, an operator, '(' or ')'");
+    }
+    t.text = word;
+    if (auto k = operator_from_keyword(word)) {
+      t.type = tok::op;
+      t.op = *k;
+    } else {
+      t.type = tok::ident;
+    }
+    col_ += static_cast<int>(word.size());
+    i_ = j;
     return t;
   }
 
-  bool peek_is_prefix() const { return peek().type == tok::lparen && peek(1).type == tok::op; }
+  const token& peek(size_t ahead = 0) {
+    while (ahead_.size() <= ahead) {
+      if (!ahead_.empty() && ahead_.back().type == tok::end) return ahead_.back();
+      ahead_.push_back(lex());
+    }
+    return ahead_[ahead];
+  }
+  token take() {
+    token t = peek();
+    if (t.type != tok::end) ahead_.erase(ahead_.begin());
+    return t;
+  }
+
+  bool peek_is_prefix() { return peek().type == tok::lparen && peek(1).type == tok::op; }
+
+  // Every node made, leaf or goal, counts towards limits::max_nodes.
+  void count_node(source_pos pos) {
+    if (++nodes_ > limits::max_nodes)
+      fail(pos, "more than " + std::to_string(limits::max_nodes) + " nodes (the limit)");
+  }
+
+  // One more level of '(' for as long as it lives.
+  class level {
+  public:
+    level(parser& p, source_pos open) : p_(p) {
+      if (++p_.depth_ > limits::max_depth)
+        p_.fail(open, "nesting deeper than " + std::to_string(limits::max_depth) + " levels (the limit)");
+    }
+    ~level() { --p_.depth_; }
+    level(const level&) = delete;
+    level& operator=(const level&) = delete;
+
+  private:
+    parser& p_;
+  };
+
+  expr leaf(const token& id) {
+    count_node(id.pos);
+    return expr::leaf(std::string(id.text), id.pos);
+  }
 
   // infix := operand (OP operand)*, one operator kind per level.
   expr parse_infix() {
@@ -129,7 +169,10 @@ private:
         fail(operands.back().pos, "mixed " + std::string(to_string(first_op->op)) + " and " +
                                       std::string(to_string(op.op)) + " at " +
                                       pos_text(operands.back().pos) + ": add parentheses");
-      if (!first_op) first_op = op;
+      if (!first_op) {
+        first_op = op;
+        count_node(operands.front().pos);
+      }
       operands.push_back(parse_operand());
     }
     if (!first_op) return std::move(operands.front());
@@ -143,13 +186,11 @@ private:
 
   expr parse_operand() {
     const token& t = peek();
-    if (t.type == tok::ident) {
-      token id = take();
-      return expr::leaf(id.text, id.pos);
-    }
+    if (t.type == tok::ident) return leaf(take());
     if (t.type == tok::lparen) {
       if (peek_is_prefix()) return parse_prefix();
       token open = take();
+      level nested(*this, open.pos);
       if (peek().type == tok::rparen) fail(peek().pos, "empty parentheses opened at " + pos_text(open.pos));
       expr inner = parse_infix();
       expect_close(open);
@@ -170,7 +211,9 @@ private:
   // prefix := '(' OP child (','? child)* ')'
   expr parse_prefix() {
     token open = take();
+    level nested(*this, open.pos);
     token op = take();
+    count_node(open.pos);
     std::vector<expr> children;
     while (peek().type != tok::rparen) {
       if (peek().type == tok::comma) {
@@ -179,8 +222,7 @@ private:
       }
       const token& t = peek();
       if (t.type == tok::ident) {
-        token id = take();
-        children.push_back(expr::leaf(id.text, id.pos));
+        children.push_back(leaf(take()));
       } else if (t.type == tok::lparen && peek(1).type == tok::op) {
         children.push_back(parse_prefix());
       } else if (t.type == tok::end) {
@@ -208,8 +250,12 @@ private:
 
   std::string_view text_;
   text_origin origin_;
-  std::vector<token> tokens_;
-  size_t next_ = 0;
+  size_t i_ = 0;  // the lexer's cursor, at line_:col_ of the text
+  int line_ = 1;
+  int col_ = 1;
+  std::vector<token> ahead_;  // lexed, not yet taken: at most two
+  int depth_ = 0;
+  size_t nodes_ = 0;
 };
 
 }  // namespace

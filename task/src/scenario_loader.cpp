@@ -2,9 +2,11 @@
 #include <set>
 
 #include "task_loader.hpp"
+#include "teamtree/task/limits.hpp"
 #include "teamtree/task/loader.hpp"
 #include "teamtree/task/parser.hpp"
 #include "teamtree/task/validate.hpp"
+#include "yaml_input.hpp"
 
 namespace teamtree::task {
 
@@ -34,19 +36,24 @@ bool read_point(const YAML::Node& n, yaml_fields& f, const std::string& what, st
 void read_predicates(const YAML::Node& n, yaml_fields& f, const std::string& what,
                      std::map<std::string, bool>& out) {
   if (!f.is_map(n, what + " (a map from predicate to true/false)")) return;
+  if (!f.check_length(n, limits::max_list_length, what)) return;
   f.check_unique_keys(n, what);
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string p = it->first.Scalar();
+    if (!f.check_name_length(it->first, p, "a predicate name in " + what)) continue;
     if (!is_identifier(p)) {
-      f.error(it->first, "'" + p + "' is not a predicate name in " + what);
+      f.error(it->first, quote(p) + " is not a predicate name in " + what);
       continue;
     }
     bool v = false;
-    if (f.get_bool(it->second, "predicate '" + p + "' in " + what, v)) out[p] = v;
+    if (f.get_bool(it->second, "predicate " + quote(p) + " in " + what, v)) out[p] = v;
   }
 }
 
-void read_robot(const YAML::Node& n, yaml_fields& f, size_t index, scenario_spec& s) {
+// Robot ids seen so far, with the line of each: a team of max_robots checks each id once.
+using robot_lines = std::map<std::string, int>;
+
+void read_robot(const YAML::Node& n, yaml_fields& f, size_t index, scenario_spec& s, robot_lines& seen) {
   robot_spec r;
   r.pos = yaml_fields::pos_of(n);
   const std::string what = "robot " + std::to_string(index + 1);
@@ -57,9 +64,9 @@ void read_robot(const YAML::Node& n, yaml_fields& f, size_t index, scenario_spec
     f.error(n, "missing 'id' of " + what);
     return;
   }
-  f.get_string(n["id"], "'id' of " + what, r.id);
-  if (!is_identifier(r.id)) f.error(n["id"], "robot id '" + r.id + "' is not a name ([A-Za-z_][A-Za-z0-9_.-]*)");
-  const std::string rw = "robot '" + r.id + "'";
+  if (!f.get_string(n["id"], "'id' of " + what, r.id)) return;
+  if (!is_identifier(r.id)) f.error(n["id"], "robot id " + quote(r.id) + " is not a name ([A-Za-z_][A-Za-z0-9_.-]*)");
+  const std::string rw = "robot " + quote(r.id);
   if (n["capabilities"]) f.get_names(n["capabilities"], "'capabilities' of " + rw, r.capabilities, false);
   if (n["position"]) {
     std::array<double, 2> p{};
@@ -67,7 +74,7 @@ void read_robot(const YAML::Node& n, yaml_fields& f, size_t index, scenario_spec
   }
   if (n["kind"]) {
     f.get_string(n["kind"], "'kind' of " + rw, r.kind);
-    if (r.kind != "robot" && r.kind != "human") f.error(n["kind"], "unknown kind '" + r.kind + "' of " + rw + ": expected robot or human");
+    if (r.kind != "robot" && r.kind != "human") f.error(n["kind"], "unknown kind " + quote(r.kind) + " of " + rw + ": expected robot or human");
   }
   if (n["host"]) f.get_string(n["host"], "'host' of " + rw, r.host);
   if (n["port"]) f.get_int(n["port"], "'port' of " + rw, r.port, 1);
@@ -75,16 +82,20 @@ void read_robot(const YAML::Node& n, yaml_fields& f, size_t index, scenario_spec
   if (n["speed"]) {
     f.get_double(n["speed"], "'speed' of " + rw, r.speed, 1e-9, std::numeric_limits<double>::infinity());
   }
-  if (n["suitability"] && f.is_map(n["suitability"], "'suitability' of " + rw)) {
+  if (n["suitability"] && f.is_map(n["suitability"], "'suitability' of " + rw) &&
+      f.check_length(n["suitability"], limits::max_list_length, "'suitability' of " + rw)) {
     for (auto it = n["suitability"].begin(); it != n["suitability"].end(); ++it) {
       double v = 0;
-      if (f.get_double(it->second, "suitability of " + rw + " for '" + it->first.Scalar() + "'", v, 0,
+      const std::string name = it->first.Scalar();
+      if (!f.check_name_length(it->first, name, "a behavior name in 'suitability' of " + rw)) continue;
+      if (f.get_double(it->second, "suitability of " + rw + " for " + quote(name), v, 0,
                        std::numeric_limits<double>::infinity()))
-        r.suitability[it->first.Scalar()] = v;
+        r.suitability[name] = v;
     }
   }
-  for (const auto& other : s.robots)
-    if (other.id == r.id) f.error(n["id"], "duplicate robot id '" + r.id + "' (first at line " + std::to_string(other.pos.line) + ")");
+  auto [first, fresh] = seen.emplace(r.id, r.pos.line);
+  if (!fresh)
+    f.error(n["id"], "duplicate robot id " + quote(r.id) + " (first at line " + std::to_string(first->second) + ")");
   s.robots.push_back(std::move(r));
 }
 
@@ -96,8 +107,13 @@ std::string dir_of(const std::string& path) {
 }  // namespace
 
 scenario_spec load_scenario_file(const std::string& path) {
+  return load_scenario_text(detail::read_input_file(path), path);
+}
+
+scenario_spec load_scenario_text(const std::string& text, const std::string& path) {
   yaml_fields f(path);
-  YAML::Node root = detail::load_yaml_file(path, &f.source());
+  f.source() = text;
+  YAML::Node root = detail::load_yaml_text(f.source(), path);
   scenario_spec s;
   s.file = path;
   if (!root.IsMap()) {
@@ -120,14 +136,17 @@ scenario_spec load_scenario_file(const std::string& path) {
   if (t.IsScalar()) {
     std::string task_path = t.Scalar();
     if (task_path.empty() || task_path[0] != '/') task_path = dir_of(path) + task_path;
+    // The same checks as for any input file (regular, not too long), told at 'task:'.
+    std::string task_text;
+    if (auto why = detail::read_regular_file(task_path, task_text)) {
+      f.error(t, "cannot open the task file " + quote(task_path, 1024) + ": " + *why);
+      throw task_error(f.errors());
+    }
     try {
-      s.task = load_task_file(task_path);
+      detail::check_input_size(task_text, task_path);
+      s.task = load_task_text(task_text, task_path);
     } catch (const task_error& e) {
-      auto all = f.errors();
-      if (e.diagnostics().size() == 1 && e.diagnostics()[0].message == "cannot open file")
-        f.error(t, "cannot open the task file '" + task_path + "'");
-      else
-        for (const auto& d : e.diagnostics()) f.errors().push_back(d);
+      for (const auto& d : e.diagnostics()) add_diagnostic(f.errors(), d);
       throw task_error(f.errors());
     }
   } else if (t.IsMap()) {
@@ -145,9 +164,13 @@ scenario_spec load_scenario_file(const std::string& path) {
     f.error(root, "missing 'robots': the team, a list of {id, capabilities, position, speed}");
   } else {
     YAML::Node rs = root["robots"];
-    if (!rs.IsSequence() || rs.size() == 0) f.error(rs, "expected a list of one or more robots for 'robots'");
-    else
-      for (size_t i = 0; i < rs.size(); ++i) read_robot(rs[i], f, i, s);
+    if (!rs.IsSequence() || rs.size() == 0) {
+      f.error(rs, "expected a list of one or more robots for 'robots'");
+    } else if (f.check_length(rs, limits::max_robots, "'robots'", "robots")) {
+      robot_lines seen;
+      size_t i = 0;
+      for (auto it = rs.begin(); it != rs.end(); ++it, ++i) read_robot(*it, f, i, s, seen);
+    }
   }
   if (root["world"] && f.check_keys(root["world"], world_keys, "'world'")) {
     YAML::Node w = root["world"];
@@ -157,17 +180,21 @@ scenario_spec load_scenario_file(const std::string& path) {
       f.get_int(w["port"], "'world.port'", s.world_port, 1);
       if (s.world_port > 65000) f.error(w["port"], "'world.port' must leave room for the robots' ports (at most 65000)");
     }
-    if (w["objects"] && f.is_map(w["objects"], "'world.objects'") && f.check_unique_keys(w["objects"], "'world.objects'")) {
+    if (w["objects"] && f.is_map(w["objects"], "'world.objects'") &&
+        f.check_length(w["objects"], limits::max_list_length, "'world.objects'") &&
+        f.check_unique_keys(w["objects"], "'world.objects'")) {
       for (auto it = w["objects"].begin(); it != w["objects"].end(); ++it) {
         std::array<double, 2> p{};
-        if (read_point(it->second, f, "object '" + it->first.Scalar() + "'", p)) s.objects[it->first.Scalar()] = p;
+        const std::string name = it->first.Scalar();
+        if (!f.check_name_length(it->first, name, "an object name in 'world.objects'")) continue;
+        if (read_point(it->second, f, "object " + quote(name), p)) s.objects[name] = p;
       }
     }
   }
   if (root["events"]) {
     YAML::Node es = root["events"];
     if (!es.IsSequence()) f.error(es, "expected a list of events for 'events'");
-    else
+    else if (f.check_length(es, limits::max_list_length, "'events'"))
       for (size_t i = 0; i < es.size(); ++i) {
         YAML::Node e = es[i];
         const std::string what = "event " + std::to_string(i + 1);
@@ -188,7 +215,7 @@ scenario_spec load_scenario_file(const std::string& path) {
       f.get_string(c["kind"], "'kind' of 'clock'", k);
       if (k == "virtual") s.clock.kind = clock_kind::virtual_clock;
       else if (k == "real") s.clock.kind = clock_kind::real_clock;
-      else f.error(c["kind"], "unknown clock '" + k + "': expected virtual or real");
+      else f.error(c["kind"], "unknown clock " + quote(k) + ": expected virtual or real");
     }
     if (c["speed"]) f.get_double(c["speed"], "'speed' of 'clock'", s.clock.speed, 1e-9, std::numeric_limits<double>::infinity());
   }
@@ -208,12 +235,12 @@ scenario_spec load_scenario_file(const std::string& path) {
     // The task read from its own file was validated alone; now against the team.
     auto diags = validate(s.task, &s);
     for (auto& d : diags) {
-      if (d.level == severity::error) f.errors().push_back(d);
-      else if (!t.IsScalar()) f.warnings().push_back(d);  // a task file's own warnings came with it
+      if (d.level == severity::error) add_diagnostic(f.errors(), d);
+      else if (!t.IsScalar()) add_diagnostic(f.warnings(), d);  // a task file's own warnings came with it
     }
   }
   if (!f.errors().empty()) throw task_error(f.errors());
-  for (const auto& w : f.warnings()) s.task.warnings.push_back(w);
+  for (const auto& w : f.warnings()) add_diagnostic(s.task.warnings, w);
   return s;
 }
 

@@ -1,15 +1,15 @@
 #include "task_loader.hpp"
 
-#include "scalar_positions.hpp"
-
-#include <functional>
 #include <limits>
 #include <regex>
 #include <set>
 
+#include "scalar_positions.hpp"
+#include "teamtree/task/limits.hpp"
 #include "teamtree/task/loader.hpp"
 #include "teamtree/task/parser.hpp"
 #include "teamtree/task/validate.hpp"
+#include "yaml_input.hpp"
 
 namespace teamtree::task::detail {
 
@@ -30,7 +30,7 @@ bool read_collaboration(const YAML::Node& n, yaml_fields& f, collaboration& out)
   else if (s == "shared") out = collaboration::shared;
   else if (s == "joint") out = collaboration::joint;
   else {
-    std::string msg = "unknown collaboration '" + s + "': expected exclusive, shared or joint";
+    std::string msg = "unknown collaboration " + quote(s) + ": expected exclusive, shared or joint";
     std::string near = closest_match(s, {"exclusive", "shared", "joint"});
     if (!near.empty()) msg += " (did you mean '" + near + "'?)";
     f.error(n, msg);
@@ -49,7 +49,7 @@ void read_behavior(const YAML::Node& n, yaml_fields& f, behavior_spec& b, const 
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string key = it->first.Scalar();
     YAML::Node v = it->second;
-    const std::string field = "'" + key + "' of " + what;
+    const std::string field = quote(key) + " of " + what;
     if (key == "kind") {
       f.get_string(v, field, b.kind);
       if (!b.kind.empty() && !is_identifier(b.kind)) f.error(v, "expected a behavior kind name for " + field);
@@ -76,17 +76,45 @@ void read_behavior(const YAML::Node& n, yaml_fields& f, behavior_spec& b, const 
   }
 }
 
+size_t count_nodes(const expr& e) {
+  size_t n = 0;
+  std::vector<const expr*> todo{&e};
+  while (!todo.empty()) {
+    const expr* x = todo.back();
+    todo.pop_back();
+    ++n;
+    for (const auto& c : x->children) todo.push_back(&c);
+  }
+  return n;
+}
+
+// The tree as an expression or as nested maps. Recursion follows the nesting of the maps,
+// which stops at limits::max_depth levels; every node read counts towards limits::max_nodes.
 struct tree_reader {
   yaml_fields& f;
   task_spec& spec;
+  size_t nodes = 0;
 
-  expr read(const YAML::Node& n, const std::string& id) {
+  [[noreturn]] void fail(const YAML::Node& n, std::string msg) {
+    f.error(n, std::move(msg));
+    throw task_error(f.errors());
+  }
+
+  void count(const YAML::Node& n, size_t more) {
+    nodes += more;
+    if (nodes > limits::max_nodes) fail(n, "more than " + std::to_string(limits::max_nodes) + " nodes (the limit)");
+  }
+
+  expr read(const YAML::Node& n, const std::string& id, int level = 1) {
+    if (level > limits::max_depth)
+      fail(n, "nesting deeper than " + std::to_string(limits::max_depth) + " levels (the limit)");
     if (n.IsScalar()) {
       // Parsed as decoded; positions mapped back to the file (quoted, multi-line, block).
-      scalar_positions where(f.source(), n.Mark().line, n.Mark().column, n.Scalar());
+      scalar_positions where(f.source(), f.line_starts(), n.Mark().line, n.Mark().column, n.Scalar());
       try {
         expr e = parse_expression(n.Scalar(), text_origin{f.file(), 1, 1});
         where.map_tree(e);
+        count(n, count_nodes(e));
         return e;
       } catch (const task_error& err) {
         std::vector<diagnostic> mapped = err.diagnostics();
@@ -110,10 +138,8 @@ struct tree_reader {
         throw task_error(mapped);
       }
     }
-    if (!n.IsMap()) {
-      f.error(n, "expected an expression or a map with one operator (then, or, and, while) for node " + id);
-      throw task_error(f.errors());
-    }
+    if (!n.IsMap()) fail(n, "expected an expression or a map with one operator (then, or, and, while) for node " + id);
+    count(n, 1);
     std::optional<node_kind> kind;
     YAML::Node children;
     goal_spec goal;
@@ -129,24 +155,21 @@ struct tree_reader {
       } else if (key == "collaboration") {
         has_goal = read_collaboration(it->second, f, goal.collab) || has_goal;
       } else if (key != "description") {
-        std::string near = closest_match(key, {"then", "or", "and", "while", "name", "collaboration"});
-        f.error(it->first, "unknown key '" + key + "' in node " + id +
+        std::string near =
+            f.counting_only() ? "" : closest_match(key, {"then", "or", "and", "while", "name", "collaboration"});
+        f.error(it->first, "unknown key " + quote(key) + " in node " + id +
                                (near.empty() ? ": expected then, or, and, while, name or collaboration"
                                              : ": did you mean '" + near + "'?"));
       }
     }
-    if (!kind) {
-      f.error(n, "node " + id + " names no operator: expected one of then, or, and, while");
-      throw task_error(f.errors());
-    }
+    if (!kind) fail(n, "node " + id + " names no operator: expected one of then, or, and, while");
     source_pos pos = yaml_fields::pos_of(n);
-    if (!children.IsSequence()) {
-      f.error(children, "expected a list of children for " + std::string(to_string(*kind)) + " node " + id);
-      throw task_error(f.errors());
-    }
+    if (!children.IsSequence())
+      fail(children, "expected a list of children for " + std::string(to_string(*kind)) + " node " + id);
     std::vector<expr> kids;
-    for (size_t i = 0; i < children.size(); ++i)
-      kids.push_back(read(children[i], id + "." + std::to_string(i)));
+    size_t i = 0;
+    for (auto it = children.begin(); it != children.end(); ++it, ++i)
+      kids.push_back(read(*it, id + "." + std::to_string(i), level + 1));
     // Arity (WHILE binary, no empty or one-child goals) is checked by validate(), at the node.
     if (has_goal) {
       goal.pos = pos;
@@ -158,13 +181,15 @@ struct tree_reader {
 
 void read_goals(const YAML::Node& n, yaml_fields& f, task_spec& spec) {
   if (!f.is_map(n, "'goals' (a map from node id to name)")) return;
+  if (!f.check_length(n, limits::max_nodes, "'goals'")) return;
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string id = it->first.Scalar();
     goal_spec g;
     g.pos = yaml_fields::pos_of(it->first);
     YAML::Node v = it->second;
+    if (!f.check_name_length(it->first, id, "goal id")) continue;
     if (v.IsScalar()) {
-      g.name = v.Scalar();
+      if (!f.get_string(v, "the name of goal " + id, g.name)) continue;
     } else if (v.IsMap()) {
       f.check_keys(v, goal_keys, "goal " + id);
       if (v["name"]) f.get_string(v["name"], "'name' of goal " + id, g.name);
@@ -200,7 +225,8 @@ task_spec read_task(const YAML::Node& root, yaml_fields& f) {
   YAML::Node tree = root["tree"];
   try {
     if (tree.IsSequence()) {
-      for (size_t i = 0; i < tree.size(); ++i) spec.roots.push_back(reader.read(tree[i], std::to_string(i)));
+      size_t i = 0;
+      for (auto it = tree.begin(); it != tree.end(); ++it, ++i) spec.roots.push_back(reader.read(*it, std::to_string(i)));
       if (spec.roots.empty()) f.error(tree, "empty 'tree': expected at least one root");
     } else {
       spec.roots.push_back(reader.read(tree, "0"));
@@ -210,20 +236,22 @@ task_spec read_task(const YAML::Node& root, yaml_fields& f) {
     for (const auto& d : e.diagnostics()) {
       bool seen = false;
       for (const auto& have : f.errors()) seen = seen || (have.message == d.message && have.line == d.line);
-      if (!seen) f.errors().push_back(d);
+      if (!seen) add_diagnostic(f.errors(), d);
     }
     throw task_error(f.errors());
   }
 
   if (root["goals"]) read_goals(root["goals"], f, spec);
 
-  if (root["behaviors"] && f.is_map(root["behaviors"], "'behaviors' (a map from name to spec)")) {
+  if (root["behaviors"] && f.is_map(root["behaviors"], "'behaviors' (a map from name to spec)") &&
+      f.check_length(root["behaviors"], limits::max_nodes, "'behaviors'")) {
     YAML::Node bs = root["behaviors"];
     f.check_unique_keys(bs, "'behaviors'");
     for (auto it = bs.begin(); it != bs.end(); ++it) {
       const std::string name = it->first.Scalar();
+      if (!f.check_name_length(it->first, name, "behavior name")) continue;
       if (!is_identifier(name)) {
-        f.error(it->first, "'" + name + "' is not a behavior name ([A-Za-z_][A-Za-z0-9_.-]*)");
+        f.error(it->first, quote(name) + " is not a behavior name ([A-Za-z_][A-Za-z0-9_.-]*)");
         continue;
       }
       behavior_spec b = spec.defaults;
@@ -233,7 +261,7 @@ task_spec read_task(const YAML::Node& root, yaml_fields& f) {
       if (it->second.IsNull()) {
         // `name:` alone: described, all defaults.
       } else {
-        read_behavior(it->second, f, b, "behavior '" + name + "'");
+        read_behavior(it->second, f, b, "behavior " + quote(name));
       }
       spec.behaviors[name] = b;
     }
@@ -246,19 +274,22 @@ task_spec read_task(const YAML::Node& root, yaml_fields& f) {
 
 namespace teamtree::task {
 
-task_spec load_task_file(const std::string& path) {
-  detail::yaml_fields f(path);
-  YAML::Node root = detail::load_yaml_file(path, &f.source());
+task_spec load_task_text(const std::string& text, const std::string& file) {
+  detail::yaml_fields f(file);
+  f.source() = text;
+  YAML::Node root = detail::load_yaml_text(f.source(), file);
   task_spec spec = detail::read_task(root, f);
   auto diags = validate(spec, nullptr);
-  for (auto& d : diags) (d.level == severity::error ? f.errors() : f.warnings()).push_back(d);
+  for (auto& d : diags) add_diagnostic(d.level == severity::error ? f.errors() : f.warnings(), d);
   if (!f.errors().empty()) throw task_error(f.errors());
   spec.warnings = f.warnings();
   return spec;
 }
 
+task_spec load_task_file(const std::string& path) { return load_task_text(detail::read_input_file(path), path); }
+
 bool is_scenario_file(const std::string& path) {
-  YAML::Node root = detail::load_yaml_file(path);
+  YAML::Node root = detail::load_yaml_text(detail::read_input_file(path), path);
   return root.IsMap() && (root["scenario"] || root["team"]);
 }
 

@@ -1,7 +1,5 @@
 #include "teamtree/task/task_spec.hpp"
 
-#include <functional>
-
 #include "teamtree/task/parser.hpp"
 
 namespace teamtree::task {
@@ -15,18 +13,20 @@ task_spec task_from_expression(const std::string& text, const std::string& name)
 }
 
 void add_default_behaviors(task_spec& spec) {
-  std::function<void(const expr&)> visit = [&](const expr& e) {
-    if (e.kind == node_kind::behavior) {
-      if (!spec.behaviors.count(e.name)) {
-        behavior_spec b = spec.defaults;
-        b.name = e.name;
-        b.pos = e.pos;
-        spec.behaviors.emplace(e.name, b);
-      }
+  // Pre-order (the first use gives the position), with an explicit stack: no recursion.
+  std::vector<const expr*> todo;
+  for (size_t r = spec.roots.size(); r-- > 0;) todo.push_back(&spec.roots[r]);
+  while (!todo.empty()) {
+    const expr& e = *todo.back();
+    todo.pop_back();
+    if (e.kind == node_kind::behavior && !spec.behaviors.count(e.name)) {
+      behavior_spec b = spec.defaults;
+      b.name = e.name;
+      b.pos = e.pos;
+      spec.behaviors.emplace(e.name, b);
     }
-    for (const auto& c : e.children) visit(c);
-  };
-  for (const auto& r : spec.roots) visit(r);
+    for (size_t i = e.children.size(); i-- > 0;) todo.push_back(&e.children[i]);
+  }
 }
 
 }  // namespace teamtree::task

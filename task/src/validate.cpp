@@ -1,8 +1,8 @@
 #include "teamtree/task/validate.hpp"
 
-#include <functional>
 #include <set>
 
+#include "teamtree/task/limits.hpp"
 #include "teamtree/task/task_tree.hpp"
 
 namespace teamtree::task {
@@ -14,14 +14,46 @@ struct checker {
   const scenario_spec* scenario;
   std::vector<diagnostic> out;
 
+  size_t errors = 0;
+
   void error(source_pos p, std::string msg) {
-    out.push_back({severity::error, task.file, p.line, p.col, std::move(msg)});
+    ++errors;
+    add_diagnostic(out, {severity::error, task.file, p.line, p.col, std::move(msg)});
   }
   void warning(source_pos p, std::string msg) {
-    out.push_back({severity::warning, task.file, p.line, p.col, std::move(msg)});
+    add_diagnostic(out, {severity::warning, task.file, p.line, p.col, std::move(msg)});
   }
   void scenario_error(source_pos p, std::string msg) {
-    out.push_back({severity::error, scenario->file, p.line, p.col, std::move(msg)});
+    ++errors;
+    add_diagnostic(out, {severity::error, scenario->file, p.line, p.col, std::move(msg)});
+  }
+  // Past the limit an error is only counted: spare it an expensive message.
+  bool counting_only() const { return errors >= limits::max_errors; }
+
+  // Depth and size before anything walks the tree; loaders check them as they read, but a
+  // nested tree may hold expressions, and trees built in code are checked here alone.
+  bool check_limits() {
+    struct pending {
+      const expr* e;
+      int level;
+    };
+    std::vector<pending> todo;
+    for (size_t r = task.roots.size(); r-- > 0;) todo.push_back({&task.roots[r], 1});
+    size_t nodes = 0;
+    while (!todo.empty()) {
+      const pending p = todo.back();
+      todo.pop_back();
+      if (p.level > limits::max_depth) {
+        error(p.e->pos, "nesting deeper than " + std::to_string(limits::max_depth) + " levels (the limit)");
+        return false;
+      }
+      if (++nodes > limits::max_nodes) {
+        error(p.e->pos, "more than " + std::to_string(limits::max_nodes) + " nodes (the limit)");
+        return false;
+      }
+      for (size_t i = p.e->children.size(); i-- > 0;) todo.push_back({&p.e->children[i], p.level + 1});
+    }
+    return true;
   }
 
   void check_structure(const task_tree& tree) {
@@ -45,17 +77,17 @@ struct checker {
     for (const auto& [id, g] : task.goals) {
       node_index i = tree.find(id);
       if (i < 0 || tree.at(i).is_leaf()) {
-        std::string msg = "goal id '" + id + "' names no goal node of the tree";
-        std::string near = closest_match(id, ids);
-        if (!near.empty()) msg += ": did you mean '" + near + "'?";
+        std::string msg = "goal id " + quote(id) + " names no goal node of the tree";
+        std::string near = counting_only() ? "" : closest_match(id, ids);
+        if (!near.empty()) msg += ": did you mean " + quote(near) + "?";
         error(g.pos, msg);
         continue;
       }
       if (g.name.empty()) continue;
       auto [it, fresh] = by_name.emplace(g.name, id);
-      if (!fresh) error(g.pos, "duplicate goal name '" + g.name + "' (nodes " + it->second + " and " + id + ")");
+      if (!fresh) error(g.pos, "duplicate goal name " + quote(g.name) + " (nodes " + it->second + " and " + id + ")");
       if (task.behaviors.count(g.name))
-        error(g.pos, "goal name '" + g.name + "' of node " + id + " is also a behavior's name");
+        error(g.pos, "goal name " + quote(g.name) + " of node " + id + " is also a behavior's name");
     }
   }
 
@@ -66,17 +98,17 @@ struct checker {
     for (const auto& [name, b] : task.behaviors) {
       auto u = used.find(name);
       if (u == used.end()) {
-        warning(b.pos, "behavior '" + name + "' is described but never used in the tree");
+        warning(b.pos, "behavior " + quote(name) + " is described but never used in the tree");
         continue;
       }
       source_pos p = b.described ? b.pos : u->second;
       if (b.collab == collaboration::joint && b.min_agents > b.max_agents)
-        error(p, "joint behavior '" + name + "' has min_agents " + std::to_string(b.min_agents) +
+        error(p, "joint behavior " + quote(name) + " has min_agents " + std::to_string(b.min_agents) +
                      " > max_agents " + std::to_string(b.max_agents));
       if ((b.kind == "condition" || b.kind == "maintain") && b.condition.empty())
-        error(p, b.kind + " behavior '" + name + "' needs a 'condition' (a world predicate)");
+        error(p, b.kind + " behavior " + quote(name) + " needs a 'condition' (a world predicate)");
       if (scenario && scenario->strict && !b.described)
-        error(u->second, "behavior '" + name + "' is used in the tree but not described (the scenario is strict)");
+        error(u->second, "behavior " + quote(name) + " is used in the tree but not described (the scenario is strict)");
     }
   }
 
@@ -86,16 +118,16 @@ struct checker {
     for (const auto& r : scenario->robots) caps.insert(r.capabilities.begin(), r.capabilities.end());
     for (const auto& [name, b] : task.behaviors)
       for (const auto& c : b.capabilities)
-        if (!caps.count(c)) error(b.pos, "behavior '" + name + "' needs capability '" + c + "' that no robot of scenario '" + scenario->name + "' has");
+        if (!caps.count(c)) error(b.pos, "behavior " + quote(name) + " needs capability " + quote(c) + " that no robot of scenario " + quote(scenario->name) + " has");
     for (const auto& r : scenario->robots)
       for (const auto& [bname, v] : r.suitability)
         if (!task.behaviors.count(bname)) {
           (void)v;
-          scenario_error(r.pos, "robot '" + r.id + "' gives a suitability for '" + bname + "', which is no behavior of the task");
+          scenario_error(r.pos, "robot " + quote(r.id) + " gives a suitability for " + quote(bname) + ", which is no behavior of the task");
         }
     for (const auto& [name, b] : task.behaviors)
       if (!b.object.empty() && !scenario->objects.count(b.object))
-        error(b.pos, "behavior '" + name + "' refers to object '" + b.object + "' that the scenario's world does not place");
+        error(b.pos, "behavior " + quote(name) + " refers to object " + quote(b.object) + " that the scenario's world does not place");
   }
 };
 
@@ -103,6 +135,7 @@ struct checker {
 
 std::vector<diagnostic> validate(const task_spec& task, const scenario_spec* scenario) {
   checker c{task, scenario, {}};
+  if (!c.check_limits()) return c.out;
   task_tree tree = task_tree::build(task);
   c.check_structure(tree);
   c.check_goals(tree);

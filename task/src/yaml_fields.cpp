@@ -1,7 +1,6 @@
 #include "yaml_fields.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -21,7 +20,7 @@ bool yaml_fields::check_unique_keys(const YAML::Node& map, const std::string& wh
   for (auto it = map.begin(); it != map.end(); ++it) {
     if (!it->first.IsScalar()) continue;
     if (seen.insert(it->first.Scalar()).second) continue;
-    error(it->first, "duplicate key '" + it->first.Scalar() + "' in " + what);
+    error(it->first, "duplicate key " + quote(it->first.Scalar()) + " in " + what);
     ok = false;
   }
   return ok;
@@ -42,8 +41,8 @@ bool yaml_fields::check_keys(const YAML::Node& map, const std::vector<std::strin
     bool known = false;
     for (const auto& a : allowed) known = known || a == key;
     if (known) continue;
-    std::string msg = "unknown key '" + key + "' in " + what;
-    std::string near = closest_match(key, allowed);
+    std::string msg = "unknown key " + quote(key) + " in " + what;
+    std::string near = counting_only() ? "" : closest_match(key, allowed);
     if (!near.empty()) msg += ": did you mean '" + near + "'?";
     else {
       msg += " (expected one of:";
@@ -61,8 +60,39 @@ bool yaml_fields::get_string(const YAML::Node& n, const std::string& what, std::
     error(n, "expected a string for " + what);
     return false;
   }
+  // Every string field is a name of some kind (descriptions are never read).
+  if (!check_name_length(n, n.Scalar(), what)) return false;
   out = n.Scalar();
   return true;
+}
+
+bool yaml_fields::check_name_length(const YAML::Node& at, const std::string& s, const std::string& what) {
+  if (s.size() <= limits::max_name_length || utf8_length(s) <= limits::max_name_length) return true;
+  error(at, what + " is longer than " + std::to_string(limits::max_name_length) +
+                " characters (the limit): " + quote(s));
+  return false;
+}
+
+bool yaml_fields::check_length(const YAML::Node& n, size_t limit, const std::string& what,
+                               const std::string& entries) {
+  if (!(n.IsSequence() || n.IsMap()) || n.size() <= limit) return true;
+  // The place of the first entry past the limit.
+  YAML::Node first_over;
+  size_t i = 0;
+  for (auto it = n.begin(); it != n.end() && i <= limit; ++it, ++i)
+    if (i == limit) first_over = n.IsMap() ? it->first : YAML::Node(*it);
+  error(first_over ? pos_of(first_over) : pos_of(n),
+        "more than " + std::to_string(limit) + " " + entries + " in " + what + " (the limit)");
+  return false;
+}
+
+const std::vector<size_t>& yaml_fields::line_starts() {
+  if (line_starts_.empty()) {
+    line_starts_.push_back(0);
+    for (size_t i = 0; i < source_.size(); ++i)
+      if (source_[i] == '\n') line_starts_.push_back(i + 1);
+  }
+  return line_starts_;
 }
 
 bool yaml_fields::get_double(const YAML::Node& n, const std::string& what, double& out,
@@ -73,7 +103,7 @@ bool yaml_fields::get_double(const YAML::Node& n, const std::string& what, doubl
     return false;
   }
   if (!std::isfinite(v)) {
-    error(n, "expected a finite number for " + what + ", not '" + n.Scalar() + "'");
+    error(n, "expected a finite number for " + what + ", not " + quote(n.Scalar()));
     return false;
   }
   if (!(v >= min && v <= max)) {
@@ -114,9 +144,10 @@ bool yaml_fields::get_names(const YAML::Node& n, const std::string& what,
                             std::vector<std::string>& out, bool allow_negation) {
   std::vector<YAML::Node> items;
   if (n.IsScalar()) items.push_back(n);
-  else if (n.IsSequence())
+  else if (n.IsSequence()) {
+    if (!check_length(n, limits::max_list_length, what)) return false;
     for (const auto& i : n) items.push_back(i);
-  else {
+  } else {
     error(n, "expected a list of names for " + what);
     return false;
   }
@@ -125,6 +156,10 @@ bool yaml_fields::get_names(const YAML::Node& n, const std::string& what,
   for (const auto& i : items) {
     std::string s = i.IsScalar() ? i.Scalar() : "";
     std::string bare = allow_negation && !s.empty() && s[0] == '!' ? s.substr(1) : s;
+    if (i.IsScalar() && !check_name_length(i, bare, "a name in " + what)) {
+      ok = false;
+      continue;
+    }
     if (!i.IsScalar() || !is_identifier(bare)) {
       error(i, "expected a name ([A-Za-z_][A-Za-z0-9_.-]*" +
                    std::string(allow_negation ? ", '!' to negate" : "") + ") in " + what);
@@ -134,20 +169,6 @@ bool yaml_fields::get_names(const YAML::Node& n, const std::string& what,
     out.push_back(s);
   }
   return ok;
-}
-
-YAML::Node load_yaml_file(const std::string& path, std::string* text) {
-  std::ifstream in(path);
-  if (!in) throw task_error(diagnostic{severity::error, path, 0, 0, "cannot open file"});
-  std::stringstream buf;
-  buf << in.rdbuf();
-  if (text) *text = buf.str();
-  try {
-    return YAML::Load(buf.str());
-  } catch (const YAML::ParserException& e) {
-    throw task_error(diagnostic{severity::error, path, e.mark.line + 1, e.mark.column + 1,
-                                "malformed YAML: " + e.msg});
-  }
 }
 
 }  // namespace teamtree::task::detail

@@ -8,6 +8,7 @@
 
 #include "teamtree/task/diagnostic.hpp"
 #include "teamtree/task/expr.hpp"
+#include "teamtree/task/limits.hpp"
 
 namespace teamtree::task::detail {
 
@@ -29,11 +30,17 @@ public:
 
   void error(const YAML::Node& at, std::string msg) { error(pos_of(at), std::move(msg)); }
   void error(source_pos p, std::string msg) {
-    errors_.push_back({severity::error, file_, p.line, p.col, std::move(msg)});
+    add_diagnostic(errors_, {severity::error, file_, p.line, p.col, std::move(msg)});
   }
   void warning(source_pos p, std::string msg) {
-    warnings_.push_back({severity::warning, file_, p.line, p.col, std::move(msg)});
+    add_diagnostic(warnings_, {severity::warning, file_, p.line, p.col, std::move(msg)});
   }
+  /// Past limits::max_errors an error is only counted: callers may spare it an expensive
+  /// message (a "did you mean" search).
+  bool counting_only() const { return errors_.size() >= limits::max_errors; }
+
+  /// Offsets where the lines of source() start, computed once.
+  const std::vector<size_t>& line_starts();
 
   /// Checks that `map` is a map whose keys are all in `allowed`; names the unknown ones.
   bool check_keys(const YAML::Node& map, const std::vector<std::string>& allowed,
@@ -54,16 +61,19 @@ public:
   /// The key node of `key` in `map` (for positions); `map` must be a map.
   static YAML::Node key_node(const YAML::Node& map, const std::string& key);
 
+  /// False, with an error at the first entry past the limit, when the list or map `n` has
+  /// more than `limit` entries (`entries` names them: "entries", "robots").
+  bool check_length(const YAML::Node& n, size_t limit, const std::string& what,
+                    const std::string& entries = "entries");
+  /// False, with an error, when `s` is longer than limits::max_name_length characters.
+  bool check_name_length(const YAML::Node& at, const std::string& s, const std::string& what);
+
 private:
   std::string file_;
   std::string source_;
+  std::vector<size_t> line_starts_;
   std::vector<diagnostic> errors_;
   std::vector<diagnostic> warnings_;
 };
-
-/// Reads a whole file into YAML; a syntax error becomes a diagnostic with its position.
-/// Reads a whole file into YAML (and its text into *text); a syntax error becomes a
-/// diagnostic with its position.
-YAML::Node load_yaml_file(const std::string& path, std::string* text = nullptr);
 
 }  // namespace teamtree::task::detail

@@ -21,11 +21,14 @@ struct work_measure {
   double critical_path = 0;
   double total_work = 0;
   std::map<std::string, double> work_by_resource;
+  /// Critical paths of the later THEN steps of every ancestor: the work that must follow
+  /// this node (measure_all() only; what urgency() adds to a leaf's duration).
+  double work_after = 0;
 };
 
 work_measure measure(const task_tree& tree, node_index node);
 
-/// measure() of every node, by index, in one pass (children before parents).
+/// measure() of every node, by index: one pass up (children before parents) and one down.
 std::vector<work_measure> measure_all(const task_tree& tree);
 
 /// Over all roots (roots run in parallel). Infinity when a joint behavior needs more robots.
@@ -34,7 +37,7 @@ double lower_bound(const task_tree& tree, int robots);
 /// A leaf's urgency: its duration plus the work that must follow it (later THEN steps of every
 /// ancestor): the longest chain of work that starts with it. Ties between leaves go to the higher.
 double urgency(const task_tree& tree, node_index leaf);
-/// The same, with measure_all() computed once.
+/// The same, with measure_all() computed once: constant time a leaf.
 double urgency(const task_tree& tree, node_index leaf, const std::vector<work_measure>& measures);
 
 constexpr double infeasible = std::numeric_limits<double>::infinity();

@@ -1,6 +1,7 @@
 #pragma once
 // Reading task and scenario files (YAML). Every error names file:line:col and what was
-// expected; the whole input is validated before it is returned.
+// expected; the whole input is validated before it is returned. Input is held to the limits
+// of limits.hpp: only regular files are read, and none longer than limits::max_file_bytes.
 
 #include <string>
 
@@ -12,8 +13,15 @@ namespace teamtree::task {
 /// A task file; throws task_error listing every problem.
 task_spec load_task_file(const std::string& path);
 
+/// A task from its YAML text; `file` names it in errors.
+task_spec load_task_text(const std::string& text, const std::string& file);
+
 /// A scenario file and the task it names (a path relative to it, or inline).
 scenario_spec load_scenario_file(const std::string& path);
+
+/// A scenario from its YAML text; `file` names it in errors and is where a task path is
+/// taken relative to.
+scenario_spec load_scenario_text(const std::string& text, const std::string& file);
 
 /// True when the file is a scenario (has a top-level 'scenario' key) rather than a task.
 bool is_scenario_file(const std::string& path);
