@@ -3,50 +3,76 @@
 namespace teamtree::task {
 
 namespace {
-std::string quoted(const std::string& s) {
-  std::string out = "\"";
+// Appends s in double quotes, escaping quotes and backslashes.
+void append_quoted(std::string& out, const std::string& s) {
+  out += '"';
   for (char c : s) {
     if (c == '"' || c == '\\') out += '\\';
     out += c;
   }
-  return out + "\"";
+  out += '"';
 }
-std::string dot_id(const tree_node& n) { return quoted("n" + n.id); }
+void append_dot_id(std::string& out, const tree_node& n) {
+  out += "\"n";
+  out += n.id;  // ids are digits and dots: nothing to escape
+  out += '"';
+}
 }  // namespace
 
+// Every id is written where it appears and nothing is copied per level, so the text costs
+// what its ids are long: linear in the tree for a bounded depth.
 std::string to_dot(const task_tree& tree) {
-  std::string out = "digraph " + quoted(tree.name().empty() ? "task" : tree.name()) + " {\n";
-  out += "  node [fontname=\"Helvetica\"];\n  edge [arrowhead=none];\n";
+  // Sized up front: one big text grown by doubling costs copies and page faults.
+  size_t size = 128 + tree.name().size();
+  for (const auto& n : tree.nodes()) size += 3 * n.id.size() + n.name.size() + 96;
+  std::string out;
+  out.reserve(size);
+  out += "digraph ";
+  append_quoted(out, tree.name().empty() ? "task" : tree.name());
+  out += " {\n  node [fontname=\"Helvetica\"];\n  edge [arrowhead=none];\n";
+  std::string label;
   for (const auto& n : tree.nodes()) {
-    std::string label, attrs;
+    const char* attrs = nullptr;
+    std::string joint;
+    label.clear();
     if (n.is_leaf()) {
-      label = n.name + "\\n" + n.id;
+      label += n.name;
+      label += "\\n";
+      label += n.id;
       attrs = "shape=ellipse";
       if (n.collab == collaboration::joint) {
         label += "\\njoint " + std::to_string(n.behavior.min_agents) + ".." + std::to_string(n.behavior.max_agents);
-        attrs += ", peripheries=2";
+        attrs = "shape=ellipse, peripheries=2";
       } else if (n.behavior.kind == "maintain") {
         label += "\\nmaintain";
       }
     } else {
-      label = std::string(to_string(n.kind));
-      if (!n.name.empty()) label += "\\n" + n.name;
-      label += "\\n" + n.id;
-      attrs = "shape=box, style=rounded";
-      if (n.collab == collaboration::exclusive) attrs = "shape=box, style=\"rounded,bold\"";
+      label += to_string(n.kind);
+      if (!n.name.empty()) {
+        label += "\\n";
+        label += n.name;
+      }
+      label += "\\n";
+      label += n.id;
+      attrs = n.collab == collaboration::exclusive ? "shape=box, style=\"rounded,bold\"" : "shape=box, style=rounded";
     }
-    std::string escaped_label = "\"";
+    out += "  ";
+    append_dot_id(out, n);
+    out += " [label=\"";
     for (char c : label) {
-      if (c == '"') escaped_label += '\\';
-      escaped_label += c;
+      if (c == '"') out += '\\';
+      out += c;
     }
-    escaped_label += "\"";
-    out += "  " + dot_id(n) + " [label=" + escaped_label + ", " + attrs + "];\n";
+    out += "\", ";
+    out += attrs;
+    out += "];\n";
   }
   for (const auto& n : tree.nodes()) {
     for (size_t i = 0; i < n.children.size(); ++i) {
-      const tree_node& c = tree.at(n.children[i]);
-      out += "  " + dot_id(n) + " -> " + dot_id(c);
+      out += "  ";
+      append_dot_id(out, n);
+      out += " -> ";
+      append_dot_id(out, tree.at(n.children[i]));
       if (n.kind == node_kind::while_node && i == 1) out += " [style=dashed, label=\"while\"]";
       out += ";\n";
     }

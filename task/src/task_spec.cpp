@@ -1,12 +1,14 @@
 #include "teamtree/task/task_spec.hpp"
 
 #include "teamtree/task/parser.hpp"
+#include "yaml_input.hpp"
 
 namespace teamtree::task {
 
 task_spec task_from_expression(const std::string& text, const std::string& name) {
   task_spec spec;
   spec.name = name;
+  detail::check_input_size(text, "<expr>", "expression");
   spec.roots.push_back(parse_expression(text, text_origin{"<expr>", 1, 1}));
   add_default_behaviors(spec);
   return spec;

@@ -8,6 +8,19 @@ std::string tree_node::label() const {
 }
 
 namespace {
+size_t count_nodes(const task_spec& spec) {
+  size_t count = 0;
+  std::vector<const expr*> todo;
+  for (const auto& r : spec.roots) todo.push_back(&r);
+  while (!todo.empty()) {
+    const expr* e = todo.back();
+    todo.pop_back();
+    ++count;
+    for (const auto& c : e->children) todo.push_back(&c);
+  }
+  return count;
+}
+
 tree_node make_node(const task_spec& spec, const expr& e, std::string id, node_index parent, int depth) {
   tree_node n;
   n.id = std::move(id);
@@ -49,6 +62,7 @@ task_tree task_tree::build(const task_spec& spec) {
   };
   std::vector<pending> stack;
   for (size_t r = spec.roots.size(); r-- > 0;) stack.push_back({&spec.roots[r], -1, r});
+  t.nodes_.reserve(count_nodes(spec));  // allocated once: a node is big
   while (!stack.empty()) {
     const pending p = stack.back();
     stack.pop_back();

@@ -79,7 +79,7 @@ std::string read_input_file(const std::string& path) {
   return text;
 }
 
-void check_input_size(std::string_view text, const std::string& file) {
+void check_input_size(std::string_view text, const std::string& file, const std::string& what) {
   if (text.size() <= limits::max_file_bytes) return;
   // Name the place where the limit falls, so that an editor shows how much fits.
   source_pos at{1, 1};
@@ -91,7 +91,7 @@ void check_input_size(std::string_view text, const std::string& file) {
       ++at.col;
     }
   }
-  fail(file, at, "file larger than " + std::to_string(limits::max_file_bytes) + " bytes (1 MiB, the limit)");
+  fail(file, at, what + " larger than " + std::to_string(limits::max_file_bytes) + " bytes (1 MiB, the limit)");
 }
 
 namespace {
@@ -100,10 +100,7 @@ namespace {
 // few bytes of `&a [*a, *a]` nesting would otherwise make every reader walk for ever.
 void check_expansion(const YAML::Node& root, const std::string& file) {
   size_t nodes = 0, bytes = 0;
-  std::vector<YAML::Node> todo{root};
-  while (!todo.empty()) {
-    YAML::Node n = std::move(todo.back());
-    todo.pop_back();
+  auto visit = [&](const YAML::Node& n) {
     ++nodes;
     if (n.IsScalar()) bytes += n.Scalar().size();
     if (nodes > limits::max_expanded_yaml || bytes > limits::max_expanded_yaml) {
@@ -112,12 +109,21 @@ void check_expansion(const YAML::Node& root, const std::string& file) {
            "aliases expand the document past " + std::to_string(limits::max_expanded_yaml) +
                (nodes > limits::max_expanded_yaml ? " nodes" : " bytes") + " (the limit)");
     }
+    return n.IsSequence() || n.IsMap();  // whether it has children to walk
+  };
+  std::vector<YAML::Node> todo;
+  if (visit(root)) todo.push_back(root);
+  while (!todo.empty()) {
+    YAML::Node n = std::move(todo.back());
+    todo.pop_back();
+    // Scalars are counted where they are met; only collections wait on the stack.
     if (n.IsSequence()) {
-      for (const auto& c : n) todo.push_back(c);
-    } else if (n.IsMap()) {
+      for (const auto& c : n)
+        if (visit(c)) todo.push_back(c);
+    } else {
       for (const auto& kv : n) {
-        todo.push_back(kv.first);
-        todo.push_back(kv.second);
+        if (visit(kv.first)) todo.push_back(kv.first);
+        if (visit(kv.second)) todo.push_back(kv.second);
       }
     }
   }

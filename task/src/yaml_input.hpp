@@ -20,8 +20,8 @@ std::optional<std::string> read_regular_file(const std::string& path, std::strin
 std::string read_input_file(const std::string& path);
 
 /// Throws task_error when `text` is longer than limits::max_file_bytes, at the place where
-/// the limit falls.
-void check_input_size(std::string_view text, const std::string& file);
+/// the limit falls; `what` says what the text is ("file", "expression").
+void check_input_size(std::string_view text, const std::string& file, const std::string& what = "file");
 
 /// Parses YAML text after checking its size and nesting; a syntax error becomes a
 /// diagnostic with its position; a document whose aliases spell out more than
