@@ -117,7 +117,11 @@ std::string closest_match(const std::string& word, const std::vector<std::string
 }
 
 std::string quote(std::string_view text, std::size_t max_chars) {
-  std::string out = "'";
+  return "'" + printable(text, max_chars) + "'";
+}
+
+std::string printable(std::string_view text, std::size_t max_chars) {
+  std::string out;
   size_t chars = 0;
   for (size_t i = 0; i < text.size();) {
     if (chars == max_chars) {
@@ -142,7 +146,7 @@ std::string quote(std::string_view text, std::size_t max_chars) {
     i += n == 0 ? 1 : n;
     ++chars;
   }
-  return out + "'";
+  return out;
 }
 
 std::size_t utf8_length(std::string_view text) {

@@ -188,17 +188,18 @@ void read_goals(const YAML::Node& n, yaml_fields& f, task_spec& spec) {
     g.pos = yaml_fields::pos_of(it->first);
     YAML::Node v = it->second;
     if (!f.check_name_length(it->first, id, "goal id")) continue;
+    const std::string shown = printable(id);  // the key is input: any bytes
     if (v.IsScalar()) {
-      if (!f.get_string(v, "the name of goal " + id, g.name)) continue;
+      if (!f.get_string(v, "the name of goal " + shown, g.name)) continue;
     } else if (v.IsMap()) {
-      f.check_keys(v, goal_keys, "goal " + id);
-      if (v["name"]) f.get_string(v["name"], "'name' of goal " + id, g.name);
+      f.check_keys(v, goal_keys, "goal " + shown);
+      if (v["name"]) f.get_string(v["name"], "'name' of goal " + shown, g.name);
       if (v["collaboration"]) read_collaboration(v["collaboration"], f, g.collab);
     } else {
-      f.error(v, "expected a name or {name, collaboration} for goal " + id);
+      f.error(v, "expected a name or {name, collaboration} for goal " + shown);
       continue;
     }
-    if (spec.goals.count(id)) f.error(it->first, "goal " + id + " is named twice");
+    if (spec.goals.count(id)) f.error(it->first, "goal " + shown + " is named twice");
     spec.goals[id] = g;
   }
 }

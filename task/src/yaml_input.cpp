@@ -8,6 +8,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -97,17 +98,19 @@ void check_input_size(std::string_view text, const std::string& file, const std:
 namespace {
 
 // Walks the document as the readers will, aliases spelled out, and stops at the limit: a
-// few bytes of `&a [*a, *a]` nesting would otherwise make every reader walk for ever.
-void check_expansion(const YAML::Node& root, const std::string& file) {
+// few bytes of `&a [*a, *a]` would otherwise make every reader walk for ever.
+void check_expansion(const YAML::Node& root, size_t text_bytes, const std::string& file) {
+  const size_t limit = std::min(limits::max_expanded_yaml, limits::max_expansion_per_byte * std::max<size_t>(text_bytes, 64));
   size_t nodes = 0, bytes = 0;
   auto visit = [&](const YAML::Node& n) {
     ++nodes;
     if (n.IsScalar()) bytes += n.Scalar().size();
-    if (nodes > limits::max_expanded_yaml || bytes > limits::max_expanded_yaml) {
+    if (nodes > limit || bytes > limit) {
       const auto m = n.Mark();
       fail(file, {m.line + 1, m.column + 1},
-           "aliases expand the document past " + std::to_string(limits::max_expanded_yaml) +
-               (nodes > limits::max_expanded_yaml ? " nodes" : " bytes") + " (the limit)");
+           "aliases expand the document past " + std::to_string(limit) + (nodes > limit ? " nodes" : " bytes of scalars") +
+               " (the limit: " + std::to_string(limits::max_expansion_per_byte) + " a byte of the file, " +
+               std::to_string(limits::max_expanded_yaml) + " in all)");
     }
     return n.IsSequence() || n.IsMap();  // whether it has children to walk
   };
@@ -143,9 +146,11 @@ YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
     fail(file, {e.mark.line + 1, e.mark.column + 1},
          "YAML nesting deeper than " + std::to_string(limits::max_yaml_depth) + " levels (the limit)");
   } catch (const YAML::ParserException& e) {
-    fail(file, {e.mark.line + 1, e.mark.column + 1}, "malformed YAML: " + e.msg);
+    // yaml-cpp's message may quote the input's bytes.
+    fail(file, {e.mark.line + 1, e.mark.column + 1}, "malformed YAML: " + printable(e.msg, 200));
   }
-  check_expansion(root, file);
+  // Without a '*' there is no alias, and nothing to spell out.
+  if (text.find('*') != std::string::npos) check_expansion(root, text.size(), file);
   return root;
 }
 

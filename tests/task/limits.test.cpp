@@ -485,17 +485,24 @@ TEST_CASE("limits/add_diagnostic keeps 100 of each severity and merges summaries
 }
 
 TEST_CASE("limits/aliases that spell out more than a file could hold are an error", "[limits]") {
-  // A cycle: the nested-tree reader would follow it for ever. The walk stops in the list
-  // that holds the alias.
-  check_at(task_text_error("task: t\ntree: &x {then: [a, *x]}\n"), "t.yaml", {2, 17},
-           "aliases expand the document past 2097152 nodes (the limit)");
-  // Doubling lists: 2^30 names from a few lines.
+  auto message = [](size_t limit, const char* what = " nodes") {
+    return "aliases expand the document past " + std::to_string(limit) + what +
+           " (the limit: 16 a byte of the file, 2097152 in all)";
+  };
+  // A cycle: the nested-tree reader would follow it for ever. Short texts get 16 × 64;
+  // "then" again and again passes the limit on bytes first.
+  const std::string cycle = "task: t\ntree: &x {then: [a, *x]}\n";
+  check_at(task_text_error(cycle), "t.yaml", {2, 11}, message(1024, " bytes of scalars"));
+  // Doubling lists: 2^31 names from a few lines.
   std::string laughs = "task: t\ntree: a\nl0: &l0 [a, a]\n";
   for (int i = 1; i <= 30; ++i)
     laughs += "l" + std::to_string(i) + ": &l" + std::to_string(i) + " [*l" + std::to_string(i - 1) + ", *l" +
               std::to_string(i - 1) + "]\n";
   laughs += "behaviors:\n  a: {capabilities: *l30}\n";
-  CHECK(task_text_error(laughs).message == "aliases expand the document past 2097152 nodes (the limit)");
+  CHECK(task_text_error(laughs).message == message(16 * laughs.size()));
+  // However long the file, 2 Mi in all.
+  const std::string padded = "#" + std::string(200000, 'x') + "\n" + laughs;
+  CHECK(task_text_error(padded).message == message(2097152));
   // Ordinary reuse stays legal.
   task_spec t = load_task_text("task: t\ntree: a AND b\nbehaviors:\n  a: &d {duration: 3}\n  b: *d\n", "t.yaml");
   CHECK(t.behaviors.at("b").duration == 3);
@@ -556,4 +563,13 @@ TEST_CASE("limits/the largest legal inputs load, print, measure and draw", "[lim
     if (bt.nodes()[i].is_leaf()) sum += urgency(bt, static_cast<node_index>(i), bm);
   CHECK(sum > 0);
   CHECK(fingerprint(big).size() == 16);
+}
+
+// ---------------------------------------------------------------------------------------------
+// What the fuzzers found (tests/fuzz/); each input is also in the fuzzers' corpus.
+
+TEST_CASE("limits/fuzz: a yaml-cpp message that quotes a byte of the input stays valid UTF-8", "[limits][fuzz]") {
+  // corpus/fuzz_task_loader/regress_yaml_message_bytes: yaml-cpp put the raw byte 0xfc
+  // of a bad escape into its message.
+  check_at(task_text_error("task: \"\\\xfc\"\n"), "t.yaml", {1, 10}, "malformed YAML: unknown escape character: \\xfc");
 }

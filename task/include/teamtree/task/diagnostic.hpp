@@ -54,6 +54,10 @@ std::string closest_match(const std::string& word, const std::vector<std::string
 /// escapes, so that a message stays one line of valid UTF-8.
 std::string quote(std::string_view text, std::size_t max_chars = limits::max_quoted_chars);
 
+/// The same without the quotes: for text from elsewhere (a library's message) that may hold
+/// input bytes.
+std::string printable(std::string_view text, std::size_t max_chars = limits::max_quoted_chars);
+
 /// The number of characters (UTF-8 code points; a stray byte counts as one) in `text`.
 std::size_t utf8_length(std::string_view text);
 

@@ -28,9 +28,11 @@ inline constexpr std::size_t max_nodes = 100000;
 /// a device such as /dev/zero, a FIFO or a socket.
 inline constexpr std::size_t max_file_bytes = std::size_t{1} << 20;
 
-/// YAML aliases (*name) may repeat a node, but the document they spell out may not be
-/// bigger than a file could be (a node takes a byte at least): at most this many nodes and
-/// this many bytes of scalars, counted as often as they are repeated.
+/// YAML aliases (*name) may repeat a node, but the document they spell out may hold at most
+/// this many nodes, and as many bytes of scalars, for each byte of its text (a node takes
+/// a byte at least)...
+inline constexpr std::size_t max_expansion_per_byte = 16;
+/// ...and at most this many in all, however long the text.
 inline constexpr std::size_t max_expanded_yaml = 2 * max_file_bytes;
 
 /// Characters of a name: a behavior, goal, task, robot, predicate, capability, resource,

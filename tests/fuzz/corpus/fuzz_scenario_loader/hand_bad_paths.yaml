@@ -1,0 +1,3 @@
+team: t
+task: /dev/zero
+robots: [{id: r1}, {id: r1}]

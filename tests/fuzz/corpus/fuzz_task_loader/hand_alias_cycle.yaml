@@ -1,0 +1,2 @@
+tree: &x {then: [a, *x]}
+task: t
