@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(g++ cmake ninja-build libcaf-dev libboost-dev libspdlog-dev libfmt-dev catch2
-          libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev graphviz)
+          libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev graphviz
+          clang libclang-rt-14-dev)  # clang: the libFuzzer targets of tests/fuzz
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -77,7 +77,8 @@ std::string to_dot(const task_tree& tree) {
       out += ";\n";
     }
   }
-  return out + "}\n";
+  out += "}\n";
+  return out;
 }
 
 }  // namespace teamtree::task
