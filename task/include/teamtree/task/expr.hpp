@@ -25,6 +25,11 @@ struct source_pos {
   int col = 1;
 };
 
+// Copying and destroying an expr recurse over its children. Trees from the parser and the
+// loaders nest about twice limits::max_depth at most (a nested YAML tree may end in an
+// expression; validate() then refuses what is deeper than the limit), and every walk
+// of the task layer is iterative; a much deeper tree built in code is for its builder to take
+// apart level by level.
 struct expr {
   node_kind kind = node_kind::behavior;
   std::string name;  // behavior name for leaves; empty for goals
