@@ -168,6 +168,7 @@ scenario_spec load_scenario_text(const std::string& text, const std::string& pat
       f.error(rs, "expected a list of one or more robots for 'robots'");
     } else if (f.check_length(rs, limits::max_robots, "'robots'", "robots")) {
       robot_lines seen;
+      s.robots.reserve(rs.size());
       size_t i = 0;
       for (auto it = rs.begin(); it != rs.end(); ++it, ++i) read_robot(*it, f, i, s, seen);
     }
