@@ -37,13 +37,14 @@ int run_run(const run_cli_options& o) {
   spdlog::set_level(o.verbose ? spdlog::level::debug : spdlog::level::warn);
   task::scenario_spec scenario;
   try {
-    if (!task::is_scenario_file(o.scenario)) {
+    task::task_or_scenario loaded = task::load_task_or_scenario_file(o.scenario);
+    if (!loaded.scenario) {
       // A bare task file runs with one default robot.
-      scenario.task = task::load_task_file(o.scenario);
+      scenario.task = std::move(loaded.task);
       scenario.name = scenario.task.name;
       scenario.file = o.scenario;
     } else {
-      scenario = task::load_scenario_file(o.scenario);
+      scenario = std::move(*loaded.scenario);
     }
   } catch (const std::exception& e) {
     print_errors(e);

@@ -20,12 +20,10 @@ task_input load_task_input(const std::string& file, const std::string& expr, boo
     if (!errors.empty()) throw task::task_error(errors);
     return in;
   }
-  if (task::is_scenario_file(file)) {
-    in.scenario = task::load_scenario_file(file);
-    in.task = in.scenario->task;
-  } else {
-    in.task = task::load_task_file(file);
-  }
+  // Read and parsed once, whichever it is (a big file costs yaml-cpp a while).
+  task::task_or_scenario loaded = task::load_task_or_scenario_file(file);
+  in.task = std::move(loaded.task);
+  in.scenario = std::move(loaded.scenario);
   return in;
 }
 

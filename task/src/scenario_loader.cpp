@@ -111,9 +111,29 @@ scenario_spec load_scenario_file(const std::string& path) {
 }
 
 scenario_spec load_scenario_text(const std::string& text, const std::string& path) {
+  return detail::load_scenario_yaml(detail::load_yaml_text(text, path), text, path);
+}
+
+task_or_scenario load_task_or_scenario_file(const std::string& path) {
+  const std::string text = detail::read_input_file(path);
+  const YAML::Node root = detail::load_yaml_text(text, path);
+  task_or_scenario out;
+  if (detail::is_scenario(root)) {
+    out.scenario = detail::load_scenario_yaml(root, text, path);
+    out.task = out.scenario->task;
+  } else {
+    out.task = detail::load_task_yaml(root, text, path);
+  }
+  return out;
+}
+
+}  // namespace teamtree::task
+
+namespace teamtree::task::detail {
+
+scenario_spec load_scenario_yaml(const YAML::Node& root, const std::string& text, const std::string& path) {
   yaml_fields f(path);
   f.source() = text;
-  YAML::Node root = detail::load_yaml_text(f.source(), path);
   scenario_spec s;
   s.file = path;
   if (!root.IsMap()) {
@@ -245,4 +265,4 @@ scenario_spec load_scenario_text(const std::string& text, const std::string& pat
   return s;
 }
 
-}  // namespace teamtree::task
+}  // namespace teamtree::task::detail

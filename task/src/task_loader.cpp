@@ -271,15 +271,10 @@ task_spec read_task(const YAML::Node& root, yaml_fields& f) {
   return spec;
 }
 
-}  // namespace teamtree::task::detail
-
-namespace teamtree::task {
-
-task_spec load_task_text(const std::string& text, const std::string& file) {
-  detail::yaml_fields f(file);
+task_spec load_task_yaml(const YAML::Node& root, const std::string& text, const std::string& file) {
+  yaml_fields f(file);
   f.source() = text;
-  YAML::Node root = detail::load_yaml_text(f.source(), file);
-  task_spec spec = detail::read_task(root, f);
+  task_spec spec = read_task(root, f);
   auto diags = validate(spec, nullptr);
   for (auto& d : diags) add_diagnostic(d.level == severity::error ? f.errors() : f.warnings(), d);
   if (!f.errors().empty()) throw task_error(f.errors());
@@ -287,11 +282,20 @@ task_spec load_task_text(const std::string& text, const std::string& file) {
   return spec;
 }
 
+bool is_scenario(const YAML::Node& root) { return root.IsMap() && (root["scenario"] || root["team"]); }
+
+}  // namespace teamtree::task::detail
+
+namespace teamtree::task {
+
+task_spec load_task_text(const std::string& text, const std::string& file) {
+  return detail::load_task_yaml(detail::load_yaml_text(text, file), text, file);
+}
+
 task_spec load_task_file(const std::string& path) { return load_task_text(detail::read_input_file(path), path); }
 
 bool is_scenario_file(const std::string& path) {
-  YAML::Node root = detail::load_yaml_text(detail::read_input_file(path), path);
-  return root.IsMap() && (root["scenario"] || root["team"]);
+  return detail::is_scenario(detail::load_yaml_text(detail::read_input_file(path), path));
 }
 
 }  // namespace teamtree::task

@@ -482,3 +482,14 @@ TEST_CASE("loader/a NaN where a number is expected is an error", "[loader][bug]"
                         "scenario: s\ntask: {task: t, tree: a THEN b}\nrobots: [{id: r1, speed: .nan}]\n");
   CHECK_THROWS_AS(load_scenario_file(scen), task_error);
 }
+
+TEST_CASE("loader/load_task_or_scenario_file tells a scenario from a task and loads either", "[loader]") {
+  auto scenario = load_task_or_scenario_file(data_file("good/scenarios/two_robots.yaml"));
+  REQUIRE(scenario.scenario.has_value());
+  CHECK(scenario.task.name == scenario.scenario->task.name);
+  CHECK(scenario.scenario->robots.size() == 2);
+  auto task = load_task_or_scenario_file(data_file("good/tea_task.yaml"));
+  CHECK_FALSE(task.scenario.has_value());
+  CHECK(task.task.name == "tea_and_sandwich");
+  CHECK_THROWS_AS(load_task_or_scenario_file("/nonexistent/teamtree/none.yaml"), task_error);
+}

@@ -3,6 +3,7 @@
 // expected; the whole input is validated before it is returned. Input is held to the limits
 // of limits.hpp: only regular files are read, and none longer than limits::max_file_bytes.
 
+#include <optional>
 #include <string>
 
 #include "teamtree/task/scenario_spec.hpp"
@@ -25,5 +26,13 @@ scenario_spec load_scenario_text(const std::string& text, const std::string& fil
 
 /// True when the file is a scenario (has a top-level 'scenario' key) rather than a task.
 bool is_scenario_file(const std::string& path);
+
+/// A file that is a task or a scenario, told by its top-level keys as is_scenario_file()
+/// does, read and parsed once: `scenario` is set for a scenario, and `task` is its task.
+struct task_or_scenario {
+  task_spec task;
+  std::optional<scenario_spec> scenario;
+};
+task_or_scenario load_task_or_scenario_file(const std::string& path);
 
 }  // namespace teamtree::task
