@@ -6,7 +6,9 @@ namespace teamtree::task {
 
 namespace {
 // The work a leaf takes: its duration (rules), or for the lower bound only what it surely
-// takes: a condition waits for the world, a maintenance behavior may find its condition true.
+// takes: a timed behavior its duration; a condition waits for the world, a maintenance
+// behavior may find its condition true, a registered kind (a blocking job, a controller) takes
+// what it takes — 0 is all that is sure.
 enum class leaf_work { duration, surely };
 // One node from its children's measures.
 work_measure combine(const task_tree& tree, node_index node, const std::vector<work_measure>& m, leaf_work w);
@@ -14,6 +16,17 @@ std::vector<work_measure> measure_all(const task_tree& tree, leaf_work w) {
   std::vector<work_measure> m(tree.size());
   // Pre-order puts children after their parent: walk backwards.
   for (size_t i = tree.size(); i-- > 0;) m[i] = combine(tree, static_cast<node_index>(i), m, w);
+  // Then forwards, parents first: what follows a child of a THEN is what follows the THEN
+  // plus its later siblings (a suffix sum, so a long THEN costs its length, not its square).
+  for (size_t i = 0; i < tree.size(); ++i) {
+    const tree_node& n = tree.at(static_cast<node_index>(i));
+    double after = m[i].work_after;
+    for (size_t k = n.children.size(); k-- > 0;) {
+      auto c = static_cast<size_t>(n.children[k]);
+      m[c].work_after = after;
+      if (n.kind == node_kind::then_node) after += m[c].critical_path;
+    }
+  }
   return m;
 }
 }  // namespace
@@ -30,8 +43,7 @@ work_measure combine(const task_tree& tree, node_index node, const std::vector<w
   const tree_node& n = tree.at(node);
   if (n.is_leaf()) {
     double agents = n.collab == collaboration::joint ? n.behavior.min_agents : 1;
-    bool waits = n.behavior.kind == "condition" || n.behavior.kind == "maintain";
-    double d = w == leaf_work::surely && waits ? 0 : n.behavior.duration;
+    double d = w == leaf_work::surely && n.behavior.kind != "timed" ? 0 : n.behavior.duration;
     work_measure m{d, d * agents, {}};
     for (const auto& r : n.behavior.resources) m.work_by_resource[r] += m.total_work;
     return m;
@@ -75,14 +87,22 @@ work_measure combine(const task_tree& tree, node_index node, const std::vector<w
 }  // namespace
 
 namespace {
-// The fewest agents some joint behavior on every path demands (OR may avoid one).
-int agents_needed(const task_tree& tree, node_index node) {
-  const tree_node& n = tree.at(node);
-  if (n.is_leaf()) return n.collab == collaboration::joint ? n.behavior.min_agents : 1;
-  int need = n.kind == node_kind::or_node ? std::numeric_limits<int>::max() : 1;
-  for (node_index c : n.children) {
-    int cn = agents_needed(tree, c);
-    need = n.kind == node_kind::or_node ? std::min(need, cn) : std::max(need, cn);
+// The fewest agents some joint behavior on every path demands (OR may avoid one), of every
+// node, children before parents (no recursion: a tree built in code may be deep).
+std::vector<int> agents_needed(const task_tree& tree) {
+  std::vector<int> need(tree.size(), 1);
+  for (size_t i = tree.size(); i-- > 0;) {
+    const tree_node& n = tree.at(static_cast<node_index>(i));
+    if (n.is_leaf()) {
+      need[i] = n.collab == collaboration::joint ? n.behavior.min_agents : 1;
+      continue;
+    }
+    int v = n.kind == node_kind::or_node ? std::numeric_limits<int>::max() : 1;
+    for (node_index c : n.children) {
+      int cn = need[static_cast<size_t>(c)];
+      v = n.kind == node_kind::or_node ? std::min(v, cn) : std::max(v, cn);
+    }
+    need[i] = v;
   }
   return need;
 }
@@ -93,8 +113,9 @@ double lower_bound(const task_tree& tree, int robots, double max_speed) {
   double cp = 0;
   std::map<std::string, double> work;
   auto all = measure_all(tree, leaf_work::surely);
+  auto need = agents_needed(tree);
   for (node_index r : tree.roots()) {
-    if (agents_needed(tree, r) > robots) return infeasible;
+    if (need[static_cast<size_t>(r)] > robots) return infeasible;
     const work_measure& m = all[static_cast<size_t>(r)];
     cp = std::max(cp, m.critical_path);
     for (const auto& [res, w] : m.work_by_resource) work[res] += w;
@@ -108,18 +129,7 @@ double lower_bound(const task_tree& tree, int robots, double max_speed) {
 double urgency(const task_tree& tree, node_index leaf) { return urgency(tree, leaf, measure_all(tree)); }
 
 double urgency(const task_tree& tree, node_index leaf, const std::vector<work_measure>& measures) {
-  double u = tree.at(leaf).behavior.duration;
-  node_index child = leaf;
-  for (node_index p = tree.at(leaf).parent; p >= 0; child = p, p = tree.at(p).parent) {
-    const tree_node& pn = tree.at(p);
-    if (pn.kind != node_kind::then_node) continue;
-    bool after = false;
-    for (node_index c : pn.children) {
-      if (after) u += measures[static_cast<size_t>(c)].critical_path;
-      after = after || c == child;
-    }
-  }
-  return u;
+  return tree.at(leaf).behavior.duration + measures[static_cast<size_t>(leaf)].work_after;
 }
 
 }  // namespace teamtree::task
