@@ -26,6 +26,10 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CAF REQUIRED)
+if(NOT TARGET CAF::openssl)
+  message(FATAL_ERROR "libcaf_openssl (Debian: libcaf-dev) not found: teams across processes speak TLS")
+endif()
+find_package(OpenSSL 3 REQUIRED)  # libssl-dev: making the team's certificates, checking the peer's
 
 add_subdirectory(task)
 add_subdirectory(behaviors)

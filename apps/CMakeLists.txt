@@ -8,6 +8,7 @@ add_executable(teamtree
   world_command.cpp
   robot_command.cpp
   launch_command.cpp
+  certs_command.cpp
   task_input.cpp)
 target_compile_definitions(teamtree PRIVATE TEAMTREE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(teamtree PRIVATE teamtree::task teamtree::sim teamtree::net spdlog::spdlog CLI11::CLI11 nlohmann_json::nlohmann_json teamtree_warnings)

@@ -18,5 +18,6 @@ command add_run_command(CLI::App& app);
 command add_world_command(CLI::App& app);
 command add_robot_command(CLI::App& app);
 command add_launch_command(CLI::App& app);
+command add_certs_command(CLI::App& app);
 
 }  // namespace teamtree::cli

@@ -21,6 +21,7 @@
 #include "live_output.hpp"
 #include "net_setup.hpp"
 #include "task_input.hpp"
+#include "teamtree/net/certs.hpp"
 #include "teamtree/sim/team_run.hpp"
 #include "teamtree/task/bounds.hpp"
 
@@ -195,12 +196,33 @@ int run_launch(const launch_options& o) {
   }
   auto robots = sim::team_of(team, o.robots);
   auto tree = task::task_tree::build(team.task);
+  // TLS unless --insecure: the certificates beside the team file, made when missing; a
+  // directory given with --certs is used as it is.
+  std::vector<std::string> transport{"--insecure"};
+  if (!o.insecure) {
+    std::string certs = certs_dir(o);
+    if (o.certs.empty()) {
+      if (!make_certs(certs, team, robots, false, o.quiet)) return bad_input;
+    } else {
+      std::vector<net::cert_identity> all{net::cert_identity::world(team.team)};
+      for (const auto& r : robots) all.push_back(net::cert_identity::robot(team.team, r.id));
+      for (const auto& who : all) {
+        auto why = net::check_cert_files(net::ca_cert_path(certs), net::files_for(certs, who), who);
+        if (why.empty()) continue;
+        std::cerr << missing_certs_message("launch: " + who.describe(), certs, why, o.team_file);
+        return bad_input;
+      }
+    }
+    transport = {"--certs", certs};
+  }
   auto dir = std::filesystem::temp_directory_path() / ("teamtree-launch-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   std::string exe = self_exe();
   std::vector<std::string> common{"--team", o.team_file, "--loss-timeout", std::to_string(o.loss_timeout),
                                   "--scheduler", o.scheduler};
   if (o.speed > 0) common.insert(common.end(), {"--speed", std::to_string(o.speed)});
+  if (o.robots > 0) common.insert(common.end(), {"--robots", std::to_string(o.robots)});
+  common.insert(common.end(), transport.begin(), transport.end());
   install_stop_handlers();
   auto start_wall = std::chrono::steady_clock::now();
   std::vector<child> cs;
@@ -211,7 +233,6 @@ int run_launch(const launch_options& o) {
     for (const auto& r : robots) {
       std::vector<std::string> a{exe, "robot", "--id", r.id, "--json", (dir / (r.id + ".json")).string()};
       a.insert(a.end(), common.begin(), common.end());
-      if (o.robots > 0) a.insert(a.end(), {"--robots", std::to_string(o.robots)});
       cs.push_back(start(r.id, a));
     }
   } catch (const std::exception& e) {
@@ -294,6 +315,7 @@ command add_launch_command(CLI::App& app) {
       ->check(CLI::IsMember({"sharing", "stealing"}));
   sub->add_option("--timeout", o->timeout, "Stop the team after this many wall seconds (default 600)")
       ->check(CLI::PositiveNumber);
+  add_transport_options(sub, *o);
   sub->add_flag("--quiet,-q", o->quiet, "Print only the launcher's own errors");
   return [o] { return run_launch(*o); };
 }

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   command world = add_world_command(app);
   command robot = add_robot_command(app);
   command launch = add_launch_command(app);
+  command certs = add_certs_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -34,5 +35,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("world")) return world();
   if (app.got_subcommand("robot")) return robot();
   if (app.got_subcommand("launch")) return launch();
+  if (app.got_subcommand("certs")) return certs();
   return bad_input;
 }

@@ -1,11 +1,24 @@
 #include "net_setup.hpp"
 
+#include <CLI/CLI.hpp>
+#include <iostream>
 #include <thread>
 
 #include "teamtree/net/protocol.hpp"
+#include "teamtree/net/tls.hpp"
+#include "teamtree/net/transport.hpp"
 #include "teamtree/task/loader.hpp"
 
 namespace teamtree::cli {
+
+void add_transport_options(CLI::App* sub, team_options& o) {
+  sub->add_option("--certs", o.certs,
+                  "The team's certificate directory (default: beside the team file, TEAM.certs; make it with "
+                  "`teamtree certs`)");
+  sub->add_flag("--insecure", o.insecure,
+                "Plain TCP, no certificates: anyone who can reach a port can join the team or freeze a process")
+      ->excludes(sub->get_option("--certs"));
+}
 
 task::scenario_spec load_team(const team_options& o) {
   auto team = task::load_scenario_file(o.team_file);
@@ -14,7 +27,40 @@ task::scenario_spec load_team(const team_options& o) {
   return team;
 }
 
-void configure_for_team(caf::actor_system_config& cfg, const team_options& o) {
+std::string certs_dir(const team_options& o) {
+  return o.certs.empty() ? net::default_certs_dir(o.team_file).string() : o.certs;
+}
+
+bool make_certs(const std::string& dir, const task::scenario_spec& team, const std::vector<task::robot_spec>& robots,
+                bool force, bool quiet) {
+  std::vector<std::string> ids;
+  for (const auto& r : robots) ids.push_back(r.id);
+  net::certs_made made;
+  try {
+    made = net::make_team_certs(dir, team.team, ids, force);
+  } catch (const net::certs_error& e) {
+    std::cerr << "error: certificates of team '" << team.team << "': " << e.what() << "\n";
+    return false;
+  }
+  if (quiet || made.made.empty()) return true;
+  std::cout << "certificates of team '" << team.team << "' in " << dir << ": made";
+  for (const auto& f : made.made) std::cout << " " << f;
+  if (!made.kept.empty()) std::cout << " (" << made.kept.size() << " files kept)";
+  std::cout << std::endl;
+  return true;
+}
+
+std::string missing_certs_message(const std::string& who, const std::string& dir, const std::string& why,
+                                  const std::string& team_file) {
+  return "error: " + who + ": no usable certificates in " + dir + " (" + why + ")\n" +
+         "  make them with:  teamtree certs " + team_file + (dir == net::default_certs_dir(team_file).string() ? "" : " -o " + dir) +
+         "\n  (teamtree launch makes them itself), or pass --certs DIR;\n" +
+         "  --insecure runs on plain TCP instead: anyone who can reach the ports can then join the team,\n" +
+         "  and one packet can freeze a process\n";
+}
+
+bool configure_for_team(caf::actor_system_config& cfg, const team_options& o, const net::cert_identity& me,
+                        size_t team_size, const std::string& who) {
   cfg.load<caf::io::middleman>();
   net::register_net_messages(cfg);
   cfg.set("scheduler.max-threads", static_cast<std::size_t>(std::max(1, o.threads)));
@@ -23,25 +69,71 @@ void configure_for_team(caf::actor_system_config& cfg, const team_options& o) {
   cfg.set("middleman.heartbeat-interval", caf::timespan{std::chrono::milliseconds(100)});
   cfg.set("middleman.connection-timeout",
           caf::timespan{std::chrono::milliseconds(static_cast<long>(o.loss_timeout * 1000))});
+  if (o.insecure) return true;
+  net::tls_settings tls;
+  tls.dir = certs_dir(o);
+  tls.me = me;
+  // A handshake takes milliseconds; one that takes longer than a silent teammate needs to be
+  // counted lost is not a teammate's.
+  tls.handshake_timeout_s = std::max(0.5, o.loss_timeout);
+  // Every teammate may connect at once (and the world is reached by all).
+  tls.max_pending = std::max<std::size_t>(32, 2 * team_size);
+  auto why = net::enable_tls(cfg, tls);
+  if (why.empty()) return true;
+  std::error_code ec;
+  bool missing = !std::filesystem::exists(net::ca_cert_path(tls.dir), ec) ||
+                 !std::filesystem::exists(net::files_for(tls.dir, me).cert, ec);
+  if (missing)
+    std::cerr << missing_certs_message(who, tls.dir.string(), why, o.team_file);
+  else
+    std::cerr << "error: " << who << ": cannot use the certificates in " << tls.dir.string() << ": " << why << "\n";
+  return false;
 }
 
-std::optional<caf::actor> connect_world(caf::scoped_actor& self, const task::scenario_spec& team, double deadline_s) {
-  auto mm = self->system().middleman().actor_handle();
+world_found connect_world(caf::scoped_actor& self, const task::scenario_spec& team, double deadline_s) {
+  auto mm = net::connector(self->system());
+  auto port = static_cast<std::uint16_t>(team.world_port);
   auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(deadline_s);
   int backoff_ms = 20;
+  int refusals = 0;  // handshakes that failed in a row: something answers, and refuses us
+  std::string last;
   while (std::chrono::steady_clock::now() < deadline) {
     std::optional<caf::actor> world;
-    self->request(mm, std::chrono::seconds(2), caf::connect_atom::value, team.world_host,
-                  static_cast<std::uint16_t>(team.world_port))
+    bool handshake_failed = false;
+    self->request(mm, std::chrono::seconds(2), caf::connect_atom::value, team.world_host, port)
         .receive([&](const caf::node_id&, caf::strong_actor_ptr& ptr,
                      const std::set<std::string>&) { world = caf::actor_cast<caf::actor>(ptr); },
-                 [&](caf::error&) {});
-    if (world && *world) return world;
+                 [&](caf::error& e) { handshake_failed = e == caf::sec::disconnect_during_handshake; });
+    if (world && *world) {
+      auto why = net::check_peer(self, world->node(), net::cert_identity::world(team.team));
+      if (why.empty()) return {world, {}};
+      handshake_failed = true;
+      last = "it is not the world: " + why;
+    } else if (handshake_failed) {
+      auto tls = net::tls_refusal(port);
+      last = tls ? *tls
+                 : net::uses_tls(self->system())
+                       ? "the connection closed during the handshake"
+                       : "the connection closed during the handshake: a world that speaks TLS? (this process runs "
+                         "--insecure)";
+    }
+    refusals = handshake_failed ? refusals + 1 : 0;
+    if (refusals >= 3) return {std::nullopt, last};
     // The main thread, not a scheduler thread: waiting here blocks no actor.
     std::this_thread::sleep_for(std::chrono::milliseconds(backoff_ms));
     backoff_ms = std::min(backoff_ms * 2, 500);
   }
-  return std::nullopt;
+  return {std::nullopt, {}};
+}
+
+void exit_within(double seconds, int code, const std::string& who) {
+  std::thread([=] {
+    std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
+    std::cerr << who << ": CAF did not stop within " << seconds << " s (its network thread is busy): exiting now"
+              << std::endl;
+    std::cout.flush();
+    std::_Exit(code);
+  }).detach();
 }
 
 }  // namespace teamtree::cli

@@ -15,6 +15,7 @@
 #include "teamtree/actors/robot.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/net/link.hpp"
+#include "teamtree/net/transport.hpp"
 #include "teamtree/net/world_proxy.hpp"
 #include "teamtree/sim/run_report.hpp"
 #include "teamtree/sim/team_run.hpp"
@@ -67,12 +68,13 @@ int run_robot(const robot_options& o) {
   for (size_t i = 0; i < robots.size(); ++i) ports.push_back(net::port_of(team, robots, i));
   double stall_timeout = o.stall_timeout >= 0 ? o.stall_timeout : team.stall_timeout_s;
 
+  const std::string& my_id = robots[static_cast<size_t>(me)].id;
   caf::actor_system_config cfg;
-  configure_for_team(cfg, o);
+  if (!configure_for_team(cfg, o, net::cert_identity::robot(team.team, my_id), robots.size(), "robot '" + my_id + "'"))
+    return bad_input;
   actors::run_env env(false, team.clock.speed, false);
   env.frozen_after_s = o.loss_timeout;
   std::mutex out;
-  const std::string& my_id = robots[static_cast<size_t>(me)].id;
   if (!o.quiet)
     env.log().observe([&](const actors::trace_event& e) {
       std::string line = live_line(e, my_id, *tree, o.verbose);
@@ -89,12 +91,19 @@ int run_robot(const robot_options& o) {
   {
     caf::actor_system sys{cfg};
     caf::scoped_actor self{sys};
-    auto world = connect_world(self, team, 30.0);
-    if (!world) {
+    auto found = connect_world(self, team, 30.0);
+    if (!found.refused.empty()) {
+      std::cerr << "error: robot '" << my_id << "': the world of team '" << team.team << "' at " << team.world_host
+                << ":" << team.world_port << " refused this robot, or what answers there is not it: " << found.refused
+                << "\n";
+      return bad_input;
+    }
+    if (!found.world) {
       std::cerr << "error: robot '" << my_id << "': cannot reach the world of team '" << team.team << "' at "
                 << team.world_host << ":" << team.world_port << "\n";
       return run_failed;
     }
+    auto world = found.world;
     std::int64_t epoch = 0;
     std::string world_team;
     self->request(*world, std::chrono::seconds(10), sim::epoch_atom::value)
@@ -115,7 +124,8 @@ int run_robot(const robot_options& o) {
     }
     env.set_epoch_ns(epoch);
     // Robots talk to the world through a local proxy that finds it again after a loss.
-    auto proxy = sys.spawn(net::world_proxy, team.world_host, static_cast<std::uint16_t>(team.world_port), *world);
+    auto proxy =
+        sys.spawn(net::world_proxy, team.team, team.world_host, static_cast<std::uint16_t>(team.world_port), *world);
 
     actors::robot_config rc_cfg;
     rc_cfg.env = &env;
@@ -144,9 +154,9 @@ int run_robot(const robot_options& o) {
     auto link = sys.spawn(net::link_actor, std::move(lc));
     const auto& host = robots[static_cast<size_t>(me)].host;
     // reuse: a robot that restarts must get its port back while old connections linger.
-    auto port = sys.middleman().publish(link, static_cast<std::uint16_t>(ports[static_cast<size_t>(me)]), host.c_str(), true);
+    auto port = net::publish(link, static_cast<std::uint16_t>(ports[static_cast<size_t>(me)]), host);
     auto shutdown = [&] {
-      if (port) sys.middleman().unpublish(link, *port);
+      if (port) net::unpublish(self, link, *port);
       self->send_exit(link, caf::exit_reason::kill);
       self->send_exit(robot, caf::exit_reason::kill);
       self->send_exit(proxy, caf::exit_reason::kill);
@@ -159,6 +169,9 @@ int run_robot(const robot_options& o) {
     }
     if (!o.quiet) std::cout << "robot '" << my_id << "' of team '" << team.team << "' listening on " << host << ":" << *port
                             << std::endl;
+    if (!net::uses_tls(sys))
+      std::cerr << "warning: robot '" << my_id
+                << "': plain TCP (--insecure): anyone who can reach its port can join the team" << std::endl;
 
     // Team news, the same while meeting the team and while working.
     std::set<int> live;
@@ -226,6 +239,7 @@ int run_robot(const robot_options& o) {
               reason = "stopped by signal " + std::to_string(stop_signal.load());
               rc = 130;
               running = false;
+              exit_within(2.0, rc, "robot '" + my_id + "'");
               return;
             }
             if (explaining) return;
@@ -297,6 +311,7 @@ command add_robot_command(CLI::App& app) {
   sub->add_option("--stall-timeout", o->stall_timeout, "Wall seconds without progress anywhere before 'stalled'")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--threads,-t", o->threads, "CAF scheduler threads (default 2)")->check(CLI::Range(1, 256));
+  add_transport_options(sub, *o);
   sub->add_flag("--verbose,-v", o->verbose, "Also print world changes and debug logs");
   sub->add_flag("--quiet,-q", o->quiet, "Print only errors");
   return [o] { return run_robot(*o); };

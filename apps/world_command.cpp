@@ -9,6 +9,8 @@
 #include "net_setup.hpp"
 #include "task_input.hpp"
 #include "teamtree/actors/messages.hpp"
+#include "teamtree/net/transport.hpp"
+#include "teamtree/sim/team_run.hpp"
 #include "teamtree/sim/world_actor.hpp"
 
 namespace teamtree::cli {
@@ -28,7 +30,9 @@ int run_world(const world_options& o) {
     return bad_input;
   }
   caf::actor_system_config cfg;
-  configure_for_team(cfg, o);
+  if (!configure_for_team(cfg, o, net::cert_identity::world(team.team), sim::team_of(team, o.robots).size(),
+                          "world of team '" + team.team + "'"))
+    return bad_input;
   actors::run_env env(false, team.clock.speed, false);
   env.set_epoch_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
                        std::chrono::system_clock::now().time_since_epoch()).count());
@@ -42,7 +46,7 @@ int run_world(const world_options& o) {
     caf::actor_system sys{cfg};
     caf::scoped_actor self{sys};
     auto world = sys.spawn(sim::world_actor, &env, team.predicates, team.events, true, team.team);
-    auto port = sys.middleman().publish(world, static_cast<std::uint16_t>(team.world_port), team.world_host.c_str(), true);
+    auto port = net::publish(world, static_cast<std::uint16_t>(team.world_port), team.world_host);
     if (!port) {
       std::cerr << "error: world of team '" << team.team << "': cannot listen on " << team.world_host << ":"
                 << team.world_port << ": " << sys.render(port.error()) << "\n";
@@ -53,9 +57,14 @@ int run_world(const world_options& o) {
       // Anonymous: a pending event must not keep this scoped actor alive at exit.
       caf::delayed_anon_send(world, env.wall_for(team.events[i].at), actors::timer_msg{i});
     std::cout << "world of team '" << team.team << "' listening on " << team.world_host << ":" << *port << std::endl;
+    if (!net::uses_tls(sys))
+      std::cerr << "warning: world of team '" << team.team
+                << "': plain TCP (--insecure): anyone who can reach this port can talk to the world" << std::endl;
     install_stop_handlers();
-    while (stop_signal.load() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    sys.middleman().unpublish(world, *port);
+    while (stop_signal.load() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    // Nothing to save: if CAF's network thread is stuck, do not wait for it.
+    exit_within(1.0, rc, "world of team '" + team.team + "'");
+    net::unpublish(self, world, *port);
     self->send_exit(world, caf::exit_reason::kill);
   }
   return rc;
@@ -73,6 +82,9 @@ command add_world_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--scheduler", o->scheduler, "CAF scheduler policy: sharing (default) or stealing")
       ->check(CLI::IsMember({"sharing", "stealing"}));
+  sub->add_option("--robots,-n", o->robots, "The team is N identical robots r01… (sizes the TLS handshake limit)")
+      ->check(CLI::Range(1, 10000));
+  add_transport_options(sub, *o);
   sub->add_flag("--verbose,-v", o->verbose, "Print every world change");
   return [o] { return run_world(*o); };
 }

@@ -1,5 +1,8 @@
-# teamtree::net — robots in different processes: handshake, node directories, loss and return.
+# teamtree::net — robots in different processes: handshake, node directories, loss and return,
+# TLS (caf_openssl) with the team's own certificates (OpenSSL: libssl-dev).
+find_package(OpenSSL REQUIRED)
 teamtree_library(net
-  SOURCES src/link.cpp src/protocol.cpp src/world_proxy.cpp
-  PUBLIC teamtree::actors CAF::io
-  PRIVATE spdlog::spdlog)
+  SOURCES src/link.cpp src/protocol.cpp src/world_proxy.cpp src/certs.cpp src/tls.cpp src/tls_guard.cpp
+          src/transport.cpp
+  PUBLIC teamtree::actors CAF::io CAF::openssl
+  PRIVATE spdlog::spdlog OpenSSL::SSL OpenSSL::Crypto)

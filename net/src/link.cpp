@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include "teamtree/actors/messages.hpp"
+#include "teamtree/net/transport.hpp"
 
 namespace teamtree::net {
 
@@ -39,13 +40,26 @@ void retry_later(link_ptr self, std::int32_t robot) {
   p.backoff_ms = std::min(p.backoff_ms * 2, 1000);
 }
 
+// Why the actors a hello names are not all of the process that sent it, or "".
+std::string foreign_actors(const hello_msg& h, const caf::node_id& sender) {
+  bool mine = h.link && h.link.node() == sender && h.robot_actor && h.robot_actor.node() == sender;
+  for (const auto& n : h.nodes) mine = mine && n && n.node() == sender;
+  return mine ? "" : "robot '" + h.robot_id + "' names actors of another process than its own in its hello";
+}
+
+// We refuse `h`: our driver logs it (not fatal), the other side is told why.
+hello_reply refuse(link_ptr self, const hello_msg& h, const std::string& why) {
+  self->send(self->state.cfg.driver, refused_msg{"refused a process claiming to be '" + h.robot_id + "': " + why, false});
+  return hello_reply{false, why, my_hello(self)};
+}
+
 void connect(link_ptr self, std::int32_t robot) {
   auto& p = self->state.peers[robot];
   if (p.alive || p.connecting) return;
   p.connecting = true;
   const auto& c = self->state.cfg;
   const auto& spec = c.robots[static_cast<size_t>(robot)];
-  auto mm = self->system().middleman().actor_handle();
+  auto mm = connector(self->system());
   // Never remote_actor(): it has no timeout. Ask the middleman, with one.
   self->request(mm, std::chrono::seconds(2), caf::connect_atom::value, spec.host,
                 static_cast<std::uint16_t>(c.ports[static_cast<size_t>(robot)]))
@@ -67,7 +81,25 @@ void connect(link_ptr self, std::int32_t robot) {
                         self->send(self->state.cfg.driver, refused_msg{"refusing robot '" + spec.id + "': " + why});
                         return;
                       }
-                      accept(self, r.me);
+                      // Whoever listens on robot's port must be robot, speaking from its own
+                      // process, with robot's certificate: else it is not our teammate (yet).
+                      why = r.me.robot != robot ? "robot '" + r.me.robot_id + "' answered on the port of robot '" +
+                                                      spec.id + "'"
+                                                : foreign_actors(r.me, peer.node());
+                      auto impostor = [=](const std::string& w) {
+                        self->send(self->state.cfg.driver,
+                                   refused_msg{"refusing the process on the port of robot '" + spec.id + "': " + w, false});
+                        self->state.peers[robot].backoff_ms = 1000;
+                        retry_later(self, robot);
+                      };
+                      if (!why.empty()) return impostor(why);
+                      self->state.peers[robot].connecting = true;  // until the check is done
+                      check_peer(self, peer.node(), cert_identity::robot(c2.team, spec.id),
+                                 [=](const std::string& w) {
+                                   self->state.peers[robot].connecting = false;
+                                   if (!w.empty()) return impostor("robot '" + spec.id + "': " + w);
+                                   accept(self, r.me);
+                                 });
                     },
                     [=](caf::error&) { retry_later(self, robot); });
           },
@@ -101,19 +133,34 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
     }
   });
   return {
-      [=](const hello_msg& h) -> hello_reply {
+      [=](const hello_msg& h) {
+        // The sender first: the promise takes it over.
+        auto sender = self->current_sender();
+        caf::node_id from = sender ? sender->node() : caf::node_id{};
+        auto rp = self->make_response_promise<hello_reply>();
         const auto& c = self->state.cfg;
         auto why = check_hello(h, c.team, c.fingerprint, c.robots, c.me);
-        auto it = self->state.peers.find(h.robot);
-        if (why.empty() && it != self->state.peers.end() && it->second.alive && it->second.link != h.link)
-          why = "duplicate robot id '" + h.robot_id + "': a live process already is '" + h.robot_id + "'";
-        if (!why.empty()) {
-          // Logged here, and the other side is told: both say which robot and why.
-          self->send(c.driver, refused_msg{"refused a process claiming to be '" + h.robot_id + "': " + why, false});
-          return hello_reply{false, why, my_hello(self)};
-        }
-        accept(self, h);
-        return hello_reply{true, {}, my_hello(self)};
+        auto duplicate = [=] {
+          auto it = self->state.peers.find(h.robot);
+          return it != self->state.peers.end() && it->second.alive && it->second.link != h.link
+                     ? "duplicate robot id '" + h.robot_id + "': a live process already is '" + h.robot_id + "'"
+                     : std::string();
+        };
+        if (why.empty()) why = duplicate();
+        if (why.empty()) why = foreign_actors(h, from);
+        // Logged here, and the other side is told: both say which robot and why.
+        if (!why.empty()) return rp.deliver(refuse(self, h, why));
+        // With TLS: the certificate on the connection it speaks from must be robot h.robot_id's.
+        check_peer(self, from, cert_identity::robot(c.team, h.robot_id), [=](const std::string& w) mutable {
+          auto again = w.empty() ? duplicate() : "robot '" + h.robot_id + "': " + w;
+          if (!again.empty()) {
+            rp.deliver(refuse(self, h, again));
+            return;
+          }
+          accept(self, h);
+          rp.deliver(hello_reply{true, {}, my_hello(self)});
+        });
+        return rp;
       },
       [=](retry_atom, std::int32_t robot) { connect(self, robot); },
       [=](leave_atom) {

@@ -1,8 +1,10 @@
 #include "teamtree/net/world_proxy.hpp"
 
 #include <caf/io/all.hpp>
+#include <spdlog/spdlog.h>
 
 #include "teamtree/actors/messages.hpp"
+#include "teamtree/net/transport.hpp"
 
 namespace teamtree::net {
 
@@ -15,23 +17,32 @@ void reconnect(proxy_ptr self) {
   auto& st = self->state;
   if (st.connecting) return;
   st.connecting = true;
-  auto mm = self->system().middleman().actor_handle();
-  self->request(mm, std::chrono::seconds(2), caf::connect_atom::value, st.host, st.port)
+  self->request(connector(self->system()), std::chrono::seconds(2), caf::connect_atom::value, st.host, st.port)
       .then(
           [=](const caf::node_id&, caf::strong_actor_ptr& ptr, const std::set<std::string>&) {
-            auto& s = self->state;
-            s.connecting = false;
-            s.world = caf::actor_cast<caf::actor>(ptr);
-            if (!s.world) {
+            auto world = caf::actor_cast<caf::actor>(ptr);
+            if (!world) {
+              self->state.connecting = false;
               self->delayed_send(self, std::chrono::milliseconds(200), reconnect_atom::value);
               return;
             }
-            self->monitor(s.world);
-            if (s.subscriber) self->send(s.world, actors::world_subscribe_msg{s.subscriber});
-            while (!s.waiting.empty()) {
-              self->send(s.world, std::move(s.waiting.front()));
-              s.waiting.pop_front();
-            }
+            // The process on the world's port must hold the world's certificate (with TLS).
+            check_peer(self, world.node(), cert_identity::world(self->state.team), [=](const std::string& why) {
+              auto& s = self->state;
+              s.connecting = false;
+              if (!why.empty()) {
+                spdlog::warn("world proxy: the process at {}:{} is not the world: {}", s.host, s.port, why);
+                self->delayed_send(self, std::chrono::milliseconds(1000), reconnect_atom::value);
+                return;
+              }
+              s.world = world;
+              self->monitor(s.world);
+              if (s.subscriber) self->send(s.world, actors::world_subscribe_msg{s.subscriber});
+              while (!s.waiting.empty()) {
+                self->send(s.world, std::move(s.waiting.front()));
+                s.waiting.pop_front();
+              }
+            });
           },
           [=](caf::error&) {
             self->state.connecting = false;
@@ -47,8 +58,9 @@ void forward(proxy_ptr self, caf::message m) {
 
 }  // namespace
 
-caf::behavior world_proxy(caf::stateful_actor<world_proxy_state>* self, std::string host, std::uint16_t port,
-                          caf::actor world) {
+caf::behavior world_proxy(caf::stateful_actor<world_proxy_state>* self, std::string team, std::string host,
+                          std::uint16_t port, caf::actor world) {
+  self->state.team = std::move(team);
   self->state.host = std::move(host);
   self->state.port = port;
   self->state.world = std::move(world);

@@ -1,0 +1,306 @@
+#include "tls_guard.hpp"
+
+#include <openssl/ssl.h>
+#include <spdlog/spdlog.h>
+#include <sys/socket.h>
+
+#include <caf/io/network/native_socket.hpp>
+#include <condition_variable>
+#include <map>
+#include <mutex>
+#include <set>
+#include <thread>
+
+#include "openssl_util.hpp"
+
+namespace teamtree::net::detail {
+
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+// One TLS connection, from its first handshake callback to SSL_free.
+struct conn {
+  int fd = -1;
+  bool server = false;
+  std::string addr;
+  std::uint16_t port = 0;
+  clock_type::time_point start;
+  enum class state { pending, established, failed } st = state::pending;
+  bool counted = false;  // in the pending count
+  std::optional<cert_identity> peer;
+  std::string why;     // why it failed, when we know better than OpenSSL's error queue
+  std::string kind;    // kind of failure, for the log summary
+  std::uint64_t last_read = 0;
+};
+
+// What the log says about dropped connections: the first of a kind from an address in full,
+// the others counted.
+struct drop_log {
+  std::set<std::pair<std::string, std::string>> seen;  // (address, kind)
+  std::map<std::string, int> suppressed;              // kind → count since the last summary
+  clock_type::time_point last_summary = clock_type::now();
+};
+
+struct guard {
+  std::mutex m;
+  std::condition_variable cv;
+  guard_settings settings;
+  int ssl_index = -1;
+  std::set<conn*> conns;
+  std::size_t pending = 0;
+  std::map<std::uint16_t, std::string> failed_connects;  // port → why
+  drop_log log;
+};
+
+guard* the_guard = nullptr;  // made once, lives as long as the process (its thread never ends)
+
+constexpr std::size_t max_seen = 1000;
+constexpr auto summary_every = std::chrono::seconds(10);
+// A stalled handshake makes CAF poll it in a loop: past this many fruitless polls within a
+// millisecond, the polling thread rests this long.
+constexpr int spin_polls_per_ms = 16;
+constexpr auto spin_rest = std::chrono::microseconds(500);
+
+conn* conn_of(SSL* ssl) {
+  guard& g = *the_guard;
+  auto* c = static_cast<conn*>(SSL_get_ex_data(ssl, g.ssl_index));
+  if (c) return c;
+  c = new conn;
+  c->fd = SSL_get_fd(ssl);
+  c->server = SSL_is_server(ssl) != 0;
+  c->start = clock_type::now();
+  if (c->fd >= 0) {
+    // The same text and port CAF's middleman gives for the node on this connection.
+    if (auto a = caf::io::network::remote_addr_of_fd(c->fd)) c->addr = *a;
+    if (auto p = caf::io::network::remote_port_of_fd(c->fd)) c->port = *p;
+  }
+  SSL_set_ex_data(ssl, g.ssl_index, c);
+  std::lock_guard<std::mutex> lock(g.m);
+  g.conns.insert(c);
+  if (c->server) {
+    if (g.pending >= g.settings.max_pending) {
+      c->why = "more than " + std::to_string(g.settings.max_pending) + " TLS handshakes at once";
+      c->kind = "too many handshakes";
+      ::shutdown(c->fd, SHUT_RDWR);  // CAF's next read ends it
+    } else {
+      ++g.pending;
+      c->counted = true;
+    }
+  }
+  return c;
+}
+
+void log_drop(const conn& c, const std::string& why, const std::string& kind) {
+  drop_log& l = the_guard->log;
+  auto key = std::make_pair(c.addr, kind);
+  if (l.seen.count(key) || l.seen.size() >= max_seen) {
+    ++l.suppressed[kind];
+    return;
+  }
+  l.seen.insert(key);
+  if (c.server)
+    spdlog::warn("tls: dropped a connection from {}:{} before it could deliver a message: {}", c.addr, c.port, why);
+  else
+    spdlog::warn("tls: could not connect to {}:{}: {}", c.addr, c.port, why);
+}
+
+// The handshake of `c` failed (caller holds the lock).
+void failed(SSL* ssl, conn& c, std::string why, std::string kind) {
+  if (c.st != conn::state::pending) return;
+  c.st = conn::state::failed;
+  if (c.counted) --the_guard->pending;
+  c.counted = false;
+  if (!c.why.empty()) why = c.why;
+  if (!c.kind.empty()) kind = c.kind;
+  why += " (" + std::to_string(BIO_number_read(SSL_get_rbio(ssl))) + " bytes received)";
+  if (!c.server) the_guard->failed_connects[c.port] = why;
+  log_drop(c, why, kind);
+}
+
+void rest_if_spinning(SSL* ssl, conn& c) {
+  thread_local clock_type::time_point window;
+  thread_local int polls = 0;
+  std::uint64_t read = BIO_number_read(SSL_get_rbio(ssl));
+  bool progress = read != c.last_read;
+  c.last_read = read;
+  if (progress) return;
+  auto now = clock_type::now();
+  if (now - window > std::chrono::milliseconds(1)) {
+    window = now;
+    polls = 0;
+  }
+  if (++polls > spin_polls_per_ms) {
+    std::this_thread::sleep_for(spin_rest);
+    window = clock_type::now();
+    polls = 0;
+  }
+}
+
+void on_info(const SSL* s, int where, int ret) {
+  SSL* ssl = const_cast<SSL*>(s);
+  conn* c = conn_of(ssl);
+  if (where & SSL_CB_ALERT) {
+    const bool fatal = (ret >> 8) == SSL3_AL_FATAL;
+    if (!fatal) return;
+    std::string desc = SSL_alert_desc_string_long(ret);
+    {
+      std::lock_guard<std::mutex> lock(the_guard->m);
+      if (c->why.empty()) {
+        if (where & SSL_CB_READ) {
+          c->why = c->server ? "the peer aborted the handshake (its alert: " + desc + ")"
+                             : "the peer refused this process's certificate (its alert: " + desc + ")";
+          c->kind = "alert from peer";
+        } else {
+          c->why = "not a TLS peer of this team (alert sent: " + desc + ")";
+          c->kind = "not TLS";
+        }
+      }
+    }
+    // We sent a fatal alert: the error that made us is queued already. CAF never takes it off
+    // the queue, and the next connection CAF reads from would fail with it. CAF still sees this
+    // connection fail (SSL_get_error then says SSL_ERROR_SYSCALL).
+    if (where & SSL_CB_WRITE) {
+      std::string errors = take_openssl_errors();
+      std::lock_guard<std::mutex> lock(the_guard->m);
+      if (c->kind == "not TLS") c->why += ": " + errors;
+    }
+    return;
+  }
+  if (where & SSL_CB_HANDSHAKE_DONE) {
+    std::lock_guard<std::mutex> lock(the_guard->m);
+    if (c->st == conn::state::pending) {
+      c->st = conn::state::established;
+      if (c->counted) --the_guard->pending;
+      c->counted = false;
+      if (!c->server) the_guard->failed_connects.erase(c->port);
+    }
+    return;
+  }
+  if ((where & SSL_CB_EXIT) && ret <= 0) {
+    if (SSL_want(ssl) == SSL_NOTHING) {
+      // See above: the queue must be empty for CAF's next connection.
+      std::string errors = ERR_peek_error() ? take_openssl_errors() : "";
+      std::lock_guard<std::mutex> lock(the_guard->m);
+      if (ret == 0 || errors.empty())
+        failed(ssl, *c, "the peer closed the connection during the TLS handshake", "closed");
+      else
+        failed(ssl, *c, "not a TLS peer of this team (OpenSSL: " + errors + ")", "not TLS");
+    } else if (SSL_in_init(ssl)) {
+      rest_if_spinning(ssl, *c);
+    }
+  }
+}
+
+// OpenSSL's chain verification against the team's CA, then: the certificate is one of ours, of
+// this team, a robot's or the world's.
+int on_verify(X509_STORE_CTX* x, void*) {
+  auto* ssl = static_cast<SSL*>(X509_STORE_CTX_get_ex_data(x, SSL_get_ex_data_X509_STORE_CTX_idx()));
+  conn* c = conn_of(ssl);
+  X509* leaf = X509_STORE_CTX_get0_cert(x);
+  std::string subject = leaf ? subject_of(leaf) : "none";
+  int ok = X509_verify_cert(x);
+  std::lock_guard<std::mutex> lock(the_guard->m);
+  if (ok <= 0) {
+    c->why = "its certificate (" + subject + ") is not of this team's CA: " +
+             X509_verify_cert_error_string(X509_STORE_CTX_get_error(x));
+    c->kind = "certificate";
+    return 0;
+  }
+  auto who = identity_of(leaf);
+  const std::string& team = the_guard->settings.team;
+  if (!who || who->role == "ca" || who->team != team) {
+    c->why = "its certificate (" + subject + ") is not a robot's or the world's of team '" + team + "'";
+    c->kind = "certificate";
+    X509_STORE_CTX_set_error(x, X509_V_ERR_APPLICATION_VERIFICATION);
+    return 0;
+  }
+  c->peer = who;
+  return 1;
+}
+
+void on_new_ctx(void* parent, void*, CRYPTO_EX_DATA*, int, long, void*) {
+  auto* ctx = static_cast<SSL_CTX*>(parent);
+  // Every CAF peer closes with a TCP FIN and no close_notify: a clean close, not an error.
+  SSL_CTX_set_options(ctx, SSL_OP_IGNORE_UNEXPECTED_EOF);
+  SSL_CTX_set_info_callback(ctx, on_info);
+  SSL_CTX_set_cert_verify_callback(ctx, on_verify, nullptr);
+}
+
+void on_free_ssl(void*, void* ptr, CRYPTO_EX_DATA*, int, long, void*) {
+  auto* c = static_cast<conn*>(ptr);
+  if (!c) return;
+  std::lock_guard<std::mutex> lock(the_guard->m);
+  if (c->st == conn::state::pending) {  // closed by CAF before any callback said why
+    c->st = conn::state::failed;
+    if (c->counted) --the_guard->pending;
+  }
+  the_guard->conns.erase(c);
+  delete c;
+}
+
+void summarize(drop_log& l) {
+  if (l.suppressed.empty()) return;
+  std::string parts;
+  int total = 0;
+  for (const auto& [kind, n] : l.suppressed) {
+    parts += (parts.empty() ? "" : ", ") + std::to_string(n) + " " + kind;
+    total += n;
+  }
+  spdlog::warn("tls: dropped {} more connection(s) in the last {} s ({})", total,
+               std::chrono::duration_cast<std::chrono::seconds>(clock_type::now() - l.last_summary).count(), parts);
+  l.suppressed.clear();
+  l.last_summary = clock_type::now();
+}
+
+// Shuts down handshakes past their time (holding the lock, so the socket is still the
+// connection's: CAF closes it only after SSL_free, which waits for the lock).
+void watch() {
+  guard& g = *the_guard;
+  std::unique_lock<std::mutex> lock(g.m);
+  for (;;) {
+    g.cv.wait_for(lock, std::chrono::milliseconds(100));
+    auto now = clock_type::now();
+    for (conn* c : g.conns) {
+      if (c->st != conn::state::pending || c->kind == "timeout" || now - c->start < g.settings.handshake_timeout)
+        continue;
+      c->why = "no complete TLS handshake within " +
+               std::to_string(std::chrono::duration<double>(g.settings.handshake_timeout).count()).substr(0, 4) + " s";
+      c->kind = "timeout";
+      ::shutdown(c->fd, SHUT_RDWR);
+    }
+    if (now - g.log.last_summary >= summary_every) summarize(g.log);
+  }
+}
+
+}  // namespace
+
+void install_tls_guard(const guard_settings& s) {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    the_guard = new guard;
+    the_guard->ssl_index = CRYPTO_get_ex_new_index(CRYPTO_EX_INDEX_SSL, 0, nullptr, nullptr, nullptr, on_free_ssl);
+    CRYPTO_get_ex_new_index(CRYPTO_EX_INDEX_SSL_CTX, 0, nullptr, on_new_ctx, nullptr, nullptr);
+    std::thread(watch).detach();
+  });
+  std::lock_guard<std::mutex> lock(the_guard->m);
+  the_guard->settings = s;
+}
+
+std::optional<cert_identity> authenticated_peer(const std::string& addr, std::uint16_t port) {
+  if (!the_guard) return std::nullopt;
+  std::lock_guard<std::mutex> lock(the_guard->m);
+  for (const conn* c : the_guard->conns)
+    if (c->st == conn::state::established && c->port == port && c->addr == addr && c->peer) return c->peer;
+  return std::nullopt;
+}
+
+std::optional<std::string> failed_connect(std::uint16_t port) {
+  if (!the_guard) return std::nullopt;
+  std::lock_guard<std::mutex> lock(the_guard->m);
+  auto it = the_guard->failed_connects.find(port);
+  if (it == the_guard->failed_connects.end()) return std::nullopt;
+  return it->second;
+}
+
+}  // namespace teamtree::net::detail
