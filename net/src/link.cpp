@@ -19,24 +19,42 @@ hello_msg my_hello(link_ptr self) {
                    caf::actor_cast<caf::actor>(self), c.robot, c.nodes};
 }
 
-// A teammate passed the handshake: its node actors and ours now talk directly.
-void accept(link_ptr self, const hello_msg& h) {
+// A teammate passed the handshake: its node actors and ours now talk directly. `confirmed`: it
+// accepted us too (its nodes are telling ours their state), so the driver may count it linked.
+void accept(link_ptr self, const hello_msg& h, bool confirmed) {
   auto& p = self->state.peers[h.robot];
-  if (p.alive && p.link == h.link) return;
+  auto confirm = [&] {
+    if (!confirmed || p.confirmed) return;
+    p.confirmed = true;
+    self->send(self->state.cfg.driver, linked_msg{h.robot});
+  };
+  if (p.alive && p.link == h.link) return confirm();
+  if (p.dialed && p.dialed != h.link) self->demonitor(p.dialed);
+  if (p.dialed != h.link) self->monitor(h.link);
+  p.dialed = nullptr;
   p.link = h.link;
   p.alive = true;
   p.left = false;
+  p.connecting = false;
+  ++p.attempt;  // whatever is still in flight for this robot is moot
   p.backoff_ms = 50;
-  self->monitor(h.link);
+  p.confirmed = false;
   self->send(self->state.cfg.robot, actors::team_link_msg{h.robot, h.robot_actor, h.nodes});
-  self->send(self->state.cfg.driver, linked_msg{h.robot});
+  confirm();
 }
 
-void retry_later(link_ptr self, std::int32_t robot) {
+void retry_later(link_ptr self, std::int32_t robot, const std::string& why = "") {
   auto& p = self->state.peers[robot];
   p.connecting = false;
+  ++p.attempt;
+  if (p.dialed) self->demonitor(p.dialed);
+  p.dialed = nullptr;
   if (p.left) return;
-  self->delayed_send(self, std::chrono::milliseconds(p.backoff_ms), retry_atom::value, robot);
+  // ±25 %: two robots that crossed (each dialed the other at once: CAF may then close both
+  // connections) do not cross again.
+  int ms = std::uniform_int_distribution<int>(p.backoff_ms * 3 / 4, p.backoff_ms * 5 / 4)(self->state.jitter);
+  spdlog::debug("link: robot #{} not linked ({}), next try in {} ms", robot, why, ms);
+  self->delayed_send(self, std::chrono::milliseconds(ms), retry_atom::value, robot);
   p.backoff_ms = std::min(p.backoff_ms * 2, 1000);
 }
 
@@ -57,6 +75,9 @@ void connect(link_ptr self, std::int32_t robot) {
   auto& p = self->state.peers[robot];
   if (p.alive || p.connecting) return;
   p.connecting = true;
+  const int attempt = ++p.attempt;
+  // A callback of an attempt given up or overtaken does nothing.
+  auto current = [=] { return self->state.peers[robot].attempt == attempt; };
   const auto& c = self->state.cfg;
   const auto& spec = c.robots[static_cast<size_t>(robot)];
   auto mm = connector(self->system());
@@ -65,11 +86,17 @@ void connect(link_ptr self, std::int32_t robot) {
                 static_cast<std::uint16_t>(c.ports[static_cast<size_t>(robot)]))
       .then(
           [=](const caf::node_id&, caf::strong_actor_ptr& ptr, const std::set<std::string>&) {
+            if (!current()) return;
             auto peer = caf::actor_cast<caf::actor>(ptr);
-            if (!peer) return retry_later(self, robot);
-            self->request(peer, std::chrono::seconds(5), my_hello(self))
+            if (!peer) return retry_later(self, robot, "no actor on its port");
+            spdlog::debug("link: connected to robot #{}, hello sent", robot);
+            // Watched while the hello is on the way: its connection may close under it.
+            self->state.peers[robot].dialed = peer;
+            self->monitor(peer);
+            self->request(peer, std::chrono::seconds(3), my_hello(self))
                 .then(
                     [=](const hello_reply& r) {
+                      if (!current()) return;
                       self->state.peers[robot].connecting = false;
                       if (!r.accepted) {
                         self->send(self->state.cfg.driver, refused_msg{"refused by robot '" + spec.id + "': " + r.reason});
@@ -96,14 +123,20 @@ void connect(link_ptr self, std::int32_t robot) {
                       self->state.peers[robot].connecting = true;  // until the check is done
                       check_peer(self, peer.node(), cert_identity::robot(c2.team, spec.id),
                                  [=](const std::string& w) {
+                                   if (!current()) return;
                                    self->state.peers[robot].connecting = false;
                                    if (!w.empty()) return impostor("robot '" + spec.id + "': " + w);
-                                   accept(self, r.me);
+                                   accept(self, r.me, true);
+                                   self->send(peer, hello_done_msg{self->state.cfg.me});
                                  });
                     },
-                    [=](caf::error&) { retry_later(self, robot); });
+                    [=](caf::error& e) {
+                      if (current()) retry_later(self, robot, "hello: " + self->system().render(e));
+                    });
           },
-          [=](caf::error&) { retry_later(self, robot); });
+          [=](caf::error& e) {
+            if (current()) retry_later(self, robot, "connect: " + self->system().render(e));
+          });
 }
 
 }  // namespace
@@ -117,12 +150,25 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
                  a->current_sender() ? to_string(a->current_sender()->address()) : std::string("?"));
     return caf::sec::unexpected_message;
   });
-  for (size_t r = 0; r < self->state.cfg.robots.size(); ++r)
-    if (static_cast<std::int32_t>(r) != self->state.cfg.me) connect(self, static_cast<std::int32_t>(r));
+  const auto me = self->state.cfg.me;
+  self->state.jitter.seed(static_cast<unsigned>(me) * 7919u +
+                          static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count()));
+  // The lower rank dials first; the higher waits a moment before dialing it too (in case it is
+  // not there): two robots dialing each other at the same instant may both lose the link.
+  for (size_t r = 0; r < self->state.cfg.robots.size(); ++r) {
+    auto rank = static_cast<std::int32_t>(r);
+    if (rank < me) self->delayed_send(self, std::chrono::milliseconds(250), retry_atom::value, rank);
+    else if (rank > me) connect(self, rank);
+  }
   self->set_down_handler([=](caf::down_msg& dm) {
     for (auto& [r, p] : self->state.peers) {
+      if (!p.alive && p.dialed && p.dialed.address() == dm.source) {
+        retry_later(self, r, "its connection closed during the hello");
+        continue;
+      }
       if (!p.alive || p.link.address() != dm.source) continue;
       p.alive = false;
+      p.confirmed = false;
       bool finished = !dm.reason;  // a normal exit: its task was done
       std::string why = finished ? "it finished" : self->system().render(dm.reason);
       self->send(self->state.cfg.robot, actors::peer_lost_msg{r, finished});
@@ -151,16 +197,28 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
         // Logged here, and the other side is told: both say which robot and why.
         if (!why.empty()) return rp.deliver(refuse(self, h, why));
         // With TLS: the certificate on the connection it speaks from must be robot h.robot_id's.
+        spdlog::debug("link: hello from robot '{}'", h.robot_id);
         check_peer(self, from, cert_identity::robot(c.team, h.robot_id), [=](const std::string& w) mutable {
+          spdlog::debug("link: hello from robot '{}': certificate {}", h.robot_id, w.empty() ? "ok" : w);
           auto again = w.empty() ? duplicate() : "robot '" + h.robot_id + "': " + w;
           if (!again.empty()) {
             rp.deliver(refuse(self, h, again));
             return;
           }
-          accept(self, h);
+          accept(self, h, false);  // linked for the driver once it says hello_done
           rp.deliver(hello_reply{true, {}, my_hello(self)});
         });
         return rp;
+      },
+      [=](const hello_done_msg& m) {
+        auto it = self->state.peers.find(m.robot);
+        auto sender = self->current_sender();
+        if (it == self->state.peers.end() || !it->second.alive || !sender || sender->address() != it->second.link.address())
+          return;
+        auto& p = it->second;
+        if (p.confirmed) return;
+        p.confirmed = true;
+        self->send(self->state.cfg.driver, linked_msg{m.robot});
       },
       [=](retry_atom, std::int32_t robot) { connect(self, robot); },
       [=](leave_atom) {
@@ -173,6 +231,7 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
         auto it = self->state.peers.find(m.robot);
         if (it == self->state.peers.end() || !it->second.alive) return;
         it->second.alive = false;
+        it->second.confirmed = false;
         it->second.left = true;
         self->demonitor(it->second.link);
         self->send(self->state.cfg.robot, actors::peer_lost_msg{m.robot, true});

@@ -8,6 +8,7 @@ void register_net_messages(caf::actor_system_config& cfg) {
   actors::register_messages(cfg);
   cfg.add_message_type<hello_msg>("teamtree.hello_msg");
   cfg.add_message_type<hello_reply>("teamtree.hello_reply");
+  cfg.add_message_type<hello_done_msg>("teamtree.hello_done_msg");
   cfg.add_message_type<bye_msg>("teamtree.bye_msg");
   cfg.add_message_type<linked_msg>("teamtree.linked_msg");
   cfg.add_message_type<lost_msg>("teamtree.lost_msg");

@@ -178,7 +178,9 @@ void on_info(const SSL* s, int where, int ret) {
     return;
   }
   if ((where & SSL_CB_EXIT) && ret <= 0) {
-    if (SSL_want(ssl) == SSL_NOTHING) {
+    // The handshake empties the queue when it starts: an error queued now is its own. (SSL_want
+    // may still say "reading" after a fatal error.)
+    if (ret == 0 || ERR_peek_error() != 0 || SSL_want(ssl) == SSL_NOTHING) {
       // See above: the queue must be empty for CAF's next connection.
       std::string errors = ERR_peek_error() ? take_openssl_errors() : "";
       std::lock_guard<std::mutex> lock(the_guard->m);
@@ -227,14 +229,12 @@ void on_new_ctx(void* parent, void*, CRYPTO_EX_DATA*, int, long, void*) {
   SSL_CTX_set_cert_verify_callback(ctx, on_verify, nullptr);
 }
 
-void on_free_ssl(void*, void* ptr, CRYPTO_EX_DATA*, int, long, void*) {
+void on_free_ssl(void* parent, void* ptr, CRYPTO_EX_DATA*, int, long, void*) {
   auto* c = static_cast<conn*>(ptr);
   if (!c) return;
   std::lock_guard<std::mutex> lock(the_guard->m);
-  if (c->st == conn::state::pending) {  // closed by CAF before any callback said why
-    c->st = conn::state::failed;
-    if (c->counted) --the_guard->pending;
-  }
+  // Closed by CAF before a callback said the handshake failed.
+  failed(static_cast<SSL*>(parent), *c, "the connection closed during the TLS handshake", "closed");
   the_guard->conns.erase(c);
   delete c;
 }

@@ -1,8 +1,10 @@
 #pragma once
 // A team across processes for one test: a temporary directory with the team and task files,
 // a block of free ports (the world's, then one a robot), the world and robot processes started
-// from the built `teamtree`, their live lines parsed, their JSON reports read, and at the end a
-// check that every process is gone and every port is free again.
+// from the built `teamtree` (with TLS, the default: the team's certificates are made beside the
+// team file the first time a process of it starts, unless it is given --certs or --insecure),
+// their live lines parsed, their JSON reports read, and at the end a check that every process
+// is gone and every port is free again.
 
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -162,8 +164,27 @@ class net_team {
     return *procs_.back();
   }
 
+  /// `teamtree certs FILE EXTRA...`, waited for (exit 0): the team's CA and certificates.
+  void certs(const std::string& team_file, const std::vector<std::string>& extra = {}) {
+    std::vector<std::string> a{"certs", team_file};
+    a.insert(a.end(), extra.begin(), extra.end());
+    std::string tag = "certs-" + std::to_string(procs_.size());
+    process& p = start(tag, a);
+    auto code = p.wait(seconds_d(30));
+    INFO(output(tag));
+    REQUIRE(code == std::optional<int>(0));
+    if (extra.empty()) certified_.insert(team_file);
+  }
+
+  /// The default certificate directory of a team file (beside it).
+  static std::string certs_dir(const std::string& team_file) {
+    fs::path p(team_file);
+    return (p.parent_path() / (p.stem().string() + ".certs")).string();
+  }
+
   /// `teamtree world --team FILE`, waited for until it says it listens.
   process& world(const std::string& team_file, const std::vector<std::string>& extra = {}) {
+    ensure_certs(team_file, extra);
     std::vector<std::string> a{"world", "--team", team_file};
     a.insert(a.end(), extra.begin(), extra.end());
     process& w = start("world", a);
@@ -178,6 +199,7 @@ class net_team {
   process& robot(const std::string& team_file, const std::string& id,
                  const std::vector<std::string>& extra = {}, std::string tag = "") {
     if (tag.empty()) tag = id;
+    ensure_certs(team_file, extra);
     std::vector<std::string> a{"robot", "--team", team_file, "--id", id, "--json", json_path(tag)};
     a.insert(a.end(), extra.begin(), extra.end());
     return start(tag, a);
@@ -234,10 +256,19 @@ class net_team {
   }
 
  private:
+  // TLS is the default: a process of a team file gets the file's certificates unless told
+  // where they are (--certs) or to go without (--insecure).
+  void ensure_certs(const std::string& team_file, const std::vector<std::string>& extra) {
+    for (const auto& a : extra)
+      if (a == "--certs" || a == "--insecure") return;
+    if (!certified_.count(team_file)) certs(team_file);
+  }
+
   temp_dir dir_;
   int base_;
   int count_;
   std::vector<std::unique_ptr<process>> procs_;
+  std::set<std::string> certified_;
 };
 
 /// Lines printed are rounded to 0.01 world seconds.

@@ -68,10 +68,12 @@ bool all_linked(const std::vector<process*>& rs, seconds_d timeout) {
 
 // The team file of `team` (r1..r3 on tea-and-sandwich, speed 2) and one of the same team and
 // ports with a fourth robot r4 whose task has cup's duration changed from 4 to 5; fingerprints.
+// r4's certificate is of the team's CA (in team.certs, where r4 is to get it with --certs): the
+// handshake, not TLS, is what refuses it.
 struct stranger_files {
-  std::string team, team4, fp, fp4;
+  std::string team, team4, fp, fp4, certs;
 };
-stranger_files write_stranger_files(const net_team& t, const std::string& team_name) {
+stranger_files write_stranger_files(net_team& t, const std::string& team_name) {
   stranger_files f;
   f.team = t.write_tea_team("team.yaml", team_name, 2);
   std::string changed = read_text(tea_task_path());
@@ -83,6 +85,9 @@ stranger_files write_stranger_files(const net_team& t, const std::string& team_n
   f.fp = teamtree::task::fingerprint(teamtree::task::load_scenario_file(f.team).task);
   f.fp4 = teamtree::task::fingerprint(teamtree::task::load_scenario_file(f.team4).task);
   REQUIRE(f.fp != f.fp4);
+  f.certs = net_team::certs_dir(f.team);
+  t.certs(f.team);
+  t.certs(f.team4, {"-o", f.certs});
   return f;
 }
 
@@ -155,7 +160,7 @@ SCENARIO("teammates that finish their task have left, they are not lost", "[net]
 SCENARIO("a robot with another task fingerprint is refused, and says why", "[net][processes][handshake]") {
   GIVEN("three robots working on tea-and-sandwich, and a fourth whose task has another cup duration") {
     net_team t(6);
-    auto [team, team4, fp, fp4] = write_stranger_files(t, "tea_fp");
+    auto [team, team4, fp, fp4, certs] = write_stranger_files(t, "tea_fp");
     t.world(team);
     std::vector<process*> rs;
     for (const auto& id : trio) rs.push_back(&t.robot(team, id));
@@ -166,7 +171,7 @@ SCENARIO("a robot with another task fingerprint is refused, and says why", "[net
     }
 
     WHEN("the fourth robot process starts with its own team file (same team, same ports)") {
-      auto& r4 = t.robot(team4, "r4");
+      auto& r4 = t.robot(team4, "r4", {"--certs", certs});
       auto code = r4.wait(15s);
       INFO(t.outputs({"r4"}));
       REQUIRE(code.has_value());
@@ -250,7 +255,7 @@ SCENARIO("a second process with a robot id in use is refused", "[net][processes]
       auto team_other_port = t.write("team_r1_elsewhere.yaml", y);
       REQUIRE(rs[1]->wait_for_line(std::regex("joined robot r1$"), 10s));
       REQUIRE(rs[2]->wait_for_line(std::regex("joined robot r1$"), 10s));
-      auto& dup = t.robot(team_other_port, "r1", {}, "r1-dup");
+      auto& dup = t.robot(team_other_port, "r1", {"--certs", net_team::certs_dir(team)}, "r1-dup");
       auto code = dup.wait(15s);
       INFO(t.output("r1-dup"));
       REQUIRE(code.has_value());
@@ -335,13 +340,13 @@ SCENARIO("a robot that refuses a stranger logs it in one whole line", "[net][pro
   // of 3): an out-of-bounds read (undefined behaviour) that here leaves std::cerr failed.
   GIVEN("three robots linked on tea-and-sandwich, and a fourth robot r4 with another task") {
     net_team t(6);
-    auto [team, team4, fp, fp4] = write_stranger_files(t, "tea_stranger");
+    auto [team, team4, fp, fp4, certs] = write_stranger_files(t, "tea_stranger");
     t.world(team);
     std::vector<process*> rs;
     for (const auto& id : trio) rs.push_back(&t.robot(team, id));
     REQUIRE(all_linked(rs, 10s));
     WHEN("r4 is refused") {
-      auto& r4 = t.robot(team4, "r4");
+      auto& r4 = t.robot(team4, "r4", {"--certs", certs});
       REQUIRE(r4.wait(15s));
       bool logged = wait_until(
           [&] {

@@ -7,6 +7,7 @@
 
 #include <caf/all.hpp>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -31,11 +32,15 @@ struct link_state {
   struct peer {
     caf::actor link;
     bool alive = false;
+    bool confirmed = false;  // it accepted us too: told to the driver as linked
     bool left = false;  // said bye: its task was done; not knocked on again
     bool connecting = false;
+    int attempt = 0;     // which connect() the callbacks in flight belong to
+    caf::actor dialed;   // its link while our hello is on the way (monitored)
     int backoff_ms = 50;
   };
   std::map<std::int32_t, peer> peers;
+  std::minstd_rand jitter;  // spreads retries, so that two robots dialing each other do not keep crossing
 };
 
 caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg);

@@ -11,7 +11,7 @@
 
 namespace teamtree::net {
 
-constexpr std::int32_t protocol_version = 1;
+constexpr std::int32_t protocol_version = 2;  // 2: hello_done_msg
 
 /// Link → link: who I am, and the handles of my robot and of every node of my tree.
 struct hello_msg {
@@ -30,6 +30,12 @@ struct hello_reply {
   bool accepted = false;
   std::string reason;
   hello_msg me;
+};
+
+/// Link → link: the dialer accepted the answer to its hello (so its robot is telling our nodes
+/// its state): only now does the answering robot count it as linked.
+struct hello_done_msg {
+  std::int32_t robot = 0;
 };
 
 /// Link → link: this robot's task is done and its process is about to end (left, not lost).
@@ -61,6 +67,10 @@ typename Inspector::result_type inspect(Inspector& f, hello_msg& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, hello_reply& x) {
   return f(caf::meta::type_name("hello_reply"), x.accepted, x.reason, x.me);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, hello_done_msg& x) {
+  return f(caf::meta::type_name("hello_done_msg"), x.robot);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, bye_msg& x) {
