@@ -1,6 +1,8 @@
 # A team across processes on 127.0.0.1 (DESIGN.md §4, §6, §8): the world and every robot as real
-# `teamtree` processes started by the tests, on free ports; faults by signals (SIGKILL, SIGSTOP,
-# SIGCONT, SIGINT); `teamtree launch`. Each file is its own executable and ctest entry.
+# `teamtree` processes started by the tests, on free ports, over TLS (the default; the harness
+# makes each team file's certificates); faults by signals (SIGKILL, SIGSTOP, SIGCONT, SIGINT);
+# `teamtree launch`; authenticated teams and hostile connections (tls). Each file is its own
+# executable and ctest entry.
 teamtree_test(net_team_test SOURCES team.test.cpp
   LIBS teamtree::task nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(net_team_test teamtree)
@@ -10,3 +12,6 @@ add_dependencies(net_faults_test teamtree)
 teamtree_test(net_launch_test SOURCES launch.test.cpp
   LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(net_launch_test teamtree)
+teamtree_test(net_tls_test SOURCES tls.test.cpp
+  LIBS nlohmann_json::nlohmann_json OpenSSL::SSL OpenSSL::Crypto TIMEOUT 300)
+add_dependencies(net_tls_test teamtree)
