@@ -9,6 +9,6 @@ add_executable(team_stress team_stress.cpp)
 target_link_libraries(team_stress PRIVATE teamtree_bench_support nlohmann_json::nlohmann_json teamtree_warnings)
 
 add_executable(claim_latency claim_latency.cpp)
-target_link_libraries(claim_latency PRIVATE teamtree_bench_support CAF::io nlohmann_json::nlohmann_json teamtree_warnings)
+target_link_libraries(claim_latency PRIVATE teamtree_bench_support teamtree::net CAF::openssl nlohmann_json::nlohmann_json teamtree_warnings)
 target_compile_definitions(claim_latency PRIVATE TEAMTREE_BINARY="$<TARGET_FILE:teamtree>")
 add_dependencies(claim_latency teamtree)
