@@ -73,9 +73,10 @@ bool configure_for_team(caf::actor_system_config& cfg, const team_options& o, co
   net::tls_settings tls;
   tls.dir = certs_dir(o);
   tls.me = me;
-  // A handshake takes milliseconds; one that takes longer than a silent teammate needs to be
-  // counted lost is not a teammate's.
-  tls.handshake_timeout_s = std::max(0.5, o.loss_timeout);
+  // A handshake takes milliseconds, a few hundred when a whole team starts at once on two cores;
+  // one that takes longer than this, or than a silent teammate needs to be counted lost, is
+  // not a teammate's.
+  tls.handshake_timeout_s = std::max(2.0, o.loss_timeout);
   // Every teammate may connect at once (and the world is reached by all).
   tls.max_pending = std::max<std::size_t>(32, 2 * team_size);
   auto why = net::enable_tls(cfg, tls);

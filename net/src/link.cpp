@@ -1,6 +1,7 @@
 #include "teamtree/net/link.hpp"
 
 #include <caf/io/all.hpp>
+#include <cstdlib>
 #include <spdlog/spdlog.h>
 
 #include "teamtree/actors/messages.hpp"
@@ -154,11 +155,17 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
   self->state.jitter.seed(static_cast<unsigned>(me) * 7919u +
                           static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count()));
   // The lower rank dials first; the higher waits a moment before dialing it too (in case it is
-  // not there): two robots dialing each other at the same instant may both lose the link.
+  // not there): two robots dialing each other at the same instant may both lose the link. The
+  // dials are spread, 20 ms apart by distance in rank, so that no process has a whole team's
+  // TLS handshakes at once (each costs milliseconds of CPU; CAF drops a connection that has
+  // not finished its handshakes within the loss timeout).
   for (size_t r = 0; r < self->state.cfg.robots.size(); ++r) {
     auto rank = static_cast<std::int32_t>(r);
-    if (rank < me) self->delayed_send(self, std::chrono::milliseconds(250), retry_atom::value, rank);
-    else if (rank > me) connect(self, rank);
+    if (rank == me) continue;
+    auto gap = std::chrono::milliseconds(20 * (std::abs(rank - me) - 1));
+    if (rank < me) self->delayed_send(self, std::chrono::milliseconds(250) + gap, retry_atom::value, rank);
+    else if (gap.count() == 0) connect(self, rank);
+    else self->delayed_send(self, gap, retry_atom::value, rank);
   }
   self->set_down_handler([=](caf::down_msg& dm) {
     for (auto& [r, p] : self->state.peers) {

@@ -5,11 +5,13 @@
 #include <sys/socket.h>
 
 #include <caf/io/network/native_socket.hpp>
+#include <algorithm>
 #include <condition_variable>
 #include <map>
 #include <mutex>
 #include <set>
 #include <thread>
+#include <vector>
 
 #include "openssl_util.hpp"
 
@@ -57,10 +59,8 @@ guard* the_guard = nullptr;  // made once, lives as long as the process (its thr
 
 constexpr std::size_t max_seen = 1000;
 constexpr auto summary_every = std::chrono::seconds(10);
-// A stalled handshake makes CAF poll it in a loop: past this many fruitless polls within a
-// millisecond, the polling thread rests this long.
-constexpr int spin_polls_per_ms = 16;
-constexpr auto spin_rest = std::chrono::microseconds(500);
+// How long a thread rests when every handshake it polls is waiting (see rest_if_spinning).
+constexpr auto spin_rest = std::chrono::milliseconds(1);
 
 conn* conn_of(SSL* ssl) {
   guard& g = *the_guard;
@@ -118,23 +118,22 @@ void failed(SSL* ssl, conn& c, std::string why, std::string kind) {
   log_drop(c, why, kind);
 }
 
+// CAF polls a connection in handshake in a loop while its first BASP message waits to be
+// written (the socket is writable, SSL wants to read): the thread would spin at 100 % for as
+// long as a handshake lasts (a stalled one: until it is shut down). When a handshake comes
+// round again without progress, every handshake of this thread has had its turn: the thread
+// rests a moment, once a round, so that the spin costs little and no handshake waits long.
 void rest_if_spinning(SSL* ssl, conn& c) {
-  thread_local clock_type::time_point window;
-  thread_local int polls = 0;
+  thread_local std::vector<const SSL*> this_round;
   std::uint64_t read = BIO_number_read(SSL_get_rbio(ssl));
   bool progress = read != c.last_read;
   c.last_read = read;
   if (progress) return;
-  auto now = clock_type::now();
-  if (now - window > std::chrono::milliseconds(1)) {
-    window = now;
-    polls = 0;
-  }
-  if (++polls > spin_polls_per_ms) {
+  if (std::find(this_round.begin(), this_round.end(), ssl) != this_round.end()) {
     std::this_thread::sleep_for(spin_rest);
-    window = clock_type::now();
-    polls = 0;
+    this_round.clear();
   }
+  if (this_round.size() < 4096) this_round.push_back(ssl);
 }
 
 void on_info(const SSL* s, int where, int ret) {
@@ -170,6 +169,8 @@ void on_info(const SSL* s, int where, int ret) {
   if (where & SSL_CB_HANDSHAKE_DONE) {
     std::lock_guard<std::mutex> lock(the_guard->m);
     if (c->st == conn::state::pending) {
+      spdlog::debug("tls: handshake {} {}:{} in {:.1f} ms", c->server ? "from" : "to", c->addr, c->port,
+                    std::chrono::duration<double, std::milli>(clock_type::now() - c->start).count());
       c->st = conn::state::established;
       if (c->counted) --the_guard->pending;
       c->counted = false;
