@@ -1,5 +1,6 @@
 # Three robot processes on tea-and-sandwich, on this machine (teamtree launch, or by hand:
-# `teamtree world --team F` then `teamtree robot --team F --id rN` for each robot).
+# `teamtree certs F` once, then `teamtree world --team F` and `teamtree robot --team F --id rN`
+# for each robot; the certificates go to team_tea_3robots.certs/ beside this file).
 # Ports: the world on 47100, robot rN on 47100 + N (world port + 1 + rank).
 team: tea_trio
 task: tea_and_sandwich.yaml

@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(g++ cmake ninja-build libcaf-dev libboost-dev libspdlog-dev libfmt-dev catch2
+# libssl-dev: the team's certificates and TLS between processes (OpenSSL 3)
+packages=(g++ cmake ninja-build libcaf-dev libssl-dev libboost-dev libspdlog-dev libfmt-dev catch2
           libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev graphviz)
 missing=()
 for p in "${packages[@]}"; do
