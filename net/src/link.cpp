@@ -1,5 +1,6 @@
 #include "teamtree/net/link.hpp"
 
+#include <algorithm>
 #include <caf/io/all.hpp>
 #include <cstdlib>
 #include <spdlog/spdlog.h>
@@ -13,6 +14,27 @@ namespace {
 
 using retry_atom = caf::atom_constant<caf::atom("tt_retry")>;
 using link_ptr = caf::stateful_actor<link_state>*;
+
+// Dials at once. Each is a TLS handshake that costs a few milliseconds of CPU on both sides; a
+// whole team dialing everyone at once on two cores takes longer than CAF gives a dial (the
+// loss timeout), and the retries make it worse.
+constexpr int max_dials = 2;
+
+void connect(link_ptr self, std::int32_t robot);
+
+// The dial for `robot` is over (answered, failed or overtaken): the next waiting one goes.
+void release_slot(link_ptr self, std::int32_t robot) {
+  auto& st = self->state;
+  auto& p = st.peers[robot];
+  if (!p.holds_slot) return;
+  p.holds_slot = false;
+  --st.dials_in_flight;
+  while (st.dials_in_flight < max_dials && !st.dial_queue.empty()) {
+    auto next = st.dial_queue.front();
+    st.dial_queue.pop_front();
+    connect(self, next);
+  }
+}
 
 hello_msg my_hello(link_ptr self) {
   const auto& c = self->state.cfg;
@@ -38,6 +60,7 @@ void accept(link_ptr self, const hello_msg& h, bool confirmed) {
   p.left = false;
   p.connecting = false;
   ++p.attempt;  // whatever is still in flight for this robot is moot
+  release_slot(self, h.robot);
   p.backoff_ms = 50;
   p.confirmed = false;
   self->send(self->state.cfg.robot, actors::team_link_msg{h.robot, h.robot_actor, h.nodes});
@@ -48,6 +71,7 @@ void retry_later(link_ptr self, std::int32_t robot, const std::string& why = "")
   auto& p = self->state.peers[robot];
   p.connecting = false;
   ++p.attempt;
+  release_slot(self, robot);
   if (p.dialed) self->demonitor(p.dialed);
   p.dialed = nullptr;
   if (p.left) return;
@@ -75,6 +99,14 @@ hello_reply refuse(link_ptr self, const hello_msg& h, const std::string& why) {
 void connect(link_ptr self, std::int32_t robot) {
   auto& p = self->state.peers[robot];
   if (p.alive || p.connecting) return;
+  auto& st = self->state;
+  if (st.dials_in_flight >= max_dials) {
+    if (std::find(st.dial_queue.begin(), st.dial_queue.end(), robot) == st.dial_queue.end())
+      st.dial_queue.push_back(robot);
+    return;
+  }
+  ++st.dials_in_flight;
+  p.holds_slot = true;
   p.connecting = true;
   const int attempt = ++p.attempt;
   // A callback of an attempt given up or overtaken does nothing.
@@ -99,6 +131,7 @@ void connect(link_ptr self, std::int32_t robot) {
                     [=](const hello_reply& r) {
                       if (!current()) return;
                       self->state.peers[robot].connecting = false;
+                      release_slot(self, robot);
                       if (!r.accepted) {
                         self->send(self->state.cfg.driver, refused_msg{"refused by robot '" + spec.id + "': " + r.reason});
                         return;

@@ -49,11 +49,15 @@ std::string enable_tls(caf::actor_system_config& cfg, const tls_settings& s) {
   auto ca = ca_cert_path(s.dir);
   auto why = check_cert_files(ca, files, s.me);
   if (!why.empty()) return why;
-  cfg.openssl_cafile = pin(ca);
+  // No CA file for CAF: the guard verifies peers against the CA, parsed once (CAF would parse
+  // the file for every connection). CAF still demands a peer certificate.
   cfg.openssl_certificate = pin(files.cert);
   cfg.openssl_key = pin(files.key);
   cfg.load<caf::openssl::manager>();
-  detail::install_tls_guard({s.me.team,
+  std::ifstream in(ca, std::ios::binary);
+  std::stringstream ca_pem;
+  ca_pem << in.rdbuf();
+  detail::install_tls_guard({s.me.team, ca_pem.str(),
                              std::chrono::milliseconds(static_cast<long>(s.handshake_timeout_s * 1000)),
                              s.max_pending});
   return {};

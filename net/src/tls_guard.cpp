@@ -1,5 +1,6 @@
 #include "tls_guard.hpp"
 
+#include <openssl/pem.h>
 #include <openssl/ssl.h>
 #include <spdlog/spdlog.h>
 #include <sys/socket.h>
@@ -48,6 +49,7 @@ struct guard {
   std::mutex m;
   std::condition_variable cv;
   guard_settings settings;
+  STACK_OF(X509)* trusted = nullptr;  // the team's CA, parsed once
   int ssl_index = -1;
   std::set<conn*> conns;
   std::size_t pending = 0;
@@ -59,8 +61,12 @@ guard* the_guard = nullptr;  // made once, lives as long as the process (its thr
 
 constexpr std::size_t max_seen = 1000;
 constexpr auto summary_every = std::chrono::seconds(10);
-// How long a thread rests when every handshake it polls is waiting (see rest_if_spinning).
-constexpr auto spin_rest = std::chrono::milliseconds(1);
+// How long a thread rests when every handshake it polls is waiting (see rest_if_spinning): half
+// a millisecond for each of them (one poll costs a few microseconds: the spin then takes about
+// 1 % of a core however many handshakes wait), between 1 and 20 ms.
+constexpr auto spin_rest_each = std::chrono::microseconds(500);
+constexpr auto spin_rest_min = std::chrono::milliseconds(1);
+constexpr auto spin_rest_max = std::chrono::milliseconds(20);
 
 conn* conn_of(SSL* ssl) {
   guard& g = *the_guard;
@@ -122,7 +128,8 @@ void failed(SSL* ssl, conn& c, std::string why, std::string kind) {
 // written (the socket is writable, SSL wants to read): the thread would spin at 100 % for as
 // long as a handshake lasts (a stalled one: until it is shut down). When a handshake comes
 // round again without progress, every handshake of this thread has had its turn: the thread
-// rests a moment, once a round, so that the spin costs little and no handshake waits long.
+// rests once a round, in proportion to the handshakes waiting, so that the spin costs little
+// and no handshake waits long.
 void rest_if_spinning(SSL* ssl, conn& c) {
   thread_local std::vector<const SSL*> this_round;
   std::uint64_t read = BIO_number_read(SSL_get_rbio(ssl));
@@ -130,7 +137,8 @@ void rest_if_spinning(SSL* ssl, conn& c) {
   c.last_read = read;
   if (progress) return;
   if (std::find(this_round.begin(), this_round.end(), ssl) != this_round.end()) {
-    std::this_thread::sleep_for(spin_rest);
+    auto rest = std::chrono::duration_cast<std::chrono::microseconds>(spin_rest_each * this_round.size());
+    std::this_thread::sleep_for(std::clamp<std::chrono::microseconds>(rest, spin_rest_min, spin_rest_max));
     this_round.clear();
   }
   if (this_round.size() < 4096) this_round.push_back(ssl);
@@ -202,6 +210,11 @@ int on_verify(X509_STORE_CTX* x, void*) {
   conn* c = conn_of(ssl);
   X509* leaf = X509_STORE_CTX_get0_cert(x);
   std::string subject = leaf ? subject_of(leaf) : "none";
+  {
+    // The team's CA, parsed once, instead of the file CAF would read again at every connection.
+    std::lock_guard<std::mutex> lock(the_guard->m);
+    X509_STORE_CTX_set0_trusted_stack(x, the_guard->trusted);
+  }
   int ok = X509_verify_cert(x);
   std::lock_guard<std::mutex> lock(the_guard->m);
   if (ok <= 0) {
@@ -286,6 +299,11 @@ void install_tls_guard(const guard_settings& s) {
   });
   std::lock_guard<std::mutex> lock(the_guard->m);
   the_guard->settings = s;
+  if (!the_guard->trusted) the_guard->trusted = sk_X509_new_null();
+  while (sk_X509_num(the_guard->trusted) > 0) X509_free(sk_X509_pop(the_guard->trusted));
+  ossl_ptr<BIO> bio(BIO_new_mem_buf(s.ca_pem.data(), static_cast<int>(s.ca_pem.size())));
+  while (X509* ca = PEM_read_bio_X509(bio.get(), nullptr, nullptr, nullptr)) sk_X509_push(the_guard->trusted, ca);
+  ERR_clear_error();  // the end of the PEM data
 }
 
 std::optional<cert_identity> authenticated_peer(const std::string& addr, std::uint16_t port) {

@@ -3,7 +3,8 @@
 // SSL_CTX for each connection, inside CAF, with no hook; OpenSSL calls back every function
 // registered for new SSL_CTXs (CRYPTO_get_ex_new_index), and that is where the guard attaches:
 //
-// - the peer's certificate, once OpenSSL has verified it against the team's CA, must be one of
+// - the peer's certificate is verified against the team's CA (parsed once: CAF is given no CA
+//   file, which it would read again for every connection), and must then be one of
 //   ours for this team (robot or world); who it is, by the connection's address and port, for
 //   the handshake to check the robot id a peer claims (authenticated_peer);
 // - a handshake not complete within the timeout is shut down (a stalled one makes CAF's
@@ -27,6 +28,7 @@ namespace teamtree::net::detail {
 
 struct guard_settings {
   std::string team;
+  std::string ca_pem;  // the team's CA certificate: peers are verified against it alone
   std::chrono::milliseconds handshake_timeout{1000};
   std::size_t max_pending = 32;
 };

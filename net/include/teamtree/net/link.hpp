@@ -6,6 +6,7 @@
 // processes) is reported lost, and is linked again when it comes back.
 
 #include <caf/all.hpp>
+#include <deque>
 #include <map>
 #include <random>
 #include <string>
@@ -37,10 +38,13 @@ struct link_state {
     bool connecting = false;
     int attempt = 0;     // which connect() the callbacks in flight belong to
     caf::actor dialed;   // its link while our hello is on the way (monitored)
+    bool holds_slot = false;  // one of the dials in flight
     int backoff_ms = 50;
   };
   std::map<std::int32_t, peer> peers;
   std::minstd_rand jitter;  // spreads retries, so that two robots dialing each other do not keep crossing
+  int dials_in_flight = 0;  // at most max_dials: a TLS handshake costs milliseconds of CPU
+  std::deque<std::int32_t> dial_queue;
 };
 
 caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg);
