@@ -1,10 +1,11 @@
 #pragma once
 // TLS between the processes of a team (caf_openssl, mutual certificates of the team's own CA).
 // The files a process uses are checked before CAF sees them (on a file it cannot use, CAF
-// throws from inside its network thread and the process aborts) and pinned in memory (CAF
-// reads them again for every connection: a file removed or replaced while the process runs
-// would abort it at the next connection); then caf_openssl is loaded with them and the guard
-// is installed on every TLS connection (net/src/tls_guard.hpp, docs/design-notes.md).
+// throws from inside its network thread and the process aborts); its certificate and key are
+// pinned in memory (CAF reads them again for every connection: a file removed or replaced
+// while the process runs would abort it at the next connection) and given to caf_openssl; the
+// CA goes to the guard on every TLS connection, which verifies peers against it
+// (net/src/tls_guard.hpp, docs/design-notes.md "Authenticated teams").
 
 #include <caf/actor_system_config.hpp>
 #include <filesystem>
