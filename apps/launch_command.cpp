@@ -31,6 +31,7 @@ namespace {
 
 struct launch_options : team_options {
   std::string json;
+  double join_timeout = -1;  // < 0: 3 s, or 0.4 s a robot for a big team (TLS links take a while)
   double timeout = 600;
   bool quiet = false;
 };
@@ -223,6 +224,9 @@ int run_launch(const launch_options& o) {
   if (o.speed > 0) common.insert(common.end(), {"--speed", std::to_string(o.speed)});
   if (o.robots > 0) common.insert(common.end(), {"--robots", std::to_string(o.robots)});
   common.insert(common.end(), transport.begin(), transport.end());
+  // Every robot starts now: each waits for all the others (it starts as soon as they are
+  // linked), longer for a big team, whose TLS links take seconds to make on two cores.
+  double join = o.join_timeout >= 0 ? o.join_timeout : std::max(3.0, 0.4 * static_cast<double>(robots.size()));
   install_stop_handlers();
   auto start_wall = std::chrono::steady_clock::now();
   std::vector<child> cs;
@@ -231,7 +235,8 @@ int run_launch(const launch_options& o) {
     w.insert(w.end(), common.begin(), common.end());
     cs.push_back(start("world", w));
     for (const auto& r : robots) {
-      std::vector<std::string> a{exe, "robot", "--id", r.id, "--json", (dir / (r.id + ".json")).string()};
+      std::vector<std::string> a{exe, "robot", "--id", r.id, "--json", (dir / (r.id + ".json")).string(),
+                                 "--join-timeout", std::to_string(join)};
       a.insert(a.end(), common.begin(), common.end());
       cs.push_back(start(r.id, a));
     }
@@ -315,6 +320,9 @@ command add_launch_command(CLI::App& app) {
       ->check(CLI::IsMember({"sharing", "stealing"}));
   sub->add_option("--timeout", o->timeout, "Stop the team after this many wall seconds (default 600)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--join-timeout", o->join_timeout,
+                  "Seconds each robot waits for all its teammates before it starts (default 3, or 0.4 a robot)")
+      ->check(CLI::NonNegativeNumber);
   add_transport_options(sub, *o);
   sub->add_flag("--quiet,-q", o->quiet, "Print only the launcher's own errors");
   return [o] { return run_launch(*o); };
