@@ -55,6 +55,7 @@ struct guard {
   std::size_t pending = 0;
   std::map<std::uint16_t, std::string> failed_connects;  // port → why
   drop_log log;
+  std::vector<std::string> lines;  // to log once the lock is released (stdout may block)
 };
 
 guard* the_guard = nullptr;  // made once, lives as long as the process (its thread never ends)
@@ -105,10 +106,20 @@ void log_drop(const conn& c, const std::string& why, const std::string& kind) {
     return;
   }
   l.seen.insert(key);
-  if (c.server)
-    spdlog::warn("tls: dropped a connection from {}:{} before it could deliver a message: {}", c.addr, c.port, why);
-  else
-    spdlog::warn("tls: could not connect to {}:{}: {}", c.addr, c.port, why);
+  auto where = c.addr + ":" + std::to_string(c.port);
+  the_guard->lines.push_back(c.server ? "tls: dropped a connection from " + where +
+                                            " before it could deliver a message: " + why
+                                      : "tls: could not connect to " + where + ": " + why);
+}
+
+// Logs what the locked sections left to log (called without the lock).
+void flush_lines() {
+  std::vector<std::string> lines;
+  {
+    std::lock_guard<std::mutex> lock(the_guard->m);
+    lines.swap(the_guard->lines);
+  }
+  for (const auto& l : lines) spdlog::warn("{}", l);
 }
 
 // The handshake of `c` failed (caller holds the lock).
@@ -175,15 +186,18 @@ void on_info(const SSL* s, int where, int ret) {
     return;
   }
   if (where & SSL_CB_HANDSHAKE_DONE) {
-    std::lock_guard<std::mutex> lock(the_guard->m);
-    if (c->st == conn::state::pending) {
-      spdlog::debug("tls: handshake {} {}:{} in {:.1f} ms", c->server ? "from" : "to", c->addr, c->port,
-                    std::chrono::duration<double, std::milli>(clock_type::now() - c->start).count());
-      c->st = conn::state::established;
-      if (c->counted) --the_guard->pending;
-      c->counted = false;
-      if (!c->server) the_guard->failed_connects.erase(c->port);
+    double ms = -1;
+    {
+      std::lock_guard<std::mutex> lock(the_guard->m);
+      if (c->st == conn::state::pending) {
+        ms = std::chrono::duration<double, std::milli>(clock_type::now() - c->start).count();
+        c->st = conn::state::established;
+        if (c->counted) --the_guard->pending;
+        c->counted = false;
+        if (!c->server) the_guard->failed_connects.erase(c->port);
+      }
     }
+    if (ms >= 0) spdlog::debug("tls: handshake {} {}:{} in {:.1f} ms", c->server ? "from" : "to", c->addr, c->port, ms);
     return;
   }
   if ((where & SSL_CB_EXIT) && ret <= 0) {
@@ -192,11 +206,14 @@ void on_info(const SSL* s, int where, int ret) {
     if (ret == 0 || ERR_peek_error() != 0 || SSL_want(ssl) == SSL_NOTHING) {
       // See above: the queue must be empty for CAF's next connection.
       std::string errors = ERR_peek_error() ? take_openssl_errors() : "";
-      std::lock_guard<std::mutex> lock(the_guard->m);
-      if (ret == 0 || errors.empty())
-        failed(ssl, *c, "the peer closed the connection during the TLS handshake", "closed");
-      else
-        failed(ssl, *c, "not a TLS peer of this team (OpenSSL: " + errors + ")", "not TLS");
+      {
+        std::lock_guard<std::mutex> lock(the_guard->m);
+        if (ret == 0 || errors.empty())
+          failed(ssl, *c, "the peer closed the connection during the TLS handshake", "closed");
+        else
+          failed(ssl, *c, "not a TLS peer of this team (OpenSSL: " + errors + ")", "not TLS");
+      }
+      flush_lines();
     } else if (SSL_in_init(ssl)) {
       rest_if_spinning(ssl, *c);
     }
@@ -246,11 +263,14 @@ void on_new_ctx(void* parent, void*, CRYPTO_EX_DATA*, int, long, void*) {
 void on_free_ssl(void* parent, void* ptr, CRYPTO_EX_DATA*, int, long, void*) {
   auto* c = static_cast<conn*>(ptr);
   if (!c) return;
-  std::lock_guard<std::mutex> lock(the_guard->m);
-  // Closed by CAF before a callback said the handshake failed.
-  failed(static_cast<SSL*>(parent), *c, "the connection closed during the TLS handshake", "closed");
-  the_guard->conns.erase(c);
-  delete c;
+  {
+    std::lock_guard<std::mutex> lock(the_guard->m);
+    // Closed by CAF before a callback said the handshake failed.
+    failed(static_cast<SSL*>(parent), *c, "the connection closed during the TLS handshake", "closed");
+    the_guard->conns.erase(c);
+    delete c;
+  }
+  flush_lines();
 }
 
 void summarize(drop_log& l) {
@@ -261,8 +281,9 @@ void summarize(drop_log& l) {
     parts += (parts.empty() ? "" : ", ") + std::to_string(n) + " " + kind;
     total += n;
   }
-  spdlog::warn("tls: dropped {} more connection(s) in the last {} s ({})", total,
-               std::chrono::duration_cast<std::chrono::seconds>(clock_type::now() - l.last_summary).count(), parts);
+  auto secs = std::chrono::duration_cast<std::chrono::seconds>(clock_type::now() - l.last_summary).count();
+  the_guard->lines.push_back("tls: dropped " + std::to_string(total) + " more connection(s) in the last " +
+                             std::to_string(secs) + " s (" + parts + ")");
   l.suppressed.clear();
   l.last_summary = clock_type::now();
 }
@@ -284,6 +305,11 @@ void watch() {
       ::shutdown(c->fd, SHUT_RDWR);
     }
     if (now - g.log.last_summary >= summary_every) summarize(g.log);
+    if (!g.lines.empty()) {
+      lock.unlock();
+      flush_lines();
+      lock.lock();
+    }
   }
 }
 
