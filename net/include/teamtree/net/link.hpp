@@ -6,7 +6,9 @@
 // processes) is reported lost, and is linked again when it comes back.
 
 #include <caf/all.hpp>
+#include <deque>
 #include <map>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -33,11 +35,18 @@ struct link_state {
     caf::actor robot_actor;         // its robot and node directory, from its hello
     std::vector<caf::actor> nodes;
     bool alive = false;
+    bool confirmed = false;  // it accepted us too: told to the driver as linked
     bool left = false;  // said bye: its task was done; not knocked on again
     bool connecting = false;
+    int attempt = 0;     // which connect() the callbacks in flight belong to
+    caf::actor dialed;   // its link while our hello is on the way (monitored)
+    bool holds_slot = false;  // one of the dials in flight
     int backoff_ms = 50;
   };
   std::map<std::int32_t, peer> peers;
+  std::minstd_rand jitter;  // spreads retries, so that two robots dialing each other do not keep crossing
+  int dials_in_flight = 0;  // at most max_dials: a TLS handshake costs milliseconds of CPU
+  std::deque<std::int32_t> dial_queue;
 };
 
 caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg);
