@@ -5,3 +5,8 @@ teamtree_test(team_exclusive_test SOURCES exclusive.test.cpp LIBS teamtree::sim 
 teamtree_test(team_joint_test SOURCES joint.test.cpp LIBS teamtree::sim TIMEOUT 180)
 teamtree_test(team_hetero_test SOURCES hetero.test.cpp LIBS teamtree::sim TIMEOUT 180)
 teamtree_test(team_determinism_test SOURCES determinism.test.cpp LIBS teamtree::sim TIMEOUT 180)
+# Issue 8: WHILE across robots (both clocks; 1, 2, 3, 6 robots; joint; nested; loss and resume)
+# and the real clock's suitability (contested claims).
+teamtree_test(team_while_across_test SOURCES while_across.test.cpp LIBS teamtree::sim TIMEOUT 180)
+teamtree_test(team_contest_test SOURCES contest.test.cpp LIBS teamtree::sim nlohmann_json::nlohmann_json TIMEOUT 180)
+add_dependencies(team_contest_test teamtree)
