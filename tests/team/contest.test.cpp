@@ -1,0 +1,225 @@
+// The real clock honours suitability in one process (docs/semantics.md §5, issue 8): a job two
+// idle robots want goes to the better-placed one (suitability by distance to the behavior's
+// object); and when the worse-placed robot claims it a moment before the better one is free
+// (within the claim window, 10 ms in one process), the better one still gets it, with at most
+// one conflict and no duplicate. Each case is repeated and every repetition must hold. The
+// control (claim window 0: first come, first served, in C++ and through `teamtree run
+// --claim-window 0`) shows that the contested case can fail.
+
+#include <catch2/catch.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include "../cli_runner.hpp"
+#include "../run/bounded_run.hpp"
+#include "team_support.hpp"
+
+using namespace teamtree::testing::team;
+using teamtree::testing::temp_dir;
+
+namespace {
+
+constexpr int repetitions = 20;
+constexpr double speed = 50;  // a world second is 20 ms of wall time
+constexpr double deadline_s = 20;
+
+// grab's object is the cup at [10, 0]: r2 (at [9, 0], suitability 1/2) is better placed than
+// r1 (at [0, 0], 1/11).
+const char* idle_pair_yaml = R"Y(scenario: idle_pair
+task:
+  task: idle_pair
+  tree: "grab"
+  behaviors:
+    grab: {duration: 1, object: cup}
+robots:
+  - {id: r1, position: [0, 0]}
+  - {id: r2, position: [9, 0]}
+world: {objects: {cup: [10, 0]}}
+clock: {kind: real, speed: 50}
+)Y";
+
+// Three idle robots, the last in robot order the best placed.
+const char* idle_trio_yaml = R"Y(scenario: idle_trio
+task:
+  task: idle_trio
+  tree: "grab"
+  behaviors:
+    grab: {duration: 1, object: cup}
+robots:
+  - {id: r1, position: [0, 0]}
+  - {id: r2, position: [5, 0]}
+  - {id: r3, position: [9, 0]}
+world: {objects: {cup: [10, 0]}}
+clock: {kind: real, speed: 50}
+)Y";
+
+// The contest: r1 (only one able to do a, 1.0 s) and r2 (only one able to do b, 1.15 s) both
+// prefer their own job to grab at t=0 (suitability 1 against 1/11 and 1/2). r1 is free first
+// and claims grab at t=1.0; r2 is free 0.15 world s = 3 ms of wall time later (past the 2 ms a
+// decision may wait for its wave to settle), well within
+// the 10 ms claim window, and must still get grab.
+const char* contest_yaml = R"Y(scenario: contest
+task:
+  task: contest
+  tree: "a AND b AND grab"
+  behaviors:
+    a: {duration: 1, capabilities: [A]}
+    b: {duration: 1.15, capabilities: [B]}
+    grab: {duration: 1, object: cup}
+robots:
+  - {id: r1, position: [0, 0], capabilities: [A]}
+  - {id: r2, position: [9, 0], capabilities: [B]}
+world: {objects: {cup: [10, 0]}}
+clock: {kind: real, speed: 50}
+)Y";
+
+ts::run_options real_opts(std::optional<double> claim_window = std::nullopt) {
+  auto o = options(real_clock, 0, 2, 1, speed);
+  o.stall_timeout_s = 1.0;
+  o.claim_window_s = claim_window;
+  return o;
+}
+
+// What one contested run shows.
+struct contest_outcome {
+  std::string winner;        // who completed grab ("" unless exactly one end)
+  bool r1_claimed_first = false;  // r1 started grab before r2 did (or r2 never did)
+  int conflicts = 0;
+  int duplicates = 0;
+  size_t ends = 0;
+};
+
+contest_outcome read_contest(const run_result& r) {
+  contest_outcome c;
+  auto ends = r.events("grab", "end");
+  c.ends = ends.size();
+  if (ends.size() == 1) c.winner = robot_id(r, ends.front().robot);
+  auto starts = r.events("grab", "start");
+  c.r1_claimed_first = !starts.empty() && starts.front().robot == 0;
+  c.conflicts = r.report.conflicts;
+  c.duplicates = r.report.duplicates;
+  return c;
+}
+
+}  // namespace
+
+SCENARIO("with the real clock a job two idle robots want goes to the better-placed one", "[team][contest][real]") {
+  temp_dir dir;
+  struct variant {
+    const char* what;
+    const char* yaml;
+    const char* best;
+  };
+  for (const auto& v : {variant{"r1 at 10 from the cup, r2 at 1", idle_pair_yaml, "r2"},
+                        variant{"r1, r2 and r3 at 10, 5 and 1 from the cup", idle_trio_yaml, "r3"}}) {
+    GIVEN(v.what) {
+      auto spec = scenario_from(dir, v.yaml);
+      WHEN("it runs " << repetitions << " times with the real clock") {
+        THEN("every time the best-placed robot does grab, nobody else starts it, no conflict") {
+          for (int rep = 0; rep < repetitions; ++rep) {
+            auto r = run_bounded(spec, real_opts(), deadline_s);
+            INFO("repetition " << rep << "\n" << dump_brief(r));
+            REQUIRE(r.report.result == ts::outcome::done);
+            CHECK(finishers(r, "grab") == std::set<std::string>{v.best});
+            CHECK(starters(r, "grab") == std::set<std::string>{v.best});
+            CHECK(r.report.conflicts == 0);
+            CHECK(r.report.duplicates == 0);
+          }
+        }
+      }
+    }
+  }
+}
+
+SCENARIO("with the real clock a better-placed robot free a moment after a worse-placed one claimed the job "
+         "still gets it",
+         "[team][contest][real]") {
+  temp_dir dir;
+  auto spec = scenario_from(dir, contest_yaml);
+  GIVEN("r1 (worse placed) free at t=1.0, r2 (better placed) free at t=1.15, grab wanted by both") {
+    WHEN("it runs " << repetitions << " times with the default claim window") {
+      THEN("every time r2 completes grab, with at most 1 conflict and no duplicate") {
+        int contested = 0;
+        for (int rep = 0; rep < repetitions; ++rep) {
+          auto r = run_bounded(spec, real_opts(), deadline_s);
+          auto c = read_contest(r);
+          INFO("repetition " << rep << "\n" << dump_brief(r));
+          REQUIRE(r.report.result == ts::outcome::done);
+          CHECK(c.ends == 1);
+          CHECK(c.winner == "r2");
+          CHECK(c.conflicts <= 1);
+          CHECK(c.duplicates == 0);
+          if (c.r1_claimed_first) {
+            ++contested;
+            // the loser's abort names the winner by id and why
+            auto aborts = r.events("grab", "abort");
+            REQUIRE(aborts.size() == 1);
+            CHECK(aborts.front().robot == 0);
+            CHECK_THAT(aborts.front().detail, Catch::Contains("r2") && !Catch::Contains("#"));
+          }
+        }
+        // The scenario is built so that r1 claims first; if it never does, this test tests nothing.
+        INFO("repetitions in which r1 claimed grab first: " << contested << " of " << repetitions);
+        CHECK(contested >= repetitions / 2);
+      }
+    }
+    WHEN("it runs " << repetitions << " times with claim window 0 (the control: first come, first served)") {
+      THEN("the worse-placed r1 keeps the job it claimed first: the assertion above can fail") {
+        int r1_won = 0;
+        for (int rep = 0; rep < repetitions; ++rep) {
+          auto r = run_bounded(spec, real_opts(0.0), deadline_s);
+          auto c = read_contest(r);
+          INFO("repetition " << rep << "\n" << dump_brief(r));
+          REQUIRE(r.report.result == ts::outcome::done);
+          CHECK(c.ends == 1);
+          CHECK(c.duplicates == 0);
+          if (c.winner == "r1") ++r1_won;
+        }
+        INFO("repetitions won by r1 with claim window 0: " << r1_won << " of " << repetitions);
+        CHECK(r1_won >= repetitions / 2);
+      }
+    }
+  }
+}
+
+SCENARIO("teamtree run --claim-window: the default honours suitability, 0 is first come, first served",
+         "[team][contest][real][cli]") {
+  temp_dir dir;
+  const auto file = dir.write("contest.yaml", contest_yaml);
+  auto winner_of = [&](const std::vector<std::string>& extra, int rep) {
+    const auto json = dir.write("report-" + std::to_string(rep) + ".json", "");
+    std::vector<std::string> args{"run", file, "-q", "--json", json};
+    args.insert(args.end(), extra.begin(), extra.end());
+    auto res = teamtree::testing::run_cli(args);
+    INFO("teamtree run exit " << res.code << "\n" << res.out << res.err);
+    REQUIRE(res.code == 0);
+    auto j = nlohmann::json::parse(teamtree::testing::read_text(json));
+    CHECK(j.at("duplicates") == 0);
+    std::string who;
+    for (const auto& [id, rob] : j.at("robots").items())
+      for (const auto& b : rob.at("behaviors"))
+        if (b == "grab") who += id;
+    return who;
+  };
+  constexpr int cli_reps = 8;
+  WHEN("the contest runs " << cli_reps << " times with the default window") {
+    THEN("r2 gets grab every time") {
+      for (int rep = 0; rep < cli_reps; ++rep) {
+        INFO("repetition " << rep);
+        CHECK(winner_of({}, rep) == "r2");
+      }
+    }
+  }
+  WHEN("it runs " << cli_reps << " times with --claim-window 0") {
+    THEN("r1, first to claim, gets it at least half the time (the control)") {
+      int r1 = 0;
+      for (int rep = 0; rep < cli_reps; ++rep) {
+        auto who = winner_of({"--claim-window", "0"}, rep);
+        CHECK((who == "r1" || who == "r2"));
+        if (who == "r1") ++r1;
+      }
+      INFO("won by r1: " << r1 << " of " << cli_reps);
+      CHECK(r1 >= cli_reps / 2);
+    }
+  }
+}
