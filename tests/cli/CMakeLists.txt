@@ -1,2 +1,5 @@
 teamtree_test(cli_test SOURCES cli.test.cpp LIBS teamtree::task nlohmann_json::nlohmann_json)
 add_dependencies(cli_test teamtree)
+# Issue 8: check catches what run would (unknown kinds, near-miss names, preconditions never set).
+teamtree_test(cli_check_catches_test SOURCES check_catches.test.cpp LIBS teamtree::task TIMEOUT 120)
+add_dependencies(cli_check_catches_test teamtree)

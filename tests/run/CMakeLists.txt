@@ -6,3 +6,7 @@ teamtree_test(run_quiet_test SOURCES quiet.test.cpp LIBS teamtree::sim TIMEOUT 1
 teamtree_test(run_behaviors_test SOURCES behaviors.test.cpp LIBS teamtree::sim TIMEOUT 120)
 teamtree_test(run_cli_test SOURCES cli_run.test.cpp LIBS nlohmann_json::nlohmann_json TIMEOUT 120)
 add_dependencies(run_cli_test teamtree)
+# Issue 8: real-clock stalls of every kind and their reasons; reports that add up.
+teamtree_test(run_stall_test SOURCES stall.test.cpp LIBS teamtree::sim nlohmann_json::nlohmann_json TIMEOUT 180)
+add_dependencies(run_stall_test teamtree)
+teamtree_test(run_report_sanity_test SOURCES report_sanity.test.cpp LIBS teamtree::sim TIMEOUT 180)
