@@ -10,3 +10,14 @@ add_dependencies(net_faults_test teamtree)
 teamtree_test(net_launch_test SOURCES launch.test.cpp
   LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(net_launch_test teamtree)
+# Issue 8 across processes: WHILE across robot processes, contested claims, the merged trace
+# and line-buffered output.
+teamtree_test(net_while_across_test SOURCES while_across.test.cpp
+  LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
+add_dependencies(net_while_across_test teamtree)
+teamtree_test(net_contest_test SOURCES contest.test.cpp
+  LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
+add_dependencies(net_contest_test teamtree)
+teamtree_test(net_launch_trace_test SOURCES launch_trace.test.cpp
+  LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
+add_dependencies(net_launch_trace_test teamtree)

@@ -240,6 +240,8 @@ SCENARIO("over many random scenarios every report adds up", "[run][report][rando
         if (clock == tt::clock_kind::real_clock) o.stall_timeout_s = 0.5;
         auto r = run_bounded(spec, o, deadline_s);
         ++t.runs;
+        // Seen with the real clock (seed 2, about one run in eight): a condition behavior that
+        // holds at once completed by two robots; pinned down by tests/team/contest.test.cpp.
         CHECK(r.report.duplicates == 0);
         if (r.report.result != ts::outcome::done) continue;  // a stall of nested holds: no figures to check
         ++t.done;

@@ -223,3 +223,36 @@ SCENARIO("teamtree run --claim-window: the default honours suitability, 0 is fir
     }
   }
 }
+
+SCENARIO("with the real clock a job that completes at once is completed by one robot only",
+         "[team][contest][real][duplicate][bug]") {
+  // §5 and DESIGN §5: duplicate completions of an exclusive behavior are a bug. Seen (about one
+  // run in eight at speed 100): after a, r1 starts x on its arm and the condition behaviors on
+  // its body one after the other; r2 and r3, idle, do not count r1 (it runs x) when they spread,
+  // so r2 starts the same w_i as r1 before either hears the other's claim; a condition behavior
+  // whose condition holds succeeds at once, so both complete it ("duplicates: 1", exit 3 from
+  // `teamtree run`). First seen in the random scenarios of tests/run/report_sanity.test.cpp.
+  temp_dir dir;
+  std::string ws, specs;
+  for (int i = 0; i < 8; ++i) {
+    ws += " AND w" + std::to_string(i);
+    specs += "    w" + std::to_string(i) + ": {kind: condition, condition: ok, duration: " + std::to_string(10 - i) + "}\n";
+  }
+  auto spec = scenario_from(dir, "scenario: instant_jobs\ntask:\n  task: instant_jobs\n  tree: \"a THEN (x" + ws +
+                                     ")\"\n  behaviors:\n    a: {duration: 1}\n    x: {duration: 1, resources: [arm]}\n" +
+                                     specs + "robots: [{id: r1}, {id: r2}, {id: r3}]\nworld: {predicates: {ok: true}}\n");
+  GIVEN("a THEN (x on the arm AND eight condition behaviors that hold at once), three robots") {
+    WHEN("it runs 40 times with the real clock at speed 100") {
+      THEN("every time each w_i is completed exactly once, by one robot") {
+        for (int rep = 0; rep < 40; ++rep) {
+          auto r = run_bounded(spec, options(real_clock, 0, 2, 1, 100), deadline_s);
+          INFO("repetition " << rep << "\n" << dump_brief(r));
+          REQUIRE(r.report.result == ts::outcome::done);
+          CHECK(r.report.duplicates == 0);
+          for (int i = 0; i < 8; ++i) CHECK(r.count("w" + std::to_string(i), "end") == 1);
+          if (r.report.duplicates != 0) break;  // one repetition shown is enough
+        }
+      }
+    }
+  }
+}
