@@ -7,7 +7,6 @@
 // hold. Warnings leave the exit code 0.
 
 #include <catch2/catch.hpp>
-
 #include <regex>
 
 #include "../cli_runner.hpp"
@@ -19,7 +18,9 @@ using teamtree::testing::temp_dir;
 
 namespace {
 
-std::string both(const cli_result& r) { return r.out + r.err; }
+std::string both(const cli_result& r) {
+  return r.out + r.err;
+}
 
 // Lines of `text` that mention `word` and "warning".
 std::vector<std::string> warnings_about(const std::string& text, const std::string& word) {
@@ -44,7 +45,8 @@ std::string scenario(const std::string& tree, const std::string& behaviors, cons
 SCENARIO("check refuses an unknown behavior kind as run does", "[cli][check][kind]") {
   temp_dir dir;
   GIVEN("a task whose behavior grab has kind teleport") {
-    auto file = dir.write("kind.yaml", scenario("a THEN grab", "    a: {duration: 1}\n    grab: {kind: teleport}\n"));
+    auto file =
+        dir.write("kind.yaml", scenario("a THEN grab", "    a: {duration: 1}\n    grab: {kind: teleport}\n"));
     WHEN("it is checked") {
       auto r = run_cli({"check", file});
       INFO(both(r));
@@ -76,9 +78,10 @@ SCENARIO("check refuses an unknown behavior kind as run does", "[cli][check][kin
     }
   }
   GIVEN("a task whose kinds are all built in") {
-    auto file = dir.write("good.yaml", scenario("a THEN (b WHILE c) THEN d",
-                                                "    a: {}\n    b: {}\n    c: {kind: maintain, condition: p}\n"
-                                                "    d: {kind: condition, condition: p}\n"));
+    auto file =
+        dir.write("good.yaml", scenario("a THEN (b WHILE c) THEN d",
+                                        "    a: {}\n    b: {}\n    c: {kind: maintain, condition: p}\n"
+                                        "    d: {kind: condition, condition: p}\n"));
     auto r = run_cli({"check", file});
     INFO(both(r));
     THEN("exit 0 and no warning at all") {
@@ -100,7 +103,8 @@ SCENARIO("check warns of a tree name one edit from a described behavior", "[cli]
                         variant{"a letter wrong", "fetch THEN pout", "pout", "pour"},
                         variant{"a letter too many", "fetchh THEN pour", "fetchh", "fetch"}}) {
     GIVEN("fetch and pour described, the tree says " << v.tree << " (" << v.what << ")") {
-      auto file = dir.write("typo.yaml", scenario(v.tree, "    fetch: {duration: 1}\n    pour: {duration: 2}\n"));
+      auto file =
+          dir.write("typo.yaml", scenario(v.tree, "    fetch: {duration: 1}\n    pour: {duration: 2}\n"));
       auto r = run_cli({"check", file});
       INFO(both(r));
       THEN("a warning names " << v.typo << " and asks: did you mean '" << v.meant << "'; exit 0") {
@@ -112,7 +116,8 @@ SCENARIO("check warns of a tree name one edit from a described behavior", "[cli]
     }
   }
   GIVEN("a tree name far from every described behavior") {
-    auto file = dir.write("far.yaml", scenario("fetch THEN zzz", "    fetch: {duration: 1}\n    pour: {duration: 2}\n"));
+    auto file = dir.write("far.yaml",
+                          scenario("fetch THEN zzz", "    fetch: {duration: 1}\n    pour: {duration: 2}\n"));
     auto r = run_cli({"check", file});
     INFO(both(r));
     THEN("no 'did you mean' for it") {
@@ -122,7 +127,8 @@ SCENARIO("check warns of a tree name one edit from a described behavior", "[cli]
   }
 }
 
-SCENARIO("check warns of a precondition that nothing can make hold, and only then", "[cli][check][precondition]") {
+SCENARIO("check warns of a precondition that nothing can make hold, and only then",
+         "[cli][check][precondition]") {
   temp_dir dir;
   const std::string b_needs_door = "    a: {duration: 1}\n    b: {duration: 1, preconditions: [door_open]}\n";
   struct never {
@@ -131,15 +137,19 @@ SCENARIO("check warns of a precondition that nothing can make hold, and only the
   };
   const std::vector<never> nevers{
       {"nothing mentions door_open", scenario("a THEN b", b_needs_door)},
-      {"the world starts with door_open false", scenario("a THEN b", b_needs_door, "{predicates: {door_open: false}}")},
-      {"an event sets door_open to false only", scenario("a THEN b", b_needs_door, "{predicates: {door_open: false}}",
-                                                         "[{at: 2, set: {door_open: false}}]")},
+      {"the world starts with door_open false",
+       scenario("a THEN b", b_needs_door, "{predicates: {door_open: false}}")},
+      {"an event sets door_open to false only",
+       scenario("a THEN b", b_needs_door, "{predicates: {door_open: false}}",
+                "[{at: 2, set: {door_open: false}}]")},
       {"an effect clears door_open (!door_open) only",
-       scenario("a THEN b", "    a: {duration: 1, effects: [\"!door_open\"]}\n"
-                            "    b: {duration: 1, preconditions: [door_open]}\n")},
+       scenario("a THEN b",
+                "    a: {duration: 1, effects: [\"!door_open\"]}\n"
+                "    b: {duration: 1, preconditions: [door_open]}\n")},
       {"an effect sets another predicate (door_opened)",
-       scenario("a THEN b", "    a: {duration: 1, effects: [door_opened]}\n"
-                            "    b: {duration: 1, preconditions: [door_open]}\n")},
+       scenario("a THEN b",
+                "    a: {duration: 1, effects: [door_opened]}\n"
+                "    b: {duration: 1, preconditions: [door_open]}\n")},
   };
   for (const auto& n : nevers) {
     GIVEN("b needs door_open and " << n.what) {
@@ -155,9 +165,10 @@ SCENARIO("check warns of a precondition that nothing can make hold, and only the
     }
   }
   GIVEN("b needs !door_open and the world starts with door_open true, nothing clears it") {
-    auto file = dir.write("never_neg.yaml",
-                          scenario("a THEN b", "    a: {duration: 1}\n    b: {duration: 1, preconditions: [\"!door_open\"]}\n",
-                                   "{predicates: {door_open: true}}"));
+    auto file = dir.write(
+        "never_neg.yaml",
+        scenario("a THEN b", "    a: {duration: 1}\n    b: {duration: 1, preconditions: [\"!door_open\"]}\n",
+                 "{predicates: {door_open: true}}"));
     auto r = run_cli({"check", file});
     INFO(both(r));
     THEN("a warning names b and door_open") {
@@ -170,20 +181,24 @@ SCENARIO("check warns of a precondition that nothing can make hold, and only the
     std::string yaml;
   };
   const std::vector<can> cans{
-      {"a's effect sets door_open",
-       scenario("a THEN b", "    a: {duration: 1, effects: [door_open]}\n"
-                            "    b: {duration: 1, preconditions: [door_open]}\n")},
-      {"the initial world has door_open true", scenario("a THEN b", b_needs_door, "{predicates: {door_open: true}}")},
-      {"an event sets door_open true",
-       scenario("a THEN b", b_needs_door, "{predicates: {door_open: false}}", "[{at: 3, set: {door_open: true}}]")},
+      {"a's effect sets door_open", scenario("a THEN b",
+                                             "    a: {duration: 1, effects: [door_open]}\n"
+                                             "    b: {duration: 1, preconditions: [door_open]}\n")},
+      {"the initial world has door_open true",
+       scenario("a THEN b", b_needs_door, "{predicates: {door_open: true}}")},
+      {"an event sets door_open true", scenario("a THEN b", b_needs_door, "{predicates: {door_open: false}}",
+                                                "[{at: 3, set: {door_open: true}}]")},
       {"a maintain behavior keeps door_open",
-       scenario("(a THEN b) WHILE keep", b_needs_door + "    keep: {kind: maintain, condition: door_open}\n")},
-      {"b needs !door_open, absent (false) from the start", scenario("a THEN b",
-                                                                     "    a: {duration: 1}\n    b: {duration: 1, "
-                                                                     "preconditions: [\"!door_open\"]}\n")},
+       scenario("(a THEN b) WHILE keep",
+                b_needs_door + "    keep: {kind: maintain, condition: door_open}\n")},
+      {"b needs !door_open, absent (false) from the start",
+       scenario("a THEN b",
+                "    a: {duration: 1}\n    b: {duration: 1, "
+                "preconditions: [\"!door_open\"]}\n")},
       {"b needs !door_open and a's effect clears it",
-       scenario("a THEN b", "    a: {duration: 1, effects: [\"!door_open\"]}\n"
-                            "    b: {duration: 1, preconditions: [\"!door_open\"]}\n",
+       scenario("a THEN b",
+                "    a: {duration: 1, effects: [\"!door_open\"]}\n"
+                "    b: {duration: 1, preconditions: [\"!door_open\"]}\n",
                 "{predicates: {door_open: true}}")},
   };
   for (const auto& c : cans) {
@@ -198,8 +213,9 @@ SCENARIO("check warns of a precondition that nothing can make hold, and only the
     }
   }
   GIVEN("a task file (no world, no events) whose first step's effect sets the precondition") {
-    auto file = dir.write("task.yaml", "task: t\ntree: \"a THEN b\"\nbehaviors:\n  a: {effects: [door_open]}\n"
-                                       "  b: {preconditions: [door_open]}\n");
+    auto file = dir.write("task.yaml",
+                          "task: t\ntree: \"a THEN b\"\nbehaviors:\n  a: {effects: [door_open]}\n"
+                          "  b: {preconditions: [door_open]}\n");
     auto r = run_cli({"check", file});
     INFO(both(r));
     THEN("no warning") {
@@ -216,8 +232,9 @@ SCENARIO("check of a task file alone warns of a precondition nothing in it sets,
   // may be used with another scenario's world; then the docs should say so.)
   temp_dir dir;
   GIVEN("a task file whose precondition nothing in it sets") {
-    auto file = dir.write("task_never.yaml",
-                          "task: t\ntree: \"a THEN b\"\nbehaviors:\n  a: {}\n  b: {preconditions: [door_open]}\n");
+    auto file =
+        dir.write("task_never.yaml",
+                  "task: t\ntree: \"a THEN b\"\nbehaviors:\n  a: {}\n  b: {preconditions: [door_open]}\n");
     auto r = run_cli({"check", file});
     INFO(both(r));
     THEN("a warning names b and door_open") {

@@ -109,9 +109,10 @@ SCENARIO("across processes a job two idle robots want goes to the better-placed 
   }
 }
 
-SCENARIO("across processes a better-placed robot free a moment after a worse-placed one claimed the job still "
-         "gets it",
-         "[net][processes][contest]") {
+SCENARIO(
+    "across processes a better-placed robot free a moment after a worse-placed one claimed the job still "
+    "gets it",
+    "[net][processes][contest]") {
   GIVEN("r1 (worse placed) free 10 ms of wall time before r2 (better placed), grab wanted by both") {
     WHEN("it is launched " << repetitions << " times") {
       THEN("every time r2 completes grab, with at most 1 conflict, no duplicate; the loser's line names r2") {

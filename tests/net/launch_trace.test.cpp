@@ -32,15 +32,19 @@ std::vector<live_event> launch_events(const std::string& out) {
   std::string unprefixed;
   static const std::regex prefix(R"(^\[[A-Za-z0-9_]+\] )");
   std::istringstream in(out);
-  for (std::string l; std::getline(in, l);) unprefixed += std::regex_replace(l, prefix, "", std::regex_constants::format_first_only) + "\n";
+  for (std::string l; std::getline(in, l);)
+    unprefixed += std::regex_replace(l, prefix, "", std::regex_constants::format_first_only) + "\n";
   return parse_events(unprefixed);
 }
 
-bool ends_with_newline(const std::string& s) { return !s.empty() && s.back() == '\n'; }
+bool ends_with_newline(const std::string& s) {
+  return !s.empty() && s.back() == '\n';
+}
 
 }  // namespace
 
-SCENARIO("launch --trace writes every robot's events, merged in world-time order", "[net][processes][launch][trace]") {
+SCENARIO("launch --trace writes every robot's events, merged in world-time order",
+         "[net][processes][launch][trace]") {
   GIVEN("the tea team of three robot processes at speed 10") {
     net_team t;
     auto team = t.write_tea_team("team.yaml", "tea_trace", 10);
@@ -66,44 +70,47 @@ SCENARIO("launch --trace writes every robot's events, merged in world-time order
           CHECK(e["t"].get<double>() >= last);
           last = e["t"].get<double>();
         }
-      AND_THEN("all three robots' events are there, and every completion of the merged report is one end event of its robot") {
-        std::set<std::string> robots;
-        std::map<std::string, std::vector<std::string>> ends;  // node → robots that ended it
-        for (const auto& e : events) {
-          robots.insert(e.value("robot", ""));
-          if (e.value("event", "") == "end") ends[e.value("node", "")].push_back(e.value("robot", ""));
-        }
-        for (const char* id : {"r1", "r2", "r3"}) CHECK(robots.count(id) == 1);
-        auto r = read_json(json);
-        REQUIRE(r.is_object());
-        size_t completions = 0;
-        for (const char* id : {"r1", "r2", "r3"})
-          for (const auto& n : r["robots"][id].value("nodes", nlohmann::json::array())) {
-            ++completions;
-            INFO("node " << n << " completed by " << id);
-            CHECK(ends[n.get<std::string>()] == std::vector<std::string>{id});
+        AND_THEN(
+            "all three robots' events are there, and every completion of the merged report is one end event "
+            "of its robot") {
+          std::set<std::string> robots;
+          std::map<std::string, std::vector<std::string>> ends;  // node → robots that ended it
+          for (const auto& e : events) {
+            robots.insert(e.value("robot", ""));
+            if (e.value("event", "") == "end") ends[e.value("node", "")].push_back(e.value("robot", ""));
           }
-        CHECK(completions == 6);
-        size_t end_events = 0;
-        for (const auto& [n, who] : ends) end_events += who.size();
-        CHECK(end_events == completions);
-      AND_THEN("every start, end and abort line a robot printed is an event of the trace") {
-        auto printed = launch_events(l.out());
-        size_t checked = 0;
-        for (const auto& p : printed) {
-          if (p.event != "start" && p.event != "end" && p.event != "abort") continue;
-          ++checked;
-          bool found = false;
-          for (const auto& e : events)
-            if (e.value("robot", "") == p.robot && e.value("event", "") == p.event && e.value("node", "") == p.node &&
-                std::abs(e.value("t", -1.0) - p.t) <= line_eps)
-              found = true;
-          INFO("printed: " << p.robot << " " << p.event << " " << p.label << " (" << p.node << ") at " << p.t);
-          CHECK(found);
+          for (const char* id : {"r1", "r2", "r3"}) CHECK(robots.count(id) == 1);
+          auto r = read_json(json);
+          REQUIRE(r.is_object());
+          size_t completions = 0;
+          for (const char* id : {"r1", "r2", "r3"})
+            for (const auto& n : r["robots"][id].value("nodes", nlohmann::json::array())) {
+              ++completions;
+              INFO("node " << n << " completed by " << id);
+              CHECK(ends[n.get<std::string>()] == std::vector<std::string>{id});
+            }
+          CHECK(completions == 6);
+          size_t end_events = 0;
+          for (const auto& [n, who] : ends) end_events += who.size();
+          CHECK(end_events == completions);
+          AND_THEN("every start, end and abort line a robot printed is an event of the trace") {
+            auto printed = launch_events(l.out());
+            size_t checked = 0;
+            for (const auto& p : printed) {
+              if (p.event != "start" && p.event != "end" && p.event != "abort") continue;
+              ++checked;
+              bool found = false;
+              for (const auto& e : events)
+                if (e.value("robot", "") == p.robot && e.value("event", "") == p.event &&
+                    e.value("node", "") == p.node && std::abs(e.value("t", -1.0) - p.t) <= line_eps)
+                  found = true;
+              INFO("printed: " << p.robot << " " << p.event << " " << p.label << " (" << p.node << ") at "
+                               << p.t);
+              CHECK(found);
+            }
+            CHECK(checked >= 12);  // 6 starts and 6 ends at least
+          }
         }
-        CHECK(checked >= 12);  // 6 starts and 6 ends at least
-      }
-      }
       }
       t.check_clean();
     }
@@ -147,7 +154,8 @@ clock: {kind: real, speed: 1}
 
 SCENARIO("a redirected robot process and launch print each line as it happens and keep it when killed",
          "[net][processes][buffering][launch]") {
-  const char* long_task = "task: long\ntree: \"a THEN b\"\nbehaviors:\n  a: {duration: 0.2}\n  b: {duration: 1000}\n";
+  const char* long_task =
+      "task: long\ntree: \"a THEN b\"\nbehaviors:\n  a: {duration: 0.2}\n  b: {duration: 1000}\n";
   GIVEN("a one-robot team of processes whose second step takes 1000 s (speed 1)") {
     net_team t(3);
     t.write("long.yaml", long_task);
@@ -181,7 +189,8 @@ SCENARIO("a redirected robot process and launch print each line as it happens an
       THEN("it appears while the team runs (the robot's pipe and the launcher are line-buffered)") {
         REQUIRE(line);
         CHECK(l.running());
-        AND_THEN("after SIGKILL of the launcher every line printed is still in the file, and no child is left") {
+        AND_THEN(
+            "after SIGKILL of the launcher every line printed is still in the file, and no child is left") {
           const std::string before = l.out();
           l.signal(SIGKILL);
           REQUIRE(l.wait(5s));

@@ -69,7 +69,8 @@ struct team_run {
       bool opens = e.event == "start" || e.event == "resume" || e.event == "join";
       bool closes = e.event == "suspend" || e.event == "wait" || e.event == "end" || e.event == "abort" ||
                     e.event == "done" || e.event == "released";
-      if (opens && since < 0) since = e.t;
+      if (opens && since < 0)
+        since = e.t;
       else if (closes && since >= 0) {
         total += e.t - since;
         since = -1;
@@ -82,8 +83,8 @@ struct team_run {
     s << "exit " << code << "\n" << output << "\nmerged trace (leaf events):\n";
     for (const auto& e : trace)
       if (!e.name.empty() && e.event != "done")
-        s << e.t << " " << e.robot << " " << e.name << " " << e.event << (e.detail.empty() ? "" : " (" + e.detail + ")")
-          << "\n";
+        s << e.t << " " << e.robot << " " << e.name << " " << e.event
+          << (e.detail.empty() ? "" : " (" + e.detail + ")") << "\n";
     return s.str();
   }
 };
@@ -147,7 +148,8 @@ void check_while_done(const team_run& r, const std::string& x, const std::string
     INFO("holder " << h << " of " << c);
     bool stopped = false;
     for (const auto& e : r.trace)
-      if (e.robot == h && e.name == c && (e.event == "released" || e.event == "done") && e.t >= x_end - line_eps)
+      if (e.robot == h && e.name == c && (e.event == "released" || e.event == "done") &&
+          e.t >= x_end - line_eps)
         stopped = true;
     CHECK(stopped);
   }
@@ -325,10 +327,11 @@ SCENARIO("across processes losing c suspends x in the process that runs it, whic
   GIVEN("r2 holds, r1 pours, the world drops the cup 3 s into pour") {
     net_team t(3);
     t.write("task.yaml", loss_event_task);
-    auto team = t.write_team("team.yaml", "loss_event", "task.yaml",
-                             {"{id: r1, capabilities: [spout]}", "{id: r2, capabilities: [grip]}"}, speed,
-                             "{cup_held: false, ready: false}",
-                             "events:\n  - {at: 60, set: {ready: true}}\n  - {at: 67, set: {cup_held: false}}\n");
+    auto team =
+        t.write_team("team.yaml", "loss_event", "task.yaml",
+                     {"{id: r1, capabilities: [spout]}", "{id: r2, capabilities: [grip]}"}, speed,
+                     "{cup_held: false, ready: false}",
+                     "events:\n  - {at: 60, set: {ready: true}}\n  - {at: 67, set: {cup_held: false}}\n");
     auto r = launch(t, team);
     INFO(r.brief());
     THEN("pour is suspended on r1 when the cup drops, resumed 2 s later, and ends 8 s after its start") {
@@ -363,9 +366,10 @@ SCENARIO("across processes world events fire at their world time", "[net][proces
   GIVEN("a world process alone at speed 100 with events at t=100, 150 and 200") {
     net_team t(2);
     t.write("task.yaml", "task: t\ntree: \"a\"\nbehaviors:\n  a: {duration: 1}\n");
-    auto team = t.write_team("team.yaml", "world_only", "task.yaml", {"r1"}, 100, "{p1: false, p2: false, p3: false}",
-                             "events:\n  - {at: 100, set: {p1: true}}\n  - {at: 150, set: {p2: true}}\n"
-                             "  - {at: 200, set: {p3: true}}\n");
+    auto team =
+        t.write_team("team.yaml", "world_only", "task.yaml", {"r1"}, 100, "{p1: false, p2: false, p3: false}",
+                     "events:\n  - {at: 100, set: {p1: true}}\n  - {at: 150, set: {p2: true}}\n"
+                     "  - {at: 200, set: {p3: true}}\n");
     auto trace = (t.dir() / "world-trace.jsonl").string();
     auto& w = t.world(team, {"--trace", trace, "-v"});
     WHEN("the last event has fired and the world is stopped") {
@@ -379,7 +383,8 @@ SCENARIO("across processes world events fire at their world time", "[net][proces
         std::istringstream in(slurp(trace));
         for (std::string line; std::getline(in, line);) {
           auto e = nlohmann::json::parse(line, nullptr, false);
-          if (!e.is_discarded() && e.value("event", "") == "world") at[e.value("detail", "")] = e.value("t", -1.0);
+          if (!e.is_discarded() && e.value("event", "") == "world")
+            at[e.value("detail", "")] = e.value("t", -1.0);
         }
         INFO("world trace:\n" << slurp(trace));
         REQUIRE(at.count("p1=true"));
@@ -394,11 +399,13 @@ SCENARIO("across processes world events fire at their world time", "[net][proces
   }
 }
 
-SCENARIO("across processes a joint x, a joint c and a nested WHILE", "[net][processes][while][joint][nested]") {
+SCENARIO("across processes a joint x, a joint c and a nested WHILE",
+         "[net][processes][while][joint][nested]") {
   GIVEN("fetch THEN (carry WHILE hold), carry joint for 2, three robot processes") {
     net_team t(4);
     t.write("task.yaml", joint_x_task);
-    auto team = t.write_team("team.yaml", "joint_x", "task.yaml", {"r1", "r2", "r3"}, speed, "{door_held: false}");
+    auto team =
+        t.write_team("team.yaml", "joint_x", "task.yaml", {"r1", "r2", "r3"}, speed, "{door_held: false}");
     auto r = launch(t, team);
     INFO(r.brief());
     THEN("the two robots that are not holding carry; done 7 s after the start") {
@@ -415,7 +422,8 @@ SCENARIO("across processes a joint x, a joint c and a nested WHILE", "[net][proc
   GIVEN("fetch THEN (pour WHILE steady), steady a joint maintain for 2, three robot processes") {
     net_team t(4);
     t.write("task.yaml", joint_c_task);
-    auto team = t.write_team("team.yaml", "joint_c", "task.yaml", {"r1", "r2", "r3"}, speed, "{cup_steady: false}");
+    auto team =
+        t.write_team("team.yaml", "joint_c", "task.yaml", {"r1", "r2", "r3"}, speed, "{cup_steady: false}");
     auto r = launch(t, team);
     INFO(r.brief());
     THEN("two robots steady, the third pours, both release; done 6 s after the start") {

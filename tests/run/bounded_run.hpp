@@ -5,7 +5,6 @@
 // time a leaf made progress on a robot (its run minus its suspensions), from the trace.
 
 #include <catch2/catch.hpp>
-
 #include <chrono>
 #include <future>
 #include <memory>
@@ -44,8 +43,10 @@ inline double progress_time(const run_result& r, int robot, tt::node_index node)
     if (e.robot != robot || e.node != node) continue;
     const bool opens = e.event == "start" || e.event == "resume" || e.event == "join";
     const bool closes = e.event == "suspend" || e.event == "wait" || e.event == "end" || e.event == "abort" ||
-                        e.event == "done" || e.event == "fail" || e.event == "failed" || e.event == "released";
-    if (opens && since < 0) since = e.t;
+                        e.event == "done" || e.event == "fail" || e.event == "failed" ||
+                        e.event == "released";
+    if (opens && since < 0)
+      since = e.t;
     else if (closes && since >= 0) {
       total += e.t - since;
       since = -1;
@@ -62,8 +63,9 @@ inline std::set<int> robots_with(const run_result& r, const std::string& name, c
 }
 
 inline std::string robot_id(const run_result& r, int robot) {
-  return robot >= 0 && static_cast<size_t>(robot) < r.report.robots.size() ? r.report.robots[static_cast<size_t>(robot)].id
-                                                                           : "world";
+  return robot >= 0 && static_cast<size_t>(robot) < r.report.robots.size()
+             ? r.report.robots[static_cast<size_t>(robot)].id
+             : "world";
 }
 
 }  // namespace teamtree::testing::run

@@ -6,9 +6,8 @@
 // and over many random scenarios; a blocking user behavior takes the world time it really took
 // with the virtual clock; a conflict is told with robot ids and the reason, not "robot #2".
 
-#include <catch2/catch.hpp>
-
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <random>
 #include <thread>
@@ -32,13 +31,17 @@ ts::run_options clock_opts(tt::clock_kind clock, double speed = 50) {
   }
   return o;
 }
-const char* clock_name(tt::clock_kind k) { return k == tt::clock_kind::virtual_clock ? "virtual" : "real"; }
+const char* clock_name(tt::clock_kind k) {
+  return k == tt::clock_kind::virtual_clock ? "virtual" : "real";
+}
 
 std::string brief(const run_result& r) {
   std::ostringstream s;
-  s << "outcome " << ts::to_string(r.report.result) << " (" << r.report.reason << ") makespan " << r.report.makespan
-    << " lower bound " << r.report.lower_bound << " efficiency " << r.report.efficiency << "\n";
-  for (const auto& rb : r.report.robots) s << "  " << rb.id << ": busy " << rb.busy << " work " << rb.work << "\n";
+  s << "outcome " << ts::to_string(r.report.result) << " (" << r.report.reason << ") makespan "
+    << r.report.makespan << " lower bound " << r.report.lower_bound << " efficiency " << r.report.efficiency
+    << "\n";
+  for (const auto& rb : r.report.robots)
+    s << "  " << rb.id << ": busy " << rb.busy << " work " << rb.work << "\n";
   s << r.jsonl();
   return s.str();
 }
@@ -127,8 +130,10 @@ std::string random_scenario(std::uint32_t seed) {
     std::string n = "w" + std::to_string(conds++);
     std::string p = "q_" + n;
     specs << "    " << n << ": {kind: condition, condition: " << p << ", duration: " << pick(1, 10) << "}\n";
-    if (pick(0, 1) == 0) preds << p << ": true, ";
-    else events << "  - {at: " << pick(0, 12) * 0.5 << ", set: {" << p << ": true}}\n";
+    if (pick(0, 1) == 0)
+      preds << p << ": true, ";
+    else
+      events << "  - {at: " << pick(0, 12) * 0.5 << ", set: {" << p << ": true}}\n";
     return n;
   };
   auto maintain = [&]() {
@@ -199,10 +204,11 @@ SCENARIO("efficiency never exceeds 1 with fast robots and with condition and mai
     const char* yaml;
     double makespan;  // virtual clock
   };
-  for (const auto& v : {variant{"one robot of speed 2 doing a THEN b (2 s each)", fast_yaml, 2.0},
-                        variant{"robots of speed 4, 0.5 and 1.5 sharing four 3 s jobs", fast_team_yaml, -1},
-                        variant{"a condition and a maintain behavior (10 s declared) whose conditions hold at once",
-                                true_conditions_yaml, 1.0 / 3}}) {
+  for (const auto& v :
+       {variant{"one robot of speed 2 doing a THEN b (2 s each)", fast_yaml, 2.0},
+        variant{"robots of speed 4, 0.5 and 1.5 sharing four 3 s jobs", fast_team_yaml, -1},
+        variant{"a condition and a maintain behavior (10 s declared) whose conditions hold at once",
+                true_conditions_yaml, 1.0 / 3}}) {
     GIVEN(v.what) {
       auto spec = scenario_from(dir, v.yaml);
       for (auto clock : {tt::clock_kind::virtual_clock, tt::clock_kind::real_clock}) {
@@ -263,10 +269,13 @@ SCENARIO("a blocking user behavior takes the world time it really took with the 
   reg.add_blocking("slow_io", [&](const tt::behavior_spec&) -> std::optional<std::string> {
     auto from = std::chrono::steady_clock::now();
     std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the job itself: a slow driver call
-    job_us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - from).count();
+    job_us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - from)
+                 .count();
     return std::nullopt;
   });
-  GIVEN("two robots: save (blocking, 200 ms of wall time, 5 s declared) AND tick (timed 1 s), then after (2 s)") {
+  GIVEN(
+      "two robots: save (blocking, 200 ms of wall time, 5 s declared) AND tick (timed 1 s), then after (2 "
+      "s)") {
     auto spec = scenario_from(dir, R"Y(scenario: blocking_world_time
 task:
   task: blocking_world_time
@@ -342,7 +351,8 @@ world: {objects: {cup: [10, 0]}}
         INFO(brief(r));
         REQUIRE(r.report.result == ts::outcome::done);
         for (const auto& e : r.report.trace)
-          if (e.event == "abort" && e.detail.find("conflict") != std::string::npos) details.push_back(e.detail);
+          if (e.event == "abort" && e.detail.find("conflict") != std::string::npos)
+            details.push_back(e.detail);
         CHECK(static_cast<size_t>(r.report.conflicts) == details.size());
       }
       THEN("the abort names r2 and says it is better placed, and no robot is named by number") {

@@ -7,7 +7,6 @@
 // another robot is idle and able. Exit codes (§9): 0 done, 1 failed or stalled, 2 bad input.
 
 #include <catch2/catch.hpp>
-
 #include <nlohmann/json.hpp>
 
 #include "../cli_runner.hpp"
@@ -30,11 +29,11 @@ std::string with_real_clock(const std::string& body) {
 
 struct stall_case {
   const char* what;
-  const char* yaml;                      // without clock and stall_timeout
-  std::vector<std::string> must;         // the reason contains each
-  std::vector<std::string> must_not;     // and none of these
-  std::vector<std::string> done_first;   // behaviors completed before the stall
-  std::string strip_capability = "";     // taken from every robot after loading (C++ only)
+  const char* yaml;                     // without clock and stall_timeout
+  std::vector<std::string> must;        // the reason contains each
+  std::vector<std::string> must_not;    // and none of these
+  std::vector<std::string> done_first;  // behaviors completed before the stall
+  std::string strip_capability = "";    // taken from every robot after loading (C++ only)
 };
 
 // One robot: it fetches, then holds with its body; nobody is left to pour.
@@ -144,22 +143,43 @@ robots: [{id: r1, capabilities: [arm]}, {id: r2}]
 
 const std::vector<stall_case>& cases() {
   static const std::vector<stall_case> all{
-      {"one robot that holds with its body and so cannot pour", hold_alone_yaml, {"pour (0.1.0)", "hold (0.1.1)"}, {},
+      {"one robot that holds with its body and so cannot pour",
+       hold_alone_yaml,
+       {"pour (0.1.0)", "hold (0.1.1)"},
+       {},
        {"fetch"}},
-      {"two robots where only r1 can hold and only r1 can pour", hold_nobody_able_yaml,
-       {"pour (0.1.0)", "'spout'", "r2"}, {}, {"fetch"}},
-      {"two robots, one holds, the other idle and able but pour waits for lid_off", idle_able_precondition_yaml,
-       {"pour (0.1.0) waits for precondition 'lid_off'"}, {"resources busy", "robot #"}, {"fetch"}},
-      {"a WHILE whose c cannot start (its precondition never holds)", c_by_nobody_yaml,
+      {"two robots where only r1 can hold and only r1 can pour",
+       hold_nobody_able_yaml,
+       {"pour (0.1.0)", "'spout'", "r2"},
+       {},
+       {"fetch"}},
+      {"two robots, one holds, the other idle and able but pour waits for lid_off",
+       idle_able_precondition_yaml,
+       {"pour (0.1.0) waits for precondition 'lid_off'"},
+       {"resources busy", "robot #"},
+       {"fetch"}},
+      {"a WHILE whose c cannot start (its precondition never holds)",
+       c_by_nobody_yaml,
        {"pour (0.1.0) is not enabled anywhere: its WHILE (0.1) waits for hold (0.1.1), achieved by nobody",
         "hold (0.1.1) waits for precondition 'cup_there'"},
-       {"resources busy"}, {"fetch"}},
-      {"a joint carry for two while the only other robot holds the door", joint_short_yaml,
-       {"carry (0.1.0)", "short of agents"}, {}, {"fetch"}},
-      {"a WHILE inside a THEN inside a WHILE with two robots (three needed)", nested_two_yaml,
-       {"pour (0.0.1.0)", "hold_tray (0.1)", "hold_cup (0.0.1.1)"}, {}, {"prep"}},
-      {"a behavior needing a capability no robot has", no_capability_yaml,
-       {"lift (0.1) needs capability 'arm' that no robot has"}, {"resources busy"}, {"prep"}, "arm"},
+       {"resources busy"},
+       {"fetch"}},
+      {"a joint carry for two while the only other robot holds the door",
+       joint_short_yaml,
+       {"carry (0.1.0)", "short of agents"},
+       {},
+       {"fetch"}},
+      {"a WHILE inside a THEN inside a WHILE with two robots (three needed)",
+       nested_two_yaml,
+       {"pour (0.0.1.0)", "hold_tray (0.1)", "hold_cup (0.0.1.1)"},
+       {},
+       {"prep"}},
+      {"a behavior needing a capability no robot has",
+       no_capability_yaml,
+       {"lift (0.1) needs capability 'arm' that no robot has"},
+       {"resources busy"},
+       {"prep"},
+       "arm"},
   };
   return all;
 }
@@ -167,8 +187,11 @@ const std::vector<stall_case>& cases() {
 // Stalls whose reason does not say what blocks the task (runtime bugs, see the SCENARIO).
 const std::vector<stall_case>& bug_cases() {
   static const std::vector<stall_case> all{
-      {"a condition behavior waiting for a door nobody opens", condition_forever_yaml, {"wait_door (0.1)", "door_open"},
-       {"nothing runs"}, {"a"}},
+      {"a condition behavior waiting for a door nobody opens",
+       condition_forever_yaml,
+       {"wait_door (0.1)", "door_open"},
+       {"nothing runs"},
+       {"a"}},
   };
   return all;
 }
@@ -189,8 +212,8 @@ tt::scenario_spec load_case(const temp_dir& dir, const stall_case& c, bool real)
 
 std::string brief(const run_result& r) {
   std::ostringstream s;
-  s << "outcome " << ts::to_string(r.report.result) << "\nreason: " << r.report.reason << "\nwall " << r.report.wall_s
-    << " s\n"
+  s << "outcome " << ts::to_string(r.report.result) << "\nreason: " << r.report.reason << "\nwall "
+    << r.report.wall_s << " s\n"
     << r.jsonl();
   return s.str();
 }
@@ -204,8 +227,8 @@ void check_reason(const std::string& reason, const stall_case& c) {
 void check_stall_in_process(const stall_case& c) {
   temp_dir dir;
   for (bool real : {true, false}) {
-    WHEN("it runs in one process with the " << (real ? "real clock (speed 50, stall_timeout 0.5 in the scenario)"
-                                                      : "virtual clock")) {
+    WHEN("it runs in one process with the "
+         << (real ? "real clock (speed 50, stall_timeout 0.5 in the scenario)" : "virtual clock")) {
       auto r = run_bounded(load_case(dir, c, real), {}, deadline_s);
       INFO(brief(r));
       THEN("the outcome is stalled, what could be done was done, and the reason names the block") {
@@ -223,7 +246,9 @@ void check_stall_in_process(const stall_case& c) {
 SCENARIO("a team that can make no progress reports stalled (real clock: within stall_timeout), saying why",
          "[run][stall][real]") {
   for (const auto& c : cases()) {
-    GIVEN(c.what) { check_stall_in_process(c); }
+    GIVEN(c.what) {
+      check_stall_in_process(c);
+    }
   }
 }
 
@@ -232,7 +257,9 @@ SCENARIO("a condition behavior waiting forever: the stall's reason names it and 
   // §8: "every robot says what blocks each leaf the task wants". Seen: "nothing is eligible and
   // nothing runs", while wait_door runs (started at t=1), waiting for door_open.
   for (const auto& c : bug_cases()) {
-    GIVEN(c.what) { check_stall_in_process(c); }
+    GIVEN(c.what) {
+      check_stall_in_process(c);
+    }
   }
 }
 
@@ -267,18 +294,27 @@ const std::vector<net_case>& net_cases() {
   static const std::vector<net_case> all{
       {"two robots: one holds, the other idle and able, pour waits for lid_off",
        "task: t\ntree: \"fetch THEN (pour WHILE hold)\"\nbehaviors:\n  fetch: {duration: 1}\n"
-       "  pour: {duration: 2, preconditions: [lid_off]}\n  hold: {kind: maintain, condition: cup_held, duration: 1}\n",
-       {"r1", "r2"}, "{cup_held: false, lid_off: false}", {"pour (0.1.0) waits for precondition 'lid_off'"},
+       "  pour: {duration: 2, preconditions: [lid_off]}\n  hold: {kind: maintain, condition: cup_held, "
+       "duration: 1}\n",
+       {"r1", "r2"},
+       "{cup_held: false, lid_off: false}",
+       {"pour (0.1.0) waits for precondition 'lid_off'"},
        {"resources busy"}},
       {"one robot that holds with its body and so cannot pour",
        "task: t\ntree: \"fetch THEN (pour WHILE hold)\"\nbehaviors:\n  fetch: {duration: 1}\n"
        "  pour: {duration: 2}\n  hold: {kind: maintain, condition: cup_held, duration: 1}\n",
-       {"r1"}, "{cup_held: false}", {"pour (0.1.0)", "hold (0.1.1)"}, {}},
+       {"r1"},
+       "{cup_held: false}",
+       {"pour (0.1.0)", "hold (0.1.1)"},
+       {}},
       {"a WHILE whose c cannot start",
        "task: t\ntree: \"fetch THEN (pour WHILE hold)\"\nbehaviors:\n  fetch: {duration: 1}\n"
-       "  pour: {duration: 2}\n  hold: {kind: maintain, condition: cup_held, duration: 1, preconditions: [cup_there]}\n",
-       {"r1", "r2"}, "{cup_held: false, cup_there: false}",
-       {"pour (0.1.0) is not enabled anywhere: its WHILE (0.1) waits for hold (0.1.1), achieved by nobody"}, {}},
+       "  pour: {duration: 2}\n  hold: {kind: maintain, condition: cup_held, duration: 1, preconditions: "
+       "[cup_there]}\n",
+       {"r1", "r2"},
+       "{cup_held: false, cup_there: false}",
+       {"pour (0.1.0) is not enabled anywhere: its WHILE (0.1) waits for hold (0.1.1), achieved by nobody"},
+       {}},
   };
   return all;
 }
@@ -289,12 +325,18 @@ const std::vector<net_case>& net_bug_cases() {
       {"a condition behavior waiting for a door nobody opens",
        "task: t\ntree: \"a THEN wait_door\"\nbehaviors:\n  a: {duration: 1}\n"
        "  wait_door: {kind: condition, condition: door_open}\n",
-       {"r1", "r2"}, "{door_open: false}", {"wait_door (0.1)", "door_open"}, {"nothing runs"}},
+       {"r1", "r2"},
+       "{door_open: false}",
+       {"wait_door (0.1)", "door_open"},
+       {"nothing runs"}},
       {"a joint carry for two while the only other robot holds the door",
        "task: t\ntree: \"fetch THEN (carry WHILE hold)\"\nbehaviors:\n  fetch: {duration: 1}\n"
        "  carry: {duration: 2, collaboration: joint, min_agents: 2, max_agents: 2}\n"
        "  hold: {kind: maintain, condition: door_held, duration: 1}\n",
-       {"r1", "r2"}, "{door_held: false}", {"carry (0.1.0)", "short of agents"}, {}},
+       {"r1", "r2"},
+       "{door_held: false}",
+       {"carry (0.1.0)", "short of agents"},
+       {}},
   };
   return all;
 }
@@ -327,24 +369,24 @@ void check_net_stall(const net_case& c) {
       INFO("merged reason: " << reason);
       for (const auto& m : c.must) CHECK_THAT(reason, Catch::Contains(m));
       for (const auto& m : c.must_not) CHECK_THAT(reason, !Catch::Contains(m));
-    AND_THEN("the robots stopped within about stall_timeout of the last progress") {
-      double last_progress = -1, stop = -1;
-      std::istringstream in(slurp(trace));
-      for (std::string line; std::getline(in, line);) {
-        auto e = nlohmann::json::parse(line, nullptr, false);
-        if (e.is_discarded()) continue;
-        const std::string ev = e.value("event", "");
-        const double at = e.value("t", 0.0);
-        const bool stopping = (ev == "abort" && e.value("detail", "") == "robot stopping") || ev == "left";
-        if (stopping && stop < 0) stop = at;
-        if (stop < 0 && (ev == "start" || ev == "end" || ev == "achieved" || ev == "lost" || ev == "resume" ||
-                         ev == "world"))
-          last_progress = std::max(last_progress, at);
+      AND_THEN("the robots stopped within about stall_timeout of the last progress") {
+        double last_progress = -1, stop = -1;
+        std::istringstream in(slurp(trace));
+        for (std::string line; std::getline(in, line);) {
+          auto e = nlohmann::json::parse(line, nullptr, false);
+          if (e.is_discarded()) continue;
+          const std::string ev = e.value("event", "");
+          const double at = e.value("t", 0.0);
+          const bool stopping = (ev == "abort" && e.value("detail", "") == "robot stopping") || ev == "left";
+          if (stopping && stop < 0) stop = at;
+          if (stop < 0 && (ev == "start" || ev == "end" || ev == "achieved" || ev == "lost" ||
+                           ev == "resume" || ev == "world"))
+            last_progress = std::max(last_progress, at);
+        }
+        REQUIRE(last_progress >= 0);
+        REQUIRE(stop >= 0);
+        CHECK((stop - last_progress) / speed < 2.5);
       }
-      REQUIRE(last_progress >= 0);
-      REQUIRE(stop >= 0);
-      CHECK((stop - last_progress) / speed < 2.5);
-    }
     }
     t.check_clean();
   }
@@ -352,7 +394,8 @@ void check_net_stall(const net_case& c) {
 
 }  // namespace
 
-SCENARIO("teamtree run exits 1 when stalled or failed, 0 when done, 2 on bad input", "[run][stall][cli][exit]") {
+SCENARIO("teamtree run exits 1 when stalled or failed, 0 when done, 2 on bad input",
+         "[run][stall][cli][exit]") {
   temp_dir dir;
   GIVEN("the real-clock stall of a joint carry short of agents") {
     auto file = dir.write("joint_short.yaml", with_real_clock(joint_short_yaml));
@@ -403,8 +446,9 @@ world: {predicates: {cup_held: false}}
     CHECK_THAT(r.out, Catch::Contains("outcome: done"));
   }
   GIVEN("a scenario with an unknown key") {
-    auto file = dir.write("bad.yaml", "scenario: bad\ntask:\n  task: bad\n  tree: \"a\"\n  behaviors:\n"
-                                      "    a: {durration: 1}\nrobots: [{id: r1}]\n");
+    auto file = dir.write("bad.yaml",
+                          "scenario: bad\ntask:\n  task: bad\n  tree: \"a\"\n  behaviors:\n"
+                          "    a: {durration: 1}\nrobots: [{id: r1}]\n");
     auto r = run_cli_bounded(dir, {"run", file});
     INFO(r.out << r.err);
     CHECK(r.code == 2);
@@ -414,12 +458,15 @@ world: {predicates: {cup_held: false}}
 
 SCENARIO("across processes a stalled team reports stalled and why", "[run][stall][net][processes]") {
   for (const auto& c : net_cases()) {
-    GIVEN(c.what << " as a team of processes (speed 20, stall_timeout 0.5)") { check_net_stall(c); }
+    GIVEN(c.what << " as a team of processes (speed 20, stall_timeout 0.5)") {
+      check_net_stall(c);
+    }
   }
 }
 
-SCENARIO("across processes the merged stall reason is the team's: a waiting condition, a joint short of agents",
-         "[run][stall][net][processes][bug]") {
+SCENARIO(
+    "across processes the merged stall reason is the team's: a waiting condition, a joint short of agents",
+    "[run][stall][net][processes][bug]") {
   // §8: the reason comes from the team view, one sentence per node merging what every robot
   // says. Seen: a waiting condition behavior gives "nothing is eligible and nothing runs" (also
   // in one process); for the joint carry each robot reports only its own block (r1: "carry
@@ -427,6 +474,8 @@ SCENARIO("across processes the merged stall reason is the team's: a waiting cond
   // needs 2 engaged at once (engaged: r2)") and the merged reason is r1's alone — while one
   // process gives both, merged.
   for (const auto& c : net_bug_cases()) {
-    GIVEN(c.what << " as a team of processes (speed 20, stall_timeout 0.5)") { check_net_stall(c); }
+    GIVEN(c.what << " as a team of processes (speed 20, stall_timeout 0.5)") {
+      check_net_stall(c);
+    }
   }
 }

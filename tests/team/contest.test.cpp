@@ -7,7 +7,6 @@
 // --claim-window 0`) shows that the contested case can fail.
 
 #include <catch2/catch.hpp>
-
 #include <nlohmann/json.hpp>
 
 #include "../cli_runner.hpp"
@@ -82,7 +81,7 @@ ts::run_options real_opts(std::optional<double> claim_window = std::nullopt) {
 
 // What one contested run shows.
 struct contest_outcome {
-  std::string winner;        // who completed grab ("" unless exactly one end)
+  std::string winner;             // who completed grab ("" unless exactly one end)
   bool r1_claimed_first = false;  // r1 started grab before r2 did (or r2 never did)
   int conflicts = 0;
   int duplicates = 0;
@@ -103,7 +102,8 @@ contest_outcome read_contest(const run_result& r) {
 
 }  // namespace
 
-SCENARIO("with the real clock a job two idle robots want goes to the better-placed one", "[team][contest][real]") {
+SCENARIO("with the real clock a job two idle robots want goes to the better-placed one",
+         "[team][contest][real]") {
   temp_dir dir;
   struct variant {
     const char* what;
@@ -131,9 +131,10 @@ SCENARIO("with the real clock a job two idle robots want goes to the better-plac
   }
 }
 
-SCENARIO("with the real clock a better-placed robot free a moment after a worse-placed one claimed the job "
-         "still gets it",
-         "[team][contest][real]") {
+SCENARIO(
+    "with the real clock a better-placed robot free a moment after a worse-placed one claimed the job "
+    "still gets it",
+    "[team][contest][real]") {
   temp_dir dir;
   auto spec = scenario_from(dir, contest_yaml);
   GIVEN("r1 (worse placed) free at t=1.0, r2 (better placed) free at t=1.15, grab wanted by both") {
@@ -236,11 +237,13 @@ SCENARIO("with the real clock a job that completes at once is completed by one r
   std::string ws, specs;
   for (int i = 0; i < 8; ++i) {
     ws += " AND w" + std::to_string(i);
-    specs += "    w" + std::to_string(i) + ": {kind: condition, condition: ok, duration: " + std::to_string(10 - i) + "}\n";
+    specs += "    w" + std::to_string(i) +
+             ": {kind: condition, condition: ok, duration: " + std::to_string(10 - i) + "}\n";
   }
-  auto spec = scenario_from(dir, "scenario: instant_jobs\ntask:\n  task: instant_jobs\n  tree: \"a THEN (x" + ws +
-                                     ")\"\n  behaviors:\n    a: {duration: 1}\n    x: {duration: 1, resources: [arm]}\n" +
-                                     specs + "robots: [{id: r1}, {id: r2}, {id: r3}]\nworld: {predicates: {ok: true}}\n");
+  auto spec = scenario_from(
+      dir, "scenario: instant_jobs\ntask:\n  task: instant_jobs\n  tree: \"a THEN (x" + ws +
+               ")\"\n  behaviors:\n    a: {duration: 1}\n    x: {duration: 1, resources: [arm]}\n" + specs +
+               "robots: [{id: r1}, {id: r2}, {id: r3}]\nworld: {predicates: {ok: true}}\n");
   GIVEN("a THEN (x on the arm AND eight condition behaviors that hold at once), three robots") {
     WHEN("it runs 40 times with the real clock at speed 100") {
       THEN("every time each w_i is completed exactly once, by one robot") {

@@ -18,7 +18,9 @@ namespace {
 // checked within `tolerance(clock)` world seconds; every such check is placed where the wrong
 // behavior would be off by 2 world seconds or more.
 constexpr double real_speed = 20;
-double tolerance(tt::clock_kind c) { return c == virtual_clock ? 1e-9 : 1.0; }
+double tolerance(tt::clock_kind c) {
+  return c == virtual_clock ? 1e-9 : 1.0;
+}
 constexpr double deadline_s = 30;
 
 ts::run_options opts(tt::clock_kind clock, int robots = 0) {
@@ -165,7 +167,9 @@ events: [{at: 5, set: {tray_held: false}}]
 )Y";
 
 // The robot(s) that achieved maintenance leaf `name` (its "achieved" events).
-std::set<int> holders(const run_result& r, const std::string& name) { return robots_with(r, name, "achieved"); }
+std::set<int> holders(const run_result& r, const std::string& name) {
+  return robots_with(r, name, "achieved");
+}
 
 // The robot that completed leaf `name` (exactly one `end`), or -1.
 int finisher(const run_result& r, const std::string& name) {
@@ -284,7 +288,8 @@ SCENARIO("a WHILE whose arms are on different robots: one holds, the other pours
   }
 }
 
-SCENARIO("the kitchen: the robot able to hold holds, a robot able to stir stirs", "[team][while][across][capability]") {
+SCENARIO("the kitchen: the robot able to hold holds, a robot able to stir stirs",
+         "[team][while][across][capability]") {
   temp_dir dir;
   GIVEN("stir WHILE hold_bowl; only r2 has grip, r1 and r3 have whisk") {
     auto spec = scenario_from(dir, kitchen_yaml);
@@ -385,8 +390,8 @@ SCENARIO("a joint c held by two robots while a third runs x", "[team][while][acr
   temp_dir dir;
   auto spec = scenario_from(dir, joint_c_yaml);
   for (int robots : {0, 6}) {
-    GIVEN("fetch THEN (pour WHILE steady), steady a joint maintain for exactly 2, "
-          << (robots ? "6" : "3") << " robots") {
+    GIVEN("fetch THEN (pour WHILE steady), steady a joint maintain for exactly 2, " << (robots ? "6" : "3")
+                                                                                    << " robots") {
       for (auto clock : {virtual_clock, real_clock}) {
         WHEN("it runs with the " << clock_name(clock) << " clock") {
           auto r = run_bounded(spec, opts(clock, robots), deadline_s);
