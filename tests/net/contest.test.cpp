@@ -48,6 +48,11 @@ struct outcome {
   int conflicts = -1;
   int duplicates = -1;
   bool r1_started = false;
+  // r1 claimed grab first and r2 was free (b ended) within half the 50 ms claim window after
+  // that claim: the case the rule is about. On a loaded machine a robot's timer may fire far
+  // later (seen: b's 1.2 s taking 8.8); then r2 is simply late and r1 rightly keeps the job.
+  bool in_window = false;
+  double gap = -1;
   std::vector<std::string> conflict_lines;
   std::string output;
 };
@@ -72,6 +77,27 @@ outcome launch_once(const std::string& task, const std::string& name) {
   o.conflicts = r.value("conflicts", -1);
   o.duplicates = r.value("duplicates", -1);
   o.r1_started = process::find_line(l.out(), std::regex(R"(^\[r1\] .* r1 start grab )")).has_value();
+  {
+    std::string unprefixed;
+    std::istringstream lines(l.out());
+    for (std::string line; std::getline(lines, line);) {
+      auto close = line.find("] ");
+      if (line.rfind("[", 0) == 0 && close != std::string::npos) unprefixed += line.substr(close + 2) + "\n";
+    }
+    auto ev = parse_events(unprefixed);
+    double claim = -1, free2 = -1;
+    std::string first;
+    for (const auto& e : ev) {
+      if (e.label == "grab" && e.event == "start" && first.empty()) first = e.robot;
+      if (e.label == "grab" && e.event == "start" && e.robot == "r1" && claim < 0) claim = e.t;
+      if (e.label == "b" && e.event == "end" && e.robot == "r2") free2 = e.t;
+    }
+    o.r1_started = first == "r1";
+    if (o.r1_started && free2 >= 0) {
+      o.gap = free2 - claim;
+      o.in_window = o.gap <= 0.050 * speed / 2;
+    }
+  }
   std::istringstream in(l.out());
   for (std::string line; std::getline(in, line);)
     if (line.find(" abort ") != std::string::npos && line.find("conflict") != std::string::npos)
@@ -115,19 +141,19 @@ SCENARIO(
     "[net][processes][contest]") {
   GIVEN("r1 (worse placed) free 10 ms of wall time before r2 (better placed), grab wanted by both") {
     WHEN("it is launched " << repetitions << " times") {
-      THEN("every time r2 completes grab, with at most 1 conflict, no duplicate; the loser's line names r2") {
+      THEN("every time r2 was free within the window, r2 completes grab; at most 1 conflict, no duplicate") {
         int contested = 0;
         for (int rep = 0; rep < repetitions; ++rep) {
           auto o = launch_once(contest_task, "contest");
-          INFO("repetition " << rep << "\n" << o.output);
+          INFO("repetition " << rep << " (r2 free " << o.gap << " world s after r1's claim)\n" << o.output);
           REQUIRE(o.code == 0);
-          CHECK(o.winner == "r2");
+          if (!o.r1_started || o.in_window) CHECK(o.winner == "r2");
           CHECK(o.conflicts <= 1);
           CHECK(o.duplicates == 0);
           check_conflict_text(o);
-          if (o.r1_started) ++contested;
+          if (o.in_window) ++contested;
         }
-        INFO("repetitions in which r1 claimed grab first: " << contested << " of " << repetitions);
+        INFO("repetitions contested within the window: " << contested << " of " << repetitions);
         CHECK(contested >= repetitions / 2);
       }
     }

@@ -3,8 +3,8 @@
 // behavior's `!c` effect, or a world event) suspends x in the process that runs it, which
 // resumes with its progress; x DONE anywhere releases c in the holder's process. Teams of 1, 2,
 // 3 and 6 processes; joint x, joint c; a WHILE inside a THEN inside a WHILE. Real clock (the
-// clock of teams of processes) at speed 20; times are checked relative to the team's first
-// start, within 1 world second where the wrong behavior is off by 2 or more.
+// clock of teams of processes) at speed 10; times are checked relative to the team's first
+// start, within 1.5 world seconds (150 ms of wall time) where the wrong behavior is off by 3.
 
 #include <catch2/catch.hpp>
 
@@ -15,8 +15,8 @@ using namespace std::chrono_literals;
 
 namespace {
 
-constexpr double speed = 20;
-constexpr double tol = 1.0;
+constexpr double speed = 10;
+constexpr double tol = 1.5;
 
 struct tev {
   double t = 0;
@@ -119,7 +119,8 @@ team_run launch(net_team& t, const std::string& team, const std::vector<std::str
 // stopped holding (released, or the DONE of a joint c's co-holder adopted) no earlier than x's
 // end; no duplicate. Across processes two idle robots may reach for c at the same moment before
 // hearing of each other (robots decide at the same instants): c's only aborts are such
-// conflicts, at most one per robot that lost, never a withdrawal.
+// conflicts (or, for a joint c, the trim of a third agent beyond max_agents), at most one per
+// robot that lost, never a withdrawn activation.
 void check_while_done(const team_run& r, const std::string& x, const std::string& c, bool joint_x = false) {
   REQUIRE(r.code == 0);
   REQUIRE(r.report.is_object());
@@ -140,7 +141,8 @@ void check_while_done(const team_run& r, const std::string& x, const std::string
   std::map<std::string, int> aborts;
   for (const auto& a : r.of(c, "abort")) {
     INFO("abort of " << c << " on " << a.robot << ": " << a.detail);
-    CHECK_THAT(a.detail, Catch::StartsWith("conflict"));
+    // a conflict (exclusive c), or a joint c's engagement trimmed to max_agents
+    CHECK_THAT(a.detail, Catch::StartsWith("conflict") || Catch::Contains("withdraws"));
     CHECK(holders.count(a.robot) == 0);
     CHECK(++aborts[a.robot] == 1);
   }
@@ -193,9 +195,8 @@ behaviors:
   bump: {duration: 2, capabilities: [knock], effects: ["!cup_held"]}
 )Y";
 
-// fetch waits for `ready`, set by the world at t=60 (3 s of wall time after the world starts,
-// when the robots have joined): the task's time 0 is then known, and the world drops the cup at
-// t=67, 3 s into pour.
+// fetch waits for `ready`, set by the world at t=30 (3 s of wall time after the world starts,
+// when the robots have joined), and the world drops the cup at t=37, 3 s into pour.
 const char* loss_event_task = R"Y(task: loss_by_event
 tree: "fetch THEN (pour WHILE hold)"
 behaviors:
@@ -331,7 +332,7 @@ SCENARIO("across processes losing c suspends x in the process that runs it, whic
         t.write_team("team.yaml", "loss_event", "task.yaml",
                      {"{id: r1, capabilities: [spout]}", "{id: r2, capabilities: [grip]}"}, speed,
                      "{cup_held: false, ready: false}",
-                     "events:\n  - {at: 60, set: {ready: true}}\n  - {at: 67, set: {cup_held: false}}\n");
+                     "events:\n  - {at: 30, set: {ready: true}}\n  - {at: 37, set: {cup_held: false}}\n");
     auto r = launch(t, team);
     INFO(r.brief());
     THEN("pour is suspended on r1 when the cup drops, resumed 2 s later, and ends 8 s after its start") {
@@ -426,12 +427,11 @@ SCENARIO("across processes a joint x, a joint c and a nested WHILE",
         t.write_team("team.yaml", "joint_c", "task.yaml", {"r1", "r2", "r3"}, speed, "{cup_steady: false}");
     auto r = launch(t, team);
     INFO(r.brief());
-    THEN("two robots steady, the third pours, both release; done 6 s after the start") {
+    THEN("two robots steady, the third pours, both stop when pour is done; done 6 s after the start") {
       check_while_done(r, "pour", "steady");
-      auto steadiers = r.robots("steady", "start");
-      CHECK(steadiers.size() >= 2);
+      auto steadiers = r.robots("steady", "achieved");
+      CHECK(steadiers.size() == 2);
       CHECK(steadiers.count(finisher(r, "pour")) == 0);
-      CHECK(r.robots("steady", "released").size() == 2);
       CHECK(r.first("pour", "end") - r.t0() == Approx(6.0).margin(tol));
     }
   }

@@ -185,10 +185,14 @@ SCENARIO("busy never exceeds the makespan; work sums behaviors run at once on di
         THEN("makespan 3, busy 3 (≤ makespan), work 5 (a + b + c)") {
           REQUIRE(r.report.result == ts::outcome::done);
           check_adds_up(r);
-          const double tol = clock == tt::clock_kind::virtual_clock ? eps : 0.5;
-          CHECK(r.report.makespan == Approx(3.0).margin(tol));
-          CHECK(r.report.robots.at(0).busy == Approx(r.report.makespan).margin(tol));
-          CHECK(r.report.robots.at(0).work == Approx(5.0).margin(tol));
+          if (clock == tt::clock_kind::virtual_clock) {
+            CHECK(r.report.makespan == Approx(3.0));
+            CHECK(r.report.robots.at(0).busy == Approx(3.0));
+            CHECK(r.report.robots.at(0).work == Approx(5.0));
+          } else {  // a loaded machine delays timers: only what no delay can change
+            CHECK(r.report.makespan >= 3.0 - 1e-3);
+            CHECK(r.report.robots.at(0).work >= 5.0 - 1e-3);
+          }
           CHECK(r.report.robots.at(0).work > r.report.makespan);
         }
       }
@@ -261,22 +265,23 @@ SCENARIO("over many random scenarios every report adds up", "[run][report][rando
   }
 }
 
-SCENARIO("a blocking user behavior takes the world time it really took with the virtual clock",
-         "[run][report][blocking]") {
-  temp_dir dir;
-  std::atomic<long> job_us{0};
+namespace {
+
+// A registry with `slow_io`: a blocking job that sleeps 200 ms (the job itself, a slow driver
+// call) and records how long it took in `job_us`.
+tb::registry slow_io_registry(std::atomic<long>& job_us) {
   auto reg = tb::registry::with_builtins();
-  reg.add_blocking("slow_io", [&](const tt::behavior_spec&) -> std::optional<std::string> {
+  reg.add_blocking("slow_io", [&job_us](const tt::behavior_spec&) -> std::optional<std::string> {
     auto from = std::chrono::steady_clock::now();
-    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the job itself: a slow driver call
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
     job_us = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - from)
                  .count();
     return std::nullopt;
   });
-  GIVEN(
-      "two robots: save (blocking, 200 ms of wall time, 5 s declared) AND tick (timed 1 s), then after (2 "
-      "s)") {
-    auto spec = scenario_from(dir, R"Y(scenario: blocking_world_time
+  return reg;
+}
+
+const char* blocking_pair_yaml = R"Y(scenario: blocking_world_time
 task:
   task: blocking_world_time
   tree: "(save AND tick) THEN after"
@@ -285,10 +290,29 @@ task:
     tick: {duration: 1}
     after: {duration: 2}
 robots: [{id: r1}, {id: r2}]
-)Y");
-    auto r = run_bounded(spec, clock_opts(tt::clock_kind::virtual_clock), deadline_s, reg);
+)Y";
+
+const char* blocking_alone_yaml = R"Y(scenario: blocking_alone
+task:
+  task: blocking_alone
+  tree: "save"
+  behaviors:
+    save: {kind: slow_io, duration: 5}
+robots: [{id: r1}]
+)Y";
+
+}  // namespace
+
+SCENARIO("a blocking user behavior takes the world time it really took with the virtual clock",
+         "[run][report][blocking]") {
+  temp_dir dir;
+  std::atomic<long> job_us{0};
+  auto reg = slow_io_registry(job_us);
+  GIVEN("two robots: save (blocking, 200 ms of wall time, 5 s declared) AND tick (1 s), then after (2 s)") {
+    auto r = run_bounded(scenario_from(dir, blocking_pair_yaml), clock_opts(tt::clock_kind::virtual_clock),
+                         deadline_s, reg);
     INFO(brief(r));
-    THEN("save ends at least its wall time after it started; its robot was busy that long; figures add up") {
+    THEN("save ends at least its wall time after it started, not after its declared 5 s; busy counts it") {
       REQUIRE(r.report.result == ts::outcome::done);
       auto start = r.first("save", "start");
       auto end = r.first("save", "end");
@@ -302,26 +326,39 @@ robots: [{id: r1}, {id: r2}]
       CHECK(r.report.makespan == Approx(3.0));
       auto saver = r.events("save", "end").front().robot;
       CHECK(r.report.robots.at(static_cast<size_t>(saver)).busy >= *end - *start - 1e-6);
-      check_adds_up(r);
+      for (const auto& rb : r.report.robots) CHECK(rb.busy <= r.report.makespan + eps);
     }
   }
   GIVEN("one robot whose only job is the blocking save (5 s declared, 0.2 s of wall time)") {
-    auto spec = scenario_from(dir, R"Y(scenario: blocking_alone
-task:
-  task: blocking_alone
-  tree: "save"
-  behaviors:
-    save: {kind: slow_io, duration: 5}
-robots: [{id: r1}]
-)Y");
-    auto r = run_bounded(spec, clock_opts(tt::clock_kind::virtual_clock), deadline_s, reg);
+    auto r = run_bounded(scenario_from(dir, blocking_alone_yaml), clock_opts(tt::clock_kind::virtual_clock),
+                         deadline_s, reg);
     INFO(brief(r));
-    THEN("the makespan is the job's world time, busy equals it, and efficiency is still ≤ 1") {
+    THEN("the makespan is the job's world time and busy equals it") {
       REQUIRE(r.report.result == ts::outcome::done);
       CHECK(r.report.makespan >= 0.2);
       CHECK(r.report.makespan < 5.0);
       CHECK(r.report.robots.at(0).busy == Approx(r.report.makespan));
-      check_adds_up(r);
+    }
+  }
+}
+
+SCENARIO("efficiency stays ≤ 1 when a blocking job takes less than its declared duration",
+         "[run][report][blocking][efficiency][bug]") {
+  // §1: the lower bound counts only sure work; §9: efficiency ≤ 1. Seen: a blocking behavior's
+  // declared duration is counted as sure work, so a job declared 5 s that takes 0.2 s gives
+  // "lower bound 5, makespan 0.2, efficiency 24.98" (two robots: lower bound 7, makespan 3,
+  // efficiency 2.33). The world time a blocking job takes is only known when it ends.
+  temp_dir dir;
+  std::atomic<long> job_us{0};
+  auto reg = slow_io_registry(job_us);
+  for (const char* yaml : {blocking_alone_yaml, blocking_pair_yaml}) {
+    GIVEN("the scenario\n" << yaml) {
+      auto r =
+          run_bounded(scenario_from(dir, yaml), clock_opts(tt::clock_kind::virtual_clock), deadline_s, reg);
+      THEN("lower bound ≤ makespan and efficiency ≤ 1") {
+        REQUIRE(r.report.result == ts::outcome::done);
+        check_adds_up(r);
+      }
     }
   }
 }

@@ -8,6 +8,7 @@
 
 #include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "../cli_runner.hpp"
 #include "../run/bounded_run.hpp"
@@ -79,22 +80,53 @@ ts::run_options real_opts(std::optional<double> claim_window = std::nullopt) {
   return o;
 }
 
+// The claim window in one process, in world seconds at `speed`.
+constexpr double window_world = 0.010 * speed;
+
 // What one contested run shows.
 struct contest_outcome {
   std::string winner;             // who completed grab ("" unless exactly one end)
   bool r1_claimed_first = false;  // r1 started grab before r2 did (or r2 never did)
+  // r1 claimed first and r2 was free (b ended) within half the claim window after that claim:
+  // the case the rule is about. On a loaded machine r2's timer may fire far later (seen: b's
+  // 1.15 s taking 8.8); then r2 is simply late and r1 rightly keeps the job.
+  bool in_window = false;
+  double gap = -1;  // r2 free − r1's claim, world seconds
   int conflicts = 0;
   int duplicates = 0;
   size_t ends = 0;
 };
 
-contest_outcome read_contest(const run_result& r) {
+contest_outcome contest_from(
+    const std::vector<std::tuple<double, std::string, std::string, std::string>>& events) {
   contest_outcome c;
+  double claim = -1, free2 = -1, first_start = -1;
+  std::string first_starter;
+  for (const auto& [t, robot, name, event] : events) {
+    if (name == "grab" && event == "start" && first_start < 0) {
+      first_start = t;
+      first_starter = robot;
+    }
+    if (name == "grab" && event == "start" && robot == "r1" && claim < 0) claim = t;
+    if (name == "b" && event == "end" && robot == "r2") free2 = t;
+  }
+  c.r1_claimed_first = first_starter == "r1";
+  if (c.r1_claimed_first && free2 >= 0) {
+    c.gap = free2 - claim;
+    c.in_window = c.gap <= window_world / 2;
+  }
+  return c;
+}
+
+contest_outcome read_contest(const run_result& r) {
+  std::vector<std::tuple<double, std::string, std::string, std::string>> evs;
+  for (const auto& e : r.report.trace)
+    if (e.node >= 0 && e.robot >= 0)
+      evs.emplace_back(e.t, robot_id(r, e.robot), r.tree.at(e.node).label(), e.event);
+  auto c = contest_from(evs);
   auto ends = r.events("grab", "end");
   c.ends = ends.size();
   if (ends.size() == 1) c.winner = robot_id(r, ends.front().robot);
-  auto starts = r.events("grab", "start");
-  c.r1_claimed_first = !starts.empty() && starts.front().robot == 0;
   c.conflicts = r.report.conflicts;
   c.duplicates = r.report.duplicates;
   return c;
@@ -139,18 +171,19 @@ SCENARIO(
   auto spec = scenario_from(dir, contest_yaml);
   GIVEN("r1 (worse placed) free at t=1.0, r2 (better placed) free at t=1.15, grab wanted by both") {
     WHEN("it runs " << repetitions << " times with the default claim window") {
-      THEN("every time r2 completes grab, with at most 1 conflict and no duplicate") {
+      THEN("every time r2 was free within the window, r2 completes grab; at most 1 conflict, no duplicate") {
         int contested = 0;
         for (int rep = 0; rep < repetitions; ++rep) {
           auto r = run_bounded(spec, real_opts(), deadline_s);
           auto c = read_contest(r);
-          INFO("repetition " << rep << "\n" << dump_brief(r));
+          INFO("repetition " << rep << " (r2 free " << c.gap << " world s after r1's claim)\n"
+                             << dump_brief(r));
           REQUIRE(r.report.result == ts::outcome::done);
           CHECK(c.ends == 1);
-          CHECK(c.winner == "r2");
           CHECK(c.conflicts <= 1);
           CHECK(c.duplicates == 0);
-          if (c.r1_claimed_first) {
+          if (!c.r1_claimed_first || c.in_window) CHECK(c.winner == "r2");
+          if (c.in_window) {
             ++contested;
             // the loser's abort names the winner by id and why
             auto aborts = r.events("grab", "abort");
@@ -159,8 +192,9 @@ SCENARIO(
             CHECK_THAT(aborts.front().detail, Catch::Contains("r2") && !Catch::Contains("#"));
           }
         }
-        // The scenario is built so that r1 claims first; if it never does, this test tests nothing.
-        INFO("repetitions in which r1 claimed grab first: " << contested << " of " << repetitions);
+        // The scenario is built so that r1 claims first and r2 is free 3 ms later; if that
+        // rarely happens, this test tests nothing.
+        INFO("repetitions contested within the window: " << contested << " of " << repetitions);
         CHECK(contested >= repetitions / 2);
       }
     }
@@ -187,27 +221,38 @@ SCENARIO("teamtree run --claim-window: the default honours suitability, 0 is fir
          "[team][contest][real][cli]") {
   temp_dir dir;
   const auto file = dir.write("contest.yaml", contest_yaml);
-  auto winner_of = [&](const std::vector<std::string>& extra, int rep) {
-    const auto json = dir.write("report-" + std::to_string(rep) + ".json", "");
-    std::vector<std::string> args{"run", file, "-q", "--json", json};
+  // One `teamtree run`; the outcome read from its --json and --trace.
+  auto outcome_of = [&](const std::vector<std::string>& extra, int rep) {
+    const auto json = (dir.path() / ("report-" + std::to_string(rep) + ".json")).string();
+    const auto trace = (dir.path() / ("trace-" + std::to_string(rep) + ".jsonl")).string();
+    std::vector<std::string> args{"run", file, "-q", "--json", json, "--trace", trace};
     args.insert(args.end(), extra.begin(), extra.end());
     auto res = teamtree::testing::run_cli(args);
     INFO("teamtree run exit " << res.code << "\n" << res.out << res.err);
     REQUIRE(res.code == 0);
+    std::vector<std::tuple<double, std::string, std::string, std::string>> evs;
+    std::istringstream in(teamtree::testing::read_text(trace));
+    for (std::string line; std::getline(in, line);) {
+      auto e = nlohmann::json::parse(line, nullptr, false);
+      if (!e.is_discarded())
+        evs.emplace_back(e.value("t", 0.0), e.value("robot", ""), e.value("name", ""), e.value("event", ""));
+    }
+    auto c = contest_from(evs);
     auto j = nlohmann::json::parse(teamtree::testing::read_text(json));
-    CHECK(j.at("duplicates") == 0);
-    std::string who;
+    c.duplicates = j.at("duplicates").get<int>();
     for (const auto& [id, rob] : j.at("robots").items())
       for (const auto& b : rob.at("behaviors"))
-        if (b == "grab") who += id;
-    return who;
+        if (b == "grab") c.winner += id;
+    return c;
   };
   constexpr int cli_reps = 8;
   WHEN("the contest runs " << cli_reps << " times with the default window") {
-    THEN("r2 gets grab every time") {
+    THEN("r2 gets grab every time it was free within the window after r1's claim") {
       for (int rep = 0; rep < cli_reps; ++rep) {
-        INFO("repetition " << rep);
-        CHECK(winner_of({}, rep) == "r2");
+        auto c = outcome_of({}, rep);
+        INFO("repetition " << rep << ": r2 free " << c.gap << " world s after r1's claim");
+        CHECK(c.duplicates == 0);
+        if (!c.r1_claimed_first || c.in_window) CHECK(c.winner == "r2");
       }
     }
   }
@@ -215,9 +260,9 @@ SCENARIO("teamtree run --claim-window: the default honours suitability, 0 is fir
     THEN("r1, first to claim, gets it at least half the time (the control)") {
       int r1 = 0;
       for (int rep = 0; rep < cli_reps; ++rep) {
-        auto who = winner_of({"--claim-window", "0"}, rep);
-        CHECK((who == "r1" || who == "r2"));
-        if (who == "r1") ++r1;
+        auto c = outcome_of({"--claim-window", "0"}, rep);
+        CHECK((c.winner == "r1" || c.winner == "r2"));
+        if (c.winner == "r1") ++r1;
       }
       INFO("won by r1: " << r1 << " of " << cli_reps);
       CHECK(r1 >= cli_reps / 2);

@@ -14,12 +14,14 @@ using teamtree::testing::temp_dir;
 
 namespace {
 
-// Real-clock runs here: speed 20 (a world second is 50 ms of wall time). Expected instants are
-// checked within `tolerance(clock)` world seconds; every such check is placed where the wrong
-// behavior would be off by 2 world seconds or more.
-constexpr double real_speed = 20;
+// Real-clock runs here: speed 10 (a world second is 100 ms of wall time). Expected instants
+// are checked within `tolerance(clock)` world seconds (1.5 s: 150 ms of wall time, room for a
+// loaded machine), and only where the wrong behavior would be off by 3 world seconds or more;
+// makespans of real-clock runs are also checked to be no less than the work on their critical
+// path.
+constexpr double real_speed = 10;
 double tolerance(tt::clock_kind c) {
-  return c == virtual_clock ? 1e-9 : 1.0;
+  return c == virtual_clock ? 1e-9 : 1.5;
 }
 constexpr double deadline_s = 30;
 
@@ -149,21 +151,22 @@ robots: [{id: r1}, {id: r2}, {id: r3}]
 world: {predicates: {cup_held: false, tray_held: false}}
 )Y";
 
-// Nested, and the OUTER condition is lost while pour runs: the tray drops at t=5 (1 s into
-// pour); hold_tray restores it 5–6; pour (under the THEN under the outer WHILE) is suspended
-// 5–6 and ends at 8, not 7 (never suspended) nor 9 (restarted).
+// Nested, and the OUTER condition is lost while pour runs: hold_tray 0–3, prep 3–5, hold_cup
+// 5–6, pour from 6 (6 s); the tray drops at t=9 (3 s into pour) and hold_tray restores it
+// 9–12; pour (under the THEN under the outer WHILE) is suspended 9–12 and ends at 15, not 12
+// (never suspended) nor 18 (restarted).
 const char* nested_loss_yaml = R"Y(scenario: nested_loss
 task:
   task: nested_loss
   tree: "(prep THEN (pour WHILE hold_cup)) WHILE hold_tray"
   behaviors:
     prep: {duration: 2}
-    pour: {duration: 3}
+    pour: {duration: 6}
     hold_cup: {kind: maintain, condition: cup_held, duration: 1}
-    hold_tray: {kind: maintain, condition: tray_held, duration: 1}
+    hold_tray: {kind: maintain, condition: tray_held, duration: 3}
 robots: [{id: r1}, {id: r2}, {id: r3}]
 world: {predicates: {cup_held: false, tray_held: false}}
-events: [{at: 5, set: {tray_held: false}}]
+events: [{at: 9, set: {tray_held: false}}]
 )Y";
 
 // The robot(s) that achieved maintenance leaf `name` (its "achieved" events).
@@ -453,26 +456,26 @@ SCENARIO("a WHILE inside a THEN inside a WHILE: three robots hold the tray, hold
       }
     }
   }
-  GIVEN("the same with the tray dropped at t=5, while pour runs (3 robots)") {
+  GIVEN("the same with longer holds and pour, the tray dropped at t=9 while pour runs (3 robots)") {
     auto lossy = scenario_from(dir, nested_loss_yaml, "nested_loss.yaml");
     for (auto clock : {virtual_clock, real_clock}) {
       WHEN("it runs with the " << clock_name(clock) << " clock") {
         auto r = run_bounded(lossy, opts(clock), deadline_s);
         INFO(dump_brief(r));
         const double tol = tolerance(clock);
-        THEN("pour, two levels below the outer WHILE, is suspended 5–6 and ends at 8 with one start") {
+        THEN("pour, two levels below the outer WHILE, is suspended 9–12 and ends at 15 with one start") {
           check_while_done(r, "pour", "hold_tray");
           CHECK(r.count("pour", "start") == 1);
           auto susp = r.times("pour", "suspend");
           REQUIRE(susp.size() == 1);
-          CHECK(susp[0] == Approx(5.0).margin(tol));
+          CHECK(susp[0] == Approx(9.0).margin(tol));
           auto res = r.times("pour", "resume");
           REQUIRE(res.size() == 1);
-          CHECK(res[0] == Approx(6.0).margin(tol));
+          CHECK(res[0] == Approx(12.0).margin(tol));
           auto end = r.first("pour", "end");
           REQUIRE(end);
-          CHECK(*end == Approx(8.0).margin(tol));
-          CHECK(progress_time(r, finisher(r, "pour"), leaf_index(r, "pour")) == Approx(3.0).margin(tol));
+          CHECK(*end == Approx(15.0).margin(tol));
+          CHECK(progress_time(r, finisher(r, "pour"), leaf_index(r, "pour")) == Approx(6.0).margin(tol));
         }
       }
     }
