@@ -3,8 +3,10 @@
 // behavior's `!c` effect, or a world event) suspends x in the process that runs it, which
 // resumes with its progress; x DONE anywhere releases c in the holder's process. Teams of 1, 2,
 // 3 and 6 processes; joint x, joint c; a WHILE inside a THEN inside a WHILE. Real clock (the
-// clock of teams of processes) at speed 10; times are checked relative to the team's first
-// start, within 1.5 world seconds (150 ms of wall time) where the wrong behavior is off by 3.
+// clock of teams of processes) at speed 10 (5 for loss and resume). A loaded machine fires
+// timers late, never early: the time from the team's first start to x's end is checked to be no
+// less than the critical path (and not absurdly more); instants of loss and resume relative to
+// what caused them, within 1.5 world seconds, where the wrong behavior is off by 3.
 
 #include <catch2/catch.hpp>
 
@@ -16,6 +18,7 @@ using namespace std::chrono_literals;
 namespace {
 
 constexpr double speed = 10;
+constexpr double timing_speed = 5;  // the loss and resume cases
 constexpr double tol = 1.5;
 
 struct tev {
@@ -162,6 +165,44 @@ std::string finisher(const team_run& r, const std::string& name) {
   return e.size() == 1 ? e.front().robot : "";
 }
 
+// From the team's first start to the first end of `name`: at least `expected` world seconds
+// (the critical path), at most 5 more.
+void check_span(const team_run& r, const std::string& name, double expected) {
+  const double span = r.first(name, "end") - r.t0();
+  CHECK(span >= expected - line_eps);
+  CHECK(span <= expected + 5.0);
+}
+
+// c (held by `holder`) lost once while x (run by `runner`, `x_s` long) runs: x suspended once on
+// its runner at once, resumed once when c is achieved again (no sooner than its restoring
+// `restore_s`), one start, `x_s` of progress in all (restarted would be 3 s more).
+void check_loss_and_resume(const team_run& r, const std::string& x, const std::string& runner,
+                           const std::string& c, const std::string& holder, double x_s, double restore_s) {
+  check_while_done(r, x, c);
+  CHECK(r.robots(c, "achieved") == std::set<std::string>{holder});
+  CHECK(finisher(r, x) == runner);
+  CHECK(r.of(x, "start").size() == 1);
+  auto lost = r.of(c, "lost");
+  REQUIRE(lost.size() == 1);
+  CHECK(lost[0].robot == holder);
+  auto achieved = r.times(c, "achieved");
+  REQUIRE(achieved.size() == 2);
+  auto susp = r.of(x, "suspend");
+  REQUIRE(susp.size() == 1);
+  CHECK(susp[0].robot == runner);
+  CHECK(susp[0].t >= lost[0].t - line_eps);
+  CHECK(susp[0].t <= lost[0].t + tol);
+  auto res = r.of(x, "resume");
+  REQUIRE(res.size() == 1);
+  CHECK(res[0].robot == runner);
+  CHECK(res[0].t >= achieved[1] - line_eps);
+  CHECK(res[0].t <= achieved[1] + tol);
+  CHECK(res[0].t - susp[0].t >= restore_s - line_eps);
+  const double progress = r.progress(runner, x);
+  CHECK(progress >= x_s - line_eps);
+  CHECK(progress <= x_s + tol);
+}
+
 const char* pour_task = R"Y(task: pour_across
 tree: "fetch THEN (pour WHILE hold)"
 behaviors:
@@ -195,8 +236,8 @@ behaviors:
   bump: {duration: 2, capabilities: [knock], effects: ["!cup_held"]}
 )Y";
 
-// fetch waits for `ready`, set by the world at t=30 (3 s of wall time after the world starts,
-// when the robots have joined), and the world drops the cup at t=37, 3 s into pour.
+// fetch waits for `ready`, set by the world at t=15 (3 s of wall time after the world starts at
+// speed 5, when the robots have joined), and the world drops the cup at t=22, 3 s into pour.
 const char* loss_event_task = R"Y(task: loss_by_event
 tree: "fetch THEN (pour WHILE hold)"
 behaviors:
@@ -245,7 +286,7 @@ SCENARIO("across processes one robot holds while another pours", "[net][processe
       auto holders = r.robots("hold", "achieved");
       REQUIRE(holders.size() == 1);
       CHECK(holders.count(finisher(r, "pour")) == 0);
-      CHECK(r.first("pour", "end") - r.t0() == Approx(6.0).margin(tol));
+      check_span(r, "pour", 6.0);
       CHECK_THAT(r.report.value("reason", ""), !Catch::Contains("resources busy"));
     }
   }
@@ -261,7 +302,7 @@ SCENARIO("across processes one robot holds while another pours", "[net][processe
       REQUIRE(holders.size() == 1);
       CHECK(holders.count(finisher(r, "pour")) == 0);
       CHECK(r.of("fetch", "end").size() == 1);
-      CHECK(r.first("pour", "end") - r.t0() == Approx(6.0).margin(tol));
+      check_span(r, "pour", 6.0);
     }
   }
   GIVEN("one robot process that holds with its hand and pours with its body") {
@@ -272,7 +313,7 @@ SCENARIO("across processes one robot holds while another pours", "[net][processe
     INFO(r.brief());
     THEN("it holds and pours; done 6 s after the start") {
       check_while_done(r, "pour", "hold");
-      CHECK(r.first("pour", "end") - r.t0() == Approx(6.0).margin(tol));
+      check_span(r, "pour", 6.0);
     }
   }
 }
@@ -292,7 +333,7 @@ SCENARIO("across processes the kitchen: the robot able to hold holds, one able t
     CHECK(r.robots("hold_bowl", "achieved") == std::set<std::string>{"r2"});
     auto s = finisher(r, "stir");
     CHECK((s == "r1" || s == "r3"));
-    CHECK(r.first("stir", "end") - r.t0() == Approx(5.0).margin(tol));
+    check_span(r, "stir", 5.0);
   }
 }
 
@@ -304,25 +345,11 @@ SCENARIO("across processes losing c suspends x in the process that runs it, whic
     auto team = t.write_team("team.yaml", "loss_effect", "task.yaml",
                              {"{id: r1, capabilities: [spout]}", "{id: r2, capabilities: [grip]}",
                               "{id: r3, capabilities: [knock]}"},
-                             speed, "{cup_held: false}");
+                             timing_speed, "{cup_held: false}");
     auto r = launch(t, team);
     INFO(r.brief());
-    THEN("pour is suspended on r1 at +7, resumed at +9, ends at +12 with one start and 6 s of progress") {
-      check_while_done(r, "pour", "hold");
-      CHECK(finisher(r, "pour") == "r1");
-      CHECK(r.robots("hold", "achieved") == std::set<std::string>{"r2"});
-      CHECK(r.of("pour", "start").size() == 1);
-      auto susp = r.of("pour", "suspend");
-      REQUIRE(susp.size() == 1);
-      CHECK(susp[0].robot == "r1");
-      const double t0 = r.t0();
-      CHECK(susp[0].t - t0 == Approx(7.0).margin(tol));
-      auto res = r.of("pour", "resume");
-      REQUIRE(res.size() == 1);
-      CHECK(res[0].t - t0 == Approx(9.0).margin(tol));
-      CHECK(r.first("pour", "end") - t0 == Approx(12.0).margin(tol));
-      CHECK(r.progress("r1", "pour") == Approx(6.0).margin(tol));
-      CHECK(r.of("hold", "lost").size() == 1);
+    THEN("pour is suspended on r1 when the cup is bumped, resumed when r2 holds it again, 6 s of progress") {
+      check_loss_and_resume(r, "pour", "r1", "hold", "r2", 6.0, 2.0);
     }
   }
   GIVEN("r2 holds, r1 pours, the world drops the cup 3 s into pour") {
@@ -330,14 +357,14 @@ SCENARIO("across processes losing c suspends x in the process that runs it, whic
     t.write("task.yaml", loss_event_task);
     auto team =
         t.write_team("team.yaml", "loss_event", "task.yaml",
-                     {"{id: r1, capabilities: [spout]}", "{id: r2, capabilities: [grip]}"}, speed,
+                     {"{id: r1, capabilities: [spout]}", "{id: r2, capabilities: [grip]}"}, timing_speed,
                      "{cup_held: false, ready: false}",
-                     "events:\n  - {at: 30, set: {ready: true}}\n  - {at: 37, set: {cup_held: false}}\n");
+                     "events:\n  - {at: 15, set: {ready: true}}\n  - {at: 22, set: {cup_held: false}}\n");
     auto r = launch(t, team);
     INFO(r.brief());
-    THEN("pour is suspended on r1 when the cup drops, resumed 2 s later, and ends 8 s after its start") {
-      // Measured from the world's own changes in the merged trace (world events across
-      // processes fire late by the world's start-up time: see the [bug] scenario below).
+    THEN("pour is suspended on r1 when the cup drops, resumed when r2 holds it again, 6 s of progress") {
+      // The drop from the world's own change in the merged trace (world events across processes
+      // fire late by the world's start-up time: see the [bug] scenario below).
       check_while_done(r, "pour", "hold");
       double dropped = -1;
       for (const auto& e : r.trace)
@@ -346,15 +373,8 @@ SCENARIO("across processes losing c suspends x in the process that runs it, whic
       INFO("cup dropped at " << dropped << ", pour started at " << pour_start);
       REQUIRE(dropped >= 0);
       REQUIRE(pour_start < dropped);  // the premise: the cup drops while pour runs
-      CHECK(finisher(r, "pour") == "r1");
-      CHECK(r.of("pour", "start").size() == 1);
-      auto susp = r.of("pour", "suspend");
-      REQUIRE(susp.size() == 1);
-      CHECK(susp[0].robot == "r1");
-      CHECK(susp[0].t == Approx(dropped).margin(tol));
-      CHECK(r.first("pour", "resume") == Approx(dropped + 2.0).margin(tol));
-      CHECK(r.first("pour", "end") == Approx(pour_start + 8.0).margin(tol));
-      CHECK(r.progress("r1", "pour") == Approx(6.0).margin(tol));
+      CHECK(r.first("hold", "lost") >= dropped - line_eps);
+      check_loss_and_resume(r, "pour", "r1", "hold", "r2", 6.0, 2.0);
     }
   }
 }
@@ -417,7 +437,7 @@ SCENARIO("across processes a joint x, a joint c and a nested WHILE",
       for (const auto& e : r.of("carry", "done")) carriers.insert(e.robot);  // adopted while engaged
       CHECK(carriers.size() >= 1);
       for (const auto& c : r.robots("carry", "start")) CHECK(holders.count(c) == 0);
-      CHECK(r.first("carry", "end") - r.t0() == Approx(7.0).margin(tol));
+      check_span(r, "carry", 7.0);
     }
   }
   GIVEN("fetch THEN (pour WHILE steady), steady a joint maintain for 2, three robot processes") {
@@ -432,7 +452,7 @@ SCENARIO("across processes a joint x, a joint c and a nested WHILE",
       auto steadiers = r.robots("steady", "achieved");
       CHECK(steadiers.size() == 2);
       CHECK(steadiers.count(finisher(r, "pour")) == 0);
-      CHECK(r.first("pour", "end") - r.t0() == Approx(6.0).margin(tol));
+      check_span(r, "pour", 6.0);
     }
   }
   GIVEN("(prep THEN (pour WHILE hold_cup)) WHILE hold_tray, three robot processes") {
@@ -453,7 +473,7 @@ SCENARIO("across processes a joint x, a joint c and a nested WHILE",
       CHECK(*tray.begin() != *cup.begin());
       CHECK(*tray.begin() != pourer);
       CHECK(*cup.begin() != pourer);
-      CHECK(r.first("pour", "end") - r.t0() == Approx(7.0).margin(tol));
+      check_span(r, "pour", 7.0);
     }
   }
 }

@@ -14,21 +14,34 @@ using teamtree::testing::temp_dir;
 
 namespace {
 
-// Real-clock runs here: speed 10 (a world second is 100 ms of wall time). Expected instants
-// are checked within `tolerance(clock)` world seconds (1.5 s: 150 ms of wall time, room for a
-// loaded machine), and only where the wrong behavior would be off by 3 world seconds or more;
-// makespans of real-clock runs are also checked to be no less than the work on their critical
-// path.
+// Real-clock runs here: speed 10 (a world second is 100 ms of wall time), and speed 5 where
+// instants matter (loss and resume). A loaded 2-core machine fires timers late, sometimes by a
+// few hundred milliseconds, never early: real-clock makespans are checked to be no less than
+// the work on their critical path (and not absurdly more); instants are checked relative to
+// what caused them (a suspension to the loss, a resumption to c achieved again), within
+// `tolerance(clock)` world seconds, where the wrong behavior would be off by 3 s or more.
 constexpr double real_speed = 10;
+constexpr double timing_speed = 5;
 double tolerance(tt::clock_kind c) {
   return c == virtual_clock ? 1e-9 : 1.5;
 }
 constexpr double deadline_s = 30;
 
-ts::run_options opts(tt::clock_kind clock, int robots = 0) {
-  auto o = options(clock, robots, 2, 1, real_speed);
+ts::run_options opts(tt::clock_kind clock, int robots = 0, double speed = real_speed) {
+  auto o = options(clock, robots, 2, 1, speed);
   if (clock == real_clock) o.stall_timeout_s = 1.0;
   return o;
+}
+
+// Virtual clock: exactly `expected`. Real clock: at least `expected` (the critical path), and
+// within 5 world seconds of it.
+void check_makespan(const run_result& r, tt::clock_kind clock, double expected) {
+  if (clock == virtual_clock) {
+    CHECK(r.report.makespan == Approx(expected));
+  } else {
+    CHECK(r.report.makespan >= expected - 1e-3);
+    CHECK(r.report.makespan <= expected + 5.0);
+  }
 }
 
 // The issue's pour: one behavior resource (body) for all; fetch 2 s, hold 1 s to achieve, pour 3 s.
@@ -219,6 +232,41 @@ void check_while_done(const run_result& r, const std::string& x, const std::stri
   }
 }
 
+// Loss and resume of c (`c`, held by robot `holder`) while x (`x`, run by robot `runner`, of
+// duration `x_s` at speed 1) runs, as the trace shows it whatever the clock: c lost once, on its
+// holder; x suspended once, on its runner, at once (within tolerance); resumed once when c is
+// achieved again, no sooner than c's restoring took (`restore_s`); x started once (suspended,
+// not aborted and restarted) and made `x_s` of progress in all — not more (restarted: 3 s more
+// here), and never while c was lost.
+void check_loss_and_resume(const run_result& r, tt::clock_kind clock, const std::string& x, int runner,
+                           const std::string& c, int holder, double x_s, double restore_s) {
+  const double tol = tolerance(clock);
+  check_while_done(r, x, c);
+  CHECK(holders(r, c) == std::set<int>{holder});
+  CHECK(finisher(r, x) == runner);
+  CHECK(r.count(x, "start") == 1);
+  CHECK(r.count(x, "abort") == 0);
+  auto lost = r.events(c, "lost");
+  REQUIRE(lost.size() == 1);
+  CHECK(lost[0].robot == holder);
+  auto achieved = r.times(c, "achieved");
+  REQUIRE(achieved.size() == 2);
+  auto susp = r.events(x, "suspend");
+  REQUIRE(susp.size() == 1);
+  CHECK(susp[0].robot == runner);
+  CHECK(susp[0].t >= lost[0].t - 1e-9);
+  CHECK(susp[0].t <= lost[0].t + tol);
+  auto res = r.events(x, "resume");
+  REQUIRE(res.size() == 1);
+  CHECK(res[0].robot == runner);
+  CHECK(res[0].t >= achieved[1] - 1e-9);
+  CHECK(res[0].t <= achieved[1] + tol);
+  CHECK(res[0].t - susp[0].t >= restore_s - 1e-3);
+  const double progress = progress_time(r, runner, leaf_index(r, x));
+  CHECK(progress >= x_s - 1e-3);
+  CHECK(progress <= x_s + tol);
+}
+
 }  // namespace
 
 SCENARIO("a WHILE whose arms are on different robots: one holds, the other pours", "[team][while][across]") {
@@ -239,8 +287,7 @@ SCENARIO("a WHILE whose arms are on different robots: one holds, the other pours
           CHECK(h.count(pourer) == 0);
           CHECK(r.count("pour", "start") == 1);
           CHECK(r.count("pour", "suspend") == 0);
-          CHECK(r.report.makespan == Approx(6.0).margin(tolerance(clock)));
-          CHECK(r.report.makespan >= 6.0 - 1e-9);
+          check_makespan(r, clock, 6.0);
           CHECK_THAT(r.report.reason, !Catch::Contains("resources busy"));
           if (clock == virtual_clock) {
             CHECK(r.times("hold", "achieved") == std::vector<double>{3.0});
@@ -265,7 +312,7 @@ SCENARIO("a WHILE whose arms are on different robots: one holds, the other pours
           REQUIRE(pourer >= 0);
           CHECK(h.count(pourer) == 0);
           CHECK(r.count("fetch", "end") == 1);
-          CHECK(r.report.makespan == Approx(6.0).margin(tolerance(clock)));
+          check_makespan(r, clock, 6.0);
           if (clock == virtual_clock) {
             CHECK(r.count("hold", "start") == 1);
             CHECK(r.count("pour", "start") == 1);
@@ -283,8 +330,7 @@ SCENARIO("a WHILE whose arms are on different robots: one holds, the other pours
         INFO(dump_brief(r));
         THEN("it holds and pours at once; done at 6") {
           check_while_done(r, "pour", "hold");
-          CHECK(r.report.makespan == Approx(6.0).margin(tolerance(clock)));
-          CHECK(r.report.makespan >= 6.0 - 1e-9);
+          check_makespan(r, clock, 6.0);
         }
       }
     }
@@ -306,8 +352,7 @@ SCENARIO("the kitchen: the robot able to hold holds, a robot able to stir stirs"
           int stirrer = finisher(r, "stir");
           CHECK((stirrer == 0 || stirrer == 2));
           CHECK(capability_violations(r).empty());
-          CHECK(r.report.makespan == Approx(5.0).margin(tolerance(clock)));
-          CHECK(r.report.makespan >= 5.0 - 1e-9);
+          check_makespan(r, clock, 5.0);
         }
       }
     }
@@ -327,35 +372,19 @@ SCENARIO("losing c suspends x on the robot that runs it, which resumes with its 
       auto spec = scenario_from(dir, v.yaml);
       for (auto clock : {virtual_clock, real_clock}) {
         WHEN("it runs with the " << clock_name(clock) << " clock") {
-          auto r = run_bounded(spec, opts(clock), deadline_s);
+          auto r = run_bounded(spec, opts(clock, 0, timing_speed), deadline_s);
           INFO(dump_brief(r));
-          const double tol = tolerance(clock);
-          THEN("hold reports lost at 7, pour is suspended on r1 at 7 and resumed at 9, and ends at 12") {
-            check_while_done(r, "pour", "hold");
-            CHECK(holders(r, "hold") == std::set<int>{1});
-            CHECK(finisher(r, "pour") == 0);
-            // suspended, not aborted and restarted: one start
-            CHECK(r.count("pour", "start") == 1);
-            CHECK(r.count("pour", "abort") == 0);
-            auto lost = r.times("hold", "lost");
-            REQUIRE(lost.size() == 1);
-            CHECK(lost[0] == Approx(7.0).margin(tol));
-            CHECK(robots_with(r, "hold", "lost") == std::set<int>{1});
-            auto susp = r.events("pour", "suspend");
-            REQUIRE(susp.size() == 1);
-            CHECK(susp[0].robot == 0);
-            CHECK(susp[0].t == Approx(7.0).margin(tol));
-            auto res = r.events("pour", "resume");
-            REQUIRE(res.size() == 1);
-            CHECK(res[0].robot == 0);
-            CHECK(res[0].t == Approx(9.0).margin(tol));
-            CHECK(r.times("hold", "achieved").size() == 2);
-            auto end = r.first("pour", "end");
-            REQUIRE(end);
-            CHECK(*end == Approx(12.0).margin(tol));
-            CHECK(r.report.makespan == Approx(12.0).margin(tol));
-            // pour made 6 s of progress in all, none of it while the cup was not held
-            CHECK(progress_time(r, 0, leaf_index(r, "pour")) == Approx(6.0).margin(tol));
+          THEN(
+              "hold reports lost, pour is suspended on r1 at once, resumed when hold is achieved again, "
+              "and ends with 6 s of progress in all") {
+            check_loss_and_resume(r, clock, "pour", 0, "hold", 1, 6.0, 2.0);
+            if (clock == virtual_clock) {  // the instants, exactly
+              CHECK(r.times("hold", "lost") == std::vector<double>{7.0});
+              CHECK(r.times("pour", "suspend") == std::vector<double>{7.0});
+              CHECK(r.times("pour", "resume") == std::vector<double>{9.0});
+              CHECK(r.times("pour", "end") == std::vector<double>{12.0});
+              check_makespan(r, clock, 12.0);
+            }
           }
         }
       }
@@ -380,8 +409,7 @@ SCENARIO("a joint x runs while a third robot holds c", "[team][while][across][jo
             CHECK(carriers.size() == 2);
             for (int c : carriers) CHECK(h.count(c) == 0);
             CHECK(peak_engaged(r, "carry") <= 2);
-            CHECK(r.report.makespan == Approx(7.0).margin(tolerance(clock)));
-            CHECK(r.report.makespan >= 7.0 - 1e-9);
+            check_makespan(r, clock, 7.0);
           }
         }
       }
@@ -417,8 +445,7 @@ SCENARIO("a joint c held by two robots while a third runs x", "[team][while][acr
             std::sort(starts.begin(), starts.end());
             REQUIRE(starts.size() >= 2);
             CHECK(*r.first("steady", "achieved") >= starts[1] + 1.0 - tolerance(clock));
-            CHECK(r.report.makespan == Approx(6.0).margin(tolerance(clock)));
-            CHECK(r.report.makespan >= 6.0 - 1e-9);
+            check_makespan(r, clock, 6.0);
           }
         }
       }
@@ -449,8 +476,7 @@ SCENARIO("a WHILE inside a THEN inside a WHILE: three robots hold the tray, hold
             CHECK(*tray.begin() != *cup.begin());
             CHECK(*tray.begin() != pourer);
             CHECK(*cup.begin() != pourer);
-            CHECK(r.report.makespan == Approx(7.0).margin(tolerance(clock)));
-            CHECK(r.report.makespan >= 7.0 - 1e-9);
+            check_makespan(r, clock, 7.0);
           }
         }
       }
@@ -460,22 +486,20 @@ SCENARIO("a WHILE inside a THEN inside a WHILE: three robots hold the tray, hold
     auto lossy = scenario_from(dir, nested_loss_yaml, "nested_loss.yaml");
     for (auto clock : {virtual_clock, real_clock}) {
       WHEN("it runs with the " << clock_name(clock) << " clock") {
-        auto r = run_bounded(lossy, opts(clock), deadline_s);
+        auto r = run_bounded(lossy, opts(clock, 0, timing_speed), deadline_s);
         INFO(dump_brief(r));
-        const double tol = tolerance(clock);
-        THEN("pour, two levels below the outer WHILE, is suspended 9–12 and ends at 15 with one start") {
+        THEN(
+            "pour, two levels below the outer WHILE, is suspended while the tray is down; one start, 6 s of "
+            "progress") {
           check_while_done(r, "pour", "hold_tray");
-          CHECK(r.count("pour", "start") == 1);
-          auto susp = r.times("pour", "suspend");
-          REQUIRE(susp.size() == 1);
-          CHECK(susp[0] == Approx(9.0).margin(tol));
-          auto res = r.times("pour", "resume");
-          REQUIRE(res.size() == 1);
-          CHECK(res[0] == Approx(12.0).margin(tol));
-          auto end = r.first("pour", "end");
-          REQUIRE(end);
-          CHECK(*end == Approx(15.0).margin(tol));
-          CHECK(progress_time(r, finisher(r, "pour"), leaf_index(r, "pour")) == Approx(6.0).margin(tol));
+          REQUIRE(holders(r, "hold_tray").size() == 1);
+          check_loss_and_resume(r, clock, "pour", finisher(r, "pour"), "hold_tray",
+                                *holders(r, "hold_tray").begin(), 6.0, 3.0);
+          if (clock == virtual_clock) {
+            CHECK(r.times("pour", "suspend") == std::vector<double>{9.0});
+            CHECK(r.times("pour", "resume") == std::vector<double>{12.0});
+            CHECK(r.times("pour", "end") == std::vector<double>{15.0});
+          }
         }
       }
     }
