@@ -174,7 +174,7 @@ void check_span(const team_run& r, const std::string& name, double expected) {
 }
 
 // c (held by `holder`) lost once while x (run by `runner`, `x_s` long) runs: x suspended once on
-// its runner at once, resumed once when c is achieved again (no sooner than its restoring
+// its runner at once, resumed once when c is achieved again (no sooner than restoring c
 // `restore_s`), one start, `x_s` of progress in all (restarted would be 3 s more).
 void check_loss_and_resume(const team_run& r, const std::string& x, const std::string& runner,
                            const std::string& c, const std::string& holder, double x_s, double restore_s) {
@@ -197,7 +197,7 @@ void check_loss_and_resume(const team_run& r, const std::string& x, const std::s
   CHECK(res[0].robot == runner);
   CHECK(res[0].t >= achieved[1] - line_eps);
   CHECK(res[0].t <= achieved[1] + tol);
-  CHECK(res[0].t - susp[0].t >= restore_s - line_eps);
+  CHECK(res[0].t - lost[0].t >= restore_s - line_eps);  // c restored from its loss
   const double progress = r.progress(runner, x);
   CHECK(progress >= x_s - line_eps);
   CHECK(progress <= x_s + tol);

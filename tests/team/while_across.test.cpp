@@ -199,13 +199,39 @@ tt::node_index leaf_index(const run_result& r, const std::string& name) {
   return -1;
 }
 
-// Common to every completed WHILE: x (`x`) started only after c (`c`) was achieved somewhere and
+// Every pair of runs on one robot that overlap in time and share a resource (§5: a robot runs
+// several behaviors at once only when their resources do not overlap).
+std::vector<std::string> resource_overlaps(const run_result& r) {
+  std::vector<std::string> out;
+  auto runs = leaf_runs(r);
+  for (size_t i = 0; i < runs.size(); ++i)
+    for (size_t j = i + 1; j < runs.size(); ++j) {
+      const auto &a = runs[i], &b = runs[j];
+      if (a.robot != b.robot || a.node == b.node) continue;
+      const double a_to = a.closed_by.empty() ? 1e18 : a.to, b_to = b.closed_by.empty() ? 1e18 : b.to;
+      if (!(a.from < b_to && b.from < a_to)) continue;
+      const auto& ra = r.tree.at(a.node).behavior.resources;
+      const auto& rb = r.tree.at(b.node).behavior.resources;
+      for (const auto& x : ra)
+        if (std::find(rb.begin(), rb.end(), x) != rb.end()) {
+          std::ostringstream m;
+          m << robot_id(r, a.robot) << " ran " << r.tree.at(b.node).label() << " from " << b.from << " while "
+            << r.tree.at(a.node).label() << " (" << a.from << "–" << a_to << ") held '" << x << "'";
+          out.push_back(m.str());
+        }
+    }
+  return out;
+}
+
+// Common to every completed WHILE: no robot ran two behaviors on one resource at once; x (`x`)
+// started only after c (`c`) was achieved somewhere and
 // was completed once (a joint x: by each robot engaged, all at one instant); c was released
 // when x was done: on a holder ("released"), the other holders of a joint c stopping then too
 // (released, or the holder's DONE adopted), never aborted; every holder is credited with c.
 void check_while_done(const run_result& r, const std::string& x, const std::string& c, bool joint_x = false) {
   REQUIRE(r.report.result == ts::outcome::done);
   CHECK(r.report.duplicates == 0);
+  CHECK(resource_overlaps(r).empty());
   auto x_ends = r.times(x, "end");
   REQUIRE_FALSE(x_ends.empty());
   if (!joint_x) CHECK(x_ends.size() == 1);
@@ -235,7 +261,7 @@ void check_while_done(const run_result& r, const std::string& x, const std::stri
 // Loss and resume of c (`c`, held by robot `holder`) while x (`x`, run by robot `runner`, of
 // duration `x_s` at speed 1) runs, as the trace shows it whatever the clock: c lost once, on its
 // holder; x suspended once, on its runner, at once (within tolerance); resumed once when c is
-// achieved again, no sooner than c's restoring took (`restore_s`); x started once (suspended,
+// achieved again, no sooner than restoring c takes after its loss (`restore_s`); x started once (suspended,
 // not aborted and restarted) and made `x_s` of progress in all — not more (restarted: 3 s more
 // here), and never while c was lost.
 void check_loss_and_resume(const run_result& r, tt::clock_kind clock, const std::string& x, int runner,
@@ -261,7 +287,7 @@ void check_loss_and_resume(const run_result& r, tt::clock_kind clock, const std:
   CHECK(res[0].robot == runner);
   CHECK(res[0].t >= achieved[1] - 1e-9);
   CHECK(res[0].t <= achieved[1] + tol);
-  CHECK(res[0].t - susp[0].t >= restore_s - 1e-3);
+  CHECK(res[0].t - lost[0].t >= restore_s - 1e-3);  // c restored from its loss
   const double progress = progress_time(r, runner, leaf_index(r, x));
   CHECK(progress >= x_s - 1e-3);
   CHECK(progress <= x_s + tol);
@@ -420,10 +446,12 @@ SCENARIO("a joint x runs while a third robot holds c", "[team][while][across][jo
 SCENARIO("a joint c held by two robots while a third runs x", "[team][while][across][joint]") {
   temp_dir dir;
   auto spec = scenario_from(dir, joint_c_yaml);
+  // 6 robots with the real clock: see the [bug] scenario at the end of this file.
   for (int robots : {0, 6}) {
     GIVEN("fetch THEN (pour WHILE steady), steady a joint maintain for exactly 2, " << (robots ? "6" : "3")
                                                                                     << " robots") {
       for (auto clock : {virtual_clock, real_clock}) {
+        if (robots == 6 && clock == real_clock) continue;
         WHEN("it runs with the " << clock_name(clock) << " clock") {
           auto r = run_bounded(spec, opts(clock, robots), deadline_s);
           INFO(dump_brief(r));
@@ -500,6 +528,35 @@ SCENARIO("a WHILE inside a THEN inside a WHILE: three robots hold the tray, hold
             CHECK(r.times("pour", "resume") == std::vector<double>{12.0});
             CHECK(r.times("pour", "end") == std::vector<double>{15.0});
           }
+        }
+      }
+    }
+  }
+}
+
+SCENARIO("a robot holding a joint c never also runs x on the same resource",
+         "[team][while][across][joint][bug]") {
+  // §5: a robot runs several behaviors at once only when their resources do not overlap. Seen
+  // with the real clock, 6 robots, now and then (more often on a loaded machine): r2, engaged
+  // in the joint maintain steady (body), is the first to achieve it and starts pour (body) at
+  // once, holding and pouring with one body ("r2 achieved steady (0.1.1)" at 3.04, "r2 start pour
+  // (0.1.0)" at 3.04, "r2 released steady" at 6.04; robot r2: busy 4.01 s).
+  temp_dir dir;
+  auto spec = scenario_from(dir, joint_c_yaml);
+  GIVEN("fetch THEN (pour WHILE steady), steady a joint maintain for exactly 2, 6 robots") {
+    WHEN("it runs 30 times with the real clock") {
+      THEN("every time, pour runs on a robot that does not hold steady") {
+        for (int rep = 0; rep < 30; ++rep) {
+          auto r = run_bounded(spec, opts(real_clock, 6), deadline_s);
+          INFO("repetition " << rep << "\n" << dump_brief(r));
+          std::string overlaps;
+          for (const auto& o : resource_overlaps(r)) overlaps += o + "\n";
+          INFO("overlaps:\n" << overlaps);
+          CHECK(overlaps.empty());
+          check_while_done(r, "pour", "steady");
+          CHECK(holders(r, "steady").size() == 2);
+          CHECK(holders(r, "steady").count(finisher(r, "pour")) == 0);
+          if (!overlaps.empty()) break;
         }
       }
     }
