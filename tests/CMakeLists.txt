@@ -22,6 +22,7 @@ add_subdirectory(cli)
 add_subdirectory(run)
 add_subdirectory(team)
 add_subdirectory(net)
+add_subdirectory(oracle)
 
 # find_package(teamtree) from a user project, against an installed build.
 add_test(NAME install_consumer_test
