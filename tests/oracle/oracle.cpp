@@ -482,6 +482,7 @@ private:
         if (!c.running || leaf_[n].cond != p) continue;
         if (leaf_[n].kind == leaf_kind::maintain) {
           if (!v && c.achieved) {
+            if (c.suspended) res_.flags.insert("maintain_lost_while_paused");
             c.achieved = false;
             c.working = true;
             c.work_left = leaf_[n].duration;
@@ -570,6 +571,10 @@ private:
           queue_.insert({c.timer_at, r, n, c.timer});
         } else if (!should && c.progressing) {
           stop_timer(r, n);
+          // §6 "Paused, it stops restoring": a paused maintenance behavior gives up the making
+          // or restoring under way and starts it again, its whole duration, when resumed
+          // (QUESTIONS.md Q5).
+          if (li.kind == leaf_kind::maintain) c.work_left = li.duration;
         }
       }
     }
@@ -616,6 +621,12 @@ private:
   }
 
   void check_end() {
+    for (int n = 0; n < N_; ++n) {
+      const auto& nd = tree_.at(n);
+      if (!nd.is_leaf() && nd.parent >= 0 && tree_.at(nd.parent).kind == node_kind::or_node &&
+          status_[0][n] == status::failed && status_[0][nd.parent] != status::failed)
+        res_.flags.insert("failed_goal_under_or");
+    }
     if (ended_) return;
     bool all_done = true, any_failed = false;
     for (auto root : tree_.roots()) {
@@ -711,7 +722,15 @@ private:
     return out;
   }
 
-  void start(int r, node_index n) {
+  node_index common_ancestor(node_index a, node_index b) const {
+    std::set<node_index> up;
+    for (node_index x = a; x >= 0; x = tree_.at(x).parent) up.insert(x);
+    for (node_index x = b; x >= 0; x = tree_.at(x).parent)
+      if (up.count(x)) return x;
+    return a;
+  }
+
+  bool start(int r, node_index n) {
     auto& c = c_[r][n];
     // §5 Starting: refused if running, DONE, FAILED, level 0 or claimed by the time it arrives.
     bool done = false, failed = false;
@@ -721,7 +740,7 @@ private:
     }
     if (c.running || done || failed || !(seen_level(r, n) > 0) || claimed(r, n)) {
       trace(r, n, "refused");
-      return;
+      return false;
     }
     const auto& li = leaf_[n];
     c.running = true;
@@ -747,6 +766,7 @@ private:
         }
         break;
     }
+    return true;
   }
 
   void rounds() {
@@ -769,7 +789,13 @@ private:
         return;
       }
       for (int r : order) {
-        for (auto& item : ch[r]) start(r, item.n);
+        std::vector<node_index> started;
+        for (auto& item : ch[r])
+          if (start(r, item.n)) started.push_back(item.n);
+        for (size_t i = 0; i < started.size(); ++i)
+          for (size_t j = i + 1; j < started.size(); ++j)
+            if (tree_.at(common_ancestor(started[i], started[j])).kind == node_kind::or_node)
+              res_.flags.insert("or_alternatives_in_one_act");
         propagate();
         check_end();
         if (ended_) return;

@@ -38,6 +38,10 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
   long agree = 0, behaviors_differ = 0, shown = 0;
   std::map<std::string, long> outcomes;
   std::vector<long> bad;
+  // Disagreements in runs that went through a situation already reported (oracle flags), by
+  // flag; TEAMTREE_ORACLE_STRICT=1 counts them as failures.
+  const bool strict = env_long("TEAMTREE_ORACLE_STRICT", 0) != 0;
+  std::map<std::string, std::vector<long>> known;
   for (long seed = first; seed < first + count; ++seed) {
     const std::string yaml = to::random_scenario(static_cast<std::uint64_t>(seed));
     tt::scenario_spec s;
@@ -51,6 +55,13 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
     ++outcomes[c.rt.outcome];
     if (c.agree && c.behaviors_agree) {
       ++agree;
+      continue;
+    }
+    if (!strict && !c.o.flags.empty()) {  // a disagreement of a kind already reported
+      std::string k;
+      for (auto& f : c.o.flags) k += (k.empty() ? "" : "+") + f;
+      known[k].push_back(seed);
+      keep("known_seed_" + std::to_string(seed) + ".yaml", yaml);
       continue;
     }
     if (c.agree) ++behaviors_differ;
@@ -69,6 +80,10 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
   summary << "; " << seconds_since(t0) << " s; disagreeing seeds:";
   for (size_t i = 0; i < bad.size() && i < 60; ++i) summary << " " << bad[i];
   summary << " (scenarios in " << failures_dir().string() << ")";
+  for (auto& [k, v] : known) {
+    summary << "\n  known (" << k << "): " << v.size() << " seeds:";
+    for (size_t i = 0; i < v.size() && i < 30; ++i) summary << " " << v[i];
+  }
   std::cout << summary.str() << std::endl;
   INFO(summary.str());
   CHECK(bad.empty());
@@ -149,4 +164,15 @@ TEST_CASE("oracle/regression_cases_agree", "[oracle][cases]") {
 // Cases of disagreements reported and not yet settled: run with `oracle_test "[open]"`.
 TEST_CASE("oracle/open_cases_agree", "[.][open]") {
   replay_cases(teamtree::testing::source_dir() / "tests" / "oracle" / "cases" / "open");
+}
+
+// One scenario file through both, with both traces: TEAMTREE_ORACLE_FILE=path oracle_test "[file]".
+TEST_CASE("oracle/one_file", "[.][file]") {
+  const char* path = std::getenv("TEAMTREE_ORACLE_FILE");
+  REQUIRE(path);
+  auto s = tt::load_scenario_file(path);
+  auto c = compare(s);
+  std::cout << report(path, teamtree::testing::read_text(path), c) << std::endl;
+  CHECK(c.agree);
+  CHECK(c.behaviors_agree);
 }

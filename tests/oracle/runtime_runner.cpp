@@ -5,6 +5,9 @@
 #include "teamtree/sim/team_run.hpp"
 #include "teamtree/task/task_tree.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 namespace teamtree::oracle {
 
 runtime_result run_runtime(const task::scenario_spec& scenario, const runtime_options& opt) {
@@ -31,7 +34,25 @@ runtime_result run_runtime(const task::scenario_spec& scenario, const runtime_op
     for (size_t i = 0; i < r.ids.size(); ++i)
       if (r.ids[i] == rr.id) r.behaviors[i] = rr.behaviors;
   }
-  r.trace = sim::trace_jsonl(report, task::task_tree::build(scenario.task));
+  // The trace in arrival order (seq) within each instant, with the decision round: what
+  // happened first, which the canonical order of trace_jsonl hides.
+  auto tree = task::task_tree::build(scenario.task);
+  auto events = report.trace;
+  std::stable_sort(events.begin(), events.end(), [](const actors::trace_event& a, const actors::trace_event& b) {
+    if (a.t != b.t) return a.t < b.t;
+    return a.seq < b.seq;
+  });
+  for (const auto& e : events) {
+    char t[32];
+    std::snprintf(t, sizeof t, "%8.3f", e.t);
+    r.trace += std::string("[") + t + "] #" + std::to_string(e.round) + " " +
+               (e.robot >= 0 && static_cast<size_t>(e.robot) < r.ids.size() ? r.ids[static_cast<size_t>(e.robot)]
+                                                                             : std::string("world")) +
+               " " + e.event;
+    if (e.node >= 0) r.trace += " " + tree.at(e.node).label() + " (" + tree.at(e.node).id + ")";
+    if (!e.detail.empty()) r.trace += " " + e.detail;
+    r.trace += "\n";
+  }
   return r;
 }
 

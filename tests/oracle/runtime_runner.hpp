@@ -27,7 +27,7 @@ struct runtime_result {
   int conflicts = 0;
   std::vector<std::string> ids;                      // the team in robot order (sim::team_of)
   std::vector<std::vector<std::string>> behaviors;   // per robot, completed behaviors in order
-  std::string trace;                                 // JSON lines
+  std::string trace;  // one line an event, in arrival order within an instant, with its round
   double wall_s = 0;
 };
 
