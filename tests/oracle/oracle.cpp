@@ -610,6 +610,8 @@ private:
       ++c.failures;
       if (c.failures > li.max_retries) {
         c.failed = true;
+        for (int q = 0; q < R_; ++q)
+          if (q != r && c_[q][n].running) res_.flags.insert("joint_failed_while_engaged");
         trace(r, n, "failed");
       } else {
         trace(r, n, "fail");
