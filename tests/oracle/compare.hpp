@@ -32,6 +32,7 @@ inline fs::path failures_dir() {
 struct comparison {
   bool agree = true;            // outcome, makespan, no duplicates
   bool behaviors_agree = true;  // per robot, the completed behaviors as multisets
+  bool rounds_agree = true;     // decision rounds
   std::string what;             // why not
   result o;
   runtime_result rt;
@@ -79,6 +80,10 @@ inline comparison compare(const task::scenario_spec& s, const runtime_options& r
       why << "behaviors of " << c.o.robots[i].id << ": runtime [" << a << "], oracle [" << b << "]; ";
     }
   }
+  if (c.rt.rounds != c.o.rounds) {
+    c.rounds_agree = false;
+    why << "rounds: runtime " << c.rt.rounds << ", oracle " << c.o.rounds << "; ";
+  }
   c.what = why.str();
   return c;
 }
@@ -91,7 +96,8 @@ inline task::scenario_spec load_yaml(const teamtree::testing::temp_dir& dir, con
 inline std::string report(const std::string& label, const std::string& yaml, const comparison& c) {
   std::ostringstream s;
   s << label << ": " << c.what << "\n--- scenario\n" << yaml << "--- runtime: " << c.rt.outcome << " (" << c.rt.reason
-    << ") makespan " << c.rt.makespan << " conflicts " << c.rt.conflicts << "\n"
+    << ") makespan " << c.rt.makespan << " conflicts " << c.rt.conflicts << " rounds " << c.rt.rounds
+    << " (oracle " << c.o.rounds << ")\n"
     << c.rt.trace << "--- " << c.oracle_trace;
   return s.str();
 }

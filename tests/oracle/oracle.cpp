@@ -780,12 +780,12 @@ private:
         ch[r] = choose(r);
         if (!ch[r].empty()) order.push_back(r);
       }
+      ++res_.rounds;  // the round that chooses nothing counts too
       if (order.empty()) return;
       std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
         if (ch[x][0].score != ch[y][0].score) return ch[x][0].score > ch[y][0].score;
         return x < y;
       });
-      ++res_.rounds;
       if (++count > opt_.max_rounds_per_instant) {
         give_up("too many rounds at one instant");
         return;

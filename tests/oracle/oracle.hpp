@@ -49,7 +49,7 @@ struct result {
   std::vector<robot_result> robots;  // in robot order
   std::vector<trace_event> trace;
   int duplicates = 0;
-  std::uint64_t rounds = 0;
+  std::uint64_t rounds = 0;  // decision rounds, the last of each instant (choosing nothing) included
   bool gave_up = false;  // hit max_rounds_per_instant or max_events
   /// Situations the run went through that are known to be settled differently by the runtime
   /// (reported, see tests/oracle/README.md): a comparison may set these cases apart.

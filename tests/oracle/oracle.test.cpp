@@ -9,6 +9,7 @@
 #include <chrono>
 #include <iostream>
 #include <map>
+#include <sstream>
 
 #include "compare.hpp"
 #include "random_scenarios.hpp"
@@ -28,6 +29,32 @@ void keep(const std::string& name, const std::string& yaml) {
   teamtree::testing::write_text(failures_dir() / name, yaml);
 }
 
+/// The runtime's trace shows a condition behavior aborted by a conflict (real clock): the
+/// situation of cases/open/real_contested_condition.yaml.
+bool contested_condition(const tt::scenario_spec& s, const std::string& trace) {
+  std::istringstream lines(trace);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.find(" abort ") == std::string::npos || line.find("conflict") == std::string::npos) continue;
+    for (auto& [name, b] : s.task.behaviors)
+      if (b.kind == "condition" && line.find(" abort " + name + " (") != std::string::npos) return true;
+  }
+  return false;
+}
+
+/// A condition behavior ends on two robots (real clock): the situation of
+/// cases/open/real_instant_condition_duplicate.yaml.
+bool condition_ended_twice(const tt::scenario_spec& s, const std::string& trace) {
+  std::map<std::string, int> ends;
+  std::istringstream lines(trace);
+  for (std::string line; std::getline(lines, line);)
+    for (auto& [name, b] : s.task.behaviors)
+      if (b.kind == "condition" && line.find(" end " + name + " (") != std::string::npos) {
+        auto id = line.substr(line.find(" end " + name + " (") + 6 + name.size());
+        if (++ends[id] > 1) return true;
+      }
+  return false;
+}
+
 }  // namespace
 
 TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_clock", "[oracle][virtual]") {
@@ -42,6 +69,7 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
   // flag; TEAMTREE_ORACLE_STRICT=1 counts them as failures.
   const bool strict = env_long("TEAMTREE_ORACLE_STRICT", 0) != 0;
   std::map<std::string, std::vector<long>> known;
+  std::vector<long> rounds_differ;  // agreeing otherwise
   for (long seed = first; seed < first + count; ++seed) {
     const std::string yaml = to::random_scenario(static_cast<std::uint64_t>(seed));
     tt::scenario_spec s;
@@ -53,6 +81,10 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
     }
     auto c = compare(s);
     ++outcomes[c.rt.outcome];
+    if (c.agree && c.behaviors_agree && !c.rounds_agree && (strict || c.o.flags.empty())) {
+      rounds_differ.push_back(seed);
+      keep("rounds_seed_" + std::to_string(seed) + ".yaml", yaml);
+    }
     if (c.agree && c.behaviors_agree) {
       ++agree;
       continue;
@@ -84,6 +116,8 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
     summary << "\n  known (" << k << "): " << v.size() << " seeds:";
     for (size_t i = 0; i < v.size() && i < 30; ++i) summary << " " << v[i];
   }
+  summary << "\n  agreeing but for the number of decision rounds: " << rounds_differ.size() << " seeds:";
+  for (size_t i = 0; i < rounds_differ.size() && i < 30; ++i) summary << " " << rounds_differ[i];
   std::cout << summary.str() << std::endl;
   INFO(summary.str());
   CHECK(bad.empty());
@@ -120,9 +154,12 @@ TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_fini
       ++ok;
       continue;
     }
-    if (!strict && !o.flags.empty()) {  // a situation already reported
+    auto flags = o.flags;
+    if (contested_condition(s, rt.trace)) flags.insert("real_contested_condition");
+    if (rt.duplicates > 0 && condition_ended_twice(s, rt.trace)) flags.insert("real_instant_condition_duplicate");
+    if (!strict && !flags.empty()) {  // a situation already reported
       std::string k;
-      for (auto& f : o.flags) k += (k.empty() ? "" : "+") + f;
+      for (auto& f : flags) k += (k.empty() ? "" : "+") + f;
       known[k].push_back(seed);
       keep("known_real_seed_" + std::to_string(seed) + ".yaml", yaml);
       continue;
@@ -183,6 +220,7 @@ void replay_cases(const fs::path& folder) {
     INFO(report(f.filename().string(), yaml, c));
     CHECK(c.agree);
     CHECK(c.behaviors_agree);
+    CHECK(c.rounds_agree);
   }
 }
 

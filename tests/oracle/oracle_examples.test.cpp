@@ -39,6 +39,7 @@ void check_both(const std::string& yaml, const expected& want) {
   CHECK(c.rt.makespan == Approx(want.makespan).margin(1e-6));
   CHECK(c.rt.duplicates == 0);
   CHECK(c.behaviors_agree);
+  CHECK(c.rounds_agree);
 }
 
 const char* figure1_task = R"Y(task:

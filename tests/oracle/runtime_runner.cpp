@@ -27,6 +27,7 @@ runtime_result run_runtime(const task::scenario_spec& scenario, const runtime_op
   r.makespan = report.makespan;
   r.duplicates = report.duplicates;
   r.conflicts = report.conflicts;
+  r.rounds = report.rounds;
   r.wall_s = report.wall_s;
   for (const auto& rb : sim::team_of(scenario)) r.ids.push_back(rb.id);
   r.behaviors.resize(r.ids.size());

@@ -25,6 +25,7 @@ struct runtime_result {
   double makespan = 0;
   int duplicates = 0;
   int conflicts = 0;
+  std::uint64_t rounds = 0;  // decision rounds of the virtual clock
   std::vector<std::string> ids;                      // the team in robot order (sim::team_of)
   std::vector<std::vector<std::string>> behaviors;   // per robot, completed behaviors in order
   std::string trace;  // one line an event, in arrival order within an instant, with its round
