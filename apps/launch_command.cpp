@@ -23,6 +23,7 @@
 #include "net_setup.hpp"
 #include "task_input.hpp"
 #include "teamtree/net/certs.hpp"
+#include "teamtree/sim/run_report.hpp"
 #include "teamtree/sim/team_run.hpp"
 #include "teamtree/task/bounds.hpp"
 
@@ -124,6 +125,8 @@ nlohmann::json merge(const std::vector<nlohmann::json>& reports, const std::vect
   nlohmann::json t;
   bool any_done = false, any_failed = false, failed_reason = false;
   std::string reason;
+  double last_seen = 0;                  // a failed or stalled team: the latest world time seen
+  std::vector<task::leaf_block> blocks;  // a stall: what blocked what, on every robot
   double makespan = 0;
   std::uint64_t local = 0, remote = 0;
   int conflicts = 0;
@@ -146,6 +149,9 @@ nlohmann::json merge(const std::vector<nlohmann::json>& reports, const std::vect
       reason = r.value("reason", "");
     }
     if (outcome == "done") makespan = std::max(makespan, r.value("makespan", 0.0));
+    else last_seen = std::max(last_seen, r.value("makespan", 0.0));
+    auto bs = sim::blocks_from_json(r.value("stall_blocks", nlohmann::json::array()), tree, robots);
+    blocks.insert(blocks.end(), bs.begin(), bs.end());
     local += r["messages"].value("local", 0ull);
     remote += r["messages"].value("remote", 0ull);
     conflicts += r.value("conflicts", 0);
@@ -173,8 +179,10 @@ nlohmann::json merge(const std::vector<nlohmann::json>& reports, const std::vect
     if (!first_lost.count(who) || at < first_lost[who]) first_lost[who] = at;
   for (const auto& [who, at] : first_lost) t["lost"].push_back({{"robot", who}, {"t", at}});
   t["outcome"] = any_done ? "done" : any_failed ? "failed" : "stalled";
+  // A stall's reason is the team's: merged from every robot's blocks, as in one process.
+  if (!any_done && !any_failed && !blocks.empty()) reason = sim::stall_reason(blocks, tree, robots);
   t["reason"] = any_done ? "" : reason;
-  t["makespan"] = makespan;
+  t["makespan"] = any_done ? makespan : last_seen;
   double fastest = 0;
   for (const auto& r : robots) fastest = std::max(fastest, r.speed);
   double bound = task::lower_bound(tree, static_cast<int>(robots.size()), fastest > 0 ? fastest : 1);

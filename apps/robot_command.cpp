@@ -90,6 +90,7 @@ int run_robot(const robot_options& o) {
   auto start_wall = std::chrono::steady_clock::now();
   sim::outcome result = sim::outcome::stalled;
   std::string reason;
+  std::vector<task::leaf_block> blocks;
   int rc = ok;
   sim::run_report report;
   {
@@ -235,6 +236,7 @@ int run_robot(const robot_options& o) {
           [&](const actors::explanation_msg& m) {
             result = sim::outcome::stalled;
             reason = sim::stall_reason(m.blocks, *tree, robots);
+            blocks = m.blocks;
             running = false;
           },
           [&](const caf::down_msg& dm) {
@@ -291,6 +293,7 @@ int run_robot(const robot_options& o) {
     std::ofstream f(o.json);
     auto j = sim::to_json(report);
     j["robot"] = my_id;
+    j["stall_blocks"] = sim::blocks_to_json(blocks, *tree, robots);  // the team's reason is merged from all
     f << j.dump(2) << "\n";
   }
   if (!o.trace.empty()) std::ofstream(o.trace) << sim::trace_jsonl(report, *tree);

@@ -58,7 +58,8 @@ int run_world(const world_options& o) {
     }
     for (size_t i = 0; i < team.events.size(); ++i)
       // Anonymous: a pending event must not keep this scoped actor alive at exit.
-      caf::delayed_anon_send(world, env.wall_for(team.events[i].at), actors::timer_msg{i});
+      // At world time `at` from the epoch, not from now: starting up took a while.
+      caf::delayed_anon_send(world, env.wall_for(std::max(0.0, team.events[i].at - env.now())), actors::timer_msg{i});
     std::cout << "world of team '" << team.team << "' listening on " << team.world_host << ":" << *port << std::endl;
     if (!net::uses_tls(sys))
       std::cerr << "warning: world of team '" << team.team

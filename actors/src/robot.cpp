@@ -234,7 +234,7 @@ void on_root_status(robot_ptr self, const status_msg& m) {
 std::vector<task::leaf_block> explain(robot_state& st) {
   auto cs = candidates(st, false);
   std::vector<std::vector<std::string>> pre(cs.size()), caps(cs.size());
-  std::vector<std::string> joint(cs.size()), busy_with(cs.size());
+  std::vector<std::string> joint(cs.size()), busy_with(cs.size()), stuck(cs.size());
   view_adapter view(st.world);
   for (size_t i = 0; i < cs.size(); ++i) {
     const auto& spec = st.ctx->tree->at(cs[i].node).behavior;
@@ -243,6 +243,10 @@ std::vector<task::leaf_block> explain(robot_state& st) {
       if (view.holds(l.predicate) != l.value) pre[i].push_back(p);
     }
     caps[i] = st.leaves[i].missing_capabilities;
+    // Running with nothing pending: a condition that never comes, a behavior that makes no
+    // progress. (A maintenance behavior holding its condition does its job.)
+    if (st.leaves[i].last.phase == leaf_phase::holding && spec.kind != "maintain")
+      stuck[i] = spec.kind == "condition" ? "condition '" + spec.condition + "'" : "something outside the team (nothing pending)";
     for (const auto& [n, h] : st.held) {
       const auto& res = h.resources;
       bool overlap = std::any_of(res.begin(), res.end(), [&](const std::string& r) {
@@ -258,7 +262,7 @@ std::vector<task::leaf_block> explain(robot_state& st) {
     else if (st.leaves[i].last.phase == leaf_phase::paused || cs[i].claimed)
       joint[i] = "needs " + std::to_string(spec.min_agents) + " engaged at once";
   }
-  return task::blocks_of(cs, st.cfg.index, pre, caps, joint, busy_with);
+  return task::blocks_of(cs, st.cfg.index, pre, caps, joint, busy_with, stuck);
 }
 
 // Frozen (SIGSTOP, a debugger) long enough that teammates may have counted us lost and taken

@@ -115,6 +115,46 @@ std::string stall_reason(const std::vector<task::leaf_block>& blocks, const task
   return out;
 }
 
+nlohmann::json blocks_to_json(const std::vector<task::leaf_block>& blocks, const task::task_tree& tree,
+                              const std::vector<task::robot_spec>& robots) {
+  auto j = nlohmann::json::array();
+  for (const auto& b : blocks) {
+    if (b.node < 0 || static_cast<size_t>(b.node) >= tree.size() || b.robot < 0 ||
+        static_cast<size_t>(b.robot) >= robots.size())
+      continue;
+    j.push_back({{"node", tree.at(b.node).id},
+                 {"robot", robots[static_cast<size_t>(b.robot)].id},
+                 {"kind", task::to_string(b.kind)},
+                 {"detail", b.detail}});
+  }
+  return j;
+}
+
+std::vector<task::leaf_block> blocks_from_json(const nlohmann::json& j, const task::task_tree& tree,
+                                               const std::vector<task::robot_spec>& robots) {
+  std::vector<task::leaf_block> out;
+  if (!j.is_array()) return out;
+  for (const auto& b : j) {
+    if (!b.is_object()) continue;
+    task::leaf_block lb;
+    lb.node = tree.find(b.value("node", ""));
+    lb.robot = -1;
+    for (size_t i = 0; i < robots.size(); ++i)
+      if (robots[i].id == b.value("robot", "")) lb.robot = static_cast<int>(i);
+    bool known = false;
+    for (auto k : {task::block_kind::precondition, task::block_kind::capability, task::block_kind::resources,
+                   task::block_kind::team_too_small, task::block_kind::short_engaged, task::block_kind::not_enabled,
+                   task::block_kind::stuck})
+      if (task::to_string(k) == b.value("kind", "")) {
+        lb.kind = k;
+        known = true;
+      }
+    lb.detail = b.value("detail", "");
+    if (lb.node >= 0 && lb.robot >= 0 && known) out.push_back(lb);
+  }
+  return out;
+}
+
 nlohmann::json to_json(const run_report& r) {
   nlohmann::json j;
   j["outcome"] = std::string(to_string(r.result));

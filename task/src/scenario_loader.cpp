@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <limits>
 #include <set>
 
@@ -255,10 +256,21 @@ scenario_spec load_scenario_yaml(const YAML::Node& root, const std::string& text
   if (f.errors().empty()) {
     // The task read from its own file was validated alone; now against the team.
     auto diags = validate(s.task, &s);
-    for (auto& d : diags) {
-      if (d.level == severity::error) add_diagnostic(f.errors(), d);
-      else if (!t.IsScalar()) add_diagnostic(f.warnings(), d);  // a task file's own warnings came with it
+    if (t.IsScalar()) {
+      // The task file's own validation warned without knowing the world (a precondition
+      // nothing in the task sets): those warnings are replaced by the ones against the team.
+      auto alone = validate(s.task, nullptr);
+      auto same = [](const diagnostic& a, const diagnostic& b) {
+        return a.line == b.line && a.col == b.col && a.message == b.message;
+      };
+      auto& w = s.task.warnings;
+      w.erase(std::remove_if(w.begin(), w.end(),
+                             [&](const diagnostic& d) {
+                               return std::any_of(alone.begin(), alone.end(), [&](const diagnostic& a) { return same(a, d); });
+                             }),
+              w.end());
     }
+    for (auto& d : diags) add_diagnostic(d.level == severity::error ? f.errors() : f.warnings(), d);
   }
   if (!f.errors().empty()) throw task_error(f.errors());
   for (const auto& w : f.warnings()) add_diagnostic(s.task.warnings, w);

@@ -134,12 +134,14 @@ struct checker {
 
   // A precondition that nothing can make hold: not the initial world, not an event, not an
   // effect, not a maintenance behavior. The behavior could never start.
+  // A bare task file has no world yet: warn too, saying that its scenario must set it.
   void check_preconditions() {
-    if (!scenario) return;
     std::set<std::pair<std::string, bool>> can;  // (predicate, value) that some source sets
-    for (const auto& [p, v] : scenario->predicates) can.insert({p, v});
-    for (const auto& ev : scenario->events)
-      for (const auto& [p, v] : ev.set) can.insert({p, v});
+    if (scenario) {
+      for (const auto& [p, v] : scenario->predicates) can.insert({p, v});
+      for (const auto& ev : scenario->events)
+        for (const auto& [p, v] : ev.set) can.insert({p, v});
+    }
     for (const auto& [name, b] : task.behaviors) {
       for (const auto& e : b.effects) {
         literal l = parse_literal(e);
@@ -150,11 +152,18 @@ struct checker {
     for (const auto& [name, b] : task.behaviors)
       for (const auto& text : b.preconditions) {
         literal l = parse_literal(text);
-        bool initially = scenario->predicates.count(l.predicate) ? scenario->predicates.at(l.predicate) == l.value : !l.value;
+        bool initially = scenario && scenario->predicates.count(l.predicate)
+                             ? scenario->predicates.at(l.predicate) == l.value
+                             : !l.value;  // absent predicates are false
         if (initially || can.count({l.predicate, l.value})) continue;
-        warning(b.pos, "behavior " + quote(name) + " has precondition " + quote(text) +
-                                                        " that nothing can make hold (not the world, an event, an "
-                                                        "effect or a maintenance behavior): it can never start");
+        if (scenario)
+          warning(b.pos, "behavior " + quote(name) + " has precondition " + quote(text) +
+                             " that nothing can make hold (not the world, an event, an effect or a maintenance "
+                             "behavior): it can never start");
+        else
+          warning(b.pos, "behavior " + quote(name) + " has precondition " + quote(text) +
+                             " that nothing in the task can make hold: the world or the events of its scenario "
+                             "must, or it can never start");
       }
   }
 

@@ -57,6 +57,7 @@ std::string to_string(block_kind k) {
     case block_kind::team_too_small: return "team_too_small";
     case block_kind::short_engaged: return "short_engaged";
     case block_kind::not_enabled: return "not_enabled";
+    case block_kind::stuck: return "stuck";
   }
   return "?";
 }
@@ -134,11 +135,16 @@ std::vector<node_index> choose(const std::vector<candidate>& leaves, std::set<st
 std::vector<leaf_block> blocks_of(const std::vector<candidate>& leaves, int robot,
                                   const std::vector<std::vector<std::string>>& false_pre,
                                   const std::vector<std::vector<std::string>>& missing_caps,
-                                  const std::vector<std::string>& joint_short, const std::vector<std::string>& busy_with) {
+                                  const std::vector<std::string>& joint_short, const std::vector<std::string>& busy_with,
+                                  const std::vector<std::string>& stuck) {
   std::vector<leaf_block> out;
   for (size_t i = 0; i < leaves.size(); ++i) {
     const candidate& c = leaves[i];
     if (c.level <= 0 || c.finished) continue;
+    if (c.running && i < stuck.size() && !stuck[i].empty()) {
+      out.push_back({c.node, robot, block_kind::stuck, stuck[i]});
+      continue;
+    }
     if (c.running || c.claimed) {
       // Under way here or at a teammate; only a joint behavior short of agents is stuck.
       if (!joint_short[i].empty()) out.push_back({c.node, robot, block_kind::short_engaged, joint_short[i]});
@@ -244,6 +250,7 @@ std::vector<std::string> stall_reasons(const std::vector<leaf_block>& blocks, co
         case block_kind::short_engaged:
           parts.push_back("is a joint behavior short of agents: " + detail + " (engaged: " + on + ")");
           break;
+        case block_kind::stuck: parts.push_back("runs on " + on + " and waits for " + detail); break;
         case block_kind::not_enabled: break;
       }
     }

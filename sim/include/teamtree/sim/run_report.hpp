@@ -47,6 +47,8 @@ struct run_report {
   long rss_before_kib = 0;      // before the team was spawned
   long rss_spawned_kib = 0;     // once every node actor exists, before anything runs
   std::vector<actors::trace_event> trace;  // sorted
+  /// A stall: what blocked each wanted leaf, per robot (a team of processes merges them).
+  std::vector<task::leaf_block> stall_blocks;
   struct loss {
     std::string robot;  // the robot that was lost
     double t = 0;       // world time it was noticed
@@ -66,6 +68,11 @@ std::string stall_reason(const std::vector<task::leaf_block>& blocks, const task
                          const std::vector<task::robot_spec>& robots);
 
 nlohmann::json to_json(const run_report& r);
+/// The blocks of a stall as JSON ({node, robot, kind, detail}, node and robot as ids) and back.
+nlohmann::json blocks_to_json(const std::vector<task::leaf_block>& blocks, const task::task_tree& tree,
+                              const std::vector<task::robot_spec>& robots);
+std::vector<task::leaf_block> blocks_from_json(const nlohmann::json& j, const task::task_tree& tree,
+                                               const std::vector<task::robot_spec>& robots);
 /// The trace as JSON lines, one event a line, in world-time and canonical order.
 std::string trace_jsonl(const run_report& r, const task::task_tree& tree);
 /// The human summary printed at the end of `teamtree run`.

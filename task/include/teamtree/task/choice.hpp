@@ -77,6 +77,7 @@ enum class block_kind {
   team_too_small,     // joint: fewer able robots than min_agents; detail: "needs N, has M"
   short_engaged,      // joint: engaged here, waiting for more agents; detail: "N of M"
   not_enabled,        // it sees the task coming but may not run yet
+  stuck,              // it runs here with nothing pending: detail: what it waits for
 };
 
 std::string to_string(block_kind k);
@@ -89,11 +90,14 @@ struct leaf_block {
 };
 
 /// What blocks each wanted leaf on one robot: every leaf that is wanted (level above 0, not
-/// finished, not held by a peer, not running here unless short of agents).
+/// finished, not held by a peer, not running here unless short of agents or stuck). The
+/// vectors are per leaf, aligned with `leaves`; `stuck` (may be empty) names what a leaf that
+/// runs here with nothing pending waits for ("condition 'door_open'"), empty when it is not.
 std::vector<leaf_block> blocks_of(const std::vector<candidate>& leaves, int robot,
                                   const std::vector<std::vector<std::string>>& false_preconditions,
                                   const std::vector<std::vector<std::string>>& missing_capabilities,
-                                  const std::vector<std::string>& joint_short, const std::vector<std::string>& busy_with);
+                                  const std::vector<std::string>& joint_short, const std::vector<std::string>& busy_with,
+                                  const std::vector<std::string>& stuck = {});
 
 /// The team's reason for a stall from every robot's blocks: one sentence per blocked node, in
 /// node order, saying what it waits for across the team ("pour (0.1.0) is not enabled
