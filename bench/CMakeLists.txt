@@ -17,3 +17,6 @@ add_executable(contest contest.cpp)
 target_link_libraries(contest PRIVATE teamtree::sim nlohmann_json::nlohmann_json teamtree_warnings)
 target_compile_definitions(contest PRIVATE TEAMTREE_BINARY="$<TARGET_FILE:teamtree>")
 add_dependencies(contest teamtree)
+
+add_executable(bench_tables bench_tables.cpp)
+target_link_libraries(bench_tables PRIVATE nlohmann_json::nlohmann_json teamtree_warnings)

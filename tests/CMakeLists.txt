@@ -33,3 +33,10 @@ set_tests_properties(install_consumer_test PROPERTIES TIMEOUT 300)
 add_test(NAME fuzz_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/fuzz-build 20)
 set_tests_properties(fuzz_test PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
+
+# Every benchmark once at its smallest size: one that breaks or stops completing fails; no figure
+# is asserted (figures belong in bench/run_all's tables, not in timed tests).
+if(TEAMTREE_BUILD_BENCH)
+  add_test(NAME bench_smoke COMMAND bash ${PROJECT_SOURCE_DIR}/bench/run_all --build ${PROJECT_BINARY_DIR} --smoke)
+  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300)
+endif()

@@ -37,6 +37,10 @@ bool well_formed(const peer_msg& m, std::int32_t me, std::int32_t team_size) {
          std::isfinite(m.level) && std::isfinite(m.score) && std::isfinite(m.since) && m.level >= 0;
 }
 
+bool well_formed(const robot_state_msg& m, std::int32_t team_size) {
+  return m.robot >= 0 && m.robot < team_size && m.activity <= robot_activity::holding;
+}
+
 void register_messages(caf::actor_system_config& cfg) {
   cfg.add_message_type<activation_msg>("teamtree.activation_msg");
   cfg.add_message_type<status_msg>("teamtree.status_msg");

@@ -455,9 +455,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
       [self](const robot_state_msg& m) {
         auto g = self->state.cfg.env->remote_guard();
         auto& st = self->state;
-        if (m.robot == st.cfg.index || m.robot < 0 || static_cast<size_t>(m.robot) >= st.team.idle.size() ||
-            m.activity > robot_activity::holding)
-          return;
+        if (m.robot == st.cfg.index || !well_formed(m, static_cast<std::int32_t>(st.team.idle.size()))) return;
         auto& was = st.teammates[static_cast<size_t>(m.robot)];
         if (!st.cfg.in_process_team && was != m.activity) {
           // A team across processes: this process's watchdog counts its teammates' work too.

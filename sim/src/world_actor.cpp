@@ -2,6 +2,8 @@
 
 #include "teamtree/actors/messages.hpp"
 
+#include <algorithm>
+
 namespace teamtree::sim {
 
 using namespace teamtree::actors;
@@ -28,13 +30,25 @@ caf::behavior world_actor(caf::stateful_actor<world_state>* self, run_env* env, 
   self->state.env = env;
   self->state.predicates = std::move(predicates);
   self->state.events = std::move(events);
+  // A subscriber in another process whose connection dropped (its heartbeats stopped for the
+  // loss timeout: a freeze, or a starved CPU) subscribes again once it has reconnected; its old
+  // handle is dead by then, so it is replaced, not kept.
+  self->set_down_handler([self](const caf::down_msg& dm) {
+    auto& subs = self->state.subscribers;
+    subs.erase(std::remove_if(subs.begin(), subs.end(), [&](const caf::actor& a) { return a.address() == dm.source; }),
+               subs.end());
+  });
   return {
       [self](const world_subscribe_msg& m) {
         auto g = self->state.env->guard();
         auto& st = self->state;
-        for (const auto& s : st.subscribers)
-          if (s == m.subscriber) return;
-        st.subscribers.push_back(m.subscriber);
+        if (!m.subscriber) return;
+        auto& subs = st.subscribers;
+        subs.erase(std::remove(subs.begin(), subs.end(), m.subscriber), subs.end());
+        subs.push_back(m.subscriber);
+        self->monitor(m.subscriber);
+        // Across processes the whole state, every time: a subscriber that reconnects has missed
+        // the updates sent while it was away.
         if (st.send_state)
           for (const auto& [p, v] : st.predicates) st.env->send(self, m.subscriber, world_update_msg{p, v});
       },

@@ -32,3 +32,14 @@ foreach(target fuzz_parser fuzz_task_loader fuzz_scenario_loader)
   target_link_libraries(${target} PRIVATE fuzz_task)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The messages that cross processes: our inspect() functions and checks, on CAF's own
+# deserializer (CAF itself is the Debian build, not instrumented).
+list(APPEND CMAKE_MODULE_PATH "${TEAMTREE_ROOT}/cmake")
+find_package(CAF REQUIRED)
+add_executable(fuzz_messages fuzz_messages.cpp "${TEAMTREE_ROOT}/actors/src/messages.cpp"
+  "${TEAMTREE_ROOT}/net/src/protocol.cpp")
+target_include_directories(fuzz_messages PRIVATE "${TEAMTREE_ROOT}/actors/include" "${TEAMTREE_ROOT}/net/include"
+  "${TEAMTREE_ROOT}/behaviors/include")
+target_link_libraries(fuzz_messages PRIVATE fuzz_task CAF::core)
+target_link_options(fuzz_messages PRIVATE -fsanitize=fuzzer)

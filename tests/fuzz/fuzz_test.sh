@@ -28,13 +28,14 @@ CXX=clang++ cmake -S "$source_dir/tests/fuzz" -B "$build_dir" -G Ninja -DCMAKE_B
   { cat "$work/configure.log"; exit 1; }
 cmake --build "$build_dir" -j "${FUZZ_BUILD_JOBS:-1}" >"$work/build.log" 2>&1 || { tail -50 "$work/build.log"; exit 1; }
 
-for target in fuzz_parser fuzz_task_loader fuzz_scenario_loader; do
+for target in fuzz_parser fuzz_task_loader fuzz_scenario_loader fuzz_messages; do
   dict="$source_dir/tests/fuzz/yaml.dict"
   [[ $target == fuzz_parser ]] && dict="$source_dir/tests/fuzz/expr.dict"
+  [[ $target == fuzz_messages ]] && dict=""
   mkdir -p "$work/$target"
   echo "== $target: ${seconds} s over tests/fuzz/corpus/$target"
   # New inputs go to the scratch directory (the first one), never into the source tree.
-  if ! "$build_dir/$target" -max_total_time="$seconds" -rss_limit_mb=1024 -timeout=5 -dict="$dict" \
+  if ! "$build_dir/$target" -max_total_time="$seconds" -rss_limit_mb=1024 -timeout=5 ${dict:+-dict="$dict"} \
       -artifact_prefix="$build_dir/$target-" -print_final_stats=1 \
       "$work/$target" "$source_dir/tests/fuzz/corpus/$target" >"$work/$target.log" 2>&1; then
     tail -60 "$work/$target.log"

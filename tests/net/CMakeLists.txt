@@ -1,4 +1,4 @@
-# A team across processes on 127.0.0.1 (DESIGN.md §4, §6, §8): the world and every robot as real
+# A team across processes on 127.0.0.1 (docs/semantics.md §4, §8, §9): the world and every robot as real
 # `teamtree` processes started by the tests, on free ports, over TLS (the default; the harness
 # makes each team file's certificates); faults by signals (SIGKILL, SIGSTOP, SIGCONT, SIGINT);
 # `teamtree launch`; authenticated teams and hostile connections (tls). Each file is its own

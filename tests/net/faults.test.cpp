@@ -1,4 +1,4 @@
-// Faults of a team across processes (DESIGN.md §4, §6): a robot process killed (SIGKILL) or
+// Faults of a team across processes (docs/semantics.md §4, §8): a robot process killed (SIGKILL) or
 // hung (SIGSTOP past the loss timeout) while it holds a claim. Its teammates lose it, drop its
 // claim and take the work; what it finished stays done; a process that comes back (SIGCONT, or
 // a restart with the same id) links again and nothing is completed twice. Robots stopped by
@@ -295,7 +295,7 @@ SCENARIO("a robot process hung past the loss timeout is lost, and joins again wh
 
 SCENARIO("a hung robot whose behavior ran out while it was stopped does not complete it a second time",
          "[net][processes][faults][sigstop][bug]") {
-  // DESIGN §4/§5: a DONE node is never run again; duplicate completions of an exclusive behavior
+  // docs/semantics.md §4, §5: a DONE node is never run again; duplicate completions of an exclusive behavior
   // are a bug. Here the victim resumes after a teammate has taken over x and completed it; the
   // victim's own x is overdue on the real clock.
   GIVEN("three robot processes on long1 AND long2 AND (prep THEN x THEN finish), loss timeout 1 s, speed 2") {
@@ -424,7 +424,7 @@ SCENARIO("robot processes stopped by SIGTERM and SIGINT exit 130 at once",
 
 SCENARIO("the robot left alone after SIGTERM and SIGINT of its teammates finishes the task",
          "[net][processes][faults][signal][bug]") {
-  // DESIGN §6: the claims of a robot that is gone are dropped, so its work becomes available; a
+  // docs/semantics.md §8: the claims of a robot that is gone are dropped, so its work becomes available; a
   // team that can make no progress says so within a bounded time. Seen (about 1 run in 8 under
   // CPU load, hence attempts with busy threads): right after the signal the interrupted r2
   // starts a behavior again (e.g. "[0.32] r2 abort left_bread: conflict: robot #0 ranks higher",

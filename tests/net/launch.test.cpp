@@ -1,4 +1,4 @@
-// `teamtree launch TEAM.yaml` (DESIGN.md §6, §8): the world and every robot as child processes,
+// `teamtree launch TEAM.yaml` (docs/semantics.md §8, §9): the world and every robot as child processes,
 // their lines prefixed, one merged team report; and no child left behind — when the task is
 // done, when it stalls, on SIGINT, and when the launcher itself is killed.
 
@@ -174,7 +174,7 @@ SCENARIO("SIGINT to launch mid-run stops every child and exits 130", "[net][proc
 
 SCENARIO("the merged report of a stalled launch says why it stalled",
          "[net][processes][launch][stall][bug]") {
-  // DESIGN §6/§8: outcome stalled "with why", naming what each blocked node waits for. Seen: every
+  // docs/semantics.md §8, §9: outcome stalled "with why", naming what each blocked node waits for. Seen: every
   // robot's own report has reason "b (0.1) waits for precondition 'never_true'", the merged team
   // report (launch --json, and its summary line) has reason "".
   GIVEN("a team file with stall_timeout 0.5 whose second step waits for a predicate never true") {

@@ -1,5 +1,5 @@
 // `teamtree launch --trace FILE` writes the team's merged trace: every robot's events as JSON
-// lines in world-time order (docs/semantics.md §9, DESIGN §8, issue 8). Output is
+// lines in world-time order (docs/semantics.md §9, issue 8). Output is
 // line-buffered when stdout is not a terminal: a redirected `run`, `robot` or `launch` that is
 // killed (SIGKILL) after some lines keeps every line it printed — the lines are there while it
 // still runs, not only at its exit.

@@ -1,4 +1,4 @@
-// A team across processes (DESIGN.md §4, §6, §8): a world process and one process a robot on
+// A team across processes (docs/semantics.md §4, §8, §9): a world process and one process a robot on
 // 127.0.0.1 do tea-and-sandwich with the guarantees of one process; the handshake refuses a
 // robot with another task fingerprint and a second process with a robot id already in use; a
 // robot that starts late catches up from its teammates' DONE.

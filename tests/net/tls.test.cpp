@@ -1,4 +1,4 @@
-// Authenticated teams (DESIGN.md §6, README "Authenticated teams"): the processes of a team speak
+// Authenticated teams (docs/semantics.md §8 "Strangers", README "Authenticated teams"): the processes of a team speak
 // TLS with certificates of the team's own CA, made by `teamtree certs` (or by `launch`); a
 // process without one cannot deliver a message; hostile connections to the world's or a
 // robot's port (garbage, a BASP header announcing 2 GB, half a TLS handshake that stalls, 200

@@ -380,7 +380,7 @@ SCENARIO("across processes losing c suspends x in the process that runs it, whic
 }
 
 SCENARIO("across processes world events fire at their world time", "[net][processes][world][bug]") {
-  // DESIGN §5a and the user guide: world events fire on the real clock from the world's start,
+  // docs/semantics.md §7 and the user guide: world events fire on the real clock from the world's start,
   // which is world time 0 for every robot. Seen: the world process fires each event late by a
   // constant 10–75 ms of wall time (0.2–1.5 world s at speed 20; in one process they are on time
   // to 0.1 ms): its start-up time, as if the events were scheduled from after the epoch.

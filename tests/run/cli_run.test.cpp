@@ -1,4 +1,4 @@
-// `teamtree run`: live start/end lines and the summary, --json (DESIGN.md §8 keys), --trace
+// `teamtree run`: live start/end lines and the summary, --json (docs/semantics.md §9 keys), --trace
 // (JSON lines in world-time order), and the exit codes: 0 done, 1 failed or stalled, 2 bad input.
 
 #include <catch2/catch.hpp>
@@ -82,7 +82,7 @@ SCENARIO("teamtree run -q prints nothing and still exits with the outcome", "[cl
   CHECK(r.out.empty());
 }
 
-SCENARIO("teamtree run --json writes the report with the keys of DESIGN.md §8", "[cli][run][json]") {
+SCENARIO("teamtree run --json writes the report with the keys of docs/semantics.md §9", "[cli][run][json]") {
   temp_dir dir;
   const std::string json = (dir.path() / "report.json").string();
   auto r = run_cli({"run", tea(), "-q", "--json", json});

@@ -1,4 +1,4 @@
-// The virtual clock makes a run a function of the scenario and the seed alone (DESIGN.md §5a):
+// The virtual clock makes a run a function of the scenario and the seed alone (docs/semantics.md §7):
 // the same trace, line by line, and the same report (wall-clock figures aside) for 1 and 2
 // scheduler threads and across repeated runs.
 

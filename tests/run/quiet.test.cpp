@@ -1,4 +1,4 @@
-// Messages are sent on change only (DESIGN.md §3): with no behavior ending and no world
+// Messages are sent on change only (docs/semantics.md §3): with no behavior ending and no world
 // change, nothing is sent. So the message count of a run does not depend on how long its
 // behaviors take, on the virtual clock or the real one: nothing polls.
 

@@ -1,4 +1,4 @@
-// Execution semantics of one robot (DESIGN.md §2, §3, §6), read from traces and reports of
+// Execution semantics of one robot (docs/semantics.md §2, §3, §8), read from traces and reports of
 // virtual-clock runs: THEN order, OR picks one feasible child, AND completes all, WHILE
 // suspends and resumes x around its maintained condition, retries and failures, stalls,
 // the paper's Figure 1 and makespans.

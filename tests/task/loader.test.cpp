@@ -422,11 +422,11 @@ TEST_CASE("loader/a capability no robot has is an error at the behavior, naming 
 }
 
 // ---------------------------------------------------------------------------------------------
-// Known bugs (see the report): each names the input, what DESIGN.md asks, and what happens.
+// Known bugs (see the report): each names the input, what docs/semantics.md asks, and what happens.
 
 TEST_CASE("loader/an error in a multi-line block scalar tree names its line and column in the file",
           "[loader][bug]") {
-  // DESIGN.md §1: every error in a file names file, line and column. The operand 'b' before
+  // docs/semantics.md §1: every error in a file names file, line and column. The operand 'b' before
   // the mixed OR is on line 4, column 3 of the file.
   temp_dir dir;
   auto path = dir.write("block.yaml",
@@ -454,7 +454,7 @@ TEST_CASE("loader/an error in a multi-line plain scalar tree names its line and 
 }
 
 TEST_CASE("loader/an empty task file is an error with a line and column", "[loader][bug]") {
-  // DESIGN.md §1: every error in a file names file, line and column.
+  // docs/semantics.md §1: every error in a file names file, line and column.
   temp_dir dir;
   auto path = dir.write("empty.yaml", "# nothing here\n");
   auto d = load_error(path).diagnostics().at(0);

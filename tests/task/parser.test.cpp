@@ -1,4 +1,4 @@
-// The task language of DESIGN.md §1: infix and prefix forms, errors with positions, and
+// The task language of docs/semantics.md §1: infix and prefix forms, errors with positions, and
 // print/parse round trips.
 
 #include <catch2/catch.hpp>

@@ -1,4 +1,4 @@
-# The multi-robot team in one process: peers, self-organization, joint work (DESIGN.md §3–§5a,
+# The multi-robot team in one process: peers, self-organization, joint work (docs/semantics.md §3, §7,
 # §8). Each file is its own executable and ctest entry.
 teamtree_test(team_split_test SOURCES split.test.cpp LIBS teamtree::sim TIMEOUT 180)
 teamtree_test(team_exclusive_test SOURCES exclusive.test.cpp LIBS teamtree::sim TIMEOUT 180)

@@ -272,7 +272,7 @@ SCENARIO("teamtree run --claim-window: the default honours suitability, 0 is fir
 
 SCENARIO("with the real clock a job that completes at once is completed by one robot only",
          "[team][contest][real][duplicate][bug]") {
-  // §5 and DESIGN §5: duplicate completions of an exclusive behavior are a bug. Seen (about one
+  // §5 and docs/semantics.md §5: duplicate completions of an exclusive behavior are a bug. Seen (about one
   // run in eight at speed 100): after a, r1 starts x on its arm and the condition behaviors on
   // its body one after the other; r2 and r3, idle, do not count r1 (it runs x) when they spread,
   // so r2 starts the same w_i as r1 before either hears the other's claim; a condition behavior

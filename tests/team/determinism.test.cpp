@@ -1,4 +1,4 @@
-// Virtual-clock team runs are a function of the scenario and the seed (DESIGN.md §5a): the
+// Virtual-clock team runs are a function of the scenario and the seed (docs/semantics.md §7): the
 // same trace line by line and the same report (wall-clock figures aside) across repeats and
 // scheduler thread counts, for the example teams and for 50 robots on a generated task.
 

@@ -1,5 +1,5 @@
 // Exclusive behaviors are completed once, however many robots become eligible for them at the
-// same instant (DESIGN.md §4, §5, §5a): 2, 10 and 100 identical robots on an AND of ten
+// same instant (docs/semantics.md §4, §5, §7): 2, 10 and 100 identical robots on an AND of ten
 // exclusive behaviors and on `a OR b`, with the virtual clock (rounds: race-free starts) and
 // the real clock (simultaneous starts resolved: the lower-ranked robot aborts, a conflict is
 // counted, never a duplicate completion).

@@ -1,4 +1,4 @@
-// Heterogeneous teams (DESIGN.md §1, §5): a robot never runs a behavior whose capabilities it
+// Heterogeneous teams (docs/semantics.md §1, §5): a robot never runs a behavior whose capabilities it
 // lacks, suitability by distance sends each behavior to the nearer robot, and the human/robot
 // tea table is done with the human pouring (only the human can).
 

@@ -1,4 +1,4 @@
-// Joint behaviors (DESIGN.md §4, §5, §6): progress only while at least min_agents robots are
+// Joint behaviors (docs/semantics.md §4, §5, §8): progress only while at least min_agents robots are
 // engaged, never more than max_agents engaged (the lowest-ranked withdraw), a stall that names
 // the behavior when the team has too few able robots, and the four-robot carry_and_pour.
 

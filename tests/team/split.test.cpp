@@ -1,4 +1,4 @@
-// A team in one process splits the work (DESIGN.md §3, §4, §5): AND children run in parallel
+// A team in one process splits the work (docs/semantics.md §3, §4, §5): AND children run in parallel
 // on different robots, THEN steps never start early on any robot, an OR completes one
 // alternative only however many robots race for it, and several roots are all done with the
 // robots spread over them.

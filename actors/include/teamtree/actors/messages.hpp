@@ -314,6 +314,9 @@ typename Inspector::result_type inspect(Inspector& f, job_done_msg& x) {
   return f(caf::meta::type_name("job_done_msg"), x.token, x.failed, x.reason, x.wall_s);
 }
 
+/// A teammate's state that may be taken in by a team of `team_size`.
+bool well_formed(const robot_state_msg& m, std::int32_t team_size);
+
 /// Registers every message type of this module with the actor system's config.
 void register_messages(caf::actor_system_config& cfg);
 

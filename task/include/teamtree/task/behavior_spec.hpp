@@ -1,5 +1,5 @@
 #pragma once
-// What a task file says about one behavior (DESIGN.md §1), defaults filled in.
+// What a task file says about one behavior (docs/semantics.md §1), defaults filled in.
 
 #include <string>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// Every limit on task input, in one place (DESIGN.md §6: every input has a documented limit,
+// Every limit on task input, in one place (README "Limits": every input has a documented limit,
 // reported as an error, never a crash or a hang). Each is generous for real tasks — the
 // configs nest 5 levels and hold 30 nodes — and small enough that reading, checking,
 // printing and running the largest legal input stays linear and quick. README "Limits" and

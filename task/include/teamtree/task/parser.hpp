@@ -1,5 +1,5 @@
 #pragma once
-// The task language of DESIGN.md §1, in its infix and prefix forms.
+// The task language of docs/semantics.md §1, in its infix and prefix forms.
 //
 //   infix:  a THEN ((b OR c) AND (d THEN e THEN (f WHILE g)))
 //   prefix: (THEN a (AND (OR b c) (THEN d e (WHILE f g))))
