@@ -190,6 +190,7 @@ public:
     }
     c_.assign(R_, std::vector<copy_state>(N_));
     status_.assign(R_, std::vector<status>(N_, status::inactive));
+    gclaim_.assign(R_, std::vector<char>(N_, 0));
     act_.assign(R_, std::vector<activation>(N_));
     remaining_.assign(N_, 0);
     any_done_.assign(N_, 0);
@@ -271,6 +272,10 @@ private:
           continue;
         }
         status_[r][n] = goal_status(r, n);
+        // §2 exclusive goal: once ACTIVE on a robot it stays ACTIVE there (claimed) until it is
+        // DONE or FAILED.
+        if (nd.collab == collaboration::exclusive)
+          gclaim_[r][n] = status_[r][n] == status::active;
       }
     }
     // Remaining work (§1, §2): equal on every robot.
@@ -335,7 +340,17 @@ private:
         break;
       default: break;
     }
+    if (nd.collab == collaboration::exclusive && gclaim_[r][n]) return status::active;
     return any_active ? status::active : status::inactive;
+  }
+
+  /// §2: an exclusive goal yields to any peer's claim while it holds none itself, and to the
+  /// claim of a peer with a lower robot index while it holds one.
+  bool yields(int r, node_index n) const {
+    if (tree_.at(n).collab != collaboration::exclusive) return false;
+    for (int q = 0; q < R_; ++q)
+      if (q != r && gclaim_[q][n] && (!gclaim_[r][n] || q < r)) return true;
+    return false;
   }
 
   bool active_elsewhere(int r, node_index n) const {
@@ -357,7 +372,7 @@ private:
     const double d = 0.5, beta = 0.5, eps = 1e-9;
     auto give = [&](node_index c, double level, bool enabled) { act_[r][c] = {level, enabled && in.e && level > 0}; };
     const status st = status_[r][n];
-    if (st == status::done || st == status::failed || !(a > 0)) {
+    if (st == status::done || st == status::failed || !(a > 0) || yields(r, n)) {
       for (auto c : nd.children) act_[r][c] = {0, false};
       return;
     }
@@ -377,7 +392,9 @@ private:
         int chosen = -1;
         for (size_t i = 0; i < nd.children.size() && chosen < 0; ++i) {
           auto c = nd.children[i];
-          if (cst(c) == status::active || active_elsewhere(r, c)) chosen = static_cast<int>(i);
+          // §3 OR: a FAILED child's claims count for nothing (§4).
+          if (cst(c) != status::failed && (cst(c) == status::active || active_elsewhere(r, c)))
+            chosen = static_cast<int>(i);
         }
         if (chosen >= 0) {
           for (size_t i = 0; i < nd.children.size(); ++i) {
@@ -482,7 +499,6 @@ private:
         if (!c.running || leaf_[n].cond != p) continue;
         if (leaf_[n].kind == leaf_kind::maintain) {
           if (!v && c.achieved) {
-            if (c.suspended) res_.flags.insert("maintain_lost_while_paused");
             c.achieved = false;
             c.working = true;
             c.work_left = leaf_[n].duration;
@@ -610,8 +626,6 @@ private:
       ++c.failures;
       if (c.failures > li.max_retries) {
         c.failed = true;
-        for (int q = 0; q < R_; ++q)
-          if (q != r && c_[q][n].running) res_.flags.insert("joint_failed_while_engaged");
         trace(r, n, "failed");
       } else {
         trace(r, n, "fail");
@@ -623,12 +637,6 @@ private:
   }
 
   void check_end() {
-    for (int n = 0; n < N_; ++n) {
-      const auto& nd = tree_.at(n);
-      if (!nd.is_leaf() && nd.parent >= 0 && tree_.at(nd.parent).kind == node_kind::or_node &&
-          status_[0][n] == status::failed && status_[0][nd.parent] != status::failed)
-        res_.flags.insert("failed_goal_under_or");
-    }
     if (ended_) return;
     bool all_done = true, any_failed = false;
     for (auto root : tree_.roots()) {
@@ -698,30 +706,84 @@ private:
       return x.n < y.n;
     });
     if (el.empty()) return {};
-    if (runs_nothing(r)) {  // spreading
-      size_t tied = 1;
-      while (tied < el.size() && el[tied].score == el[0].score && el[tied].urgency == el[0].urgency) ++tied;
-      node_index first = el[0].n;
-      size_t place = 0;
+    std::vector<char> left_out(el.size(), 0);  // others' spread leaves (§5 Spreading, 4)
+    if (runs_nothing(r)) {
+      // §5 Spreading. 1: the leaves tied with the best, in node order, but of alternatives of
+      // one OR only the first.
+      std::vector<size_t> tied;
+      for (size_t i = 0; i < el.size() && el[i].score == el[0].score && el[i].urgency == el[0].urgency; ++i)
+        tied.push_back(i);
+      std::sort(tied.begin(), tied.end(), [&](size_t x, size_t y) { return el[x].n < el[y].n; });
+      std::vector<size_t> spread;
+      for (size_t i : tied) {
+        bool alt = false;
+        for (size_t j : spread) alt |= alternatives(el[i].n, el[j].n);
+        if (!alt) spread.push_back(i);
+      }
+      // 2: places, one a leaf, or a joint leaf as many as it still needs agents.
+      std::vector<int> begin(spread.size()), width(spread.size());
+      int total = 0;
+      for (size_t k = 0; k < spread.size(); ++k) {
+        node_index n = el[spread[k]].n;
+        int w = 1;
+        if (leaf_[n].joint) {
+          int engaged = 0;
+          for (int q = 0; q < R_; ++q)
+            if (q != r && c_[q][n].running) ++engaged;
+          w = std::max(1, leaf_[n].min_agents - engaged);
+        }
+        begin[k] = total;
+        width[k] = w;
+        total += w;
+      }
+      // 3: this robot's place among the idle teammates able to do the first spread leaf.
+      node_index first = el[spread[0]].n;
+      int place = 0, idle = 1;
       for (int q = 0; q < R_; ++q) {
         if (q == r || !runs_nothing(q) || !capable_[q][first]) continue;
+        ++idle;
         if (suit_[q][first] > suit_[r][first] || (suit_[q][first] == suit_[r][first] && q < r)) ++place;
       }
-      if (place >= tied) return {};
-      std::rotate(el.begin(), el.begin() + static_cast<long>(place), el.begin() + static_cast<long>(place) + 1);
+      if (place >= total) return {};
+      size_t mine = 0;
+      for (size_t k = 0; k < spread.size(); ++k)
+        if (begin[k] <= place && place < begin[k] + width[k]) mine = k;
+      // 4: the spread leaves whose places begin below the number of those robots are theirs.
+      for (size_t k = 0; k < spread.size(); ++k)
+        if (k != mine && begin[k] < idle) left_out[spread[k]] = 1;
+      // The robot's own spread leaf first.
+      size_t at = spread[mine];
+      auto item = el[at];
+      el.erase(el.begin() + static_cast<long>(at));
+      el.insert(el.begin(), item);
+      char lo = left_out[at];
+      left_out.erase(left_out.begin() + static_cast<long>(at));
+      left_out.insert(left_out.begin(), lo);
     }
+    // §5 Starting: the walk takes each leaf whose resources are free, unless it is an
+    // alternative of a leaf already taken in this walk.
     std::set<std::string> used;
     for (int n = 0; n < N_; ++n)
       if (c_[r][n].running) used.insert(leaf_[n].res.begin(), leaf_[n].res.end());
     std::vector<choice_item> out;
-    for (auto& e : el) {
+    for (size_t i = 0; i < el.size(); ++i) {
+      const auto& e = el[i];
+      if (left_out[i]) continue;
       bool free = true;
       for (auto& x : leaf_[e.n].res) free &= !used.count(x);
       if (!free) continue;
+      bool alt = false;
+      for (auto& o : out) alt |= alternatives(e.n, o.n);
+      if (alt) continue;
       used.insert(leaf_[e.n].res.begin(), leaf_[e.n].res.end());
       out.push_back({e.n, e.score});
     }
     return out;
+  }
+
+  /// Two leaves under different children of one OR (their nearest common ancestor is an OR).
+  bool alternatives(node_index a, node_index b) const {
+    return a != b && tree_.at(common_ancestor(a, b)).kind == node_kind::or_node;
   }
 
   node_index common_ancestor(node_index a, node_index b) const {
@@ -791,13 +853,7 @@ private:
         return;
       }
       for (int r : order) {
-        std::vector<node_index> started;
-        for (auto& item : ch[r])
-          if (start(r, item.n)) started.push_back(item.n);
-        for (size_t i = 0; i < started.size(); ++i)
-          for (size_t j = i + 1; j < started.size(); ++j)
-            if (tree_.at(common_ancestor(started[i], started[j])).kind == node_kind::or_node)
-              res_.flags.insert("or_alternatives_in_one_act");
+        for (auto& item : ch[r]) start(r, item.n);
         propagate();
         check_end();
         if (ended_) return;
@@ -817,6 +873,7 @@ private:
   std::vector<std::vector<char>> capable_;
   std::vector<std::vector<copy_state>> c_;
   std::vector<std::vector<status>> status_;
+  std::vector<std::vector<char>> gclaim_;  // exclusive goals: claimed on this robot (§2)
   std::vector<std::vector<activation>> act_;
   std::vector<double> remaining_;
   std::vector<char> any_done_, any_failed_, achieved_;

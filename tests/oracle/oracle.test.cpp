@@ -29,32 +29,6 @@ void keep(const std::string& name, const std::string& yaml) {
   teamtree::testing::write_text(failures_dir() / name, yaml);
 }
 
-/// The runtime's trace shows a condition behavior aborted by a conflict (real clock): the
-/// situation of cases/open/real_contested_condition.yaml.
-bool contested_condition(const tt::scenario_spec& s, const std::string& trace) {
-  std::istringstream lines(trace);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.find(" abort ") == std::string::npos || line.find("conflict") == std::string::npos) continue;
-    for (auto& [name, b] : s.task.behaviors)
-      if (b.kind == "condition" && line.find(" abort " + name + " (") != std::string::npos) return true;
-  }
-  return false;
-}
-
-/// A condition behavior ends on two robots (real clock): the situation of
-/// cases/open/real_instant_condition_duplicate.yaml.
-bool condition_ended_twice(const tt::scenario_spec& s, const std::string& trace) {
-  std::map<std::string, int> ends;
-  std::istringstream lines(trace);
-  for (std::string line; std::getline(lines, line);)
-    for (auto& [name, b] : s.task.behaviors)
-      if (b.kind == "condition" && line.find(" end " + name + " (") != std::string::npos) {
-        auto id = line.substr(line.find(" end " + name + " (") + 6 + name.size());
-        if (++ends[id] > 1) return true;
-      }
-  return false;
-}
-
 }  // namespace
 
 TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_clock", "[oracle][virtual]") {
@@ -66,8 +40,8 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
   std::map<std::string, long> outcomes;
   std::vector<long> bad;
   // Disagreements in runs that went through a situation already reported (oracle flags), by
-  // flag; TEAMTREE_ORACLE_STRICT=1 counts them as failures.
-  const bool strict = env_long("TEAMTREE_ORACLE_STRICT", 0) != 0;
+  // flag, are set apart only with TEAMTREE_ORACLE_STRICT=0 (the default counts them as failures).
+  const bool strict = env_long("TEAMTREE_ORACLE_STRICT", 1) != 0;
   std::map<std::string, std::vector<long>> known;
   std::vector<long> rounds_differ;  // agreeing otherwise
   for (long seed = first; seed < first + count; ++seed) {
@@ -138,7 +112,7 @@ TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_fini
   ro.stall_timeout_s = 0.5;
   long ok = 0, shown = 0;
   std::vector<long> bad;
-  const bool strict = env_long("TEAMTREE_ORACLE_STRICT", 0) != 0;
+  const bool strict = env_long("TEAMTREE_ORACLE_STRICT", 1) != 0;
   std::map<std::string, std::vector<long>> known;
   for (long seed = first; seed < first + count; ++seed) {
     const std::string yaml = to::random_scenario(static_cast<std::uint64_t>(seed) + 1000000, g);
@@ -155,8 +129,6 @@ TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_fini
       continue;
     }
     auto flags = o.flags;
-    if (contested_condition(s, rt.trace)) flags.insert("real_contested_condition");
-    if (rt.duplicates > 0 && condition_ended_twice(s, rt.trace)) flags.insert("real_instant_condition_duplicate");
     if (!strict && !flags.empty()) {  // a situation already reported
       std::string k;
       for (auto& f : flags) k += (k.empty() ? "" : "+") + f;

@@ -1,6 +1,6 @@
-# An inner WHILE's maintenance behavior is paused (the outer condition is lost) and its own
-# condition is lost while it is paused; once resumed it must not count as achieved (§6 maintain,
-# §3 WHILE): x may run only while its condition holds.
+# Regression (fixed): an inner WHILE's maintenance behavior is paused (the outer condition is
+# lost) and its own condition is lost while it is paused: it reports lost (§6 maintain, also while
+# paused), and once resumed restores it before x may run again (§3 WHILE).
 scenario: paused_maintain_loss
 task:
   task: paused_maintain_loss

@@ -1,6 +1,6 @@
-# Real clock: two idle robots decide together; r1 takes x and (on its free sensor) w, r2's place
-# gives it w. w's condition already holds, so each copy succeeds at its start, before any claim
-# can reach the other robot: a duplicate completion (§5 verdict, §9 duplicates must be 0).
+# Regression (fixed; real clock): two idle robots decide together; r1 takes x and (on its free
+# sensor) w, r2's place gives it w. w's condition already holds: each copy would succeed at its
+# start; §5 Early success makes them wait the claim window out, so no duplicate (§9).
 scenario: real_instant_condition_duplicate
 task:
   task: real_instant_condition_duplicate

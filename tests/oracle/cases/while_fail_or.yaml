@@ -1,5 +1,6 @@
-# A WHILE alternative of an OR fails while a teammate holds its condition; the OR must turn to
-# its other alternative (§2 goal status, §3 OR, §4 INACTIVE when a copy stops being ACTIVE).
+# Regression (fixed): a WHILE alternative of an OR fails while a teammate holds its condition;
+# the OR turns to its other alternative (§3 OR ignores FAILED children; §4 a claim on a FAILED
+# node counts for nothing; goals leaving ACTIVE tell peers).
 scenario: while_fail_or
 task:
   task: while_fail_or

@@ -1,6 +1,6 @@
-# A joint behavior fails for good while two robots are engaged: the teammate's copy must stop
-# and drop its claim (§4 FAILED adopted; INACTIVE when a copy stops being ACTIVE) so that the OR
-# turns to walk. The runtime keeps r2's copy engaged (body busy) and stalls.
+# Regression (fixed): a joint behavior fails for good while two robots are engaged; the
+# teammate's copy stops and drops its claim (§4 FAILED adopted; §6 a teammate's copy of a FAILED
+# behavior stops) and the OR turns to walk. The runtime used to keep r2's copy engaged and stall.
 scenario: joint_fail_or
 task:
   task: joint_fail_or
