@@ -435,10 +435,12 @@ private:
     }
   }
 
-  /// §3 levels of joint nodes: the input plus the levels its ACTIVE peers report.
+  /// §3 levels of joint nodes: the input plus the levels its ACTIVE peers report. A leaf acts on
+  /// the activation it receives (§3 "A leaf receives its activation ...: level 0: the run is
+  /// aborted"): with input level 0 it is withdrawn, whatever its peers add.
   double seen_level(int r, node_index n) const {
     double l = act_[r][n].a;
-    if (!leaf_[n].joint) return l;
+    if (!leaf_[n].joint || !(l > 0)) return l;
     for (int q = 0; q < R_; ++q)
       if (q != r && c_[q][n].running) l += act_[q][n].a;
     return l;
@@ -813,10 +815,20 @@ private:
     c.progressing = false;
     ++c.starts;
     trace(r, n, "start");
+    // §2: its goals are ACTIVE here from this start on, however soon it ends; an exclusive one
+    // stays so (claimed) until it is DONE or FAILED, even when the leaf ends at once.
+    for (node_index g = tree_.at(n).parent; g >= 0; g = tree_.at(g).parent)
+      if (tree_.at(g).collab == collaboration::exclusive) gclaim_[r][g] = 1;
+    // §6: a start that arrives when the leaf has a level but is not enabled (a stale choice) is
+    // accepted, and the behavior is suspended at once.
+    if (!act_[r][n].e) {
+      c.suspended = true;
+      trace(r, n, "suspend");
+    }
     switch (li.kind) {
       case leaf_kind::timed: c.work_left = li.duration; break;
-      case leaf_kind::condition:
-        if (holds(li.cond)) succeed(r, n);
+      case leaf_kind::condition:  // §6: at once if it holds at start; paused, it waits
+        if (holds(li.cond) && !c.suspended) succeed(r, n);
         break;
       case leaf_kind::maintain:
         if (holds(li.cond)) {

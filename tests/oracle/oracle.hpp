@@ -51,9 +51,6 @@ struct result {
   int duplicates = 0;
   std::uint64_t rounds = 0;  // decision rounds, the last of each instant (choosing nothing) included
   bool gave_up = false;  // hit max_rounds_per_instant or max_events
-  /// Situations the run went through that are known to be settled differently by the runtime
-  /// (reported, see tests/oracle/README.md): a comparison may set these cases apart.
-  std::set<std::string> flags;
 };
 
 /// The team in robot order: ids sorted with numbers compared as numbers (r2 < r10).

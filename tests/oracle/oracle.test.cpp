@@ -2,13 +2,15 @@
 // completed behaviors must agree; real clock: the runtime finishes what the oracle finishes) and
 // on the regression cases in tests/oracle/cases/.
 //
-// TEAMTREE_ORACLE_SEEDS (default 2000), TEAMTREE_ORACLE_FIRST (1), TEAMTREE_ORACLE_REAL_SEEDS
+// TEAMTREE_ORACLE_SEEDS (default 2500), TEAMTREE_ORACLE_FIRST (1), TEAMTREE_ORACLE_REAL_SEEDS
 // (300), TEAMTREE_ORACLE_SPEED (500) run more or fewer locally.
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include "compare.hpp"
@@ -25,25 +27,47 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void keep(const std::string& name, const std::string& yaml) {
-  teamtree::testing::write_text(failures_dir() / name, yaml);
+/// A failing seed is kept as a regression case: tests/oracle/cases/new/NAME (to be triaged: moved
+/// to cases/ once settled, or to cases/open/ when the runtime is wrong), or, when the source tree
+/// is not writable, in failures_dir(). Returns where it went.
+std::string keep(const std::string& name, const std::string& yaml, const std::string& why) {
+  std::string text = "# " + why + "\n" + yaml;
+  for (auto& ch : text)
+    if (ch == '\r') ch = ' ';
+  auto dir = teamtree::testing::source_dir() / "tests" / "oracle" / "cases" / "new";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!ec) {
+    try {
+      teamtree::testing::write_text(dir / name, text);
+      return (dir / name).string();
+    } catch (const std::exception&) {
+    }
+  }
+  teamtree::testing::write_text(failures_dir() / name, text);
+  return (failures_dir() / name).string();
+}
+
+/// One line for a comment: newlines out.
+std::string one_line(std::string s) {
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  return s;
 }
 
 }  // namespace
 
+// Strict: every seed must agree on outcome and makespan, the completed behaviors per robot, and
+// the runtime must report no duplicate. No disagreement is set apart.
 TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_clock", "[oracle][virtual]") {
   const long first = env_long("TEAMTREE_ORACLE_FIRST", 1);
-  const long count = env_long("TEAMTREE_ORACLE_SEEDS", 2000);
+  const long count = env_long("TEAMTREE_ORACLE_SEEDS", 2500);
   temp_dir dir;
   auto t0 = std::chrono::steady_clock::now();
   long agree = 0, behaviors_differ = 0, shown = 0;
   std::map<std::string, long> outcomes;
   std::vector<long> bad;
-  // Disagreements in runs that went through a situation already reported (oracle flags), by
-  // flag, are set apart only with TEAMTREE_ORACLE_STRICT=0 (the default counts them as failures).
-  const bool strict = env_long("TEAMTREE_ORACLE_STRICT", 1) != 0;
-  std::map<std::string, std::vector<long>> known;
-  std::vector<long> rounds_differ;  // agreeing otherwise
+  std::vector<std::string> kept;
+  std::vector<long> rounds_differ;  // agreeing otherwise (reported, not a failure)
   for (long seed = first; seed < first + count; ++seed) {
     const std::string yaml = to::random_scenario(static_cast<std::uint64_t>(seed));
     tt::scenario_spec s;
@@ -55,24 +79,15 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
     }
     auto c = compare(s);
     ++outcomes[c.rt.outcome];
-    if (c.agree && c.behaviors_agree && !c.rounds_agree && (strict || c.o.flags.empty())) {
-      rounds_differ.push_back(seed);
-      keep("rounds_seed_" + std::to_string(seed) + ".yaml", yaml);
-    }
+    if (c.agree && c.behaviors_agree && !c.rounds_agree) rounds_differ.push_back(seed);
     if (c.agree && c.behaviors_agree) {
       ++agree;
       continue;
     }
-    if (!strict && !c.o.flags.empty()) {  // a disagreement of a kind already reported
-      std::string k;
-      for (auto& f : c.o.flags) k += (k.empty() ? "" : "+") + f;
-      known[k].push_back(seed);
-      keep("known_seed_" + std::to_string(seed) + ".yaml", yaml);
-      continue;
-    }
     if (c.agree) ++behaviors_differ;
     bad.push_back(seed);
-    keep("virtual_seed_" + std::to_string(seed) + ".yaml", yaml);
+    kept.push_back(keep("virtual_seed_" + std::to_string(seed) + ".yaml", yaml,
+                        "oracle_test virtual seed " + std::to_string(seed) + ": " + one_line(c.what)));
     if (shown++ < 3) {
       INFO(report("seed " + std::to_string(seed), yaml, c));
       CHECK(c.agree);
@@ -80,16 +95,12 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
     }
   }
   std::ostringstream summary;
-  summary << "virtual clock: " << agree << " of " << count << " seeds agree (" << behaviors_differ
-          << " differ only in completed behaviors); runtime outcomes:";
+  summary << "virtual clock: " << agree << " of " << count << " seeds (from " << first << ") agree ("
+          << behaviors_differ << " differ only in completed behaviors); runtime outcomes:";
   for (auto& [k, v] : outcomes) summary << " " << k << " " << v;
   summary << "; " << seconds_since(t0) << " s; disagreeing seeds:";
   for (size_t i = 0; i < bad.size() && i < 60; ++i) summary << " " << bad[i];
-  summary << " (scenarios in " << failures_dir().string() << ")";
-  for (auto& [k, v] : known) {
-    summary << "\n  known (" << k << "): " << v.size() << " seeds:";
-    for (size_t i = 0; i < v.size() && i < 30; ++i) summary << " " << v[i];
-  }
+  for (size_t i = 0; i < kept.size() && i < 10; ++i) summary << "\n  kept " << kept[i];
   summary << "\n  agreeing but for the number of decision rounds: " << rounds_differ.size() << " seeds:";
   for (size_t i = 0; i < rounds_differ.size() && i < 30; ++i) summary << " " << rounds_differ[i];
   std::cout << summary.str() << std::endl;
@@ -97,6 +108,10 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
   CHECK(bad.empty());
 }
 
+// Real clock: who is first depends on timing, so only what must hold whatever the timing is
+// checked: the runtime finishes every scenario the oracle finishes, with no duplicate. (The
+// generator's real-clock-safe scenarios make the outcome independent of who was first.) A run the
+// runtime finishes and the oracle does not is counted, not failed.
 TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_finishes", "[oracle][real]") {
   const long first = env_long("TEAMTREE_ORACLE_FIRST", 1);
   const long count = env_long("TEAMTREE_ORACLE_REAL_SEEDS", 300);
@@ -111,9 +126,8 @@ TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_fini
   ro.speed = speed;
   ro.stall_timeout_s = 0.5;
   long ok = 0, shown = 0;
-  std::vector<long> bad;
-  const bool strict = env_long("TEAMTREE_ORACLE_STRICT", 1) != 0;
-  std::map<std::string, std::vector<long>> known;
+  std::vector<long> bad, runtime_only;
+  std::vector<std::string> kept;
   for (long seed = first; seed < first + count; ++seed) {
     const std::string yaml = to::random_scenario(static_cast<std::uint64_t>(seed) + 1000000, g);
     auto s = load_yaml(dir, yaml);
@@ -121,23 +135,20 @@ TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_fini
     auto rt = to::run_runtime(s, ro);
     std::string why;
     if (rt.duplicates != 0) why += "runtime duplicates " + std::to_string(rt.duplicates) + "; ";
-    if (o.result == to::outcome::done && rt.outcome != "done") why += "oracle done, runtime " + rt.outcome + "; ";
-    if (o.result != to::outcome::done && rt.outcome == "done")
-      why += "oracle " + std::string(to::to_string(o.result)) + ", runtime done; ";
+    if (o.gave_up) why += o.reason + "; ";
+    if (o.result == to::outcome::done && rt.outcome != "done")
+      why += "oracle done, runtime " + rt.outcome + " (" + rt.reason + "); ";
     if (why.empty()) {
       ++ok;
-      continue;
-    }
-    auto flags = o.flags;
-    if (!strict && !flags.empty()) {  // a situation already reported
-      std::string k;
-      for (auto& f : flags) k += (k.empty() ? "" : "+") + f;
-      known[k].push_back(seed);
-      keep("known_real_seed_" + std::to_string(seed) + ".yaml", yaml);
+      if (o.result != to::outcome::done && rt.outcome == "done") runtime_only.push_back(seed);
       continue;
     }
     bad.push_back(seed);
-    keep("real_seed_" + std::to_string(seed) + ".yaml", yaml);
+    kept.push_back(keep("real_seed_" + std::to_string(seed) + ".yaml",
+                        std::regex_replace(yaml, std::regex("clock: \\{kind: virtual\\}"),
+                                           "clock: {kind: real, speed: " + std::to_string(static_cast<long>(speed)) + "}"),
+                        "oracle_test real seed " + std::to_string(seed) + " (generator seed " +
+                            std::to_string(seed + 1000000) + "): " + one_line(why)));
     if (shown++ < 3) {
       INFO("real seed " << seed << ": " << why << "\n--- scenario\n"
                         << yaml << "--- runtime " << rt.outcome << " (" << rt.reason << ") makespan " << rt.makespan
@@ -147,13 +158,12 @@ TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_fini
     }
   }
   std::ostringstream summary;
-  summary << "real clock (speed " << speed << "): " << ok << " of " << count << " seeds consistent; "
-          << seconds_since(t0) << " s; inconsistent seeds:";
+  summary << "real clock (speed " << speed << "): " << ok << " of " << count << " seeds (from " << first
+          << ") consistent; " << seconds_since(t0) << " s; inconsistent seeds:";
   for (size_t i = 0; i < bad.size() && i < 60; ++i) summary << " " << bad[i];
-  for (auto& [k, v] : known) {
-    summary << "\n  known (" << k << "): " << v.size() << " seeds:";
-    for (size_t i = 0; i < v.size() && i < 30; ++i) summary << " " << v[i];
-  }
+  for (size_t i = 0; i < kept.size() && i < 10; ++i) summary << "\n  kept " << kept[i];
+  summary << "\n  finished by the runtime and not by the oracle (timing): " << runtime_only.size() << " seeds:";
+  for (size_t i = 0; i < runtime_only.size() && i < 30; ++i) summary << " " << runtime_only[i];
   std::cout << summary.str() << std::endl;
   INFO(summary.str());
   CHECK(bad.empty());
@@ -202,8 +212,10 @@ TEST_CASE("oracle/regression_cases_agree", "[oracle][cases]") {
   replay_cases(teamtree::testing::source_dir() / "tests" / "oracle" / "cases");
 }
 
-// Cases of disagreements reported and not yet settled: run with `oracle_test "[open]"`.
-TEST_CASE("oracle/open_cases_agree", "[.][open]") {
+// Disagreements where the runtime is wrong (docs/semantics.md says so), reported and not yet
+// fixed: they run with the suite and are reported, but [!mayfail] keeps them from failing it.
+// `oracle_test "[open]"` runs only these.
+TEST_CASE("oracle/open_cases_agree", "[oracle][open][!mayfail]") {
   replay_cases(teamtree::testing::source_dir() / "tests" / "oracle" / "cases" / "open");
 }
 

@@ -83,10 +83,10 @@ public:
     std::vector<std::string> roots;
     if (target >= 6 && chance(0.1)) {
       int a = pick_int(2, target - 2);
-      roots.push_back(node(a, avail).expr);
-      roots.push_back(node(target - a, avail).expr);
+      roots.push_back(node(a, avail, "0").expr);
+      roots.push_back(node(target - a, avail, "1").expr);
     } else {
-      roots.push_back(node(target, avail).expr);
+      roots.push_back(node(target, avail, "0").expr);
     }
 
     for (auto& r : robots_)
@@ -100,6 +100,12 @@ public:
     else {
       y << "  tree:\n";
       for (auto& r : roots) y << "    - \"" << r << "\"\n";
+    }
+    if (!exclusive_goals_.empty()) {
+      y << "  goals: {";
+      for (size_t i = 0; i < exclusive_goals_.size(); ++i)
+        y << (i ? ", " : "") << "\"" << exclusive_goals_[i] << "\": {name: g" << i << ", collaboration: exclusive}";
+      y << "}\n";
     }
     y << "  behaviors:\n";
     for (auto& b : behaviors_) y << "    " << b.name << ": " << b.yaml << "\n";
@@ -277,7 +283,10 @@ private:
     std::ostringstream b;
     b << "{kind: maintain, condition: " << cond << ", duration: " << num(duration());
     double r = std::uniform_real_distribution<double>(0, 1)(rng_);
-    if (r < 0.5) b << ", resources: [left_arm]";
+    // Real-clock safe: a resource of its own, so that whoever maintains it blocks nothing else
+    // (which robot holds a condition for long depends on timing).
+    if (opt_.real_clock_safe) b << ", resources: [hold_" << cond << "]";
+    else if (r < 0.5) b << ", resources: [left_arm]";
     else if (r < 0.7) b << ", resources: [right_arm]";
     common(b, capabilities(1));
     b << "}";
@@ -286,11 +295,14 @@ private:
     return spec.name;
   }
 
-  result node(int budget, const std::vector<std::string>& avail) {
+  result node(int budget, const std::vector<std::string>& avail, const std::string& id) {
     if (budget < 3 || chance(0.12)) return leaf(avail);
+    // Now and then an exclusive goal (§2: one robot does the whole of it). Not for the real
+    // clock: which robot claims it first depends on timing, and its capabilities with it.
+    if (!opt_.real_clock_safe && chance(0.06)) exclusive_goals_.push_back(id);
     double r = std::uniform_real_distribution<double>(0, 1)(rng_);
     if (r < 0.2) {  // WHILE(x, maintain)
-      auto x = node(budget - 2, avail);
+      auto x = node(budget - 2, avail, id + ".0");
       auto c = maintain();
       return {"(WHILE " + x.expr + " " + c + ")", x.sure};
     }
@@ -303,7 +315,7 @@ private:
     std::vector<std::string> sure;
     std::vector<std::vector<std::string>> alt;
     for (int i = 0; i < k; ++i) {
-      auto c = node(share[i], op == "THEN" ? av : avail);
+      auto c = node(share[i], op == "THEN" ? av : avail, id + "." + std::to_string(i));
       expr += " " + c.expr;
       if (op == "THEN") av.insert(av.end(), c.sure.begin(), c.sure.end());
       if (op == "OR") alt.push_back(c.sure);
@@ -319,6 +331,7 @@ private:
   std::vector<std::pair<std::string, std::pair<int, int>>> objects_;
   std::vector<behavior> behaviors_;
   std::vector<std::string> conds_;
+  std::vector<std::string> exclusive_goals_;
   std::map<std::string, bool> initial_;
   std::vector<ev> events_;
   bool failures_ = false;
