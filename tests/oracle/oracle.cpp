@@ -302,14 +302,22 @@ private:
         remaining_[n] = sum;
       }
     }
-    // Activations, top-down.
-    for (int r = 0; r < R_; ++r) {
+    // Activations, top-down: node by node in pre-order, on every robot, so that a joint goal
+    // sees its peers' inputs (decided by its ancestors, done before it).
+    for (int r = 0; r < R_; ++r)
       for (auto root : tree_.roots()) act_[r][root] = {1.0, true};
-      for (int n = 0; n < N_; ++n) {
-        const auto& nd = tree_.at(n);
-        if (nd.is_leaf()) continue;
-        child_activations(r, n);
+    for (int n = 0; n < N_; ++n) {
+      const auto& nd = tree_.at(n);
+      if (nd.is_leaf()) continue;
+      std::vector<double> peers_add(R_, 0);
+      if (nd.collab == collaboration::joint) {
+        // §3 levels of joint nodes: a joint goal adds its ACTIVE peers' levels (their input,
+        // §4) to its own input before applying its rule (a positive input only: Q17).
+        for (int r = 0; r < R_; ++r)
+          for (int q = 0; q < R_; ++q)
+            if (q != r && status_[q][n] == status::active) peers_add[r] += act_[q][n].a;
       }
+      for (int r = 0; r < R_; ++r) child_activations(r, n, peers_add[r]);
     }
   }
 
@@ -365,10 +373,10 @@ private:
     return false;
   }
 
-  void child_activations(int r, node_index n) {
+  void child_activations(int r, node_index n, double peers_add) {
     const auto& nd = tree_.at(n);
     const activation in = act_[r][n];
-    const double a = in.a;
+    const double a = in.a > 0 ? in.a + peers_add : in.a;
     const double d = 0.5, beta = 0.5, eps = 1e-9;
     auto give = [&](node_index c, double level, bool enabled) { act_[r][c] = {level, enabled && in.e && level > 0}; };
     const status st = status_[r][n];

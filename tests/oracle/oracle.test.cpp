@@ -235,3 +235,18 @@ TEST_CASE("oracle/one_file", "[.][file]") {
   CHECK(c.agree);
   CHECK(c.behaviors_agree);
 }
+
+// The random scenario of one seed, as YAML: TEAMTREE_ORACLE_PRINT=seed oracle_test "[print]"
+// (TEAMTREE_ORACLE_PRINT_REAL=1: the real-clock-safe one of that real seed).
+TEST_CASE("oracle/print_scenario", "[.][print]") {
+  const long seed = env_long("TEAMTREE_ORACLE_PRINT", 1);
+  to::generator_options g;
+  std::uint64_t s = static_cast<std::uint64_t>(seed);
+  if (env_long("TEAMTREE_ORACLE_PRINT_REAL", 0)) {
+    g.real_clock_safe = true;
+    g.max_nodes = 30;
+    s += 1000000;
+  }
+  std::cout << to::random_scenario(s, g);
+  SUCCEED();
+}

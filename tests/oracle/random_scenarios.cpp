@@ -101,10 +101,11 @@ public:
       y << "  tree:\n";
       for (auto& r : roots) y << "    - \"" << r << "\"\n";
     }
-    if (!exclusive_goals_.empty()) {
+    if (!special_goals_.empty()) {
       y << "  goals: {";
-      for (size_t i = 0; i < exclusive_goals_.size(); ++i)
-        y << (i ? ", " : "") << "\"" << exclusive_goals_[i] << "\": {name: g" << i << ", collaboration: exclusive}";
+      for (size_t i = 0; i < special_goals_.size(); ++i)
+        y << (i ? ", " : "") << "\"" << special_goals_[i].first << "\": {name: g" << i
+          << ", collaboration: " << special_goals_[i].second << "}";
       y << "}\n";
     }
     y << "  behaviors:\n";
@@ -239,6 +240,7 @@ private:
     if (!opt_.real_clock_safe && chance(0.02)) pre.push_back("u" + std::to_string(next_p_++));  // never set: a stall
     if (chance(0.4)) eff.push_back("p" + std::to_string(next_p_++));
     if (!conds_.empty() && chance(0.1)) eff.push_back("!" + conds_[pick_index(conds_.size())]);
+    else if (!conds_.empty() && chance(0.04)) eff.push_back(conds_[pick_index(conds_.size())]);  // another makes it
     if (!pre.empty()) b << ", preconditions: " << list(pre, true);
     if (!eff.empty()) b << ", effects: " << list(eff, true);
     auto res = resources_timed();
@@ -278,6 +280,8 @@ private:
     conds_.push_back(cond);
     if (chance(0.15)) initial_[cond] = true;
     if (chance(0.3)) events_.push_back({pick({1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0}), cond, false});
+    // §6: a condition that comes true meanwhile (an event) is achieved at once.
+    if (chance(0.08)) events_.push_back({pick({0.5, 1.5, 2.5, 4.5, 7.0}), cond, true});
     behavior spec;
     spec.name = "m" + std::to_string(conds_.size() - 1);
     std::ostringstream b;
@@ -299,10 +303,15 @@ private:
     if (budget < 3 || chance(0.12)) return leaf(avail);
     // Now and then an exclusive goal (§2: one robot does the whole of it). Not for the real
     // clock: which robot claims it first depends on timing, and its capabilities with it.
-    if (!opt_.real_clock_safe && chance(0.06)) exclusive_goals_.push_back(id);
+    if (!opt_.real_clock_safe && chance(0.06)) special_goals_.push_back({id, "exclusive"});
+    else if (!opt_.real_clock_safe && chance(0.04)) special_goals_.push_back({id, "joint"});
     double r = std::uniform_real_distribution<double>(0, 1)(rng_);
-    if (r < 0.2) {  // WHILE(x, maintain)
+    if (r < 0.2) {  // WHILE(x, maintain), now and then WHILE(x, a timed behavior): held once DONE
       auto x = node(budget - 2, avail, id + ".0");
+      if (chance(0.12)) {
+        auto c = leaf(avail);
+        return {"(WHILE " + x.expr + " " + c.expr + ")", x.sure};
+      }
       auto c = maintain();
       return {"(WHILE " + x.expr + " " + c + ")", x.sure};
     }
@@ -331,7 +340,7 @@ private:
   std::vector<std::pair<std::string, std::pair<int, int>>> objects_;
   std::vector<behavior> behaviors_;
   std::vector<std::string> conds_;
-  std::vector<std::string> exclusive_goals_;
+  std::vector<std::pair<std::string, std::string>> special_goals_;  // id, collaboration
   std::map<std::string, bool> initial_;
   std::vector<ev> events_;
   bool failures_ = false;
