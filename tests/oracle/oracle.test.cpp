@@ -2,8 +2,9 @@
 // completed behaviors must agree; real clock: the runtime finishes what the oracle finishes) and
 // on the regression cases in tests/oracle/cases/.
 //
-// TEAMTREE_ORACLE_SEEDS (default 2500), TEAMTREE_ORACLE_FIRST (1), TEAMTREE_ORACLE_REAL_SEEDS
-// (300), TEAMTREE_ORACLE_SPEED (500) run more or fewer locally.
+// TEAMTREE_ORACLE_SEEDS (default 2000), TEAMTREE_ORACLE_DENSE_SEEDS (1000), TEAMTREE_ORACLE_FIRST
+// (1), TEAMTREE_ORACLE_REAL_SEEDS (500), TEAMTREE_ORACLE_SPEED (500) run more or fewer locally;
+// TEAMTREE_ORACLE_REAL_DENSE=1 makes the real-clock scenarios dense.
 
 #include <catch2/catch.hpp>
 #include <algorithm>
@@ -54,13 +55,10 @@ std::string one_line(std::string s) {
   return s;
 }
 
-}  // namespace
-
 // Strict: every seed must agree on outcome and makespan, the completed behaviors per robot, and
-// the runtime must report no duplicate. No disagreement is set apart.
-TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_clock", "[oracle][virtual]") {
-  const long first = env_long("TEAMTREE_ORACLE_FIRST", 1);
-  const long count = env_long("TEAMTREE_ORACLE_SEEDS", 2500);
+// the runtime must report no duplicate. No disagreement is set apart. Seed k is generator seed
+// k + offset.
+void virtual_seeds(const char* label, long first, long count, std::uint64_t offset, const to::generator_options& g) {
   temp_dir dir;
   auto t0 = std::chrono::steady_clock::now();
   long agree = 0, behaviors_differ = 0, shown = 0;
@@ -69,15 +67,20 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
   std::vector<std::string> kept;
   std::vector<long> rounds_differ;  // agreeing otherwise (reported, not a failure)
   for (long seed = first; seed < first + count; ++seed) {
-    const std::string yaml = to::random_scenario(static_cast<std::uint64_t>(seed));
+    const std::uint64_t gseed = static_cast<std::uint64_t>(seed) + offset;
+    const std::string yaml = to::random_scenario(gseed, g);
     tt::scenario_spec s;
     try {
       s = load_yaml(dir, yaml);
     } catch (const std::exception& e) {
-      FAIL_CHECK("seed " << seed << ": the loader refused a generated scenario: " << e.what() << "\n" << yaml);
+      FAIL_CHECK(label << " seed " << seed << ": the loader refused a generated scenario: " << e.what() << "\n" << yaml);
       continue;
     }
     auto c = compare(s);
+    if (c.o.duplicates != 0) {
+      c.agree = false;
+      c.what += "oracle duplicates " + std::to_string(c.o.duplicates) + "; ";
+    }
     ++outcomes[c.rt.outcome];
     if (c.agree && c.behaviors_agree && !c.rounds_agree) rounds_differ.push_back(seed);
     if (c.agree && c.behaviors_agree) {
@@ -86,16 +89,17 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
     }
     if (c.agree) ++behaviors_differ;
     bad.push_back(seed);
-    kept.push_back(keep("virtual_seed_" + std::to_string(seed) + ".yaml", yaml,
-                        "oracle_test virtual seed " + std::to_string(seed) + ": " + one_line(c.what)));
+    kept.push_back(keep(std::string(label) + "_seed_" + std::to_string(seed) + ".yaml", yaml,
+                        std::string("oracle_test ") + label + " seed " + std::to_string(seed) + " (generator seed " +
+                            std::to_string(gseed) + "): " + one_line(c.what)));
     if (shown++ < 3) {
-      INFO(report("seed " + std::to_string(seed), yaml, c));
+      INFO(report(std::string(label) + " seed " + std::to_string(seed), yaml, c));
       CHECK(c.agree);
       CHECK(c.behaviors_agree);
     }
   }
   std::ostringstream summary;
-  summary << "virtual clock: " << agree << " of " << count << " seeds (from " << first << ") agree ("
+  summary << label << " (virtual clock): " << agree << " of " << count << " seeds (from " << first << ") agree ("
           << behaviors_differ << " differ only in completed behaviors); runtime outcomes:";
   for (auto& [k, v] : outcomes) summary << " " << k << " " << v;
   summary << "; " << seconds_since(t0) << " s; disagreeing seeds:";
@@ -108,19 +112,33 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
   CHECK(bad.empty());
 }
 
+}  // namespace
+
+TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_clock", "[oracle][virtual]") {
+  virtual_seeds("virtual", env_long("TEAMTREE_ORACLE_FIRST", 1), env_long("TEAMTREE_ORACLE_SEEDS", 2000), 0, {});
+}
+
+// More robots, joint behaviors, failures, ORs and special goals (generator_options::dense).
+TEST_CASE("oracle/dense_random_scenarios_agree_with_the_runtime_under_the_virtual_clock", "[oracle][virtual][dense]") {
+  to::generator_options g;
+  g.dense = true;
+  virtual_seeds("dense", env_long("TEAMTREE_ORACLE_FIRST", 1), env_long("TEAMTREE_ORACLE_DENSE_SEEDS", 1000), 2000000, g);
+}
+
 // Real clock: who is first depends on timing, so only what must hold whatever the timing is
 // checked: the runtime finishes every scenario the oracle finishes, with no duplicate. (The
 // generator's real-clock-safe scenarios make the outcome independent of who was first.) A run the
 // runtime finishes and the oracle does not is counted, not failed.
 TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_finishes", "[oracle][real]") {
   const long first = env_long("TEAMTREE_ORACLE_FIRST", 1);
-  const long count = env_long("TEAMTREE_ORACLE_REAL_SEEDS", 300);
+  const long count = env_long("TEAMTREE_ORACLE_REAL_SEEDS", 500);
   const double speed = static_cast<double>(env_long("TEAMTREE_ORACLE_SPEED", 500));
   temp_dir dir;
   auto t0 = std::chrono::steady_clock::now();
   to::generator_options g;
   g.real_clock_safe = true;
   g.max_nodes = 30;
+  g.dense = env_long("TEAMTREE_ORACLE_REAL_DENSE", 0) != 0;  // more contested claims
   to::runtime_options ro;
   ro.real_clock = true;
   ro.speed = speed;

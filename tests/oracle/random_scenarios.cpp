@@ -49,6 +49,7 @@ public:
   std::string make() {
     int n_robots = pick_int(1, opt_.max_robots);
     if (chance(0.3)) n_robots = pick_int(1, std::min(3, opt_.max_robots));
+    if (opt_.dense) n_robots = pick_int(std::min(3, opt_.max_robots), opt_.max_robots);
     const std::vector<std::string> pool{"arm", "camera", "lift"};
     bool placed = chance(0.5);
     for (int i = 0; i < n_robots; ++i) {
@@ -62,7 +63,7 @@ public:
     }
     int n_objects = placed ? pick_int(0, 3) : 0;
     for (int i = 0; i < n_objects; ++i) objects_.push_back({"o" + std::to_string(i), {pick_int(0, 6), pick_int(0, 6)}});
-    failures_ = !opt_.real_clock_safe && chance(0.15);
+    failures_ = !opt_.real_clock_safe && chance(dense(0.15, 0.6));
 
     std::vector<std::string> avail;
     int n_init = pick_int(0, 2);
@@ -168,6 +169,7 @@ private:
     bool value;
   };
 
+  double dense(double usual, double d) const { return opt_.dense ? d : usual; }
   bool chance(double p) { return std::uniform_real_distribution<double>(0, 1)(rng_) < p; }
   int pick_int(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
   size_t pick_index(size_t n) { return static_cast<size_t>(pick_int(0, static_cast<int>(n) - 1)); }
@@ -202,12 +204,12 @@ private:
 
   void common(std::ostringstream& b, const std::vector<std::string>& caps) {
     if (!caps.empty()) b << ", capabilities: " << list(caps);
-    if (chance(0.2)) b << ", suitability: " << num(pick({0.5, 2.0, 3.0}));
+    if (chance(dense(0.2, 0.5))) b << ", suitability: " << num(pick({0.5, 2.0, 3.0}));
     if (!objects_.empty() && chance(0.35)) b << ", object: " << objects_[pick_index(objects_.size())].first;
   }
 
   std::string resources_timed() {
-    if (chance(0.65)) return "";
+    if (chance(dense(0.65, 0.35))) return "";
     return pick<const char*>({"[left_arm]", "[right_arm]", "[left_arm, right_arm]", "[body, left_arm]", "[body, right_arm]"});
   }
 
@@ -222,7 +224,7 @@ private:
     }
     std::ostringstream b;
     behavior spec;
-    if (!avail.empty() && chance(0.08)) {  // a condition behavior
+    if (!avail.empty() && chance(dense(0.08, 0.2))) {  // a condition behavior
       spec.name = "w" + std::to_string(next_b_++);
       b << "{kind: condition, condition: " << avail[pick_index(avail.size())];
       if (chance(0.5)) b << ", resources: [sensor]";
@@ -245,7 +247,7 @@ private:
     if (!eff.empty()) b << ", effects: " << list(eff, true);
     auto res = resources_timed();
     if (!res.empty()) b << ", resources: " << res;
-    bool joint = robots_.size() >= 2 && chance(0.15) && (!opt_.real_clock_safe || joints_ < 1);
+    bool joint = robots_.size() >= 2 && chance(dense(0.15, 0.35)) && (!opt_.real_clock_safe || joints_ < 1);
     std::vector<std::string> caps;
     if (joint) {
       int min = pick_int(2, std::min<int>(4, static_cast<int>(robots_.size())));
@@ -264,7 +266,7 @@ private:
       caps = capabilities(1);
     }
     common(b, caps);
-    if (failures_ && chance(0.25))
+    if (failures_ && chance(dense(0.25, 0.5)))
       b << ", failure_rate: " << num(pick({0.2, 0.4, 0.6})) << ", max_retries: " << pick_int(0, 2);
     b << "}";
     spec.yaml = b.str();
@@ -303,8 +305,8 @@ private:
     if (budget < 3 || chance(0.12)) return leaf(avail);
     // Now and then an exclusive goal (§2: one robot does the whole of it). Not for the real
     // clock: which robot claims it first depends on timing, and its capabilities with it.
-    if (!opt_.real_clock_safe && chance(0.06)) special_goals_.push_back({id, "exclusive"});
-    else if (!opt_.real_clock_safe && chance(0.04)) special_goals_.push_back({id, "joint"});
+    if (!opt_.real_clock_safe && chance(dense(0.06, 0.1))) special_goals_.push_back({id, "exclusive"});
+    else if (!opt_.real_clock_safe && chance(dense(0.04, 0.1))) special_goals_.push_back({id, "joint"});
     double r = std::uniform_real_distribution<double>(0, 1)(rng_);
     if (r < 0.2) {  // WHILE(x, maintain), now and then WHILE(x, a timed behavior): held once DONE
       auto x = node(budget - 2, avail, id + ".0");
@@ -315,7 +317,7 @@ private:
       auto c = maintain();
       return {"(WHILE " + x.expr + " " + c + ")", x.sure};
     }
-    std::string op = r < 0.55 ? "THEN" : r < 0.8 ? "AND" : "OR";
+    std::string op = r < 0.55 ? "THEN" : r < dense(0.8, 0.65) ? "AND" : "OR";
     int k = pick_int(2, std::min(4, budget - 1));
     std::vector<int> share(k, 1);
     for (int left = budget - 1 - k; left > 0; --left) ++share[pick_index(share.size())];

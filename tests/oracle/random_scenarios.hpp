@@ -17,6 +17,9 @@ struct generator_options {
   /// For the real clock: no failure rates, no unsatisfiable preconditions, at most one joint
   /// behavior, so that the outcome does not depend on who was first.
   bool real_clock_safe = false;
+  /// More robots, joint behaviors, failures, conditions, ORs, resources and special goals: the
+  /// contested situations more often.
+  bool dense = false;
 };
 
 std::string random_scenario(std::uint64_t seed, const generator_options& opt = {});
