@@ -139,6 +139,10 @@ TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_fini
   g.real_clock_safe = true;
   g.max_nodes = 30;
   g.dense = env_long("TEAMTREE_ORACLE_REAL_DENSE", 0) != 0;  // more contested claims
+  // Unrestricted scenarios (failures, several joints, special goals): whether the runtime
+  // finishes may depend on timing, so only the duplicates are checked.
+  const bool unsafe = env_long("TEAMTREE_ORACLE_REAL_UNSAFE", 0) != 0;
+  if (unsafe) g.real_clock_safe = false;
   to::runtime_options ro;
   ro.real_clock = true;
   ro.speed = speed;
@@ -154,7 +158,7 @@ TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_fini
     std::string why;
     if (rt.duplicates != 0) why += "runtime duplicates " + std::to_string(rt.duplicates) + "; ";
     if (o.gave_up) why += o.reason + "; ";
-    if (o.result == to::outcome::done && rt.outcome != "done")
+    if (!unsafe && o.result == to::outcome::done && rt.outcome != "done")
       why += "oracle done, runtime " + rt.outcome + " (" + rt.reason + "); ";
     if (why.empty()) {
       ++ok;
@@ -235,6 +239,7 @@ TEST_CASE("oracle/regression_cases_agree", "[oracle][cases]") {
 // `oracle_test "[open]"` runs only these.
 TEST_CASE("oracle/open_cases_agree", "[oracle][open][!mayfail]") {
   replay_cases(teamtree::testing::source_dir() / "tests" / "oracle" / "cases" / "open");
+  SUCCEED("open cases replayed (none is an error)");
 }
 
 // One scenario file through both, with both traces: TEAMTREE_ORACLE_FILE=path oracle_test "[file]".
