@@ -2,13 +2,16 @@
 // completed behaviors must agree; real clock: the runtime finishes what the oracle finishes) and
 // on the regression cases in tests/oracle/cases/.
 //
-// TEAMTREE_ORACLE_SEEDS (default 2000), TEAMTREE_ORACLE_FIRST (1), TEAMTREE_ORACLE_REAL_SEEDS
-// (300), TEAMTREE_ORACLE_SPEED (500) run more or fewer locally.
+// TEAMTREE_ORACLE_SEEDS (default 2000), TEAMTREE_ORACLE_DENSE_SEEDS (1000), TEAMTREE_ORACLE_FIRST
+// (1), TEAMTREE_ORACLE_REAL_SEEDS (500), TEAMTREE_ORACLE_SPEED (500) run more or fewer locally;
+// TEAMTREE_ORACLE_REAL_DENSE=1 makes the real-clock scenarios dense.
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <map>
+#include <regex>
 #include <sstream>
 
 #include "compare.hpp"
@@ -25,97 +28,83 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-void keep(const std::string& name, const std::string& yaml) {
-  teamtree::testing::write_text(failures_dir() / name, yaml);
-}
-
-/// The runtime's trace shows a condition behavior aborted by a conflict (real clock): the
-/// situation of cases/open/real_contested_condition.yaml.
-bool contested_condition(const tt::scenario_spec& s, const std::string& trace) {
-  std::istringstream lines(trace);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.find(" abort ") == std::string::npos || line.find("conflict") == std::string::npos) continue;
-    for (auto& [name, b] : s.task.behaviors)
-      if (b.kind == "condition" && line.find(" abort " + name + " (") != std::string::npos) return true;
+/// A failing seed is kept as a regression case: tests/oracle/cases/new/NAME (to be triaged: moved
+/// to cases/ once settled, or to cases/open/ when the runtime is wrong), or, when the source tree
+/// is not writable, in failures_dir(). Returns where it went.
+std::string keep(const std::string& name, const std::string& yaml, const std::string& why) {
+  std::string text = "# " + why + "\n" + yaml;
+  for (auto& ch : text)
+    if (ch == '\r') ch = ' ';
+  auto dir = teamtree::testing::source_dir() / "tests" / "oracle" / "cases" / "new";
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (!ec) {
+    try {
+      teamtree::testing::write_text(dir / name, text);
+      return (dir / name).string();
+    } catch (const std::exception&) {
+    }
   }
-  return false;
+  teamtree::testing::write_text(failures_dir() / name, text);
+  return (failures_dir() / name).string();
 }
 
-/// A condition behavior ends on two robots (real clock): the situation of
-/// cases/open/real_instant_condition_duplicate.yaml.
-bool condition_ended_twice(const tt::scenario_spec& s, const std::string& trace) {
-  std::map<std::string, int> ends;
-  std::istringstream lines(trace);
-  for (std::string line; std::getline(lines, line);)
-    for (auto& [name, b] : s.task.behaviors)
-      if (b.kind == "condition" && line.find(" end " + name + " (") != std::string::npos) {
-        auto id = line.substr(line.find(" end " + name + " (") + 6 + name.size());
-        if (++ends[id] > 1) return true;
-      }
-  return false;
+/// One line for a comment: newlines out.
+std::string one_line(std::string s) {
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  return s;
 }
 
-}  // namespace
-
-TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_clock", "[oracle][virtual]") {
-  const long first = env_long("TEAMTREE_ORACLE_FIRST", 1);
-  const long count = env_long("TEAMTREE_ORACLE_SEEDS", 2000);
+// Strict: every seed must agree on outcome and makespan, the completed behaviors per robot, and
+// the runtime must report no duplicate. No disagreement is set apart. Seed k is generator seed
+// k + offset.
+void virtual_seeds(const char* label, long first, long count, std::uint64_t offset, const to::generator_options& g) {
   temp_dir dir;
   auto t0 = std::chrono::steady_clock::now();
   long agree = 0, behaviors_differ = 0, shown = 0;
   std::map<std::string, long> outcomes;
   std::vector<long> bad;
-  // Disagreements in runs that went through a situation already reported (oracle flags), by
-  // flag; TEAMTREE_ORACLE_STRICT=1 counts them as failures.
-  const bool strict = env_long("TEAMTREE_ORACLE_STRICT", 0) != 0;
-  std::map<std::string, std::vector<long>> known;
-  std::vector<long> rounds_differ;  // agreeing otherwise
+  std::vector<std::string> kept;
+  std::vector<long> rounds_differ;  // agreeing otherwise (reported, not a failure)
   for (long seed = first; seed < first + count; ++seed) {
-    const std::string yaml = to::random_scenario(static_cast<std::uint64_t>(seed));
+    const std::uint64_t gseed = static_cast<std::uint64_t>(seed) + offset;
+    const std::string yaml = to::random_scenario(gseed, g);
     tt::scenario_spec s;
     try {
       s = load_yaml(dir, yaml);
     } catch (const std::exception& e) {
-      FAIL_CHECK("seed " << seed << ": the loader refused a generated scenario: " << e.what() << "\n" << yaml);
+      FAIL_CHECK(label << " seed " << seed << ": the loader refused a generated scenario: " << e.what() << "\n" << yaml);
       continue;
     }
     auto c = compare(s);
-    ++outcomes[c.rt.outcome];
-    if (c.agree && c.behaviors_agree && !c.rounds_agree && (strict || c.o.flags.empty())) {
-      rounds_differ.push_back(seed);
-      keep("rounds_seed_" + std::to_string(seed) + ".yaml", yaml);
+    if (c.o.duplicates != 0) {
+      c.agree = false;
+      c.what += "oracle duplicates " + std::to_string(c.o.duplicates) + "; ";
     }
+    ++outcomes[c.rt.outcome];
+    if (c.agree && c.behaviors_agree && !c.rounds_agree) rounds_differ.push_back(seed);
     if (c.agree && c.behaviors_agree) {
       ++agree;
       continue;
     }
-    if (!strict && !c.o.flags.empty()) {  // a disagreement of a kind already reported
-      std::string k;
-      for (auto& f : c.o.flags) k += (k.empty() ? "" : "+") + f;
-      known[k].push_back(seed);
-      keep("known_seed_" + std::to_string(seed) + ".yaml", yaml);
-      continue;
-    }
     if (c.agree) ++behaviors_differ;
     bad.push_back(seed);
-    keep("virtual_seed_" + std::to_string(seed) + ".yaml", yaml);
+    kept.push_back(keep(std::string(label) + "_seed_" + std::to_string(seed) + ".yaml", yaml,
+                        std::string("oracle_test ") + label + " seed " + std::to_string(seed) + " (generator seed " +
+                            std::to_string(gseed) + "): " + one_line(c.what)));
     if (shown++ < 3) {
-      INFO(report("seed " + std::to_string(seed), yaml, c));
+      INFO(report(std::string(label) + " seed " + std::to_string(seed), yaml, c));
       CHECK(c.agree);
       CHECK(c.behaviors_agree);
     }
   }
   std::ostringstream summary;
-  summary << "virtual clock: " << agree << " of " << count << " seeds agree (" << behaviors_differ
-          << " differ only in completed behaviors); runtime outcomes:";
+  summary << label << " (virtual clock): " << agree << " of " << count << " seeds (from " << first << ") agree ("
+          << behaviors_differ << " differ only in completed behaviors); runtime outcomes:";
   for (auto& [k, v] : outcomes) summary << " " << k << " " << v;
   summary << "; " << seconds_since(t0) << " s; disagreeing seeds:";
   for (size_t i = 0; i < bad.size() && i < 60; ++i) summary << " " << bad[i];
-  summary << " (scenarios in " << failures_dir().string() << ")";
-  for (auto& [k, v] : known) {
-    summary << "\n  known (" << k << "): " << v.size() << " seeds:";
-    for (size_t i = 0; i < v.size() && i < 30; ++i) summary << " " << v[i];
-  }
+  for (size_t i = 0; i < kept.size() && i < 10; ++i) summary << "\n  kept " << kept[i];
   summary << "\n  agreeing but for the number of decision rounds: " << rounds_differ.size() << " seeds:";
   for (size_t i = 0; i < rounds_differ.size() && i < 30; ++i) summary << " " << rounds_differ[i];
   std::cout << summary.str() << std::endl;
@@ -123,23 +112,44 @@ TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_cloc
   CHECK(bad.empty());
 }
 
+}  // namespace
+
+TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_clock", "[oracle][virtual]") {
+  virtual_seeds("virtual", env_long("TEAMTREE_ORACLE_FIRST", 1), env_long("TEAMTREE_ORACLE_SEEDS", 2000), 0, {});
+}
+
+// More robots, joint behaviors, failures, ORs and special goals (generator_options::dense).
+TEST_CASE("oracle/dense_random_scenarios_agree_with_the_runtime_under_the_virtual_clock", "[oracle][virtual][dense]") {
+  to::generator_options g;
+  g.dense = true;
+  virtual_seeds("dense", env_long("TEAMTREE_ORACLE_FIRST", 1), env_long("TEAMTREE_ORACLE_DENSE_SEEDS", 1000), 2000000, g);
+}
+
+// Real clock: who is first depends on timing, so only what must hold whatever the timing is
+// checked: the runtime finishes every scenario the oracle finishes, with no duplicate. (The
+// generator's real-clock-safe scenarios make the outcome independent of who was first.) A run the
+// runtime finishes and the oracle does not is counted, not failed.
 TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_finishes", "[oracle][real]") {
   const long first = env_long("TEAMTREE_ORACLE_FIRST", 1);
-  const long count = env_long("TEAMTREE_ORACLE_REAL_SEEDS", 300);
+  const long count = env_long("TEAMTREE_ORACLE_REAL_SEEDS", 500);
   const double speed = static_cast<double>(env_long("TEAMTREE_ORACLE_SPEED", 500));
   temp_dir dir;
   auto t0 = std::chrono::steady_clock::now();
   to::generator_options g;
   g.real_clock_safe = true;
   g.max_nodes = 30;
+  g.dense = env_long("TEAMTREE_ORACLE_REAL_DENSE", 0) != 0;  // more contested claims
+  // Unrestricted scenarios (failures, several joints, special goals): whether the runtime
+  // finishes may depend on timing, so only the duplicates are checked.
+  const bool unsafe = env_long("TEAMTREE_ORACLE_REAL_UNSAFE", 0) != 0;
+  if (unsafe) g.real_clock_safe = false;
   to::runtime_options ro;
   ro.real_clock = true;
   ro.speed = speed;
   ro.stall_timeout_s = 0.5;
   long ok = 0, shown = 0;
-  std::vector<long> bad;
-  const bool strict = env_long("TEAMTREE_ORACLE_STRICT", 0) != 0;
-  std::map<std::string, std::vector<long>> known;
+  std::vector<long> bad, runtime_only;
+  std::vector<std::string> kept;
   for (long seed = first; seed < first + count; ++seed) {
     const std::string yaml = to::random_scenario(static_cast<std::uint64_t>(seed) + 1000000, g);
     auto s = load_yaml(dir, yaml);
@@ -147,25 +157,20 @@ TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_fini
     auto rt = to::run_runtime(s, ro);
     std::string why;
     if (rt.duplicates != 0) why += "runtime duplicates " + std::to_string(rt.duplicates) + "; ";
-    if (o.result == to::outcome::done && rt.outcome != "done") why += "oracle done, runtime " + rt.outcome + "; ";
-    if (o.result != to::outcome::done && rt.outcome == "done")
-      why += "oracle " + std::string(to::to_string(o.result)) + ", runtime done; ";
+    if (o.gave_up) why += o.reason + "; ";
+    if (!unsafe && o.result == to::outcome::done && rt.outcome != "done")
+      why += "oracle done, runtime " + rt.outcome + " (" + rt.reason + "); ";
     if (why.empty()) {
       ++ok;
-      continue;
-    }
-    auto flags = o.flags;
-    if (contested_condition(s, rt.trace)) flags.insert("real_contested_condition");
-    if (rt.duplicates > 0 && condition_ended_twice(s, rt.trace)) flags.insert("real_instant_condition_duplicate");
-    if (!strict && !flags.empty()) {  // a situation already reported
-      std::string k;
-      for (auto& f : flags) k += (k.empty() ? "" : "+") + f;
-      known[k].push_back(seed);
-      keep("known_real_seed_" + std::to_string(seed) + ".yaml", yaml);
+      if (o.result != to::outcome::done && rt.outcome == "done") runtime_only.push_back(seed);
       continue;
     }
     bad.push_back(seed);
-    keep("real_seed_" + std::to_string(seed) + ".yaml", yaml);
+    kept.push_back(keep("real_seed_" + std::to_string(seed) + ".yaml",
+                        std::regex_replace(yaml, std::regex("clock: \\{kind: virtual\\}"),
+                                           "clock: {kind: real, speed: " + std::to_string(static_cast<long>(speed)) + "}"),
+                        "oracle_test real seed " + std::to_string(seed) + " (generator seed " +
+                            std::to_string(seed + 1000000) + "): " + one_line(why)));
     if (shown++ < 3) {
       INFO("real seed " << seed << ": " << why << "\n--- scenario\n"
                         << yaml << "--- runtime " << rt.outcome << " (" << rt.reason << ") makespan " << rt.makespan
@@ -175,13 +180,12 @@ TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_fini
     }
   }
   std::ostringstream summary;
-  summary << "real clock (speed " << speed << "): " << ok << " of " << count << " seeds consistent; "
-          << seconds_since(t0) << " s; inconsistent seeds:";
+  summary << "real clock (speed " << speed << "): " << ok << " of " << count << " seeds (from " << first
+          << ") consistent; " << seconds_since(t0) << " s; inconsistent seeds:";
   for (size_t i = 0; i < bad.size() && i < 60; ++i) summary << " " << bad[i];
-  for (auto& [k, v] : known) {
-    summary << "\n  known (" << k << "): " << v.size() << " seeds:";
-    for (size_t i = 0; i < v.size() && i < 30; ++i) summary << " " << v[i];
-  }
+  for (size_t i = 0; i < kept.size() && i < 10; ++i) summary << "\n  kept " << kept[i];
+  summary << "\n  finished by the runtime and not by the oracle (timing): " << runtime_only.size() << " seeds:";
+  for (size_t i = 0; i < runtime_only.size() && i < 30; ++i) summary << " " << runtime_only[i];
   std::cout << summary.str() << std::endl;
   INFO(summary.str());
   CHECK(bad.empty());
@@ -230,9 +234,12 @@ TEST_CASE("oracle/regression_cases_agree", "[oracle][cases]") {
   replay_cases(teamtree::testing::source_dir() / "tests" / "oracle" / "cases");
 }
 
-// Cases of disagreements reported and not yet settled: run with `oracle_test "[open]"`.
-TEST_CASE("oracle/open_cases_agree", "[.][open]") {
+// Disagreements where the runtime is wrong (docs/semantics.md says so), reported and not yet
+// fixed: they run with the suite and are reported, but [!mayfail] keeps them from failing it.
+// `oracle_test "[open]"` runs only these.
+TEST_CASE("oracle/open_cases_agree", "[oracle][open][!mayfail]") {
   replay_cases(teamtree::testing::source_dir() / "tests" / "oracle" / "cases" / "open");
+  SUCCEED("open cases replayed (none is an error)");
 }
 
 // One scenario file through both, with both traces: TEAMTREE_ORACLE_FILE=path oracle_test "[file]".
@@ -250,4 +257,19 @@ TEST_CASE("oracle/one_file", "[.][file]") {
   std::cout << report(path, teamtree::testing::read_text(path), c) << std::endl;
   CHECK(c.agree);
   CHECK(c.behaviors_agree);
+}
+
+// The random scenario of one seed, as YAML: TEAMTREE_ORACLE_PRINT=seed oracle_test "[print]"
+// (TEAMTREE_ORACLE_PRINT_REAL=1: the real-clock-safe one of that real seed).
+TEST_CASE("oracle/print_scenario", "[.][print]") {
+  const long seed = env_long("TEAMTREE_ORACLE_PRINT", 1);
+  to::generator_options g;
+  std::uint64_t s = static_cast<std::uint64_t>(seed);
+  if (env_long("TEAMTREE_ORACLE_PRINT_REAL", 0)) {
+    g.real_clock_safe = true;
+    g.max_nodes = 30;
+    s += 1000000;
+  }
+  std::cout << to::random_scenario(s, g);
+  SUCCEED();
 }
