@@ -103,7 +103,7 @@ void team_stress(const json& d) {
 void team_table(const json& d) {
   std::cout << "**How cost grows** (`bench/team_stress --table`):\n\n"
                "| robots | nodes | outcome | duplicates | run (s) | with spawn and teardown (s) | messages within robots | "
-               "between robots | a node copy | peak RSS (MiB) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+               "between robots | a node copy | the process's peak RSS so far (MiB) |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : d["runs"])
     std::cout << "| " << count(r, "robots") << " | " << count(r, "nodes") << " | " << r.value("outcome", "?") << " | "
               << count(r, "duplicates") << " | " << num(r, "run_wall_s") << " | " << num(r, "wall_s") << " | "
