@@ -28,6 +28,7 @@ std::string to_string(robot_activity a) {
     case robot_activity::idle: return "idle";
     case robot_activity::working: return "working";
     case robot_activity::holding: return "holding";
+    case robot_activity::starting: return "starting";
   }
   return "?";
 }
@@ -38,7 +39,7 @@ bool well_formed(const peer_msg& m, std::int32_t me, std::int32_t team_size) {
 }
 
 bool well_formed(const robot_state_msg& m, std::int32_t team_size) {
-  return m.robot >= 0 && m.robot < team_size && m.activity <= robot_activity::holding;
+  return m.robot >= 0 && m.robot < team_size && m.activity <= robot_activity::starting;
 }
 
 void register_messages(caf::actor_system_config& cfg) {

@@ -145,6 +145,7 @@ void tell_team(robot_ptr self, const robot_state_msg& m) {
 // leaf refuses never makes news.
 void update_activity(robot_ptr self) {
   auto& st = self->state;
+  if (st.activity == robot_activity::starting) return;  // until go: nothing runs yet
   robot_activity a = robot_activity::idle;
   for (const auto& l : st.leaves) {
     if (l.last.phase == leaf_phase::working) {
@@ -347,6 +348,10 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
   st.team.idle.assign(st.cfg.team.size(), st.cfg.in_process_team);
   st.team.idle[static_cast<size_t>(st.cfg.index)] = true;
   st.teammates.assign(st.cfg.team.size(), robot_activity::idle);
+  // Across processes a robot meets its team before it works (the driver's join wait): until
+  // then teammates must not leave it a job in spreading (a robot still waiting for one slow
+  // link held pour for the whole join timeout while five idle teammates deferred to it).
+  if (!st.cfg.in_process_team) st.activity = robot_activity::starting;
   st.team.robots = &st.cfg.team;
   st.team.objects = &st.cfg.objects;
   if (ctx->team_size > 1 && st.cfg.in_process_team) {
@@ -401,6 +406,10 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
       [self](go_atom) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
+        if (st.activity == robot_activity::starting) {
+          st.activity = robot_activity::idle;
+          if (st.cfg.team.size() > 1) tell_team(self, robot_state_msg{st.cfg.index, st.activity});
+        }
         for (task::node_index r : st.ctx->tree->roots())
           st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(r)], activation_msg{1.0, true});
       },

@@ -131,7 +131,18 @@ void connect(link_ptr self, std::int32_t robot) {
             self->request(peer, std::chrono::seconds(3), my_hello(self))
                 .then(
                     [=](const hello_reply& r) {
-                      if (!current()) return;
+                      if (!current()) {
+                        // Our dial crossed the teammate's: we accepted its hello meanwhile, which
+                        // made this dial moot. Its acceptance of ours still confirms the link, and
+                        // it waits for our hello_done as we wait for its: without this both
+                        // waited out the join timeout (seen with six robot processes under load).
+                        auto& p = self->state.peers[robot];
+                        if (r.accepted && p.alive && p.link == r.me.link && !p.confirmed) {
+                          accept(self, r.me, true);
+                          self->send(peer, hello_done_msg{self->state.cfg.me});
+                        }
+                        return;
+                      }
                       self->state.peers[robot].connecting = false;
                       release_slot(self, robot);
                       if (!r.accepted) {

@@ -333,6 +333,37 @@ SCENARIO("a robot that starts late adopts what is done and never starts it again
   }
 }
 
+SCENARIO("a robot still meeting its team holds no place in spreading", "[net][processes][join][bug]") {
+  // docs/semantics.md §5, §8: a robot process meets its team before it works (its join wait);
+  // until then it takes nothing, so its teammates must not leave it a job. Seen with six robot
+  // processes under load: one robot still waiting for a slow link held `pour` for the whole
+  // join timeout while its idle teammates deferred to it (they knew it linked, and idle).
+  GIVEN("a team of four on \"a AND b\"; r4 never starts, r2 waits 30 s for it, r1 and r3 0.5 s") {
+    net_team t(6);
+    t.write("task.yaml", "task: pair\ntree: \"a AND b\"\nbehaviors:\n  a: {duration: 1}\n  b: {duration: 1}\n");
+    auto team = t.write_team("team.yaml", "join_wait", "task.yaml", {"r1", "r2", "r3", "r4"}, 1);
+    t.world(team);
+    auto& r2 = t.robot(team, "r2", {"--join-timeout", "30"});
+    auto& r1 = t.robot(team, "r1", {"--join-timeout", "0.5"});
+    auto& r3 = t.robot(team, "r3", {"--join-timeout", "0.5"});
+    WHEN("r1 and r3 start while r2 still waits") {
+      bool both = wait_until([&] { return events_of(t.events({"r1", "r3"}), "end").size() >= 2; }, 15s);
+      THEN("they do both jobs between them, and r2 runs nothing") {
+        INFO(t.outputs({"r1", "r2", "r3"}));
+        CHECK(printed_joined(r1, "r1", "r2"));
+        CHECK(printed_joined(r3, "r3", "r2"));
+        CHECK(both);
+        // One job each, side by side (before, r3 left b to r2 and r1 did both in turn).
+        CHECK(events_of(t.events({"r1"}), "end").size() == 1);
+        CHECK(events_of(t.events({"r3"}), "end").size() == 1);
+        CHECK(events_of(t.events({"r2"}), "start").empty());
+        CHECK(r2.running());
+      }
+      t.finish();
+    }
+  }
+}
+
 SCENARIO("a robot that refuses a stranger logs it in one whole line", "[net][processes][handshake][bug]") {
   // The refusing robot's log line ends "... refuse to team up (robot '" and nothing more is ever
   // written to its stderr: apps/robot_command.cpp's lost_msg handler prints

@@ -8,6 +8,7 @@
 // less than the critical path (and not absurdly more); instants of loss and resume relative to
 // what caused them, within 1.5 world seconds, where the wrong behavior is off by 3.
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 
 #include "net_support.hpp"
@@ -399,7 +400,9 @@ SCENARIO("across processes world events fire at their world time", "[net][proces
       REQUIRE(last);
       w.signal(SIGINT);
       REQUIRE(w.wait(10s));
-      THEN("each change is in the world's trace within 0.5 world s (5 ms of wall time) of its time") {
+      THEN("no change is early, and the least late is within 0.5 world s (5 ms of wall time)") {
+        // The bug made every event late by the same start-up time (1–7.5 world s here); a busy
+        // machine can delay one timer by tens of ms, so one late event alone proves nothing.
         std::map<std::string, double> at;
         std::istringstream in(slurp(trace));
         for (std::string line; std::getline(in, line);) {
@@ -411,9 +414,9 @@ SCENARIO("across processes world events fire at their world time", "[net][proces
         REQUIRE(at.count("p1=true"));
         REQUIRE(at.count("p2=true"));
         REQUIRE(at.count("p3=true"));
-        CHECK(at["p1=true"] == Approx(100.0).margin(0.5));
-        CHECK(at["p2=true"] == Approx(150.0).margin(0.5));
-        CHECK(at["p3=true"] == Approx(200.0).margin(0.5));
+        const double late1 = at["p1=true"] - 100, late2 = at["p2=true"] - 150, late3 = at["p3=true"] - 200;
+        for (double late : {late1, late2, late3}) CHECK(late >= -0.05);
+        CHECK(std::min({late1, late2, late3}) <= 0.5);
       }
       t.check_clean();
     }

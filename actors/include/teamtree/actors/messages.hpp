@@ -34,7 +34,9 @@ std::string to_string(leaf_phase p);
 
 /// A robot for its teammates: runs nothing (takes part in spreading ties), runs something that
 /// makes progress, or only holds or waits (the stall watchdog needs the difference).
-enum class robot_activity : std::uint8_t { idle, working, holding };
+/// What a robot does, as its teammates see it. `starting`: a robot process still meeting its
+/// team (its join wait): linked, but it takes nothing yet, so it holds no place in spreading.
+enum class robot_activity : std::uint8_t { idle, working, holding, starting };
 std::string to_string(robot_activity a);
 
 /// Parent → child (and robot → root): the activation level and whether it may run now.
