@@ -59,7 +59,7 @@ void recompute(caf::stateful_actor<goal_state>* self) {
     ctx.trace(st.me, std::string(task::to_string(s)));
   }
 
-  auto out = task::child_activations(n.kind, in, st.status, st.children, ctx.env->params());
+  auto out = task::child_activations(n.kind, in, st.status, st.children, ctx.tree->rules());
   for (size_t i = 0; i < out.size(); ++i) {
     if (out[i] == st.sent[i]) continue;
     st.sent[i] = out[i];

@@ -33,6 +33,11 @@ std::string canonical_form(const task_spec& task) {
            " suit=" + num(b.suitability) + " fail=" + num(b.failure_rate) +
            " retries=" + std::to_string(b.max_retries) + " object=" + b.object + " cond=" + b.condition + "\n";
   }
+  // Only rules other than the defaults: a task's fingerprint stays what it was before they
+  // could be set, and a robot running other rules is refused at the handshake.
+  if (task.rules != rule_params{})
+    out += "rules d=" + num(task.rules.decay) + " beta=" + num(task.rules.boost) +
+           " lookahead=" + std::to_string(task.rules.lookahead) + "\n";
   return out;
 }
 

@@ -17,12 +17,25 @@ using detail::yaml_fields;
 
 const std::vector<std::string> scenario_keys{"scenario", "team",   "description", "task",  "robots",
                                              "world",    "events", "clock",       "seed",  "strict",
-                                             "stall_timeout"};
+                                             "stall_timeout", "rules"};
 const std::vector<std::string> robot_keys{"id",          "kind",        "capabilities", "position", "speed",
                                           "suitability", "description", "host",         "port"};
 const std::vector<std::string> world_keys{"predicates", "objects", "host", "port"};
 const std::vector<std::string> event_keys{"at", "set"};
 const std::vector<std::string> clock_keys{"kind", "speed"};
+const std::vector<std::string> rules_keys{"d", "beta", "lookahead"};
+
+// The activation rules' parameters (docs/semantics.md §3); the task carries them to every robot.
+void read_rules(const YAML::Node& n, yaml_fields& f, rule_params& out) {
+  if (!f.check_keys(n, rules_keys, "'rules'")) return;
+  if (n["d"]) f.get_double(n["d"], "'d' of 'rules'", out.decay, 0, rule_params::max_decay);
+  if (n["beta"]) f.get_double(n["beta"], "'beta' of 'rules'", out.boost, 0, rule_params::max_boost);
+  if (n["lookahead"] && f.get_int(n["lookahead"], "'lookahead' of 'rules'", out.lookahead, 0) &&
+      out.lookahead > rule_params::max_lookahead) {
+    f.error(n["lookahead"], "'lookahead' of 'rules' is " + std::to_string(out.lookahead) + ": expected at most " +
+                                std::to_string(rule_params::max_lookahead));
+  }
+}
 
 bool read_point(const YAML::Node& n, yaml_fields& f, const std::string& what, std::array<double, 2>& out) {
   const double inf = std::numeric_limits<double>::infinity();
@@ -252,6 +265,7 @@ scenario_spec load_scenario_yaml(const YAML::Node& root, const std::string& text
   if (root["strict"]) f.get_bool(root["strict"], "'strict'", s.strict);
   if (root["stall_timeout"])
     f.get_double(root["stall_timeout"], "'stall_timeout'", s.stall_timeout_s, 0, std::numeric_limits<double>::infinity());
+  if (root["rules"]) read_rules(root["rules"], f, s.task.rules);
 
   if (f.errors().empty()) {
     // The task read from its own file was validated alone; now against the team.

@@ -52,6 +52,7 @@ tree_node make_node(const task_spec& spec, const expr& e, std::string id, node_i
 task_tree task_tree::build(const task_spec& spec) {
   task_tree t;
   t.name_ = spec.name;
+  t.rules_ = spec.rules;
   // Pre-order with an explicit stack (a tree built in code may be deeper than the parser
   // allows). Children are pushed last first, so each comes off the stack after its elder
   // sibling's whole subtree; an id is its parent's plus one index, so ids cost their length.

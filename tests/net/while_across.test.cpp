@@ -379,6 +379,32 @@ SCENARIO("across processes losing c suspends x in the process that runs it, whic
   }
 }
 
+SCENARIO("across processes the team file's rules reach every robot process: with d = 0 losing c aborts x",
+         "[net][processes][while][rules]") {
+  GIVEN("the bumped-cup team with rules: {d: 0}") {
+    net_team t(4);
+    t.write("task.yaml", loss_effect_task);
+    auto team = t.write_team("team.yaml", "loss_rules", "task.yaml",
+                             {"{id: r1, capabilities: [spout]}", "{id: r2, capabilities: [grip]}",
+                              "{id: r3, capabilities: [knock]}"},
+                             timing_speed, "{cup_held: false}", "rules: {d: 0}\n");
+    auto r = launch(t, team);
+    INFO(r.brief());
+    THEN("pour on r1 is aborted when the cup is bumped, never suspended, and starts again on r1") {
+      REQUIRE(r.code == 0);
+      CHECK(r.report.value("outcome", "") == "done");
+      CHECK(r.report.value("duplicates", -1) == 0);
+      CHECK(r.of("pour", "suspend").empty());
+      auto aborts = r.of("pour", "abort");
+      REQUIRE(aborts.size() == 1);
+      CHECK(aborts[0].robot == "r1");
+      CHECK(r.robots("pour", "start") == std::set<std::string>{"r1"});
+      CHECK(r.of("pour", "start").size() == 2);
+      CHECK(finisher(r, "pour") == "r1");
+    }
+  }
+}
+
 SCENARIO("across processes world events fire at their world time", "[net][processes][world][bug]") {
   // docs/semantics.md §7 and the user guide: world events fire on the real clock from the world's start,
   // which is world time 0 for every robot. Seen: the world process fires each event late by a

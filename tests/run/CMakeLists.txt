@@ -10,3 +10,5 @@ add_dependencies(run_cli_test teamtree)
 teamtree_test(run_stall_test SOURCES stall.test.cpp LIBS teamtree::sim nlohmann_json::nlohmann_json TIMEOUT 180)
 add_dependencies(run_stall_test teamtree)
 teamtree_test(run_report_sanity_test SOURCES report_sanity.test.cpp LIBS teamtree::sim TIMEOUT 180)
+# A scenario's rule parameters take effect.
+teamtree_test(run_rules_test SOURCES rules.test.cpp LIBS teamtree::sim TIMEOUT 120)

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "../test_support.hpp"
+#include "teamtree/task/fingerprint.hpp"
 #include "teamtree/task/loader.hpp"
 #include "teamtree/task/printer.hpp"
 #include "teamtree/task/task_tree.hpp"
@@ -377,6 +378,28 @@ TEST_CASE("loader/a scenario may give its task inline", "[loader]") {
   CHECK(s.stall_timeout_s == 5.0);
   CHECK(s.events.empty());
   CHECK(s.task.warnings.empty());
+  CHECK(s.task.rules == rule_params{});
+}
+
+TEST_CASE("loader/a scenario's rules reach the task, its tree and its fingerprint", "[loader][rules]") {
+  temp_dir dir;
+  const std::string head = "scenario: s\ntask: {task: t, tree: a THEN b THEN c}\nrobots:\n  - {id: r1}\n";
+  scenario_spec plain = load_scenario_file(dir.write("plain.yaml", head));
+  scenario_spec ruled = load_scenario_file(dir.write("ruled.yaml", head + "rules: {d: 0.25, beta: 2, lookahead: 0}\n"));
+  CHECK(ruled.task.rules.decay == 0.25);
+  CHECK(ruled.task.rules.boost == 2);
+  CHECK(ruled.task.rules.lookahead == 0);
+  CHECK(task_tree::build(ruled.task).rules() == ruled.task.rules);
+  // Other rules make another team: a robot running them is refused at the handshake.
+  CHECK(fingerprint(ruled.task) != fingerprint(plain.task));
+  // The defaults said out loud are the defaults: the fingerprint of a task without rules stays.
+  scenario_spec same = load_scenario_file(dir.write("same.yaml", head + "rules: {d: 0.5, beta: 0.5, lookahead: 1}\n"));
+  CHECK(fingerprint(same.task) == fingerprint(plain.task));
+  // A key left out keeps its default.
+  scenario_spec some = load_scenario_file(dir.write("some.yaml", head + "rules: {lookahead: 3}\n"));
+  CHECK(some.task.rules.decay == 0.5);
+  CHECK(some.task.rules.boost == 0.5);
+  CHECK(some.task.rules.lookahead == 3);
 }
 
 TEST_CASE("loader/a non-strict scenario lets undescribed behaviors run on defaults", "[loader]") {

@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "teamtree/actors/trace_log.hpp"
-#include "teamtree/task/activation.hpp"
 
 namespace teamtree::actors {
 
@@ -171,8 +170,6 @@ public:
   std::uint64_t messages_remote() const { return messages_remote_.load(); }
 
   trace_log& log() { return log_; }
-  const task::rule_params& params() const { return params_; }
-  void set_params(const task::rule_params& p) { params_ = p; }
 
   /// World seconds within which a claim may still be contested by a better-placed robot
   /// (docs/semantics.md §5); 0 (the virtual clock): claims are firm at once.
@@ -242,7 +239,6 @@ private:
   std::atomic<std::uint64_t> messages_remote_{0};
   caf::actor clock_;
   trace_log log_;
-  task::rule_params params_;
 };
 
 }  // namespace teamtree::actors

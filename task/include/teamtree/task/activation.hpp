@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "teamtree/task/expr.hpp"
+#include "teamtree/task/rule_params.hpp"
 #include "teamtree/task/task_tree.hpp"
 
 namespace teamtree::task {
@@ -31,15 +32,6 @@ struct child_view {
   bool active_elsewhere = false;  // a peer reports ACTIVE on it
   bool achieved = false;          // a maintained condition holds (WHILE's c)
   double remaining = 0;           // work still needed along its cheapest choices
-};
-
-struct rule_params {
-  double decay = 0.5;  // d: later THEN steps, and x of a WHILE whose c is not achieved
-  double boost = 0.5;  // β: the AND child active on this robot
-  /// THEN: how many later steps see the task coming (a·d^j, not enabled); steps beyond get 0.
-  /// Their level never enables anything, and without a horizon every step of a long THEN
-  /// would re-send an activation to every later step (O(n) messages a step).
-  int lookahead = 1;
 };
 
 /// The activation for each child of a goal of kind `k` that receives `in`.

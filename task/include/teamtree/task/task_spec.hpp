@@ -8,6 +8,7 @@
 #include "teamtree/task/behavior_spec.hpp"
 #include "teamtree/task/diagnostic.hpp"
 #include "teamtree/task/expr.hpp"
+#include "teamtree/task/rule_params.hpp"
 
 namespace teamtree::task {
 
@@ -24,6 +25,7 @@ struct task_spec {
   std::map<std::string, goal_spec> goals;          // by node id ("0.1")
   std::map<std::string, behavior_spec> behaviors;  // by behavior name
   behavior_spec defaults;
+  rule_params rules;            // a scenario's `rules:`; the defaults for a task file alone
   std::vector<diagnostic> warnings;
 };
 

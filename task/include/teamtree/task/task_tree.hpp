@@ -42,9 +42,12 @@ public:
   /// -1 when no node has that id.
   node_index find(const std::string& id) const;
   const std::string& name() const { return name_; }
+  /// The activation rules' parameters every goal node of this tree applies.
+  const rule_params& rules() const { return rules_; }
 
 private:
   std::string name_;
+  rule_params rules_;
   std::vector<tree_node> nodes_;
   std::vector<node_index> roots_;
 };
