@@ -46,6 +46,7 @@ if(TEAMTREE_BUILD_TESTS)
   find_package(Catch2 2 REQUIRED)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(examples)
 endif()
 
 # Exported package: find_package(teamtree) gives teamtree::task (and later the others).
