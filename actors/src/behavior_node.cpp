@@ -1,4 +1,4 @@
-#include "teamtree/actors/behavior_node.hpp"
+#include "behavior_node.hpp"
 
 #include <spdlog/spdlog.h>
 

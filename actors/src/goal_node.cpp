@@ -1,4 +1,4 @@
-#include "teamtree/actors/goal_node.hpp"
+#include "goal_node.hpp"
 
 #include <spdlog/spdlog.h>
 

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "teamtree/actors/messages.hpp"
-#include "teamtree/actors/node_context.hpp"
+#include "node_context.hpp"
 #include "teamtree/behaviors/behavior.hpp"
 #include "teamtree/task/peers.hpp"
 

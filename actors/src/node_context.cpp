@@ -1,4 +1,4 @@
-#include "teamtree/actors/node_context.hpp"
+#include "node_context.hpp"
 
 namespace teamtree::actors {
 

@@ -1,4 +1,4 @@
-#include "teamtree/actors/peer_links.hpp"
+#include "peer_links.hpp"
 
 #include <algorithm>
 

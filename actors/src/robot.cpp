@@ -7,11 +7,11 @@
 #include <optional>
 #include <set>
 
-#include "teamtree/actors/behavior_node.hpp"
+#include "behavior_node.hpp"
 #include "teamtree/actors/deadlines.hpp"
-#include "teamtree/actors/goal_node.hpp"
+#include "goal_node.hpp"
 #include "teamtree/actors/messages.hpp"
-#include "teamtree/actors/node_context.hpp"
+#include "node_context.hpp"
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/choice.hpp"
 #include "teamtree/task/peers.hpp"

@@ -12,7 +12,7 @@
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/robot.hpp"
-#include "teamtree/sim/virtual_clock.hpp"
+#include "virtual_clock.hpp"
 #include "teamtree/sim/world_actor.hpp"
 #include "teamtree/task/bounds.hpp"
 

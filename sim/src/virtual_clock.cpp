@@ -1,4 +1,4 @@
-#include "teamtree/sim/virtual_clock.hpp"
+#include "virtual_clock.hpp"
 
 #include <algorithm>
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "teamtree/actors/messages.hpp"
-#include "teamtree/actors/peer_links.hpp"
+#include "peer_links.hpp"
 #include "teamtree/actors/run_env.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/task/task_tree.hpp"

@@ -12,7 +12,7 @@
 
 #include <caf/all.hpp>
 
-#include "teamtree/actors/node_context.hpp"
+#include "node_context.hpp"
 
 namespace teamtree::actors {
 
