@@ -18,6 +18,7 @@ add_library(teamtree_catch_main STATIC catch_main.cpp)
 target_link_libraries(teamtree_catch_main PUBLIC Catch2::Catch2)
 
 add_subdirectory(task)
+add_subdirectory(actors)
 add_subdirectory(cli)
 add_subdirectory(run)
 add_subdirectory(team)

@@ -1,0 +1,104 @@
+// One behavior node actor (actors/src/behavior_node.cpp), alone, on the deterministic
+// scheduler: its parent, its robot and the world are probes. It tells its robot (the arbiter)
+// what it may do, takes in its peer copies' reports (docs/semantics.md §4) and tells its parent
+// the team view (§2).
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "node_fixture.hpp"
+
+using namespace teamtree::testing::actors;
+using ta::activation_msg;
+using ta::leaf_msg;
+using ta::peer_msg;
+using ta::status_msg;
+using tt::node_status;
+
+namespace {
+
+// Leaf a (node 1) of the THEN at the root (node 0), robot 0 of a team of two.
+constexpr tt::node_index leaf = 1;
+
+peer_msg from_teammate(node_status s) {
+  peer_msg m;
+  m.node = leaf;
+  m.robot = 1;
+  m.status = s;
+  m.score = 1;
+  return m;
+}
+
+}  // namespace
+
+SCENARIO("behavior_node/an activation tells the robot that the leaf may start", "[actors][behavior]") {
+  GIVEN("leaf a of a THEN b") {
+    node_fixture f("a THEN b", leaf, 2);
+    WHEN("it receives (1, enabled)") {
+      f.tell(activation_msg{1.0, true});
+      THEN("the robot hears: level 1, enabled, inactive, idle; nothing starts by itself") {
+        REQUIRE(f.robot().count<leaf_msg>() == 1);
+        auto m = f.robot().of<leaf_msg>()[0];
+        CHECK(m.node == leaf);
+        CHECK(m.level == Approx(1.0));
+        CHECK(m.enabled);
+        CHECK(m.status == node_status::inactive);
+        CHECK(m.phase == ta::leaf_phase::idle);
+        CHECK_FALSE(m.claims);
+        CHECK(f.world().got.empty());
+      }
+    }
+  }
+}
+
+SCENARIO("behavior_node/a teammate's claim and completion reach the parent and the robot", "[actors][behavior][peers]") {
+  GIVEN("leaf a of a THEN b, enabled") {
+    node_fixture f("a THEN b", leaf, 2);
+    f.tell(activation_msg{1.0, true});
+    WHEN("robot 1 reports it runs a") {
+      f.tell(from_teammate(node_status::active));
+      THEN("the parent sees a active elsewhere, the robot sees robot 1's claim") {
+        auto up = f.node(0).of<status_msg>();
+        REQUIRE_FALSE(up.empty());
+        CHECK(up.back().active_elsewhere);
+        CHECK(up.back().status == node_status::inactive);
+        auto l = f.robot().of<leaf_msg>().back();
+        CHECK(l.claims);
+        CHECK(l.claim_robot == 1);
+      }
+      AND_WHEN("robot 1 reports a DONE") {
+        f.tell(from_teammate(node_status::done));
+        THEN("the leaf adopts it: DONE to its parent, with no work left, and traced as done") {
+          auto up = f.node(0).of<status_msg>().back();
+          CHECK(up.status == node_status::done);
+          CHECK(up.remaining == 0);
+          CHECK(f.robot().of<leaf_msg>().back().status == node_status::done);
+          auto trace = f.env().log().sorted();
+          CHECK(std::any_of(trace.begin(), trace.end(),
+                            [](const auto& e) { return e.node == leaf && e.event == "done"; }));
+        }
+      }
+    }
+  }
+}
+
+SCENARIO("behavior_node/a malformed peer report is dropped", "[actors][behavior][peers]") {
+  GIVEN("leaf a of a THEN b, enabled, in a team of two") {
+    node_fixture f("a THEN b", leaf, 2);
+    f.tell(activation_msg{1.0, true});
+    const auto up = f.node(0).got.size(), told = f.robot().got.size();
+    WHEN("a report from robot #7, or about another node, arrives") {
+      auto stranger = from_teammate(node_status::done);
+      stranger.robot = 7;
+      f.tell(stranger);
+      auto elsewhere = from_teammate(node_status::done);
+      elsewhere.node = 2;
+      f.tell(elsewhere);
+      THEN("nothing changes: neither the parent nor the robot hears anything") {
+        CHECK(f.node(0).got.size() == up);
+        CHECK(f.robot().got.size() == told);
+      }
+    }
+  }
+}

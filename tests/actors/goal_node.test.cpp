@@ -1,0 +1,132 @@
+// One goal node actor (actors/src/goal_node.cpp), alone, on the deterministic scheduler: its
+// children and its robot are probes. It applies its rule (docs/semantics.md §3) to its input
+// and its children's statuses and sends each child what changed, and reports upward (§2).
+
+#include <catch2/catch.hpp>
+
+#include "node_fixture.hpp"
+
+using namespace teamtree::testing::actors;
+using ta::activation_msg;
+using ta::status_msg;
+using tt::node_status;
+
+namespace {
+
+bool same(const activation_msg& m, double level, bool enabled) { return m.level == Approx(level) && m.enabled == enabled; }
+
+status_msg child_status(int slot, node_status s, bool active_here = false, bool active_elsewhere = false) {
+  status_msg m;
+  m.slot = slot;
+  m.status = s;
+  m.active_here = active_here;
+  m.active_elsewhere = active_elsewhere;
+  return m;
+}
+
+}  // namespace
+
+SCENARIO("goal_node/a THEN activates its first step and shows the next one a·d, not enabled", "[actors][goal]") {
+  GIVEN("the root of a THEN b THEN c") {
+    node_fixture f("a THEN b THEN c", 0);
+    WHEN("it receives (1, enabled)") {
+      f.tell(activation_msg{1.0, true});
+      THEN("a gets (1, enabled), b (0.5, not enabled), c nothing") {
+        REQUIRE(f.node(1).count<activation_msg>() == 1);
+        CHECK(same(f.node(1).of<activation_msg>()[0], 1.0, true));
+        REQUIRE(f.node(2).count<activation_msg>() == 1);
+        CHECK(same(f.node(2).of<activation_msg>()[0], 0.5, false));
+        CHECK(f.node(3).count<activation_msg>() == 0);
+      }
+      AND_WHEN("a reports DONE") {
+        f.tell(child_status(0, node_status::done));
+        THEN("a gets 0, b (1, enabled), c (0.5, not enabled); the robot hears nothing yet") {
+          CHECK(same(f.node(1).of<activation_msg>().back(), 0, false));
+          CHECK(same(f.node(2).of<activation_msg>().back(), 1.0, true));
+          REQUIRE(f.node(3).count<activation_msg>() == 1);
+          CHECK(same(f.node(3).of<activation_msg>()[0], 0.5, false));
+          CHECK(f.robot().count<status_msg>() == 0);
+        }
+      }
+    }
+  }
+}
+
+SCENARIO("goal_node/the tree's rules are what it applies", "[actors][goal][rules]") {
+  GIVEN("the root of a THEN b THEN c with d = 0.25 and lookahead 2") {
+    tt::rule_params rules;
+    rules.decay = 0.25;
+    rules.lookahead = 2;
+    node_fixture f("a THEN b THEN c", 0, 1, rules);
+    WHEN("it receives (1, enabled)") {
+      f.tell(activation_msg{1.0, true});
+      THEN("b sees 0.25 and c 0.0625, neither enabled") {
+        CHECK(same(f.node(2).of<activation_msg>().at(0), 0.25, false));
+        CHECK(same(f.node(3).of<activation_msg>().at(0), 0.0625, false));
+      }
+    }
+  }
+  GIVEN("the root of a THEN b with lookahead 0") {
+    tt::rule_params rules;
+    rules.lookahead = 0;
+    node_fixture f("a THEN b", 0, 1, rules);
+    f.tell(activation_msg{1.0, true});
+    THEN("b hears nothing until a is done") {
+      CHECK(f.node(2).count<activation_msg>() == 0);
+      f.tell(child_status(0, node_status::done));
+      CHECK(same(f.node(2).of<activation_msg>().at(0), 1.0, true));
+    }
+  }
+}
+
+SCENARIO("goal_node/an AND boosts the child active on this robot", "[actors][goal]") {
+  GIVEN("the root of a AND b, activated (0.8, enabled)") {
+    node_fixture f("a AND b", 0);
+    f.tell(activation_msg{0.8, true});
+    CHECK(same(f.node(1).of<activation_msg>().back(), 0.8, true));
+    CHECK(same(f.node(2).of<activation_msg>().back(), 0.8, true));
+    WHEN("b reports that it runs here") {
+      f.tell(child_status(1, node_status::active, true));
+      THEN("b gets 0.8·(1 + β) = 1.2; a, unchanged, hears nothing new") {
+        CHECK(same(f.node(2).of<activation_msg>().back(), 1.2, true));
+        CHECK(f.node(1).count<activation_msg>() == 1);
+      }
+    }
+  }
+}
+
+SCENARIO("goal_node/an OR gives all to the child a teammate took", "[actors][goal]") {
+  GIVEN("the root of a OR b, activated (1, enabled)") {
+    node_fixture f("a OR b", 0);
+    f.tell(activation_msg{1.0, true});
+    WHEN("b reports that a teammate runs it") {
+      f.tell(child_status(1, node_status::inactive, false, true));
+      THEN("a gets 0, b (1, enabled)") {
+        CHECK(same(f.node(1).of<activation_msg>().back(), 0, false));
+        CHECK(same(f.node(2).of<activation_msg>().back(), 1.0, true));
+      }
+    }
+  }
+}
+
+SCENARIO("goal_node/a root tells its robot only that the task ended", "[actors][goal]") {
+  GIVEN("the root of a AND b") {
+    node_fixture f("a AND b", 0);
+    f.tell(activation_msg{1.0, true});
+    WHEN("a becomes active, then done") {
+      f.tell(child_status(0, node_status::active, true));
+      f.tell(child_status(0, node_status::done));
+      THEN("the robot hears nothing") { CHECK(f.robot().count<status_msg>() == 0); }
+      AND_WHEN("b fails") {
+        f.tell(child_status(1, node_status::failed));
+        THEN("the robot hears FAILED once, with the path of failing nodes") {
+          REQUIRE(f.robot().count<status_msg>() == 1);
+          auto m = f.robot().of<status_msg>()[0];
+          CHECK(m.status == node_status::failed);
+          CHECK_THAT(m.fail_path, Catch::StartsWith("AND@0(0)"));
+          CHECK(same(f.node(2).of<activation_msg>().back(), 0, false));
+        }
+      }
+    }
+  }
+}
