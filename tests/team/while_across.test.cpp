@@ -246,7 +246,12 @@ void check_while_done(const run_result& r, const std::string& x, const std::stri
   CHECK_FALSE(released.empty());
   for (int h : released) CHECK(holders(r, c).count(h) == 1);
   for (double t : r.times(c, "released")) CHECK(t >= x_end - 1e-9);
-  CHECK(r.count(c, "abort") == 0);
+  // The only abort allowed: a joint c's trim (docs/semantics.md §5), when a robot engaged before
+  // it heard that max_agents teammates already were (real clock, many robots, busy machine).
+  for (const auto& e : r.events(c, "abort")) {
+    INFO("abort of " << c << " on " << robot_id(r, e.robot) << ": " << e.detail);
+    CHECK(e.detail.find("withdraws") != std::string::npos);
+  }
   for (int h : holders(r, c)) {
     INFO("holder " << robot_id(r, h) << " of " << c);
     bool stopped = false;
