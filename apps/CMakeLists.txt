@@ -8,6 +8,9 @@ add_executable(teamtree
   world_command.cpp
   robot_command.cpp
   launch_command.cpp
+  team_processes.cpp
+  team_report.cpp
+  chaos_command.cpp
   certs_command.cpp
   task_input.cpp)
 target_compile_definitions(teamtree PRIVATE TEAMTREE_VERSION="${PROJECT_VERSION}")

@@ -24,5 +24,6 @@ command add_world_command(CLI::App& app);
 command add_robot_command(CLI::App& app);
 command add_launch_command(CLI::App& app);
 command add_certs_command(CLI::App& app);
+command add_chaos_command(CLI::App& app);
 
 }  // namespace teamtree::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   command robot = add_robot_command(app);
   command launch = add_launch_command(app);
   command certs = add_certs_command(app);
+  command chaos = add_chaos_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -41,5 +42,6 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("robot")) return robot();
   if (app.got_subcommand("launch")) return launch();
   if (app.got_subcommand("certs")) return certs();
+  if (app.got_subcommand("chaos")) return chaos();
   return bad_input;
 }

@@ -12,6 +12,7 @@
 #include "live_output.hpp"
 #include "net_setup.hpp"
 #include "task_input.hpp"
+#include "team_report.hpp"
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/robot.hpp"
 #include "teamtree/behaviors/registry.hpp"
@@ -294,6 +295,11 @@ int run_robot(const robot_options& o) {
     auto j = sim::to_json(report);
     j["robot"] = my_id;
     j["stall_blocks"] = sim::blocks_to_json(blocks, *tree, robots);  // the team's reason is merged from all
+    // What it knows is DONE at its end (its own and its teammates' work): the team's final
+    // state is the union over the robots' reports.
+    auto d = done_state(report, *tree);
+    j["done"] = d["done"];
+    j["undone"] = d["undone"];
     f << j.dump(2) << "\n";
   }
   if (!o.trace.empty()) std::ofstream(o.trace) << sim::trace_jsonl(report, *tree);
