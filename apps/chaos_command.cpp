@@ -96,9 +96,14 @@ trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, 
   static const std::regex start_re(R"(^\[\s*([0-9.]+)\] \S+ start )");
   std::optional<clock_type::time_point> work_wall;
   double work_world = 0;
+  // When the victim's first process printed each "end" (read here within milliseconds): a
+  // completion printed just before a SIGKILL may not have left the process.
+  static const std::regex end_re(R"(^\[\s*[0-9.]+\] (\S+) end .* \(([0-9.]+)\)$)");
+  std::map<std::string, clock_type::time_point> victim_ends;
   line_sink sink = [&](const child& c, const std::string& line) {
     log << "[" << c.name << "] " << line << "\n";
     std::smatch m;
+    if (c.name == victim && std::regex_match(line, m, end_re) && m[1] == victim) victim_ends[m[2]] = clock_type::now();
     if (!work_wall && !c.robot.empty() && std::regex_search(line, m, start_re)) {
       work_wall = clock_type::now();
       work_world = std::stod(m[1]);
@@ -196,7 +201,19 @@ trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, 
                                                        : t["outcome"].get<std::string>();
   int once = 0;
   for (auto& [id, who] : t["completions"].items()) once += who.size() == 1;
-  const auto& twice = t["duplicated"];
+  // A duplicate of the victim's work that it printed done just before the SIGKILL: its DONE was
+  // still in flight (behavior_node's report after the "end" line, through the middleman) and
+  // its teammates, having never heard of it, did it again (semantics.md §8).
+  auto& twice = t["duplicated"];
+  int in_flight = 0;
+  for (auto& d : twice) {
+    auto e = victim_ends.find(d["node"].get<std::string>());
+    if (!applied || f.kind == "stop" || e == victim_ends.end() || e->second > applied_at) continue;
+    double gap = elapsed(e->second, applied_at);
+    if (gap > 0.25) continue;
+    d["in_flight_ms"] = gap * 1000;
+    ++in_flight;
+  }
   int never = static_cast<int>(t["never"].size());
   int lost = static_cast<int>(t["done_lost"].size());
   bool ok = outcome == "done" && twice.empty() && never == 0 && lost == 0 && orphans.empty();
@@ -214,6 +231,7 @@ trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, 
                      {"inferred", t["inferred"]},
                      {"orphans", orphans},
                      {"duplicates", t["duplicates"]},
+                     {"in_flight", in_flight},
                      {"conflicts", t["conflicts"]},
                      {"lost", t["lost"]},
                      {"exit_codes", codes}};
@@ -238,6 +256,9 @@ trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, 
   for (const auto& d : twice) {
     line << "\n    twice: " << d["name"].get<std::string>() << " (" << d["node"].get<std::string>() << ") by";
     for (const auto& w : d["by"]) line << " " << w.get<std::string>();
+    if (d.contains("in_flight_ms"))
+      line << " [in flight: " << victim << " printed its end " << fixed(d["in_flight_ms"].get<double>(), 1)
+           << " ms before the SIGKILL; its DONE never reached a teammate]";
   }
   for (const auto& d : t["never"])
     line << "\n    never: " << d["name"].get<std::string>() << " (" << d["node"].get<std::string>() << ")";
@@ -266,7 +287,7 @@ double median(std::vector<double> v) {
 }
 
 nlohmann::json summarize(const std::vector<nlohmann::json>& recs, const std::string& kind) {
-  int n = 0, done = 0, dup_trials = 0, duplicates = 0, lost = 0, never = 0, orphans = 0, ok = 0, missed = 0;
+  int n = 0, done = 0, dup_trials = 0, duplicates = 0, in_flight = 0, lost = 0, never = 0, orphans = 0, ok = 0, missed = 0;
   std::vector<double> walls, makespans;
   nlohmann::json failed = nlohmann::json::array();
   for (const auto& r : recs) {
@@ -275,6 +296,7 @@ nlohmann::json summarize(const std::vector<nlohmann::json>& recs, const std::str
     done += r["outcome"] == "done";
     dup_trials += !r["twice"].empty();
     duplicates += r.value("duplicates", 0);
+    in_flight += r.value("in_flight", 0);
     lost += static_cast<int>(r["done_lost"].size());
     never += static_cast<int>(r["never"].size());
     orphans += static_cast<int>(r["orphans"].size());
@@ -288,6 +310,7 @@ nlohmann::json summarize(const std::vector<nlohmann::json>& recs, const std::str
   for (double w : walls) total += w, max_wall = std::max(max_wall, w);
   return {{"kind", kind},          {"trials", n},          {"done", done},
           {"ok", ok},              {"duplicates", duplicates}, {"trials_with_duplicates", dup_trials},
+          {"duplicates_in_flight", in_flight},
           {"done_lost", lost},     {"never", never},       {"orphans", orphans},
           {"faults_missed", missed}, {"wall_s_median", median(walls)}, {"wall_s_max", max_wall},
           {"wall_s_total", total}, {"makespan_median", median(makespans)}, {"failed_trials", failed}};
@@ -296,7 +319,8 @@ nlohmann::json summarize(const std::vector<nlohmann::json>& recs, const std::str
 void print_summary_line(const nlohmann::json& s) {
   std::cout << "  " << std::left << std::setw(8) << s["kind"].get<std::string>() << std::right << " trials "
             << s["trials"] << ", done " << s["done"] << ", duplicates " << s["duplicates"] << " (in "
-            << s["trials_with_duplicates"] << " trials), DONE lost " << s["done_lost"] << ", never " << s["never"]
+            << s["trials_with_duplicates"] << " trials; " << s["duplicates_in_flight"]
+            << " in flight at a kill), DONE lost " << s["done_lost"] << ", never " << s["never"]
             << ", orphans " << s["orphans"] << ", faults missed " << s["faults_missed"] << ", wall median "
             << fixed(s["wall_s_median"].get<double>(), 1) << " s / max " << fixed(s["wall_s_max"].get<double>(), 1)
             << " s / total " << fixed(s["wall_s_total"].get<double>(), 0) << " s, makespan median "

@@ -69,6 +69,11 @@ struct robot_state {
   // After a freeze: the teammates that have not linked again yet (docs/semantics.md §8).
   std::set<int> awaiting;
   std::uint64_t freezes = 0;
+  bool freeze_window = false;  // from a freeze to its quarantine deadline
+  // In that window, a teammate whose link had ended the quarantine was lost: the link was one
+  // that died while we were frozen (the link had not heard yet). Nothing new starts until it
+  // links again or the deadline passes.
+  bool relinking = false;
 };
 
 using robot_ptr = caf::stateful_actor<robot_state>*;
@@ -203,7 +208,8 @@ void release(robot_state& st, task::node_index n) {
 void decide(robot_ptr self) {
   auto& st = self->state;
   st.decide_pending = false;
-  if (st.ended || st.cfg.env->quarantined()) return;  // after a freeze: nothing new before the team's state
+  // After a freeze: nothing new before the team's state.
+  if (st.ended || st.cfg.env->quarantined() || st.relinking) return;
   act(self, task::choose(candidates(st, true), st.busy_resources, &st.team, st.ctx->tree.get()));
 }
 
@@ -272,6 +278,8 @@ void on_frozen(robot_ptr self, double gap) {
   auto& st = self->state;
   st.ctx->trace(-1, "frozen", "for " + std::to_string(gap) + " s: waiting for the team's state");
   ++st.freezes;
+  st.freeze_window = true;
+  st.relinking = false;
   st.awaiting.clear();
   for (int r = 0; r < static_cast<int>(st.cfg.team.size()); ++r)
     if (r != st.cfg.index && !st.left.count(r)) st.awaiting.insert(r);
@@ -284,11 +292,17 @@ void on_frozen(robot_ptr self, double gap) {
   self->delayed_send(self, deadline, quarantine_over_msg{true}, st.freezes);
 }
 
+// `force`: the deadline. It also frees leaves still waiting for the state of a teammate whose
+// link ended the quarantine but that never sent it (that link had died while we were frozen):
+// those missing at the deadline are presumed gone.
 void end_quarantine(robot_ptr self, bool force) {
   auto& st = self->state;
-  if (!st.cfg.env->quarantined()) return;
+  if (force) st.freeze_window = false;
+  bool held = st.cfg.env->quarantined() || st.relinking;
+  if (!held && !force) return;
   st.cfg.env->end_quarantine();
-  st.ctx->trace(-1, "resynced", force ? "deadline passed: going on without the teammates missing" : "");
+  st.relinking = false;
+  if (held) st.ctx->trace(-1, "resynced", force ? "deadline passed: going on without the teammates missing" : "");
   st.awaiting.clear();
   for (const auto& l : st.leaves) st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], quarantine_over_msg{force});
   changed(self);
@@ -507,6 +521,10 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         if (m.finished) {
           st.left.insert(m.robot);
           if (st.awaiting.erase(m.robot) && st.awaiting.empty()) end_quarantine(self, false);
+        } else if (st.freeze_window) {
+          // Lost again before the freeze's deadline: its state may not have come; wait for it.
+          st.awaiting.insert(m.robot);
+          if (!st.cfg.env->quarantined()) st.relinking = true;
         }
         if (static_cast<size_t>(m.robot) < st.teammates.size()) {
           auto& was = st.teammates[static_cast<size_t>(m.robot)];
