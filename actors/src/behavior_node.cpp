@@ -410,6 +410,10 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
                        st.ctx->tree->at(st.me).id, m.node, m.robot);
           return;
         }
+        // A whole state is sent only once the sender has linked with us again: it is no late
+        // claim of a robot we lost, though our robot's link news (revive) may still be on the
+        // way — its claim must count, or we would take what it holds.
+        if (m.sync) st.peers.revive(m.robot);
         on_peer(self, m);
         if (m.sync && self->state.awaiting_sync.erase(m.robot)) release_held(self);
       },

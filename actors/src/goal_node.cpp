@@ -160,6 +160,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
                        st.ctx->tree->at(st.me).id, m.node, m.robot);
           return;
         }
+        if (m.sync) st.peers.revive(m.robot);  // linked again (see behavior_node)
         if (st.peers.apply(task::peer_report{m.robot, m.status, m.level, m.score, m.since, m.achieved})) recompute(self);
       },
       [self](const peer_link_msg& m) {
