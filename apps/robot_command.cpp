@@ -28,6 +28,12 @@ namespace teamtree::cli {
 
 namespace {
 
+// One line in one write: stderr is unbuffered, and `launch` reads it from the same pipe as the
+// live lines, which other threads print meanwhile; a line written piecemeal is torn apart.
+void say(std::ostream& out, const std::string& line) {
+  out << (line + "\n") << std::flush;
+}
+
 struct robot_options : team_options {
   std::string id;
   std::string json;
@@ -185,12 +191,11 @@ int run_robot(const robot_options& o) {
     auto lost = [&](const net::lost_msg& m, bool print) {
       live.erase(m.robot);
       if (print)
-        std::cerr << "robot '" << my_id << "': lost robot '" << robots[static_cast<size_t>(m.robot)].id << "': " << m.why
-                  << std::endl;
+        say(std::cerr, "robot '" + my_id + "': lost robot '" + robots[static_cast<size_t>(m.robot)].id + "': " + m.why);
     };
     // Logs a refusal; true when it is this robot that was refused (fatal).
     auto refusal = [&](const net::refused_msg& m) {
-      std::cerr << (m.fatal ? "error: robot '" : "robot '") << my_id << "': " << m.reason << std::endl;
+      say(std::cerr, (m.fatal ? "error: robot '" : "robot '") + my_id + "': " + m.reason);
       return m.fatal;
     };
 
@@ -223,8 +228,9 @@ int run_robot(const robot_options& o) {
           },
           on_linked, [&](const net::lost_msg& m) { lost(m, !o.quiet); },
           [&](actors::frozen_atom, double gap) {
-            if (!o.quiet) std::cerr << "robot '" << my_id << "': this process was frozen for " << gap
-                                    << " s: holding completions until the team's state is known" << std::endl;
+            if (!o.quiet)
+              say(std::cerr, "robot '" + my_id + "': this process was frozen for " + std::to_string(gap) +
+                                 " s: holding completions until the team's state is known");
             self->send(link, net::resync_atom::value);
           },
           [&](const net::refused_msg& m) {

@@ -300,6 +300,11 @@ SCENARIO("a robot cut off by the network: both sides go on, the heal loses no DO
           }
           CHECK(listed == dups);
           CHECK(*code == (dups > 0 ? 3 : 0));
+          std::string which;
+          for (const auto& d : r["duplicated"]) which += " " + d["name"].get<std::string>();
+          WARN("partition: " << victim << " cut off for " << split_s << " s while it ran " << running->label
+                             << "; makespan " << r.value("makespan", 0.0) << " s, duplicates " << dups
+                             << (which.empty() ? "" : " (" + which.substr(1) + ")") << ", exit " << *code);
           CHECK(processes_mentioning(t.dir().string()).empty());
         }
       }
