@@ -154,6 +154,10 @@ trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, 
     if (!applied) return;
     if (f.kind == "stop" && !resumed && elapsed(applied_at, now) >= f.hold) {
       resumed = true;
+      // Back to nobody: the others finished while it was stopped. Their last DONE never reached
+      // it (its connections closed at the loss timeout), so after its quarantine deadline it
+      // goes on alone with what it knows: its duplicates are of that kind.
+      fr["back_after_team_end"] = others_done();
       kill(cs[victim_slot].pid, SIGCONT);
       log << "[chaos] SIGCONT to " << victim << " after " << fixed(elapsed(applied_at, now)) << " s\n";
     }
@@ -244,7 +248,8 @@ trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, 
   if (applied) {
     line << " at world " << fixed(fr["at_world_s"].get<double>()) << " s (wall +" << fixed(fr["after_s"].get<double>())
          << " s)";
-    if (f.kind == "stop") line << " for " << fixed(f.hold) << " s";
+    if (f.kind == "stop")
+      line << " for " << fixed(f.hold) << " s" << (fr.value("back_after_team_end", false) ? " [back after the team's end]" : "");
     if (f.kind == "restart") line << ", back " << fixed(f.hold) << " s later" << (restarted ? "" : " [not restarted]");
   } else {
     line << " [" << fault_note << "]";
@@ -287,7 +292,7 @@ double median(std::vector<double> v) {
 }
 
 nlohmann::json summarize(const std::vector<nlohmann::json>& recs, const std::string& kind) {
-  int n = 0, done = 0, dup_trials = 0, duplicates = 0, in_flight = 0, lost = 0, never = 0, orphans = 0, ok = 0, missed = 0;
+  int n = 0, done = 0, dup_trials = 0, duplicates = 0, in_flight = 0, after_end = 0, lost = 0, never = 0, orphans = 0, ok = 0, missed = 0;
   std::vector<double> walls, makespans;
   nlohmann::json failed = nlohmann::json::array();
   for (const auto& r : recs) {
@@ -297,6 +302,7 @@ nlohmann::json summarize(const std::vector<nlohmann::json>& recs, const std::str
     dup_trials += !r["twice"].empty();
     duplicates += r.value("duplicates", 0);
     in_flight += r.value("in_flight", 0);
+    if (r["fault"].value("back_after_team_end", false)) after_end += r.value("duplicates", 0);
     lost += static_cast<int>(r["done_lost"].size());
     never += static_cast<int>(r["never"].size());
     orphans += static_cast<int>(r["orphans"].size());
@@ -311,6 +317,7 @@ nlohmann::json summarize(const std::vector<nlohmann::json>& recs, const std::str
   return {{"kind", kind},          {"trials", n},          {"done", done},
           {"ok", ok},              {"duplicates", duplicates}, {"trials_with_duplicates", dup_trials},
           {"duplicates_in_flight", in_flight},
+          {"duplicates_back_after_team_end", after_end},
           {"done_lost", lost},     {"never", never},       {"orphans", orphans},
           {"faults_missed", missed}, {"wall_s_median", median(walls)}, {"wall_s_max", max_wall},
           {"wall_s_total", total}, {"makespan_median", median(makespans)}, {"failed_trials", failed}};
@@ -320,7 +327,8 @@ void print_summary_line(const nlohmann::json& s) {
   std::cout << "  " << std::left << std::setw(8) << s["kind"].get<std::string>() << std::right << " trials "
             << s["trials"] << ", done " << s["done"] << ", duplicates " << s["duplicates"] << " (in "
             << s["trials_with_duplicates"] << " trials; " << s["duplicates_in_flight"]
-            << " in flight at a kill), DONE lost " << s["done_lost"] << ", never " << s["never"]
+            << " in flight at a kill, " << s["duplicates_back_after_team_end"]
+            << " by a stopped robot back after the team's end), DONE lost " << s["done_lost"] << ", never " << s["never"]
             << ", orphans " << s["orphans"] << ", faults missed " << s["faults_missed"] << ", wall median "
             << fixed(s["wall_s_median"].get<double>(), 1) << " s / max " << fixed(s["wall_s_max"].get<double>(), 1)
             << " s / total " << fixed(s["wall_s_total"].get<double>(), 0) << " s, makespan median "
