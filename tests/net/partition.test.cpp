@@ -248,7 +248,9 @@ SCENARIO("a robot cut off by the network: both sides go on, the heal loses no DO
             }
             bool victim_goes_on = has(ev, victim, "end", running->label, since);
             for (const auto& e : ev) victim_goes_on = victim_goes_on || (e.robot == victim && e.event == "start" && e.t > since);
-            return (peers_lost && victim_lost && taken && victim_goes_on) || !l.running();
+            // The cut lasts twice the loss timeout at least: the deliberate fault, not a wait.
+            bool long_enough = seconds_d(clock_type::now() - cut_at).count() >= 2.0;
+            return (peers_lost && victim_lost && taken && victim_goes_on && long_enough) || !l.running();
           },
           30s);
       double split_s = seconds_d(clock_type::now() - cut_at).count();
@@ -257,7 +259,7 @@ SCENARIO("a robot cut off by the network: both sides go on, the heal loses no DO
       auto ev = launch_events(l);
       {  // each side went on without the other (checked here: one run of the scenario)
         CHECK(split);
-        CHECK(split_s >= 1.0);  // the loss timeout (1 s): both sides counted the other lost
+        CHECK(split_s >= 2.0);  // twice the loss timeout (1 s): both sides counted the other lost
         for (const auto& p : peers) {
           CHECK(has(ev, p, "lost", victim, since));
           CHECK(has(ev, victim, "lost", p, since));
