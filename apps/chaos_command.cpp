@@ -154,10 +154,7 @@ trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, 
     if (!applied) return;
     if (f.kind == "stop" && !resumed && elapsed(applied_at, now) >= f.hold) {
       resumed = true;
-      // Back to nobody: the others finished while it was stopped. Their last DONE never reached
-      // it (its connections closed at the loss timeout), so after its quarantine deadline it
-      // goes on alone with what it knows: its duplicates are of that kind.
-      fr["back_after_team_end"] = others_done();
+      fr["back_at_world_s"] = work_world + elapsed(*work_wall, now) * speed;
       kill(cs[victim_slot].pid, SIGCONT);
       log << "[chaos] SIGCONT to " << victim << " after " << fixed(elapsed(applied_at, now)) << " s\n";
     }
@@ -199,6 +196,17 @@ trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, 
     codes[cs[i].name] = exit_code_of(cs[i]);
   }
   auto t = merge_reports(ps, robots, tree, wall);
+  // A stopped robot back to nobody: the others' task was done (their makespan) before it came
+  // back. Their last DONE never reached it (its connections closed at the loss timeout), so
+  // after its quarantine deadline it goes on alone with what it knows: its duplicates are of
+  // that kind.
+  if (fr.contains("back_at_world_s")) {
+    double team_done = -1;
+    for (const auto& p : ps)
+      if (p.robot != victim && p.report.is_object() && p.report.value("outcome", "") == "done")
+        team_done = std::max(team_done, p.report.value("makespan", 0.0));
+    fr["back_after_team_end"] = team_done >= 0 && fr["back_at_world_s"].get<double>() >= team_done;
+  }
   std::string outcome = end == team_end::timeout       ? "timeout"
                         : end == team_end::world_ended ? "world ended"
                         : end == team_end::signal      ? "interrupted"
