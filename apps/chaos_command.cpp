@@ -175,7 +175,14 @@ trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, 
       log << "[chaos] started " << victim << " again (pid " << cs.back().pid << ")\n";
     }
   };
-  auto end = supervise(cs, later(start_wall, o.timeout), sink, tick);
+  // When tick has something due: the fault, the SIGCONT, the restart.
+  auto due = [&]() -> clock_type::time_point {
+    if (!applied && fault_note.empty() && work_wall) return later(*work_wall, f.after);
+    if (applied && ((f.kind == "stop" && !resumed) || (f.kind == "restart" && !restarted && fault_note.empty())))
+      return later(applied_at, f.hold);
+    return clock_type::time_point::max();
+  };
+  auto end = supervise(cs, later(start_wall, o.timeout), sink, tick, due);
   stop_all(cs, sink);
   double wall = elapsed(start_wall);
   if (!applied && fault_note.empty()) fault_note = work_wall ? "missed: the team ended first" : "missed: no work started";

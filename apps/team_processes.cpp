@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <fstream>
 #include <iostream>
 #include <regex>
@@ -208,12 +209,17 @@ void stop_all(std::deque<child>& cs, const line_sink& sink, std::chrono::millise
 }
 
 team_end supervise(std::deque<child>& cs, std::chrono::steady_clock::time_point deadline, const line_sink& sink,
-                   const std::function<void()>& tick) {
+                   const std::function<void()>& tick,
+                   const std::function<std::chrono::steady_clock::time_point()>& due) {
   for (;;) {
     std::vector<pollfd> fds;
     for (auto& c : cs)
       if (c.out >= 0) fds.push_back(pollfd{c.out, POLLIN, 0});
-    poll(fds.data(), fds.size(), 50);
+    auto wait = std::chrono::nanoseconds(std::chrono::milliseconds(50));
+    if (due) wait = std::clamp<std::chrono::nanoseconds>(due() - std::chrono::steady_clock::now(),
+                                                         std::chrono::nanoseconds(0), wait);
+    timespec ts{0, static_cast<long>(wait.count())};
+    ppoll(fds.data(), fds.size(), &ts, nullptr);
     for (auto& c : cs) pump(c, sink);
     reap(cs);
     if (tick) tick();

@@ -85,9 +85,11 @@ void stop_all(std::deque<child>& cs, const line_sink& sink, std::chrono::millise
 enum class team_end { robots_done, signal, timeout, world_ended };
 
 /// Pumps and reaps the children (the first is the world) until every robot has exited, a stop
-/// signal comes, `deadline` passes or the world ends; `tick` runs every round (50 ms at most).
+/// signal comes, `deadline` passes or the world ends; `tick` runs every round (50 ms at most
+/// apart, and at the time `due` names: a fault lands when it is due, not at the next line).
 team_end supervise(std::deque<child>& cs, std::chrono::steady_clock::time_point deadline, const line_sink& sink,
-                   const std::function<void()>& tick = {});
+                   const std::function<void()>& tick = {},
+                   const std::function<std::chrono::steady_clock::time_point()>& due = {});
 
 /// Live processes (not this one) whose command line contains `needle`, or whose parent is this
 /// process and that are not reaped: what a run leaves behind.
