@@ -12,6 +12,7 @@
 #include "live_output.hpp"
 #include "net_setup.hpp"
 #include "task_input.hpp"
+#include "team_report.hpp"
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/robot.hpp"
 #include "teamtree/behaviors/registry.hpp"
@@ -26,6 +27,12 @@
 namespace teamtree::cli {
 
 namespace {
+
+// One line in one write: stderr is unbuffered, and `launch` reads it from the same pipe as the
+// live lines, which other threads print meanwhile; a line written piecemeal is torn apart.
+void say(std::ostream& out, const std::string& line) {
+  out << (line + "\n") << std::flush;
+}
 
 struct robot_options : team_options {
   std::string id;
@@ -184,12 +191,11 @@ int run_robot(const robot_options& o) {
     auto lost = [&](const net::lost_msg& m, bool print) {
       live.erase(m.robot);
       if (print)
-        std::cerr << "robot '" << my_id << "': lost robot '" << robots[static_cast<size_t>(m.robot)].id << "': " << m.why
-                  << std::endl;
+        say(std::cerr, "robot '" + my_id + "': lost robot '" + robots[static_cast<size_t>(m.robot)].id + "': " + m.why);
     };
     // Logs a refusal; true when it is this robot that was refused (fatal).
     auto refusal = [&](const net::refused_msg& m) {
-      std::cerr << (m.fatal ? "error: robot '" : "robot '") << my_id << "': " << m.reason << std::endl;
+      say(std::cerr, (m.fatal ? "error: robot '" : "robot '") + my_id + "': " + m.reason);
       return m.fatal;
     };
 
@@ -222,8 +228,9 @@ int run_robot(const robot_options& o) {
           },
           on_linked, [&](const net::lost_msg& m) { lost(m, !o.quiet); },
           [&](actors::frozen_atom, double gap) {
-            if (!o.quiet) std::cerr << "robot '" << my_id << "': this process was frozen for " << gap
-                                    << " s: holding completions until the team's state is known" << std::endl;
+            if (!o.quiet)
+              say(std::cerr, "robot '" + my_id + "': this process was frozen for " + std::to_string(gap) +
+                                 " s: holding completions until the team's state is known");
             self->send(link, net::resync_atom::value);
           },
           [&](const net::refused_msg& m) {
@@ -294,6 +301,11 @@ int run_robot(const robot_options& o) {
     auto j = sim::to_json(report);
     j["robot"] = my_id;
     j["stall_blocks"] = sim::blocks_to_json(blocks, *tree, robots);  // the team's reason is merged from all
+    // What it knows is DONE at its end (its own and its teammates' work): the team's final
+    // state is the union over the robots' reports.
+    auto d = done_state(report, *tree);
+    j["done"] = d["done"];
+    j["undone"] = d["undone"];
     f << j.dump(2) << "\n";
   }
   if (!o.trace.empty()) std::ofstream(o.trace) << sim::trace_jsonl(report, *tree);
