@@ -462,6 +462,8 @@ void on_run_succeeded(leaf_ptr self) {
   st.status = node_status::done;
   st.ctx->trace(st.me, "end");
   report(self);
+  // Across processes the world remembers it too, for a teammate that hears it only later.
+  if (env.across_processes()) env.send_world(self, st.world_actor, world_set_msg{done_mark(st.me, st.ctx->robot), true});
 }
 
 void on_run_failed(leaf_ptr self, std::string reason) {

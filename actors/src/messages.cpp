@@ -1,4 +1,8 @@
 #include "teamtree/actors/messages.hpp"
+#include <cstdint>
+#include <cstdlib>
+#include <climits>
+#include <cerrno>
 
 #include <cmath>
 
@@ -40,6 +44,26 @@ bool well_formed(const peer_msg& m, std::int32_t me, std::int32_t team_size) {
 
 bool well_formed(const robot_state_msg& m, std::int32_t team_size) {
   return m.robot >= 0 && m.robot < team_size && m.activity <= robot_activity::starting;
+}
+
+std::string done_mark(std::int32_t node, std::int32_t robot) {
+  return std::string(done_mark_prefix) + std::to_string(node) + "/" + std::to_string(robot);
+}
+
+bool parse_done_mark(const std::string& p, std::int32_t& node, std::int32_t& robot) {
+  const std::string prefix = done_mark_prefix;
+  if (p.compare(0, prefix.size(), prefix) != 0) return false;
+  const char* s = p.c_str() + prefix.size();
+  char* end = nullptr;
+  errno = 0;
+  long n = std::strtol(s, &end, 10);
+  if (end == s || *end != '/' || errno) return false;
+  s = end + 1;
+  long r = std::strtol(s, &end, 10);
+  if (end == s || *end != '\0' || errno || n < 0 || r < 0 || n > INT32_MAX || r > INT32_MAX) return false;
+  node = static_cast<std::int32_t>(n);
+  robot = static_cast<std::int32_t>(r);
+  return true;
 }
 
 void register_messages(caf::actor_system_config& cfg) {

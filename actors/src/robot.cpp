@@ -434,6 +434,15 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
       [self](const world_update_msg& m) {
         auto g = self->state.cfg.env->remote_guard();
         auto& st = self->state;
+        std::int32_t node = 0, robot = 0;
+        if (parse_done_mark(m.predicate, node, robot)) {
+          // A teammate's DONE, remembered by the world: its leaf takes it as the teammate's
+          // word (uncounted, like any message from another process).
+          if (m.value && robot != st.cfg.index && static_cast<size_t>(robot) < st.cfg.team.size() &&
+              static_cast<size_t>(node) < st.ctx->nodes.size() && st.ctx->tree->at(node).kind == task::node_kind::behavior)
+            self->send(st.ctx->nodes[static_cast<size_t>(node)], peer_msg{node, robot, node_status::done, 0, 0, 0, false, false});
+          return;
+        }
         st.world[m.predicate] = m.value;
         for (const auto& [n, res] : st.held) {
           (void)res;

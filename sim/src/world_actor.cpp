@@ -18,7 +18,10 @@ void set(caf::stateful_actor<world_state>* self, const std::string& p, bool v) {
     return;
   }
   st.predicates[p] = v;
-  st.env->log().record(trace_event{st.env->now(), st.env->round(), -1, -1, "world", p + "=" + (v ? "true" : "false"), 0});
+  // The team's done marks are the runtime's memory, not world changes a user traces.
+  std::int32_t node = 0, robot = 0;
+  if (!actors::parse_done_mark(p, node, robot))
+    st.env->log().record(trace_event{st.env->now(), st.env->round(), -1, -1, "world", p + "=" + (v ? "true" : "false"), 0});
   for (const auto& s : st.subscribers) st.env->send(self, s, world_update_msg{p, v});
 }
 }  // namespace

@@ -67,6 +67,11 @@ bool yaml_fields::get_string(const YAML::Node& n, const std::string& what, std::
 }
 
 bool yaml_fields::check_name_length(const YAML::Node& at, const std::string& s, const std::string& what) {
+  // The runtime's own world predicates (the team's DONE, docs/semantics.md §8) are reserved.
+  if (s.rfind("teamtree.done/", 0) == 0) {
+    error(at, what + " starts with 'teamtree.done/', which is reserved for the runtime: " + quote(s));
+    return false;
+  }
   if (s.size() <= limits::max_name_length || utf8_length(s) <= limits::max_name_length) return true;
   error(at, what + " is longer than " + std::to_string(limits::max_name_length) +
                 " characters (the limit): " + quote(s));

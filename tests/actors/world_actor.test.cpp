@@ -87,3 +87,17 @@ SCENARIO("world_actor/across processes a subscriber gets the whole world", "[act
     }
   }
 }
+
+SCENARIO("done marks name a node and a robot, and nothing else parses as one", "[actors][world][done]") {
+  // docs/semantics.md §8: across processes the world remembers the team's DONE as predicates.
+  std::int32_t node = -1, robot = -1;
+  CHECK(ta::done_mark(12, 3) == "teamtree.done/12/3");
+  CHECK(ta::parse_done_mark(ta::done_mark(12, 3), node, robot));
+  CHECK(node == 12);
+  CHECK(robot == 3);
+  for (const char* p : {"cup_held", "teamtree.done/", "teamtree.done/1", "teamtree.done/1/", "teamtree.done/a/1",
+                        "teamtree.done/1/2/3", "teamtree.done/-1/2", "teamtree.done/1/99999999999", "teamtree.done/1/2x"}) {
+    INFO(p);
+    CHECK_FALSE(ta::parse_done_mark(p, node, robot));
+  }
+}

@@ -316,6 +316,15 @@ typename Inspector::result_type inspect(Inspector& f, job_done_msg& x) {
   return f(caf::meta::type_name("job_done_msg"), x.token, x.failed, x.reason, x.wall_s);
 }
 
+/// The world remembers the team's DONE across processes: a robot that completes a behavior
+/// sets the world predicate "teamtree.done/NODE/ROBOT". A robot frozen or cut off until its
+/// teammates had finished and left finds it there when it resubscribes, instead of redoing the
+/// work alone (docs/semantics.md §8). The prefix is reserved: no task may name a predicate so.
+inline constexpr const char* done_mark_prefix = "teamtree.done/";
+std::string done_mark(std::int32_t node, std::int32_t robot);
+/// Node and robot of a done mark; false for any other predicate.
+bool parse_done_mark(const std::string& predicate, std::int32_t& node, std::int32_t& robot);
+
 /// A teammate's state that may be taken in by a team of `team_size`.
 bool well_formed(const robot_state_msg& m, std::int32_t team_size);
 

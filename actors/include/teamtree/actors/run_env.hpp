@@ -40,6 +40,8 @@ public:
         speed_(speed) {}
 
   bool virtual_clock() const { return virtual_; }
+  /// One robot of a team across processes (this process holds only its own part of the run).
+  bool across_processes() const { return !whole_run_; }
 
   /// World seconds: the virtual clock's instant, or wall time × speed since the run began.
   double now() const {
