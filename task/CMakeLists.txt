@@ -10,6 +10,7 @@ teamtree_library(task
   src/fingerprint.cpp
   src/parser.cpp
   src/printer.cpp
+  src/robot_order.cpp
   src/rules/activation.cpp
   src/rules/choice_rules.cpp
   src/rules/peer_rules.cpp

@@ -3,7 +3,6 @@
 #include <sys/resource.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <set>
@@ -36,30 +35,6 @@ struct end_state {
   std::string reason;
 };
 
-// "r2" < "r10": digits compare as numbers.
-bool natural_less(const std::string& a, const std::string& b) {
-  size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    if (std::isdigit(static_cast<unsigned char>(a[i])) && std::isdigit(static_cast<unsigned char>(b[j]))) {
-      size_t i2 = i, j2 = j;
-      while (i2 < a.size() && std::isdigit(static_cast<unsigned char>(a[i2]))) ++i2;
-      while (j2 < b.size() && std::isdigit(static_cast<unsigned char>(b[j2]))) ++j2;
-      std::string na = a.substr(i, i2 - i), nb = b.substr(j, j2 - j);
-      na.erase(0, std::min(na.find_first_not_of('0'), na.size()));
-      nb.erase(0, std::min(nb.find_first_not_of('0'), nb.size()));
-      if (na.size() != nb.size()) return na.size() < nb.size();
-      if (na != nb) return na < nb;
-      i = i2;
-      j = j2;
-    } else {
-      if (a[i] != b[j]) return a[i] < b[j];
-      ++i;
-      ++j;
-    }
-  }
-  return a.size() - i < b.size() - j;
-}
-
 }  // namespace
 
 void check_behavior_kinds(const task::scenario_spec& s, const behaviors::registry& reg) { reg.check_kinds(s.task); }
@@ -83,7 +58,8 @@ std::vector<task::robot_spec> team_of(const task::scenario_spec& s, int count) {
       robots.push_back(proto);
     }
   }
-  std::stable_sort(robots.begin(), robots.end(), [](const auto& a, const auto& b) { return natural_less(a.id, b.id); });
+  std::stable_sort(robots.begin(), robots.end(),
+                   [](const auto& a, const auto& b) { return task::robot_id_less(a.id, b.id); });
   return robots;
 }
 

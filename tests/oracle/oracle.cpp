@@ -32,30 +32,6 @@ using task::collaboration;
 using task::node_index;
 using task::node_kind;
 
-/// Robot ids compared with runs of digits as numbers (§1: r2 < r10).
-bool id_less(const std::string& a, const std::string& b) {
-  size_t i = 0, j = 0;
-  while (i < a.size() && j < b.size()) {
-    bool da = std::isdigit(static_cast<unsigned char>(a[i])), db = std::isdigit(static_cast<unsigned char>(b[j]));
-    if (da && db) {
-      size_t i2 = i, j2 = j;
-      while (i2 < a.size() && std::isdigit(static_cast<unsigned char>(a[i2]))) ++i2;
-      while (j2 < b.size() && std::isdigit(static_cast<unsigned char>(b[j2]))) ++j2;
-      std::string na = a.substr(i, i2 - i), nb = b.substr(j, j2 - j);
-      na.erase(0, std::min(na.find_first_not_of('0'), na.size()));
-      nb.erase(0, std::min(nb.find_first_not_of('0'), nb.size()));
-      if (na.size() != nb.size()) return na.size() < nb.size();
-      if (na != nb) return na < nb;
-      i = i2;
-      j = j2;
-    } else {
-      if (a[i] != b[j]) return a[i] < b[j];
-      ++i;
-      ++j;
-    }
-  }
-  return a.size() - i < b.size() - j;
-}
 
 enum class status { inactive, active, done, failed };
 enum class leaf_kind { timed, condition, maintain };
@@ -915,8 +891,9 @@ std::vector<task::robot_spec> team_in_order(const task::scenario_spec& scenario)
     r.id = "r1";
     robots.push_back(r);
   }
-  std::stable_sort(robots.begin(), robots.end(),
-                   [](const task::robot_spec& a, const task::robot_spec& b) { return id_less(a.id, b.id); });
+  std::stable_sort(robots.begin(), robots.end(), [](const task::robot_spec& a, const task::robot_spec& b) {
+    return task::robot_id_less(a.id, b.id);
+  });
   return robots;
 }
 

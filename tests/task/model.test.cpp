@@ -1,4 +1,4 @@
-// The task model: node ids and names, the fingerprint, DOT export and work bounds.
+// The task model: node ids and names, the fingerprint, DOT export, work bounds and robot order.
 
 #include <catch2/catch.hpp>
 
@@ -13,6 +13,7 @@
 #include "../test_support.hpp"
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/dot.hpp"
+#include "teamtree/task/scenario_spec.hpp"
 #include "teamtree/task/fingerprint.hpp"
 #include "teamtree/task/loader.hpp"
 #include "teamtree/task/parser.hpp"
@@ -511,4 +512,18 @@ TEST_CASE("model/bounds: no robots is infeasible", "[model][bounds]") {
   auto s = spec_of("a THEN b");
   CHECK(std::isinf(bound(s, 0)));
   CHECK(bound(s, 1) == 2);
+}
+
+SCENARIO("robot order compares the numbers in ids as numbers", "[task][robots][order]") {
+  // docs/semantics.md §1: one order for the team, in one process, across processes and in the oracle.
+  using teamtree::task::robot_id_less;
+  CHECK(robot_id_less("r2", "r10"));
+  CHECK_FALSE(robot_id_less("r10", "r2"));
+  CHECK(robot_id_less("r09", "r10"));
+  CHECK_FALSE(robot_id_less("r02", "r2"));
+  CHECK_FALSE(robot_id_less("r2", "r02"));
+  CHECK(robot_id_less("a", "b"));
+  CHECK(robot_id_less("r", "r1"));
+  CHECK(robot_id_less("arm2", "arm2b"));
+  CHECK_FALSE(robot_id_less("r1", "r1"));
 }

@@ -24,6 +24,10 @@ struct robot_spec {
   source_pos pos;
 };
 
+/// Robot order (docs/semantics.md §1): ids compared with runs of digits as numbers, so that
+/// r2 < r10 and r02 == r2 in rank; the team runs in this order and ties go to the first.
+bool robot_id_less(const std::string& a, const std::string& b);
+
 struct world_event {
   double at = 0;
   std::map<std::string, bool> set;
