@@ -1,10 +1,12 @@
 #include "teamtree/actors/messages.hpp"
+
+#include <cerrno>
+#include <climits>
+#include <cmath>
 #include <cstdint>
 #include <cstdlib>
-#include <climits>
-#include <cerrno>
 
-#include <cmath>
+#include "teamtree/task/limits.hpp"
 
 namespace teamtree::actors {
 
@@ -47,11 +49,11 @@ bool well_formed(const robot_state_msg& m, std::int32_t team_size) {
 }
 
 std::string done_mark(std::int32_t node, std::int32_t robot) {
-  return std::string(done_mark_prefix) + std::to_string(node) + "/" + std::to_string(robot);
+  return std::string(task::limits::reserved_name_prefix) + std::to_string(node) + "/" + std::to_string(robot);
 }
 
 bool parse_done_mark(const std::string& p, std::int32_t& node, std::int32_t& robot) {
-  const std::string prefix = done_mark_prefix;
+  const std::string prefix = task::limits::reserved_name_prefix;
   if (p.compare(0, prefix.size(), prefix) != 0) return false;
   const char* s = p.c_str() + prefix.size();
   char* end = nullptr;

@@ -54,7 +54,7 @@ void read_predicates(const YAML::Node& n, yaml_fields& f, const std::string& wha
   f.check_unique_keys(n, what);
   for (auto it = n.begin(); it != n.end(); ++it) {
     const std::string p = it->first.Scalar();
-    if (!f.check_name_length(it->first, p, "a predicate name in " + what)) continue;
+    if (!f.check_name(it->first, p, "a predicate name in " + what)) continue;
     if (!is_identifier(p)) {
       f.error(it->first, quote(p) + " is not a predicate name in " + what);
       continue;
@@ -101,7 +101,7 @@ void read_robot(const YAML::Node& n, yaml_fields& f, size_t index, scenario_spec
     for (auto it = n["suitability"].begin(); it != n["suitability"].end(); ++it) {
       double v = 0;
       const std::string name = it->first.Scalar();
-      if (!f.check_name_length(it->first, name, "a behavior name in 'suitability' of " + rw)) continue;
+      if (!f.check_name(it->first, name, "a behavior name in 'suitability' of " + rw)) continue;
       if (f.get_double(it->second, "suitability of " + rw + " for " + quote(name), v, 0,
                        std::numeric_limits<double>::infinity()))
         r.suitability[name] = v;
@@ -221,7 +221,7 @@ scenario_spec load_scenario_yaml(const YAML::Node& root, const std::string& text
       for (auto it = w["objects"].begin(); it != w["objects"].end(); ++it) {
         std::array<double, 2> p{};
         const std::string name = it->first.Scalar();
-        if (!f.check_name_length(it->first, name, "an object name in 'world.objects'")) continue;
+        if (!f.check_name(it->first, name, "an object name in 'world.objects'")) continue;
         if (read_point(it->second, f, "object " + quote(name), p)) s.objects[name] = p;
       }
     }

@@ -187,7 +187,7 @@ void read_goals(const YAML::Node& n, yaml_fields& f, task_spec& spec) {
     goal_spec g;
     g.pos = yaml_fields::pos_of(it->first);
     YAML::Node v = it->second;
-    if (!f.check_name_length(it->first, id, "goal id")) continue;
+    if (!f.check_name(it->first, id, "goal id")) continue;
     const std::string shown = printable(id);  // the key is input: any bytes
     if (v.IsScalar()) {
       if (!f.get_string(v, "the name of goal " + shown, g.name)) continue;
@@ -250,7 +250,7 @@ task_spec read_task(const YAML::Node& root, yaml_fields& f) {
     f.check_unique_keys(bs, "'behaviors'");
     for (auto it = bs.begin(); it != bs.end(); ++it) {
       const std::string name = it->first.Scalar();
-      if (!f.check_name_length(it->first, name, "behavior name")) continue;
+      if (!f.check_name(it->first, name, "behavior name")) continue;
       if (!is_identifier(name)) {
         f.error(it->first, quote(name) + " is not a behavior name ([A-Za-z_][A-Za-z0-9_.-]*)");
         continue;

@@ -61,15 +61,15 @@ bool yaml_fields::get_string(const YAML::Node& n, const std::string& what, std::
     return false;
   }
   // Every string field is a name of some kind (descriptions are never read).
-  if (!check_name_length(n, n.Scalar(), what)) return false;
+  if (!check_name(n, n.Scalar(), what)) return false;
   out = n.Scalar();
   return true;
 }
 
-bool yaml_fields::check_name_length(const YAML::Node& at, const std::string& s, const std::string& what) {
-  // The runtime's own world predicates (the team's DONE, docs/semantics.md §8) are reserved.
-  if (s.rfind("teamtree.done/", 0) == 0) {
-    error(at, what + " starts with 'teamtree.done/', which is reserved for the runtime: " + quote(s));
+bool yaml_fields::check_name(const YAML::Node& at, const std::string& s, const std::string& what) {
+  if (s.rfind(limits::reserved_name_prefix, 0) == 0) {
+    error(at, what + " starts with '" + limits::reserved_name_prefix + "', which is reserved for the runtime: " +
+                  quote(s));
     return false;
   }
   if (s.size() <= limits::max_name_length || utf8_length(s) <= limits::max_name_length) return true;
@@ -161,7 +161,7 @@ bool yaml_fields::get_names(const YAML::Node& n, const std::string& what,
   for (const auto& i : items) {
     std::string s = i.IsScalar() ? i.Scalar() : "";
     std::string bare = allow_negation && !s.empty() && s[0] == '!' ? s.substr(1) : s;
-    if (i.IsScalar() && !check_name_length(i, bare, "a name in " + what)) {
+    if (i.IsScalar() && !check_name(i, bare, "a name in " + what)) {
       ok = false;
       continue;
     }

@@ -65,8 +65,9 @@ public:
   /// more than `limit` entries (`entries` names them: "entries", "robots").
   bool check_length(const YAML::Node& n, size_t limit, const std::string& what,
                     const std::string& entries = "entries");
-  /// False, with an error, when `s` is longer than limits::max_name_length characters.
-  bool check_name_length(const YAML::Node& at, const std::string& s, const std::string& what);
+  /// False, with an error, when `s` is longer than limits::max_name_length characters or
+  /// starts with limits::reserved_name_prefix.
+  bool check_name(const YAML::Node& at, const std::string& s, const std::string& what);
 
 private:
   std::string file_;

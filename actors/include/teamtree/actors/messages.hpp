@@ -319,8 +319,8 @@ typename Inspector::result_type inspect(Inspector& f, job_done_msg& x) {
 /// The world remembers the team's DONE across processes: a robot that completes a behavior
 /// sets the world predicate "teamtree.done/NODE/ROBOT". A robot frozen or cut off until its
 /// teammates had finished and left finds it there when it resubscribes, instead of redoing the
-/// work alone (docs/semantics.md §8). The prefix is reserved: no task may name a predicate so.
-inline constexpr const char* done_mark_prefix = "teamtree.done/";
+/// work alone (docs/semantics.md §8). The prefix is task::limits::reserved_name_prefix: no task
+/// may name a predicate so.
 std::string done_mark(std::int32_t node, std::int32_t robot);
 /// Node and robot of a done mark; false for any other predicate.
 bool parse_done_mark(const std::string& predicate, std::int32_t& node, std::int32_t& robot);

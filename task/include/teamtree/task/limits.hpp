@@ -39,6 +39,10 @@ inline constexpr std::size_t max_expanded_yaml = 2 * max_file_bytes;
 /// object or kind, and any other string field.
 inline constexpr std::size_t max_name_length = 256;
 
+/// Names the runtime keeps for itself: across processes the world remembers the team's DONE
+/// as predicates "teamtree.done/NODE/ROBOT" (docs/semantics.md §8), so no name may start so.
+inline constexpr const char* reserved_name_prefix = "teamtree.done/";
+
 /// Robots in a scenario's team.
 inline constexpr std::size_t max_robots = 10000;
 
