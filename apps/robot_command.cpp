@@ -202,8 +202,12 @@ int run_robot(const robot_options& o) {
     // Meet the team before working, so nothing done is redone (a late joiner learns it here).
     bool refused = false;
     auto join_deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.join_timeout);
+    // Freeze detection is armed before the first behavior starts: a freeze right after the
+    // start must not let an overdue timer complete before we notice.
+    env.alive();
     while (!refused && live.size() + 1 < robots.size() && std::chrono::steady_clock::now() < join_deadline &&
            stop_signal.load() == 0) {
+      env.alive();
       self->receive(on_linked, [&](const net::lost_msg& m) { lost(m, true); },
                     [&](const net::refused_msg& m) { refused = refusal(m) || refused; },
                     caf::after(std::chrono::milliseconds(50)) >> [] {});

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 #include <limits>
+#include <utility>
 
 #include "leaf_context.hpp"
 #include "leaf_state.hpp"
@@ -123,6 +124,7 @@ void end_run(leaf_ptr self) {
   st.waiting = false;
   st.impl_paused = false;
   st.achieved = false;
+  st.release_deferred = false;
 }
 
 void abort_run(leaf_ptr self, const std::string& why) {
@@ -148,11 +150,19 @@ void update_pause(leaf_ptr self) {
   });
 }
 
+// Completions wait while this process is quarantined after a freeze, or while a teammate whose
+// state we wait for has not sent it: what we would complete may be theirs by now.
+bool held_back(const leaf_state& st) { return st.ctx->env->quarantined() || !st.awaiting_sync.empty(); }
+
 void on_activation(leaf_ptr self) {
   auto& st = self->state;
   if (st.running) {
     if (st.input.level <= 0) {
-      if (st.achieved) {
+      if (st.achieved && held_back(st)) {
+        // A release ends the maintenance as done: a completion, held back like the others (the
+        // team's state, on its way, may say a teammate has ended it meanwhile).
+        st.release_deferred = true;
+      } else if (st.achieved) {
         st.ctx->trace(st.me, "released");
         guarded(self, "release()", [&] { st.impl->release(*st.run); });  // maintenance: ends, done
         if (st.running) abort_run(self, "released but did not end");
@@ -310,9 +320,6 @@ void into_behavior(leaf_ptr self, const char* where, F&& f) {
   report(self);
 }
 
-// Completions wait while this process is quarantined after a freeze, or while a teammate whose
-// state we wait for has not sent it: what we would complete may be theirs by now.
-bool held_back(const leaf_state& st) { return st.ctx->env->quarantined() || !st.awaiting_sync.empty(); }
 
 // The team's state is known again: what came due meanwhile happens now, unless a teammate's
 // DONE or stronger claim has ended the run in between (its timers are then void).
@@ -327,6 +334,7 @@ void release_held(leaf_ptr self) {
     if (st.run) into_behavior(self, "a timer", [&] { st.run->fire(tok); });
   for (const auto& j : jobs)
     if (st.run) into_behavior(self, "a job's completion", [&] { st.run->job_ended(j); });
+  if (std::exchange(st.release_deferred, false)) on_activation(self);
 }
 
 caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_index me, caf::actor world) {

@@ -55,6 +55,7 @@ struct leaf_state {
   std::set<int> awaiting_sync;
   std::vector<std::uint64_t> deferred_timers;
   std::vector<job_done_msg> deferred_jobs;
+  bool release_deferred = false;  // a release (maintenance ends done) came meanwhile
   ~leaf_state();
 };
 

@@ -29,7 +29,7 @@ add_dependencies(net_launch_trace_test teamtree)
 # Issue 9: `teamtree chaos` for a few trials (kill, stop, restart), and a network partition
 # between robots in Linux network namespaces (root only; skipped otherwise).
 teamtree_test(net_chaos_test SOURCES chaos.test.cpp
-  LIBS nlohmann_json::nlohmann_json TIMEOUT 120)
+  LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(net_chaos_test teamtree)
 teamtree_test(net_partition_test SOURCES partition.test.cpp
   LIBS nlohmann_json::nlohmann_json TIMEOUT 180)

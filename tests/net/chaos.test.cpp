@@ -60,3 +60,33 @@ TEST_CASE("chaos: one trial of each fault ends done, nothing twice, no DONE lost
     CHECK(processes_mentioning(t.dir().string()).empty());
   }
 }
+
+TEST_CASE("chaos: robots stopped right after the team's start complete nothing twice", "[net][processes][chaos]") {
+  // docs/semantics.md §8: freeze detection is armed before the first behavior starts. A robot
+  // stopped within the first 50 ms of its run used to complete its overdue timer on SIGCONT
+  // before it noticed the freeze (2–3 of 8 such trials had a duplicate).
+  net_team t;
+  auto team = chaos_team(t);
+  t.certs(team);
+  auto json = (t.dir() / "early.json").string();
+  auto& c = t.start("chaos-early", {"chaos", team, "--trials", "6", "--kind", "stop", "--seed", "7", "--fault-until",
+                                    "0.05", "--stop-min", "1.5", "--stop-max", "2.5", "--json", json, "--out",
+                                    (t.dir() / "trials-early").string()});
+  auto code = c.wait(150s);
+  INFO(t.output("chaos-early"));
+  REQUIRE(code.has_value());
+  CHECK(*code == 0);
+  auto j = read_json(json);
+  REQUIRE(j.is_object());
+  REQUIRE(j["trials"].size() == 6);
+  for (const auto& tr : j["trials"]) {
+    INFO(tr.dump());
+    CHECK(tr["fault"].value("applied", false));
+    CHECK(tr["outcome"] == "done");
+    CHECK(tr["twice"].empty());
+    CHECK(tr["never"].empty());
+    CHECK(tr["done_lost"].empty());
+    CHECK(tr["orphans"].empty());
+  }
+  CHECK(processes_mentioning(t.dir().string()).empty());
+}

@@ -339,6 +339,74 @@ SCENARIO("a hung robot whose behavior ran out while it was stopped does not comp
   }
 }
 
+SCENARIO("a robot stopped while it holds a WHILE's condition, back after its team has finished, does not end "
+         "it again",
+         "[net][processes][faults][sigstop][bug]") {
+  // docs/semantics.md §8: a release ends a maintenance as done, so after a freeze it is held back
+  // like any completion until the team's state is known. Here the world's state, which the victim
+  // gets on its return, names pour's DONE before steady's: releasing at once would end steady twice.
+  GIVEN("three robot processes on pour WHILE steady (both need the hand), loss timeout 1 s, speed 2") {
+    net_team t;
+    t.write("pour.yaml", R"Y(task: pour_under_fault
+tree: "pour WHILE steady"
+behaviors:
+  pour: {duration: 4, resources: [hand]}
+  steady: {kind: maintain, condition: level_steady, duration: 1, resources: [hand]}
+)Y");
+    auto team = t.write_team("team.yaml", "steady_stop", "pour.yaml", trio, 2, "{level_steady: false}");
+    t.world(team);
+    std::vector<process*> rs;
+    for (const auto& id : trio) rs.push_back(&t.robot(team, id, {"--loss-timeout", "1"}));
+
+    WHEN("the robot holding steady is stopped once pour runs, until its teammates have finished and exited") {
+      std::string holder, pourer;
+      bool pouring = wait_until(
+          [&] {
+            auto ev = t.events(trio);
+            auto p = events_of(ev, "start", "pour");
+            auto h = events_of(ev, "start", "steady");
+            if (p.empty() || h.empty()) return false;
+            pourer = p.front().robot;
+            holder = h.front().robot;
+            return true;
+          },
+          15s);
+      {
+        INFO(t.outputs(trio));
+        REQUIRE(pouring);
+        REQUIRE(holder != pourer);
+      }
+      process& v = *rs[index_of(holder)];
+      v.signal(SIGSTOP);
+      auto survivors = others(holder);
+      for (const auto& s : survivors) {
+        auto code = rs[index_of(s)]->wait(30s);
+        INFO(t.outputs(trio));
+        REQUIRE(code.has_value());
+        CHECK(*code == 0);
+      }
+      v.signal(SIGCONT);
+
+      THEN("it exits 0 having ended nothing, and pour and steady are each completed once") {
+        auto code = v.wait(30s);
+        INFO("holder " << holder << "\n" << t.outputs(trio));
+        REQUIRE(code.has_value());
+        CHECK(*code == 0);
+        auto mine = t.events({holder});
+        CHECK(events_of(mine, "end", "steady").empty());
+        CHECK(events_of(mine, "released", "steady").empty());
+        std::vector<std::vector<std::string>> done;
+        for (const auto& id : trio) done.push_back(own_nodes(t.report(id)));
+        auto counts = count_nodes(done);
+        INFO("completions: " << describe(counts));
+        CHECK(counts == std::map<std::string, int>{{"0.0", 1}, {"0.1", 1}});
+        CHECK(t.report(holder).value("duplicates", -1) == 0);
+      }
+      t.finish();
+    }
+  }
+}
+
 // Starts world + r1..r3 on tea-and-sandwich (speed 4); once r1 and r2 have each started a
 // behavior, SIGTERM to r1 and SIGINT to r2. Returns their exit codes and the wall seconds
 // until both had exited.
