@@ -1,5 +1,8 @@
 #include "live_output.hpp"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -11,7 +14,15 @@ namespace teamtree::cli {
 std::atomic<int> stop_signal{0};
 
 namespace {
-void on_stop(int sig) { stop_signal.store(sig); }
+// The handler also writes a byte to this pipe: a thread can wait for a stop signal on it,
+// whichever thread the signal interrupted.
+int stop_pipe[2] = {-1, -1};
+
+void on_stop(int sig) {
+  stop_signal.store(sig);
+  char b = 1;
+  if (stop_pipe[1] >= 0) (void)!write(stop_pipe[1], &b, 1);
+}
 
 bool followed(const std::string& e) {
   return e == "start" || e == "end" || e == "fail" || e == "failed" || e == "abort" || e == "suspend" ||
@@ -20,11 +31,24 @@ bool followed(const std::string& e) {
 }  // namespace
 
 void install_stop_handlers() {
+  if (stop_pipe[0] < 0 && pipe(stop_pipe) != 0) stop_pipe[0] = stop_pipe[1] = -1;
   struct sigaction sa {};
   sa.sa_handler = on_stop;
   sigemptyset(&sa.sa_mask);
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
+}
+
+int wait_for_stop_signal() {
+  while (stop_signal.load() == 0) {
+    char b;
+    if (stop_pipe[0] < 0) {
+      pause();  // no pipe: any signal wakes us
+      continue;
+    }
+    if (read(stop_pipe[0], &b, 1) < 0 && errno != EINTR) pause();
+  }
+  return stop_signal.load();
 }
 
 std::string live_line(const actors::trace_event& e, const std::string& robot, const task::task_tree& tree,

@@ -17,5 +17,7 @@ std::string live_line(const actors::trace_event& e, const std::string& robot, co
 /// SIGINT and SIGTERM set this (to the signal) instead of killing the process.
 extern std::atomic<int> stop_signal;
 void install_stop_handlers();
+/// Blocks the calling (main) thread until SIGINT or SIGTERM; returns the signal.
+int wait_for_stop_signal();
 
 }  // namespace teamtree::cli

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <thread>
 
+#include "teamtree/actors/deadlines.hpp"
 #include "teamtree/net/protocol.hpp"
 #include "teamtree/net/tls.hpp"
 #include "teamtree/net/transport.hpp"
@@ -66,7 +67,7 @@ bool configure_for_team(caf::actor_system_config& cfg, const team_options& o, co
   cfg.set("scheduler.max-threads", static_cast<std::size_t>(std::max(1, o.threads)));
   cfg.set("logger.verbosity", caf::atom("quiet"));
   cfg.set("scheduler.policy", o.scheduler == "stealing" ? caf::atom("stealing") : caf::atom("sharing"));
-  cfg.set("middleman.heartbeat-interval", caf::timespan{std::chrono::milliseconds(100)});
+  cfg.set("middleman.heartbeat-interval", caf::timespan{actors::heartbeat_interval});
   cfg.set("middleman.connection-timeout",
           caf::timespan{std::chrono::milliseconds(static_cast<long>(o.loss_timeout * 1000))});
   if (o.insecure) return true;
@@ -89,42 +90,6 @@ bool configure_for_team(caf::actor_system_config& cfg, const team_options& o, co
   else
     std::cerr << "error: " << who << ": cannot use the certificates in " << tls.dir.string() << ": " << why << "\n";
   return false;
-}
-
-world_found connect_world(caf::scoped_actor& self, const task::scenario_spec& team, double deadline_s) {
-  auto mm = net::connector(self->system());
-  auto port = static_cast<std::uint16_t>(team.world_port);
-  auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(deadline_s);
-  int backoff_ms = 20;
-  int refusals = 0;  // handshakes that failed in a row: something answers, and refuses us
-  std::string last;
-  while (std::chrono::steady_clock::now() < deadline) {
-    std::optional<caf::actor> world;
-    bool handshake_failed = false;
-    self->request(mm, std::chrono::seconds(2), caf::connect_atom::value, team.world_host, port)
-        .receive([&](const caf::node_id&, caf::strong_actor_ptr& ptr,
-                     const std::set<std::string>&) { world = caf::actor_cast<caf::actor>(ptr); },
-                 [&](caf::error& e) { handshake_failed = e == caf::sec::disconnect_during_handshake; });
-    if (world && *world) {
-      auto why = net::check_peer(self, world->node(), net::cert_identity::world(team.team));
-      if (why.empty()) return {world, {}};
-      handshake_failed = true;
-      last = "it is not the world: " + why;
-    } else if (handshake_failed) {
-      auto tls = net::tls_refusal(port);
-      last = tls ? *tls
-                 : net::uses_tls(self->system())
-                       ? "the connection closed during the handshake"
-                       : "the connection closed during the handshake: a world that speaks TLS? (this process runs "
-                         "--insecure)";
-    }
-    refusals = handshake_failed ? refusals + 1 : 0;
-    if (refusals >= 3) return {std::nullopt, last};
-    // The main thread, not a scheduler thread: waiting here blocks no actor.
-    std::this_thread::sleep_for(std::chrono::milliseconds(backoff_ms));
-    backoff_ms = std::min(backoff_ms * 2, 500);
-  }
-  return {std::nullopt, {}};
 }
 
 void exit_within(double seconds, int code, const std::string& who) {

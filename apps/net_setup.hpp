@@ -1,7 +1,7 @@
 #pragma once
 // What the `world` and `robot` processes of a team share: the team file, the CAF
 // configuration for crossing processes (TLS with the team's certificates, or plain TCP with
-// --insecure), finding the world, and an end that does not wait on a busy network thread.
+// --insecure), and an end that does not wait on a busy network thread.
 
 #include <caf/all.hpp>
 #include <caf/io/all.hpp>
@@ -53,15 +53,6 @@ bool make_certs(const std::string& dir, const task::scenario_spec& team, const s
 /// The message for certificates that are missing: how to make them, and what --insecure costs.
 std::string missing_certs_message(const std::string& who, const std::string& dir, const std::string& why,
                                   const std::string& team_file);
-
-struct world_found {
-  std::optional<caf::actor> world;
-  std::string refused;  // not empty: a process answered on the world's port but is not our world
-};
-
-/// Connects to the world actor, retrying until `deadline_s`; nothing if it cannot be reached,
-/// `refused` if what answers refuses this process or is not the world (TLS, three times).
-world_found connect_world(caf::scoped_actor& self, const task::scenario_spec& team, double deadline_s);
 
 /// From now on, the process ends within `seconds` with `code` even if CAF does not let it:
 /// CAF's network thread may be stuck in a huge allocation (a plain-TCP port that got a BASP

@@ -15,6 +15,7 @@
 #include <sstream>
 
 #include "live_output.hpp"
+#include "teamtree/actors/deadlines.hpp"
 #include "teamtree/net/certs.hpp"
 
 namespace teamtree::cli {
@@ -215,7 +216,7 @@ team_end supervise(std::deque<child>& cs, std::chrono::steady_clock::time_point 
     std::vector<pollfd> fds;
     for (auto& c : cs)
       if (c.out >= 0) fds.push_back(pollfd{c.out, POLLIN, 0});
-    auto wait = std::chrono::nanoseconds(std::chrono::milliseconds(50));
+    auto wait = std::chrono::nanoseconds(actors::supervise_period);
     if (due) wait = std::clamp<std::chrono::nanoseconds>(due() - std::chrono::steady_clock::now(),
                                                          std::chrono::nanoseconds(0), wait);
     timespec ts{0, static_cast<long>(wait.count())};

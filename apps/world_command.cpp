@@ -65,10 +65,10 @@ int run_world(const world_options& o) {
       std::cerr << "warning: world of team '" << team.team
                 << "': plain TCP (--insecure): anyone who can reach this port can talk to the world" << std::endl;
     install_stop_handlers();
-    while (stop_signal.load() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    wait_for_stop_signal();
     // Nothing to save: if CAF's network thread is stuck, do not wait for it.
     exit_within(1.0, rc, "world of team '" + team.team + "'");
-    net::unpublish(self, world, *port);
+    net::unpublish(self, world.address(), *port);
     self->send_exit(world, caf::exit_reason::kill);
   }
   if (!o.trace.empty()) {

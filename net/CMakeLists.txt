@@ -1,8 +1,9 @@
-# teamtree::net — robots in different processes: handshake, node directories, loss and return,
+# teamtree::net — robots in different processes (a robot process, net::run_robot_process, drives
+# its robot with sim's run driver): handshake, node directories, loss and return,
 # TLS (caf_openssl) with the team's own certificates (OpenSSL: libssl-dev).
 find_package(OpenSSL REQUIRED)
 teamtree_library(net
   SOURCES src/link.cpp src/protocol.cpp src/world_proxy.cpp src/certs.cpp src/tls.cpp src/tls_guard.cpp
-          src/transport.cpp
-  PUBLIC teamtree::actors CAF::io CAF::openssl
+          src/transport.cpp src/robot_process.cpp
+  PUBLIC teamtree::sim CAF::io CAF::openssl
   PRIVATE spdlog::spdlog OpenSSL::SSL OpenSSL::Crypto)

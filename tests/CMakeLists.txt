@@ -30,6 +30,9 @@ add_test(NAME install_consumer_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/install_test.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(install_consumer_test PROPERTIES TIMEOUT 300)
 
+# The sources follow .clang-format (issue 10).
+add_test(NAME format_check COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)
+
 # The libFuzzer targets, built with clang in a project of their own and run briefly.
 add_test(NAME fuzz_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/tests/fuzz-build 20)

@@ -337,7 +337,7 @@ void release_held(leaf_ptr self) {
   if (std::exchange(st.release_deferred, false)) on_activation(self);
 }
 
-caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_index me, caf::actor world) {
+caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_index me, world_api world) {
   self->state.ctx = std::move(ctx);
   self->state.me = me;
   self->state.world_actor = std::move(world);
@@ -499,7 +499,7 @@ void on_run_achieved(leaf_ptr self, bool h) {
 }
 
 caf::actor spawn_behavior_node(caf::event_based_actor* robot, node_context_ptr ctx, task::node_index me,
-                               caf::actor world) {
+                               world_api world) {
   return robot->spawn<caf::linked>(behavior_node, std::move(ctx), me, std::move(world));
 }
 

@@ -23,6 +23,6 @@ namespace teamtree::actors {
 
 /// Spawns the behavior node of leaf `me`, linked to `robot` (its supervisor).
 caf::actor spawn_behavior_node(caf::event_based_actor* robot, node_context_ptr ctx, task::node_index me,
-                               caf::actor world);
+                               world_api world);
 
 }  // namespace teamtree::actors

@@ -40,7 +40,7 @@ struct leaf_state {
   std::unique_ptr<behaviors::behavior> impl;
   std::unique_ptr<leaf_context> run;  // the context of the current run
   std::map<std::string, bool> world;  // the robot's view, while running
-  caf::actor world_actor;
+  world_api world_actor;
   // What was last reported, so that only changes are sent.
   bool reported = false;
   task::child_view last_view;

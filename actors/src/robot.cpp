@@ -74,6 +74,9 @@ struct robot_state {
   // that died while we were frozen (the link had not heard yet). Nothing new starts until it
   // links again or the deadline passes.
   bool relinking = false;
+  // Across processes, after a freeze: the world has not yet sent its whole state again (the
+  // DONE of teammates that may have finished and left meanwhile).
+  bool awaiting_world = false;
 };
 
 using robot_ptr = caf::stateful_actor<robot_state>*;
@@ -284,6 +287,10 @@ void on_frozen(robot_ptr self, double gap) {
   st.awaiting.clear();
   for (int r = 0; r < static_cast<int>(st.cfg.team.size()); ++r)
     if (r != st.cfg.index && !st.left.count(r)) st.awaiting.insert(r);
+  // The world's state too: teammates that finished while we were frozen may have exited, and
+  // only the world still knows their DONE (docs/semantics.md §8).
+  st.awaiting_world = true;
+  self->send(st.cfg.world_actor, world_subscribe_msg{caf::actor_cast<caf::actor>(self)});
   quarantine_msg q{std::vector<std::int32_t>(st.awaiting.begin(), st.awaiting.end())};
   for (const auto& l : st.leaves) st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], q);
   self->send(st.cfg.driver, frozen_atom::value, gap);  // the driver has the link relink everyone
@@ -299,6 +306,8 @@ void on_frozen(robot_ptr self, double gap) {
 void end_quarantine(robot_ptr self, bool force) {
   auto& st = self->state;
   if (force) st.freeze_window = false;
+  if (!force && st.awaiting_world) return;
+  st.awaiting_world = false;
   bool held = st.cfg.env->quarantined() || st.relinking;
   if (!held && !force) return;
   st.cfg.env->end_quarantine();
@@ -527,6 +536,12 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         if (st.awaiting.erase(m.robot) && st.awaiting.empty()) end_quarantine(self, false);
       },
       [self](frozen_atom, double gap) { on_frozen(self, gap); },
+      [self](world_synced_atom) {
+        auto& st = self->state;
+        if (!st.awaiting_world) return;
+        st.awaiting_world = false;
+        if (st.awaiting.empty()) end_quarantine(self, false);
+      },
       [self](const quarantine_over_msg& m, std::uint64_t freeze) {
         if (freeze == self->state.freezes) end_quarantine(self, m.force);
       },

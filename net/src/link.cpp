@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <caf/io/all.hpp>
 #include <cstdlib>
+#include <deque>
+#include <map>
+#include <random>
 #include <spdlog/spdlog.h>
 
+#include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/net/transport.hpp"
 
@@ -13,7 +17,41 @@ namespace teamtree::net {
 namespace {
 
 using retry_atom = caf::atom_constant<caf::atom("tt_retry")>;
-using link_ptr = caf::stateful_actor<link_state>*;
+// The link with its own retries of a dial.
+using link_self_type = link_actor_type::extend<caf::reacts_to<retry_atom, std::int32_t>>;
+
+struct link_state {
+  static inline const char* name = "teamtree.link";
+  link_config cfg;
+  struct peer {
+    caf::actor link;
+    caf::actor robot_actor;         // its robot and node directory, from its hello
+    std::vector<caf::actor> nodes;
+    bool alive = false;
+    bool confirmed = false;  // it accepted us too: told to the driver as linked
+    bool left = false;  // said bye: its task was done; not knocked on again
+    bool connecting = false;
+    int attempt = 0;     // which connect() the callbacks in flight belong to
+    caf::actor dialed;   // its link while our hello is on the way (monitored)
+    bool holds_slot = false;  // one of the dials in flight
+    std::chrono::milliseconds backoff = actors::link_retry_min;
+  };
+  std::map<std::int32_t, peer> peers;
+  std::minstd_rand jitter;  // spreads retries, so that two robots dialing each other do not keep crossing
+  int dials_in_flight = 0;  // at most max_dials: a TLS handshake costs milliseconds of CPU
+  std::deque<std::int32_t> dial_queue;
+};
+
+using link_ptr = link_self_type::stateful_pointer<link_state>;
+
+// A teammate's link: hello handles travel dynamically typed, the link speaks link_api.
+link_api as_link(const caf::actor& a) { return caf::actor_cast<link_api>(a); }
+
+// To our robot and our driver (dynamically typed; neither looks at the sender).
+template <class... Ts>
+void tell(const caf::actor& to, Ts&&... xs) {
+  caf::anon_send(to, std::forward<Ts>(xs)...);
+}
 
 // Dials at once. Each is a TLS handshake that costs a few milliseconds of CPU on both sides; a
 // whole team dialing everyone at once on two cores takes longer than CAF gives a dial (the
@@ -49,7 +87,7 @@ void accept(link_ptr self, const hello_msg& h, bool confirmed) {
   auto confirm = [&] {
     if (!confirmed || p.confirmed) return;
     p.confirmed = true;
-    self->send(self->state.cfg.driver, linked_msg{h.robot});
+    tell(self->state.cfg.driver, linked_msg{h.robot});
   };
   if (p.alive && p.link == h.link) return confirm();
   if (p.dialed && p.dialed != h.link) self->demonitor(p.dialed);
@@ -63,9 +101,9 @@ void accept(link_ptr self, const hello_msg& h, bool confirmed) {
   p.connecting = false;
   ++p.attempt;  // whatever is still in flight for this robot is moot
   release_slot(self, h.robot);
-  p.backoff_ms = 50;
+  p.backoff = actors::link_retry_min;
   p.confirmed = false;
-  self->send(self->state.cfg.robot, actors::team_link_msg{h.robot, h.robot_actor, h.nodes});
+  tell(self->state.cfg.robot, actors::team_link_msg{h.robot, h.robot_actor, h.nodes});
   confirm();
 }
 
@@ -79,10 +117,11 @@ void retry_later(link_ptr self, std::int32_t robot, const std::string& why = "")
   if (p.left) return;
   // ±25 %: two robots that crossed (each dialed the other at once: CAF may then close both
   // connections) do not cross again.
-  int ms = std::uniform_int_distribution<int>(p.backoff_ms * 3 / 4, p.backoff_ms * 5 / 4)(self->state.jitter);
+  auto b = static_cast<int>(p.backoff.count());
+  int ms = std::uniform_int_distribution<int>(b * 3 / 4, b * 5 / 4)(self->state.jitter);
   spdlog::debug("link: robot #{} not linked ({}), next try in {} ms", robot, why, ms);
   self->delayed_send(self, std::chrono::milliseconds(ms), retry_atom::value, robot);
-  p.backoff_ms = std::min(p.backoff_ms * 2, 1000);
+  p.backoff = std::min(p.backoff * 2, std::chrono::milliseconds(actors::link_retry_max));
 }
 
 // Why the actors a hello names are not all of the process that sent it, or "".
@@ -94,7 +133,7 @@ std::string foreign_actors(const hello_msg& h, const caf::node_id& sender) {
 
 // We refuse `h`: our driver logs it (not fatal), the other side is told why.
 hello_reply refuse(link_ptr self, const hello_msg& h, const std::string& why) {
-  self->send(self->state.cfg.driver, refused_msg{"refused a process claiming to be '" + h.robot_id + "': " + why, false});
+  tell(self->state.cfg.driver, refused_msg{"refused a process claiming to be '" + h.robot_id + "': " + why, false});
   return hello_reply{false, why, my_hello(self)};
 }
 
@@ -115,20 +154,24 @@ void connect(link_ptr self, std::int32_t robot) {
   auto current = [=] { return self->state.peers[robot].attempt == attempt; };
   const auto& c = self->state.cfg;
   const auto& spec = c.robots[static_cast<size_t>(robot)];
-  auto mm = connector(self->system());
-  // Never remote_actor(): it has no timeout. Ask the middleman, with one.
-  self->request(mm, std::chrono::seconds(2), caf::connect_atom::value, spec.host,
-                static_cast<std::uint16_t>(c.ports[static_cast<size_t>(robot)]))
-      .then(
-          [=](const caf::node_id&, caf::strong_actor_ptr& ptr, const std::set<std::string>&) {
+  connect_to(self, spec.host, static_cast<std::uint16_t>(c.ports[static_cast<size_t>(robot)]),
+             [=](caf::expected<remote_actor> found) {
             if (!current()) return;
-            auto peer = caf::actor_cast<caf::actor>(ptr);
+            if (!found) return retry_later(self, robot, "connect: " + self->system().render(found.error()));
+            auto peer = caf::actor_cast<caf::actor>(found->handle);
             if (!peer) return retry_later(self, robot, "no actor on its port");
+            auto not_link = interface_mismatch<link_api>(self->system(), *found);
+            if (!not_link.empty()) {
+              tell(self->state.cfg.driver,
+                   refused_msg{"refusing the process on the port of robot '" + spec.id + "': " + not_link, false});
+              self->state.peers[robot].backoff = actors::link_retry_max;
+              return retry_later(self, robot);
+            }
             spdlog::debug("link: connected to robot #{}, hello sent", robot);
             // Watched while the hello is on the way: its connection may close under it.
             self->state.peers[robot].dialed = peer;
             self->monitor(peer);
-            self->request(peer, std::chrono::seconds(3), my_hello(self))
+            self->request(as_link(peer), actors::hello_deadline, my_hello(self))
                 .then(
                     [=](const hello_reply& r) {
                       if (!current()) {
@@ -139,20 +182,20 @@ void connect(link_ptr self, std::int32_t robot) {
                         auto& p = self->state.peers[robot];
                         if (r.accepted && p.alive && p.link == r.me.link && !p.confirmed) {
                           accept(self, r.me, true);
-                          self->send(peer, hello_done_msg{self->state.cfg.me});
+                          self->send(as_link(peer), hello_done_msg{self->state.cfg.me});
                         }
                         return;
                       }
                       self->state.peers[robot].connecting = false;
                       release_slot(self, robot);
                       if (!r.accepted) {
-                        self->send(self->state.cfg.driver, refused_msg{"refused by robot '" + spec.id + "': " + r.reason});
+                        tell(self->state.cfg.driver, refused_msg{"refused by robot '" + spec.id + "': " + r.reason});
                         return;
                       }
                       const auto& c2 = self->state.cfg;
                       auto why = check_hello(r.me, c2.team, c2.fingerprint, c2.robots, c2.me);
                       if (!why.empty()) {
-                        self->send(self->state.cfg.driver, refused_msg{"refusing robot '" + spec.id + "': " + why});
+                        tell(self->state.cfg.driver, refused_msg{"refusing robot '" + spec.id + "': " + why});
                         return;
                       }
                       // Whoever listens on robot's port must be robot, speaking from its own
@@ -161,9 +204,8 @@ void connect(link_ptr self, std::int32_t robot) {
                                                       spec.id + "'"
                                                 : foreign_actors(r.me, peer.node());
                       auto impostor = [=](const std::string& w) {
-                        self->send(self->state.cfg.driver,
-                                   refused_msg{"refusing the process on the port of robot '" + spec.id + "': " + w, false});
-                        self->state.peers[robot].backoff_ms = 1000;
+                        tell(self->state.cfg.driver, refused_msg{"refusing the process on the port of robot '" + spec.id + "': " + w, false});
+                        self->state.peers[robot].backoff = actors::link_retry_max;
                         retry_later(self, robot);
                       };
                       if (!why.empty()) return impostor(why);
@@ -174,21 +216,16 @@ void connect(link_ptr self, std::int32_t robot) {
                                    self->state.peers[robot].connecting = false;
                                    if (!w.empty()) return impostor("robot '" + spec.id + "': " + w);
                                    accept(self, r.me, true);
-                                   self->send(peer, hello_done_msg{self->state.cfg.me});
+                                   self->send(as_link(peer), hello_done_msg{self->state.cfg.me});
                                  });
                     },
                     [=](caf::error& e) {
                       if (current()) retry_later(self, robot, "hello: " + self->system().render(e));
                     });
-          },
-          [=](caf::error& e) {
-            if (current()) retry_later(self, robot, "connect: " + self->system().render(e));
           });
 }
 
-}  // namespace
-
-caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg) {
+link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
   self->state.cfg = std::move(cfg);
   // Whatever else arrives from the network (another program, a garbled or unregistered type)
   // is logged and dropped; it changes nothing.
@@ -202,14 +239,14 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
                           static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count()));
   // The lower rank dials first; the higher waits a moment before dialing it too (in case it is
   // not there): two robots dialing each other at the same instant may both lose the link. The
-  // dials are spread, 20 ms apart by distance in rank, so that no process has a whole team's
+  // dials are spread, link_rank_stagger apart by distance in rank, so that no process has a whole team's
   // TLS handshakes at once (each costs milliseconds of CPU; CAF drops a connection that has
   // not finished its handshakes within the loss timeout).
   for (size_t r = 0; r < self->state.cfg.robots.size(); ++r) {
     auto rank = static_cast<std::int32_t>(r);
     if (rank == me) continue;
-    auto gap = std::chrono::milliseconds(20 * (std::abs(rank - me) - 1));
-    if (rank < me) self->delayed_send(self, std::chrono::milliseconds(250) + gap, retry_atom::value, rank);
+    auto gap = actors::link_rank_stagger * (std::abs(rank - me) - 1);
+    if (rank < me) self->delayed_send(self, actors::link_higher_rank_delay + gap, retry_atom::value, rank);
     else if (gap.count() == 0) connect(self, rank);
     else self->delayed_send(self, gap, retry_atom::value, rank);
   }
@@ -224,10 +261,10 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
       p.confirmed = false;
       bool finished = !dm.reason;  // a normal exit: its task was done
       std::string why = finished ? "it finished" : self->system().render(dm.reason);
-      self->send(self->state.cfg.robot, actors::peer_lost_msg{r, finished});
-      if (!finished) self->send(self->state.cfg.driver, lost_msg{r, why});
+      tell(self->state.cfg.robot, actors::peer_lost_msg{r, finished});
+      if (!finished) tell(self->state.cfg.driver, lost_msg{r, why});
       // It may come back (SIGCONT, a restart with the same id): keep knocking.
-      self->state.peers[r].backoff_ms = 200;
+      self->state.peers[r].backoff = actors::link_retry_rejoin;
       retry_later(self, r);
     }
   });
@@ -271,28 +308,28 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
         auto& p = it->second;
         if (p.confirmed) return;
         p.confirmed = true;
-        self->send(self->state.cfg.driver, linked_msg{m.robot});
+        tell(self->state.cfg.driver, linked_msg{m.robot});
       },
       [=](retry_atom, std::int32_t robot) { connect(self, robot); },
       [=](leave_atom) {
         // Every teammate we ever linked, also those that left before us: they may still be
         // finishing and would take our exit for a loss.
         for (auto& [r, p] : self->state.peers)
-          if (p.link) self->send(p.link, bye_msg{self->state.cfg.me});
+          if (p.link) self->send(as_link(p.link), bye_msg{self->state.cfg.me});
       },
       [=](resync_atom) {
         // After our freeze: every teammate whose connection survived exchanges its state with
         // us again (the others link anew, which does the same).
         for (auto& [r, p] : self->state.peers) {
           if (!p.alive) continue;
-          self->send(p.link, resync_msg{self->state.cfg.me});
-          self->send(self->state.cfg.robot, actors::team_link_msg{r, p.robot_actor, p.nodes});
+          self->send(as_link(p.link), resync_msg{self->state.cfg.me});
+          tell(self->state.cfg.robot, actors::team_link_msg{r, p.robot_actor, p.nodes});
         }
       },
       [=](const resync_msg& m) {
         auto it = self->state.peers.find(m.robot);
         if (it == self->state.peers.end() || !it->second.alive) return;  // it will link anew
-        self->send(self->state.cfg.robot, actors::team_link_msg{m.robot, it->second.robot_actor, it->second.nodes});
+        tell(self->state.cfg.robot, actors::team_link_msg{m.robot, it->second.robot_actor, it->second.nodes});
       },
       [=](const bye_msg& m) {
         auto it = self->state.peers.find(m.robot);
@@ -301,9 +338,13 @@ caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg)
         it->second.confirmed = false;
         it->second.left = true;
         self->demonitor(it->second.link);
-        self->send(self->state.cfg.robot, actors::peer_lost_msg{m.robot, true});
+        tell(self->state.cfg.robot, actors::peer_lost_msg{m.robot, true});
       },
   };
 }
+
+}  // namespace
+
+link_actor_type spawn_link(caf::actor_system& sys, link_config cfg) { return sys.spawn(link_actor, std::move(cfg)); }
 
 }  // namespace teamtree::net

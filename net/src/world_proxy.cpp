@@ -1,9 +1,10 @@
 #include "teamtree/net/world_proxy.hpp"
 
-#include <caf/io/all.hpp>
 #include <spdlog/spdlog.h>
 
-#include "teamtree/actors/messages.hpp"
+#include <deque>
+
+#include "teamtree/actors/deadlines.hpp"
 #include "teamtree/net/transport.hpp"
 
 namespace teamtree::net {
@@ -11,55 +12,52 @@ namespace teamtree::net {
 namespace {
 
 using reconnect_atom = caf::atom_constant<caf::atom("tt_recon")>;
-using proxy_ptr = caf::stateful_actor<world_proxy_state>*;
+using proxy_type = actors::world_api::extend<caf::reacts_to<reconnect_atom>>;
+
+struct proxy_state {
+  static inline const char* name = "teamtree.world_proxy";
+  std::string team;
+  std::string host;
+  std::uint16_t port = 0;
+  sim::world_actor_type world;  // the remote world, when connected
+  caf::actor subscriber;        // the local robot
+  std::deque<actors::world_set_msg> waiting;
+  bool connecting = false;
+};
+
+using proxy_ptr = proxy_type::stateful_pointer<proxy_state>;
 
 void reconnect(proxy_ptr self) {
   auto& st = self->state;
   if (st.connecting) return;
   st.connecting = true;
-  self->request(connector(self->system()), std::chrono::seconds(2), caf::connect_atom::value, st.host, st.port)
-      .then(
-          [=](const caf::node_id&, caf::strong_actor_ptr& ptr, const std::set<std::string>&) {
-            auto world = caf::actor_cast<caf::actor>(ptr);
-            if (!world) {
-              self->state.connecting = false;
-              self->delayed_send(self, std::chrono::milliseconds(200), reconnect_atom::value);
-              return;
-            }
-            // The process on the world's port must hold the world's certificate (with TLS).
-            check_peer(self, world.node(), cert_identity::world(self->state.team), [=](const std::string& why) {
-              auto& s = self->state;
-              s.connecting = false;
-              if (!why.empty()) {
-                spdlog::warn("world proxy: the process at {}:{} is not the world: {}", s.host, s.port, why);
-                self->delayed_send(self, std::chrono::milliseconds(1000), reconnect_atom::value);
-                return;
-              }
-              s.world = world;
-              self->monitor(s.world);
-              if (s.subscriber) self->send(s.world, actors::world_subscribe_msg{s.subscriber});
-              while (!s.waiting.empty()) {
-                self->send(s.world, std::move(s.waiting.front()));
-                s.waiting.pop_front();
-              }
-            });
-          },
-          [=](caf::error&) {
-            self->state.connecting = false;
-            self->delayed_send(self, std::chrono::milliseconds(200), reconnect_atom::value);
-          });
+  auto retry = [=](auto after) {
+    self->state.connecting = false;
+    self->delayed_send(self, after, reconnect_atom::value);
+  };
+  connect_to(self, st.host, st.port, [=](caf::expected<remote_actor> found) {
+    if (!found || !found->handle) return retry(actors::world_reconnect_retry);
+    auto world = caf::actor_cast<sim::world_actor_type>(found->handle);
+    // The process on the world's port must be a world, holding the world's certificate (with TLS).
+    check_peer(self, world.node(), cert_identity::world(self->state.team), [=](const std::string& tls_why) {
+      auto& s = self->state;
+      auto why = tls_why.empty() ? interface_mismatch<sim::world_actor_type>(self->system(), *found) : tls_why;
+      if (!why.empty()) {
+        spdlog::warn("world proxy: the process at {}:{} is not the world: {}", s.host, s.port, why);
+        return retry(actors::world_impostor_retry);
+      }
+      s.connecting = false;
+      s.world = world;
+      self->monitor(s.world);
+      if (s.subscriber) self->send(s.world, actors::world_subscribe_msg{s.subscriber});
+      for (auto& m : s.waiting) self->send(s.world, std::move(m));
+      s.waiting.clear();
+    });
+  });
 }
 
-void forward(proxy_ptr self, caf::message m) {
-  auto& st = self->state;
-  if (st.world) self->send(st.world, std::move(m));
-  else st.waiting.push_back(std::move(m));
-}
-
-}  // namespace
-
-caf::behavior world_proxy(caf::stateful_actor<world_proxy_state>* self, std::string team, std::string host,
-                          std::uint16_t port, caf::actor world) {
+proxy_type::behavior_type world_proxy(proxy_ptr self, std::string team, std::string host, std::uint16_t port,
+                                      sim::world_actor_type world) {
   self->state.team = std::move(team);
   self->state.host = std::move(host);
   self->state.port = port;
@@ -71,13 +69,26 @@ caf::behavior world_proxy(caf::stateful_actor<world_proxy_state>* self, std::str
     reconnect(self);
   });
   return {
-      [=](const actors::world_set_msg& m) { forward(self, caf::make_message(m)); },
+      [=](const actors::world_set_msg& m) {
+        auto& st = self->state;
+        if (st.world) self->send(st.world, m);
+        else st.waiting.push_back(m);
+      },
       [=](const actors::world_subscribe_msg& m) {
-        self->state.subscriber = m.subscriber;
-        forward(self, caf::make_message(m));
+        // Also again (after a freeze): the world answers with its whole state each time.
+        auto& st = self->state;
+        st.subscriber = m.subscriber;
+        if (st.world) self->send(st.world, m);  // else sent on reconnecting
       },
       [=](reconnect_atom) { reconnect(self); },
   };
+}
+
+}  // namespace
+
+actors::world_api spawn_world_proxy(caf::actor_system& sys, std::string team, std::string host, std::uint16_t port,
+                                    sim::world_actor_type world) {
+  return sys.spawn(world_proxy, std::move(team), std::move(host), port, std::move(world));
 }
 
 }  // namespace teamtree::net

@@ -12,6 +12,7 @@
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/robot.hpp"
 #include "virtual_clock.hpp"
+#include "teamtree/sim/run_driver.hpp"
 #include "teamtree/sim/world_actor.hpp"
 #include "teamtree/task/bounds.hpp"
 
@@ -29,11 +30,6 @@ long current_rss_kib() {
     if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
   return 0;
 }
-
-struct end_state {
-  outcome result = outcome::stalled;
-  std::string reason;
-};
 
 }  // namespace
 
@@ -80,7 +76,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
   cfg.set("logger.verbosity", caf::atom("quiet"));
   auto start_wall = std::chrono::steady_clock::now();
   run_report report;
-  end_state end;
+  run_end end;
   {
     // The env outlives the actor system: ~actor_system waits for actors still writing into it.
     run_env env(virt, speed);
@@ -94,22 +90,14 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     auto world = sys.spawn(world_actor, &env, scenario.predicates, scenario.events, false, std::string());
     std::vector<caf::actor> robot_actors;
     for (size_t i = 0; i < robots.size(); ++i) {
-      robot_config rc;
+      auto rc = robot_config_for(scenario, tree, robots, static_cast<int>(i), seed, registry);
       rc.env = &env;
-      rc.tree = tree;
-      rc.index = static_cast<int>(i);
-      rc.spec = robots[i];
-      rc.world = scenario.predicates;
-      rc.objects = scenario.objects;
-      rc.seed = seed;
-      rc.registry = &registry;
       rc.world_actor = world;
       rc.driver = caf::actor_cast<caf::actor>(driver);
-      rc.team = robots;
       robot_actors.push_back(spawn_robot(sys, std::move(rc)));
       driver->monitor(robot_actors.back());
     }
-    caf::actor clock;
+    clock_api clock;
     if (virt) {
       clock = sys.spawn(virtual_clock, &env, robot_actors, caf::actor_cast<caf::actor>(driver));
       env.set_clock(clock);
@@ -130,7 +118,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     for (size_t i = 0; i < scenario.events.size(); ++i) {
       const auto& ev = scenario.events[i];
       if (virt)
-        env.send(driver.ptr(), clock, schedule_msg{ev.at, world, -1, static_cast<std::int64_t>(i), i});
+        env.send(driver.ptr(), clock, schedule_msg{ev.at, caf::actor_cast<caf::actor>(world), -1, static_cast<std::int64_t>(i), i});
       else {
         env.begin_timer();
         caf::delayed_anon_send(world, env.wall_for(ev.at), timer_msg{i});  // not holding the driver
@@ -139,63 +127,9 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     for (const auto& r : robot_actors) env.send(driver.ptr(), r, go_atom::value);
     env.handled();
 
-    bool running = true;
-    auto last_progress_wall = std::chrono::steady_clock::now();
-    double last_progress = 0;
-    size_t explanations = 0;
-    std::vector<task::leaf_block> blocks;
-    bool explaining = false;
-    bool end_seen = false;
-    double last_event_at = 0;
-    for (const auto& ev : scenario.events) last_event_at = std::max(last_event_at, ev.at);
-    auto stalled = [&](const std::vector<task::leaf_block>& bs) {
-      end.result = outcome::stalled;
-      end.reason = stall_reason(bs, *tree, robots);
-      running = false;
-    };
-    while (running) {
-      driver->receive(
-          [&](const task_end_msg& m) {
-            if (end_seen) return;  // every robot reports; the first tells
-            end_seen = true;
-            end.result = m.outcome;
-            end.reason = m.reason;
-            running = virt;  // the virtual clock says when the end has settled
-            if (!virt) {
-              // Real clock: let the end's consequences (releases, adoptions) be handled too.
-              env.notify_when_settled(caf::actor_cast<caf::actor>(driver));
-              driver->receive([](settled_atom) {}, caf::after(end_settle_deadline) >> [] {});
-            }
-          },
-          [&](quiet_atom) { running = false; },
-          [&](const stalled_msg& m) { stalled(m.blocks); },
-          [&](const explanation_msg& m) {
-            blocks.insert(blocks.end(), m.blocks.begin(), m.blocks.end());
-            if (++explanations == robot_actors.size()) stalled(blocks);
-          },
-          [&](const caf::down_msg& dm) {
-            end.result = outcome::failed;
-            end.reason = "a robot actor ended: " + sys.render(dm.reason);
-            running = false;
-          },
-          caf::after(virt ? std::chrono::milliseconds(1000) : watchdog_period) >> [&] {
-            if (virt || explaining) return;
-            // Real clock: stalled when nothing makes progress (nobody works: a maintenance
-            // behavior holding its condition or a joint one short of agents does not count),
-            // no world event is still due, and no event was traced for stall_timeout.
-            double p = env.last_progress.load();
-            auto now = std::chrono::steady_clock::now();
-            if (p != last_progress || env.working_robots.load() > 0 || env.now() < last_event_at) {
-              last_progress = p;
-              last_progress_wall = now;
-              return;
-            }
-            if (std::chrono::duration<double>(now - last_progress_wall).count() >= stall_timeout) {
-              explaining = true;
-              for (const auto& r : robot_actors) env.send(driver.ptr(), r, explain_msg{});
-            }
-          });
-    }
+    run_driver run(driver.ptr(), env, *tree, robots, robot_actors, stall_timeout, last_event_at(scenario),
+                   virt ? run_driver::end_wait::quiet : run_driver::end_wait::settle);
+    end = run.run({});
     report.run_wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
     auto rss_before_run = report.rss_before_kib;
     auto rss_spawned = report.rss_spawned_kib;

@@ -8,7 +8,7 @@ using namespace teamtree::actors;
 
 namespace {
 
-void start_round(caf::stateful_actor<clock_state>* self) {
+void start_round(clock_ptr self) {
   auto& st = self->state;
   st.env->set_round(++st.round);
   st.now = clock_state::phase::deciding;
@@ -16,7 +16,7 @@ void start_round(caf::stateful_actor<clock_state>* self) {
   for (const auto& r : st.robots) st.env->send(self, r, decide_msg{st.round});
 }
 
-void deliver_next(caf::stateful_actor<clock_state>* self) {
+void deliver_next(clock_ptr self) {
   auto& st = self->state;
   // A blocking job still runs: time stands still until it ends (its result is then scheduled
   // at the world time it took, and may come before the next event).
@@ -38,13 +38,13 @@ void deliver_next(caf::stateful_actor<clock_state>* self) {
   st.env->send(self, target, timer_msg{token});
 }
 
-void on_quiescent(caf::stateful_actor<clock_state>* self) {
+void on_quiescent(clock_ptr self) {
   auto& st = self->state;
   if (!st.env->settled()) return;  // a late notice: someone is busy again
   if (st.env->ended.load() && st.now != clock_state::phase::stopped) {
     // The task ended and its consequences have settled: time stops here.
     st.now = clock_state::phase::stopped;
-    self->send(st.driver, quiet_atom::value);
+    run_env::tell(self, st.driver, quiet_atom::value);
     return;
   }
   switch (st.now) {
@@ -80,7 +80,7 @@ void on_quiescent(caf::stateful_actor<clock_state>* self) {
       return;
     case clock_state::phase::explaining:
       st.now = clock_state::phase::stopped;
-      self->send(st.driver, stalled_msg{st.blocks});
+      run_env::tell(self, st.driver, stalled_msg{st.blocks});
       return;
     case clock_state::phase::stopped: return;
   }
@@ -88,7 +88,7 @@ void on_quiescent(caf::stateful_actor<clock_state>* self) {
 
 }  // namespace
 
-caf::behavior virtual_clock(caf::stateful_actor<clock_state>* self, run_env* env, std::vector<caf::actor> robots,
+actors::clock_api::behavior_type virtual_clock(clock_ptr self, run_env* env, std::vector<caf::actor> robots,
                             caf::actor driver) {
   auto& st = self->state;
   st.env = env;

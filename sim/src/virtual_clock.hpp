@@ -20,6 +20,7 @@
 
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/run_env.hpp"
+#include "teamtree/sim/run_driver.hpp"
 
 namespace teamtree::sim {
 
@@ -39,16 +40,9 @@ struct clock_state {
   std::vector<task::leaf_block> blocks;  // the robots' explanations of a stall
 };
 
-caf::behavior virtual_clock(caf::stateful_actor<clock_state>* self, actors::run_env* env,
-                            std::vector<caf::actor> robots, caf::actor driver);
+using clock_ptr = actors::clock_api::stateful_pointer<clock_state>;
 
-/// The driver is told about a stall with this message: what blocks each wanted leaf, per robot.
-struct stalled_msg {
-  std::vector<task::leaf_block> blocks;
-};
-template <class Inspector>
-typename Inspector::result_type inspect(Inspector& f, stalled_msg& x) {
-  return f(caf::meta::type_name("stalled_msg"), x.blocks);
-}
+actors::clock_api::behavior_type virtual_clock(clock_ptr self, actors::run_env* env,
+                            std::vector<caf::actor> robots, caf::actor driver);
 
 }  // namespace teamtree::sim

@@ -9,7 +9,7 @@ namespace teamtree::sim {
 using namespace teamtree::actors;
 
 namespace {
-void set(caf::stateful_actor<world_state>* self, const std::string& p, bool v) {
+void set(world_actor_type::stateful_pointer<world_state> self, const std::string& p, bool v) {
   auto& st = self->state;
   auto it = st.predicates.find(p);
   if (it != st.predicates.end() && it->second == v) return;
@@ -26,8 +26,10 @@ void set(caf::stateful_actor<world_state>* self, const std::string& p, bool v) {
 }
 }  // namespace
 
-caf::behavior world_actor(caf::stateful_actor<world_state>* self, run_env* env, std::map<std::string, bool> predicates,
-                          std::vector<task::world_event> events, bool send_state_on_subscribe, std::string team) {
+world_actor_type::behavior_type world_actor(world_actor_type::stateful_pointer<world_state> self, run_env* env,
+                                            std::map<std::string, bool> predicates,
+                                            std::vector<task::world_event> events, bool send_state_on_subscribe,
+                                            std::string team) {
   self->state.send_state = send_state_on_subscribe;
   self->state.team = std::move(team);
   self->state.env = env;
@@ -52,8 +54,10 @@ caf::behavior world_actor(caf::stateful_actor<world_state>* self, run_env* env, 
         self->monitor(m.subscriber);
         // Across processes the whole state, every time: a subscriber that reconnects has missed
         // the updates sent while it was away.
-        if (st.send_state)
+        if (st.send_state) {
           for (const auto& [p, v] : st.predicates) st.env->send(self, m.subscriber, world_update_msg{p, v});
+          st.env->send(self, m.subscriber, world_synced_atom::value);
+        }
       },
       [self](epoch_atom) -> caf::result<std::string, std::int64_t> {
         return {self->state.team, self->state.env->epoch_ns()};

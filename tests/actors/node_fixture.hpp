@@ -52,7 +52,7 @@ public:
     auto [robot, box] = probe_spawning(
         [this, ctx, world = world.first](caf::event_based_actor* self) {
           ctx->robot_actor = caf::actor_cast<caf::actor>(self);
-          return ctx_->tree->at(me_).is_leaf() ? ta::spawn_behavior_node(self, ctx, me_, world)
+          return ctx_->tree->at(me_).is_leaf() ? ta::spawn_behavior_node(self, ctx, me_, caf::actor_cast<ta::world_api>(world))
                                                 : ta::spawn_goal_node(self, ctx, me_);
         },
         node_);

@@ -18,8 +18,9 @@ namespace {
 
 struct world_fixture : actor_fixture {
   explicit world_fixture(bool send_state = false)
-      : world(keep(sys().spawn(ts::world_actor, &env, std::map<std::string, bool>{{"door_open", true}},
-                               std::vector<teamtree::task::world_event>{}, send_state, std::string("crew")))) {
+      : world(keep(caf::actor_cast<caf::actor>(
+            sys().spawn(ts::world_actor, &env, std::map<std::string, bool>{{"door_open", true}},
+                        std::vector<teamtree::task::world_event>{}, send_state, std::string("crew"))))) {
     run();
   }
   ~world_fixture() { stop(); }  // before env goes
@@ -80,9 +81,19 @@ SCENARIO("world_actor/across processes a subscriber gets the whole world", "[act
     auto [r1, box1] = w.probe();
     WHEN("a robot subscribes") {
       w.tell(world_subscribe_msg{r1});
-      THEN("it hears every predicate") {
+      THEN("it hears every predicate, then that that was all (a robot back from a freeze waits for it)") {
         REQUIRE(box1->count<world_update_msg>() == 1);
         CHECK(is(box1->of<world_update_msg>()[0], "door_open", true));
+        REQUIRE(box1->got.size() == 2);
+        CHECK(box1->got.back().match_elements<ta::world_synced_atom>());
+      }
+      AND_WHEN("it subscribes again") {
+        box1->clear();
+        w.tell(world_subscribe_msg{r1});
+        THEN("it hears the whole world again") {
+          CHECK(box1->count<world_update_msg>() == 1);
+          CHECK(box1->count<ta::world_synced_atom>() == 1);
+        }
       }
     }
   }

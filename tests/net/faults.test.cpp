@@ -364,7 +364,7 @@ behaviors:
           [&] {
             auto ev = t.events(trio);
             auto p = events_of(ev, "start", "pour");
-            auto h = events_of(ev, "start", "steady");
+            auto h = events_of(ev, "achieved", "steady");  // a start may lose a conflict
             if (p.empty() || h.empty()) return false;
             pourer = p.front().robot;
             holder = h.front().robot;

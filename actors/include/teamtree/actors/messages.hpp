@@ -21,6 +21,9 @@ typename Inspector::result_type inspect(Inspector& f, leaf_block& x) {
 
 namespace teamtree::actors {
 
+/// The run → the virtual clock: nothing is in flight.
+using quiescent_atom = caf::atom_constant<caf::atom("quiescent")>;
+
 /// How the task ended on a robot's view, and for a run.
 enum class task_outcome : std::uint8_t { done, failed, stalled };
 std::string to_string(task_outcome o);
@@ -175,6 +178,12 @@ struct world_update_msg {
 struct world_subscribe_msg {
   caf::actor subscriber;
 };
+/// World → subscriber in another process, after the whole state it sends on each subscription:
+/// a robot back from a freeze knows then what the world remembers (the team's DONE).
+using world_synced_atom = caf::atom_constant<caf::atom("tt_wsync")>;
+/// What robots say to the world: the world actor itself (sim::world_actor) or, in a robot
+/// process, its proxy for the world in another process (net::world_proxy).
+using world_api = caf::typed_actor<caf::reacts_to<world_subscribe_msg>, caf::reacts_to<world_set_msg>>;
 
 /// Virtual clock → robots: decide (compute choices at a quiescent point), then act on them.
 struct decide_msg {
@@ -330,5 +339,12 @@ bool well_formed(const robot_state_msg& m, std::int32_t team_size);
 
 /// Registers every message type of this module with the actor system's config.
 void register_messages(caf::actor_system_config& cfg);
+
+/// The virtual clock's interface (sim::virtual_clock): the run tells it when it falls quiet;
+/// leaves schedule and unschedule their timers; robots say what they decided and, at a stall,
+/// what blocks them.
+using clock_api = caf::typed_actor<caf::reacts_to<quiescent_atom>, caf::reacts_to<schedule_msg>,
+                                   caf::reacts_to<unschedule_msg>, caf::reacts_to<decided_msg>,
+                                   caf::reacts_to<explanation_msg>>;
 
 }  // namespace teamtree::actors

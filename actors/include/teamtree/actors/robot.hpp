@@ -33,7 +33,7 @@ struct robot_config {
   std::map<std::string, std::array<double, 2>> objects;  // for suitability by distance
   std::uint64_t seed = 1;
   const behaviors::registry* registry = nullptr;
-  caf::actor world_actor;
+  world_api world_actor;
   caf::actor driver;                   // told when the task ends
   std::vector<task::robot_spec> team;  // every robot of the team, by index (this one included)
   /// Teammates in this process share a CAF group per node; false when they are in other

@@ -9,11 +9,11 @@
 #include <mutex>
 #include <vector>
 
+#include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/trace_log.hpp"
 
 namespace teamtree::actors {
 
-using quiescent_atom = caf::atom_constant<caf::atom("quiescent")>;
 using go_atom = caf::atom_constant<caf::atom("tt_go")>;
 using quiet_atom = caf::atom_constant<caf::atom("tt_quiet")>;
 /// Node → its robot once initialized (joined its peer group); robot → driver when all are.
@@ -70,20 +70,30 @@ public:
   void set_round(std::uint64_t r) { round_.store(r, std::memory_order_relaxed); }
 
   /// The virtual clock actor (told when the run falls quiet).
-  void set_clock(caf::actor clock) { clock_ = std::move(clock); }
-  const caf::actor& clock() const { return clock_; }
+  void set_clock(clock_api clock) { clock_ = std::move(clock); }
+  const clock_api& clock() const { return clock_; }
+
+  /// `self` sends to `to`. A statically typed actor (the world, the clock) may send only to
+  /// typed ones: to a dynamically typed actor (a robot, a node) it sends anonymously.
+  template <class Self, class Handle, class... Ts>
+  static void tell(Self* self, const Handle& to, Ts&&... xs) {
+    if constexpr (caf::statically_typed<Self>() && !caf::statically_typed<Handle>())
+      caf::anon_send(to, std::forward<Ts>(xs)...);
+    else
+      self->send(to, std::forward<Ts>(xs)...);
+  }
 
   /// Sends a message that counts as in flight until its handler ends (see handled()).
-  template <class Self, class... Ts>
-  void send(Self* self, const caf::actor& to, Ts&&... xs) {
+  template <class Self, class Handle, class... Ts>
+  void send(Self* self, const Handle& to, Ts&&... xs) {
     if (counting_) in_flight_.fetch_add(1, std::memory_order_acq_rel);
-    self->send(to, std::forward<Ts>(xs)...);
+    tell(self, to, std::forward<Ts>(xs)...);
   }
   /// A message to an actor in another process: counted between robots, never in flight here.
   template <class Self, class... Ts>
   void send_remote(Self* self, const caf::actor& to, Ts&&... xs) {
     messages_remote_.fetch_add(1, std::memory_order_relaxed);
-    self->send(to, std::forward<Ts>(xs)...);
+    tell(self, to, std::forward<Ts>(xs)...);
   }
   /// The same, for messages between nodes and robots: counted in the report.
   template <class Self, class... Ts>
@@ -163,7 +173,7 @@ public:
   handler_guard remote_guard() { return handler_guard{whole_run_ ? this : nullptr}; }
   /// A write to the world: counted when the world is in this run's count.
   template <class Self, class... Ts>
-  void send_world(Self* self, const caf::actor& world, Ts&&... xs) {
+  void send_world(Self* self, const world_api& world, Ts&&... xs) {
     if (whole_run_) send(self, world, std::forward<Ts>(xs)...);
     else self->send(world, std::forward<Ts>(xs)...);
   }
@@ -190,11 +200,18 @@ public:
   bool alive() {
     if (freeze_after_s <= 0) return false;
     auto now = std::chrono::steady_clock::now().time_since_epoch().count();
-    auto last = last_alive_.exchange(now, std::memory_order_acq_rel);
+    auto last = last_alive_.load(std::memory_order_acquire);
     double gap = static_cast<double>(now - last) * 1e-9;
-    if (last == 0 || gap < freeze_after_s) return false;
-    quarantined_.store(true, std::memory_order_release);
-    if (freeze_listener_) caf::anon_send(freeze_listener_, frozen_atom::value, gap);
+    if (last == 0 || gap < freeze_after_s) {
+      last_alive_.store(now, std::memory_order_release);
+      return false;
+    }
+    // The quarantine first, the fresh stamp after: a thread (a leaf's overdue timer, woken
+    // with the driver) that sees the stamp sees the quarantine too. Of the threads that saw
+    // the gap, the one that stamps tells the listener.
+    quarantined_.store(true, std::memory_order_seq_cst);
+    if (last_alive_.compare_exchange_strong(last, now, std::memory_order_acq_rel) && freeze_listener_)
+      caf::anon_send(freeze_listener_, frozen_atom::value, gap);
     return true;
   }
   void set_freeze_listener(caf::actor a) { freeze_listener_ = std::move(a); }
@@ -239,7 +256,7 @@ private:
   caf::actor freeze_listener_;
   std::atomic<std::uint64_t> messages_local_{0};
   std::atomic<std::uint64_t> messages_remote_{0};
-  caf::actor clock_;
+  clock_api clock_;
   trace_log log_;
 };
 

@@ -6,9 +6,6 @@
 // processes) is reported lost, and is linked again when it comes back.
 
 #include <caf/all.hpp>
-#include <deque>
-#include <map>
-#include <random>
 #include <string>
 #include <vector>
 
@@ -27,28 +24,15 @@ struct link_config {
   caf::actor driver;                     // told linked_msg, lost_msg, refused_msg
 };
 
-struct link_state {
-  static inline const char* name = "teamtree.link";
-  link_config cfg;
-  struct peer {
-    caf::actor link;
-    caf::actor robot_actor;         // its robot and node directory, from its hello
-    std::vector<caf::actor> nodes;
-    bool alive = false;
-    bool confirmed = false;  // it accepted us too: told to the driver as linked
-    bool left = false;  // said bye: its task was done; not knocked on again
-    bool connecting = false;
-    int attempt = 0;     // which connect() the callbacks in flight belong to
-    caf::actor dialed;   // its link while our hello is on the way (monitored)
-    bool holds_slot = false;  // one of the dials in flight
-    int backoff_ms = 50;
-  };
-  std::map<std::int32_t, peer> peers;
-  std::minstd_rand jitter;  // spreads retries, so that two robots dialing each other do not keep crossing
-  int dials_in_flight = 0;  // at most max_dials: a TLS handshake costs milliseconds of CPU
-  std::deque<std::int32_t> dial_queue;
-};
+/// What a link says to a teammate's link (published on the robot's port, with this interface,
+/// which a dialing link checks).
+using link_api = caf::typed_actor<caf::replies_to<hello_msg>::with<hello_reply>, caf::reacts_to<hello_done_msg>,
+                                  caf::reacts_to<resync_msg>, caf::reacts_to<bye_msg>>;
+/// The link as its process sees it: also told to say bye (leave_atom) and, after a freeze, to
+/// exchange the whole state with every teammate again (resync_atom).
+using link_actor_type = link_api::extend<caf::reacts_to<leave_atom>, caf::reacts_to<resync_atom>>;
 
-caf::behavior link_actor(caf::stateful_actor<link_state>* self, link_config cfg);
+/// Spawns the link of one robot process; publish it on the robot's port.
+link_actor_type spawn_link(caf::actor_system& sys, link_config cfg);
 
 }  // namespace teamtree::net

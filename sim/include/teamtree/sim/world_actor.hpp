@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/run_env.hpp"
 #include "teamtree/task/scenario_spec.hpp"
 
@@ -26,8 +27,17 @@ struct world_state {
 /// since the system epoch.
 using epoch_atom = caf::atom_constant<caf::atom("tt_epoch")>;
 
-caf::behavior world_actor(caf::stateful_actor<world_state>* self, actors::run_env* env,
-                          std::map<std::string, bool> predicates, std::vector<task::world_event> events,
-                          bool send_state_on_subscribe = false, std::string team = {});
+/// The world's interface: the robots' (actors::world_api), its epoch for robots in other
+/// processes, and the timers of its scheduled events. Published across processes, the
+/// interface is checked by the robot that connects (a process of another kind on the world's
+/// port is not the world).
+using world_actor_type =
+    actors::world_api::extend<caf::replies_to<epoch_atom>::with<std::string, std::int64_t>,
+                              caf::reacts_to<actors::timer_msg>>;
+
+world_actor_type::behavior_type world_actor(world_actor_type::stateful_pointer<world_state> self, actors::run_env* env,
+                                            std::map<std::string, bool> predicates,
+                                            std::vector<task::world_event> events,
+                                            bool send_state_on_subscribe = false, std::string team = {});
 
 }  // namespace teamtree::sim

@@ -1,0 +1,240 @@
+#include "teamtree/net/robot_process.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <set>
+#include <thread>
+
+#include "teamtree/actors/deadlines.hpp"
+#include "teamtree/actors/robot.hpp"
+#include "teamtree/net/link.hpp"
+#include "teamtree/net/transport.hpp"
+#include "teamtree/net/world_proxy.hpp"
+#include "teamtree/sim/run_driver.hpp"
+#include "teamtree/sim/world_actor.hpp"
+#include "teamtree/task/fingerprint.hpp"
+
+namespace teamtree::net {
+
+using namespace actors;  // the deadlines
+
+world_found connect_world(caf::scoped_actor& self, const task::scenario_spec& team, double deadline_s) {
+  auto port = static_cast<std::uint16_t>(team.world_port);
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(deadline_s);
+  auto backoff = world_retry_min;
+  int refusals = 0;  // handshakes that failed in a row: something answers, and refuses us
+  std::string last;
+  while (std::chrono::steady_clock::now() < deadline) {
+    auto found = connect_to(self, team.world_host, port);
+    bool handshake_failed = !found && found.error() == caf::sec::disconnect_during_handshake;
+    if (found && found->handle) {
+      auto world = caf::actor_cast<sim::world_actor_type>(found->handle);
+      auto why = check_peer(self, world.node(), cert_identity::world(team.team));
+      if (why.empty()) why = interface_mismatch<sim::world_actor_type>(self->system(), *found);
+      if (why.empty()) return {world, {}};
+      handshake_failed = true;
+      last = "it is not the world: " + why;
+    } else if (handshake_failed) {
+      auto tls = tls_refusal(port);
+      last = tls ? *tls
+                 : uses_tls(self->system())
+                       ? "the connection closed during the handshake"
+                       : "the connection closed during the handshake: a world that speaks TLS? (this process runs "
+                         "--insecure)";
+    }
+    refusals = handshake_failed ? refusals + 1 : 0;
+    if (refusals >= 3) return {std::nullopt, last};
+    // The main thread, not a scheduler thread: waiting here blocks no actor.
+    std::this_thread::sleep_for(backoff);
+    backoff = std::min(backoff * 2, world_retry_max);
+  }
+  return {std::nullopt, {}};
+}
+
+namespace {
+
+void tell(const std::function<void(const std::string&)>& f, const std::string& line) {
+  if (f) f(line);
+}
+
+}  // namespace
+
+robot_process_result run_robot_process(caf::actor_system_config& cfg, const robot_process_config& c) {
+  const auto& team = c.team;
+  const auto& robots = c.robots;
+  const auto& me_spec = robots[static_cast<size_t>(c.me)];
+  const std::string& my_id = me_spec.id;
+  const std::string who = "robot '" + my_id + "'";
+  auto tree = std::make_shared<const task::task_tree>(task::task_tree::build(team.task));
+  std::vector<int> ports;
+  for (size_t i = 0; i < robots.size(); ++i) ports.push_back(port_of(team, robots, i));
+
+  robot_process_result res;
+  auto fail = [&](robot_process_status s, std::string why) {
+    res.status = s;
+    res.error = std::move(why);
+    return res;
+  };
+  run_env env(false, team.clock.speed, run_env::counting::this_process);
+  // Frozen for half the loss timeout, teammates may already count us lost (their heartbeat
+  // clock started before ours stopped): be safe, quarantine.
+  env.freeze_after_s = c.loss_timeout_s / 2;
+  env.set_claim_window(default_remote_claim_window_s * team.clock.speed);
+  if (c.on_event) env.log().observe(c.on_event);
+  auto start_wall = std::chrono::steady_clock::now();
+  sim::run_end end;
+  {
+    caf::actor_system sys{cfg};
+    caf::scoped_actor self{sys};
+    auto found = connect_world(self, team, c.world_timeout_s);
+    if (!found.refused.empty())
+      return fail(robot_process_status::bad_input,
+                  who + ": the world of team '" + team.team + "' at " + team.world_host + ":" +
+                      std::to_string(team.world_port) +
+                      " refused this robot, or what answers there is not it: " + found.refused);
+    if (!found.world)
+      return fail(robot_process_status::unreachable, who + ": cannot reach the world of team '" + team.team + "' at " +
+                                                         team.world_host + ":" + std::to_string(team.world_port));
+    auto world = *found.world;
+    std::int64_t epoch = 0;
+    std::string world_team;
+    self->request(world, world_answer_deadline, sim::epoch_atom::value)
+        .receive(
+            [&](const std::string& t, std::int64_t ns) {
+              world_team = t;
+              epoch = ns;
+            },
+            [&](caf::error& e) { world_team = sys.render(e); });
+    if (epoch == 0) return fail(robot_process_status::unreachable, who + ": the world did not answer (" + world_team + ")");
+    if (world_team != team.team)
+      return fail(robot_process_status::bad_input, who + ": the world at " + team.world_host + ":" +
+                                                       std::to_string(team.world_port) + " belongs to team '" +
+                                                       world_team + "', not '" + team.team + "'");
+    env.set_epoch_ns(epoch);
+    // Robots talk to the world through a local proxy that finds it again after a loss.
+    auto proxy = spawn_world_proxy(sys, team.team, team.world_host, static_cast<std::uint16_t>(team.world_port), world);
+
+    auto rc = sim::robot_config_for(team, tree, robots, c.me, team.seed, *c.registry);
+    rc.env = &env;
+    rc.world_actor = proxy;
+    rc.driver = caf::actor_cast<caf::actor>(self);
+    rc.in_process_team = false;
+    auto robot = spawn_robot(sys, std::move(rc));
+    self->monitor(robot);
+    auto shutdown_actors = [&] {
+      self->send_exit(robot, caf::exit_reason::kill);
+      self->send_exit(proxy, caf::exit_reason::kill);
+    };
+    // Every node initialized before anyone can reach them.
+    bool ready = false;
+    self->receive([&](ready_atom) { ready = true; }, caf::after(spawn_deadline) >> [] {});
+    std::vector<caf::actor> nodes;
+    std::string no_nodes = "its node actors were not ready within " + std::to_string(spawn_deadline.count()) + " s";
+    if (ready)
+      self->request(robot, directory_deadline, directory_atom::value)
+          .receive([&](std::vector<caf::actor>& d) { nodes = std::move(d); },
+                   [&](caf::error& e) { no_nodes = "no node directory: " + sys.render(e); });
+    if (nodes.empty()) {
+      shutdown_actors();
+      return fail(robot_process_status::unreachable, who + ": " + no_nodes);
+    }
+    self->send(proxy, world_subscribe_msg{robot});
+
+    link_config lc{team.team, task::fingerprint(team.task), c.me, robots, ports, robot, nodes,
+                   caf::actor_cast<caf::actor>(self)};
+    auto link = spawn_link(sys, std::move(lc));
+    const auto& host = me_spec.host;
+    // reuse: a robot that restarts must get its port back while old connections linger.
+    auto port = publish(link, static_cast<std::uint16_t>(ports[static_cast<size_t>(c.me)]), host);
+    auto shutdown = [&] {
+      if (port) unpublish(self, link.address(), *port);
+      self->send_exit(link, caf::exit_reason::kill);
+      shutdown_actors();
+    };
+    if (!port) {
+      std::string why = sys.render(port.error());
+      shutdown();
+      return fail(robot_process_status::bad_input, who + ": cannot listen on " + host + ":" +
+                                                       std::to_string(ports[static_cast<size_t>(c.me)]) + " (" + why +
+                                                       "): is another robot '" + my_id + "' running?");
+    }
+    tell(c.info, who + " of team '" + team.team + "' listening on " + host + ":" + std::to_string(*port));
+    if (!uses_tls(sys)) tell(c.warning, "warning: " + who + ": plain TCP (--insecure): anyone who can reach its port can join the team");
+
+    // Team news, the same while meeting the team and while working.
+    std::set<int> live;
+    auto on_linked = [&](const linked_msg& m) { live.insert(m.robot); };
+    auto on_lost = [&](const lost_msg& m) {
+      live.erase(m.robot);
+      tell(c.notice, who + ": lost robot '" + robots[static_cast<size_t>(m.robot)].id + "': " + m.why);
+    };
+    // Logs a refusal; true when it is this robot that was refused (fatal).
+    auto refusal = [&](const refused_msg& m) {
+      tell(c.warning, (m.fatal ? "error: " : "") + who + ": " + m.reason);
+      return m.fatal;
+    };
+    auto stop_signal = [&] { return c.stop_requested ? c.stop_requested() : 0; };
+
+    // Meet the team before working, so nothing done is redone (a late joiner learns it here).
+    // Freeze detection is armed first: a freeze right after the start must not let an overdue
+    // timer complete before we notice.
+    bool refused = false;
+    auto join_deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(c.join_timeout_s);
+    env.alive();
+    while (!refused && live.size() + 1 < robots.size() && std::chrono::steady_clock::now() < join_deadline &&
+           stop_signal() == 0) {
+      self->receive(on_linked, [&](const lost_msg& m) { on_lost(m); },
+                    [&](const refused_msg& m) { refused = refusal(m) || refused; },
+                    caf::after(watchdog_period) >> [] {});
+      env.alive();
+    }
+    if (refused) {
+      shutdown();
+      return fail(robot_process_status::bad_input, "");  // the refusal was told
+    }
+    spdlog::info("robot '{}' starts with {} of {} teammates", my_id, live.size(), robots.size() - 1);
+    env.send(self.ptr(), robot, go_atom::value);
+
+    res.ran = true;
+    sim::run_driver driver(self.ptr(), env, *tree, robots, {robot}, c.stall_timeout_s, sim::last_event_at(team),
+                           sim::run_driver::end_wait::at_once);
+    end = driver.run(
+        [&] {
+          int sig = stop_signal();
+          if (sig == 0) return;
+          res.status = robot_process_status::stopped;
+          driver.stop(sim::outcome::stalled, "stopped by signal " + std::to_string(sig));
+          if (c.on_stop) c.on_stop();
+        },
+        on_linked, [&](const lost_msg& m) { on_lost(m); },
+        [&](frozen_atom, double gap) {
+          tell(c.notice, who + ": this process was frozen for " + std::to_string(gap) +
+                             " s: holding completions until the team's state is known");
+          self->send(link, resync_atom::value);
+        },
+        [&](const refused_msg& m) {
+          if (!refusal(m)) return;  // we refused a stranger: logged, we go on
+          res.status = robot_process_status::bad_input;  // the refusal was told
+          driver.stop(sim::outcome::failed, m.reason);
+        });
+    // Stop working (claims withdrawn), say bye (we leave, we are not lost), and let the last
+    // messages leave before we do.
+    self->send(robot, halt_atom::value);
+    auto flush = [&](std::chrono::milliseconds how_long) {
+      auto until = std::chrono::steady_clock::now() + how_long;
+      while (std::chrono::steady_clock::now() < until)
+        self->receive([&](const linked_msg&) {}, [&](const lost_msg&) {}, [&](const refused_msg&) {},
+                      [&](const task_end_msg&) {}, caf::after(flush_period) >> [] {});
+    };
+    flush(halt_flush);
+    self->send(link, leave_atom::value);
+    flush(leave_flush);
+    res.report = sim::make_report(env, *tree, robots, end.result, end.reason);
+    res.blocks = end.blocks;
+    shutdown();
+  }
+  res.report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_wall).count();
+  return res;
+}
+
+}  // namespace teamtree::net
