@@ -19,21 +19,18 @@ struct certs_options : team_options {
 };
 
 int run_certs(const certs_options& o) {
-  task::scenario_spec team;
-  try {
-    team = load_team(o);
-  } catch (const std::exception& e) {
-    print_errors(e);
-    return bad_input;
-  }
+  auto loaded = load_team_or_say(o);
+  if (!loaded) return bad_input;
+  task::scenario_spec team = std::move(*loaded);
   auto robots = sim::team_of(team, o.robots);
   std::string dir = o.out.empty() ? net::default_certs_dir(o.team_file).string() : o.out;
   if (!make_certs(dir, team, robots, o.force, false)) return bad_input;
   std::cout << "certificates of team '" << team.team << "' in " << dir << ": up to date (world";
   for (const auto& r : robots) std::cout << ", " << r.id;
-  std::cout << ")\n"
-            << "each process needs ca.crt and its own .crt and .key (ca.key only makes more certificates: keep it "
-               "apart)\n";
+  std::cout
+      << ")\n"
+      << "each process needs ca.crt and its own .crt and .key (ca.key only makes more certificates: keep it "
+         "apart)\n";
   return ok;
 }
 
@@ -41,10 +38,12 @@ int run_certs(const certs_options& o) {
 
 command add_certs_command(CLI::App& app) {
   auto o = std::make_shared<certs_options>();
-  CLI::App* sub = app.add_subcommand(
-      "certs", "Make the team's own CA and a key and certificate for the world and each robot (TLS between processes)");
+  CLI::App* sub = app.add_subcommand("certs",
+                                     "Make the team's own CA and a key and certificate for the world and "
+                                     "each robot (TLS between processes)");
   sub->add_option("team", o->team_file, "Team file: a scenario with the team's robots")->required();
-  sub->add_option("-o,--out", o->out, "Directory of the certificates (default: beside the team file, TEAM.certs)");
+  sub->add_option("-o,--out", o->out,
+                  "Directory of the certificates (default: beside the team file, TEAM.certs)");
   sub->add_option("--robots,-n", o->robots, "N identical robots r01… instead of the file's team")
       ->check(CLI::Range(1, 10000));
   sub->add_flag("--force", o->force, "Make a new CA and every certificate anew (the old ones stop working)");

@@ -8,9 +8,8 @@
 // (team_report.hpp defines them). Exit 0 when every trial is done with none of those.
 
 #include <signal.h>
-#include <unistd.h>
-
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -82,9 +81,9 @@ int exit_code_of(const child& c) {
   return WIFEXITED(c.status) ? WEXITSTATUS(c.status) : 128 + WTERMSIG(c.status);
 }
 
-trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, const std::vector<task::robot_spec>& robots,
-                       const task::task_tree& tree, const std::filesystem::path& dir, team_setup setup, const fault& f,
-                       int number) {
+trial_result run_trial(const chaos_options& o, const task::scenario_spec& team,
+                       const std::vector<task::robot_spec>& robots, const task::task_tree& tree,
+                       const std::filesystem::path& dir, team_setup setup, const fault& f, int number) {
   setup.dir = dir;
   setup.trace = true;  // each process's trace, for a failed trial's merged trace
   std::filesystem::create_directories(dir);
@@ -103,7 +102,8 @@ trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, 
   line_sink sink = [&](const child& c, const std::string& line) {
     log << "[" << c.name << "] " << line << "\n";
     std::smatch m;
-    if (c.name == victim && std::regex_match(line, m, end_re) && m[1] == victim) victim_ends[m[2]] = clock_type::now();
+    if (c.name == victim && std::regex_match(line, m, end_re) && m[1] == victim)
+      victim_ends[m[2]] = clock_type::now();
     if (!work_wall && !c.robot.empty() && std::regex_search(line, m, start_re)) {
       work_wall = clock_type::now();
       work_world = std::stod(m[1]);
@@ -178,14 +178,16 @@ trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, 
   // When tick has something due: the fault, the SIGCONT, the restart.
   auto due = [&]() -> clock_type::time_point {
     if (!applied && fault_note.empty() && work_wall) return later(*work_wall, f.after);
-    if (applied && ((f.kind == "stop" && !resumed) || (f.kind == "restart" && !restarted && fault_note.empty())))
+    if (applied &&
+        ((f.kind == "stop" && !resumed) || (f.kind == "restart" && !restarted && fault_note.empty())))
       return later(applied_at, f.hold);
     return clock_type::time_point::max();
   };
   auto end = supervise(cs, later(start_wall, o.timeout), sink, tick, due);
   stop_all(cs, sink);
   double wall = elapsed(start_wall);
-  if (!applied && fault_note.empty()) fault_note = work_wall ? "missed: the team ended first" : "missed: no work started";
+  if (!applied && fault_note.empty())
+    fault_note = work_wall ? "missed: the team ended first" : "missed: no work started";
   if (!fault_note.empty()) fr["note"] = fault_note;
   fr["applied"] = applied;
 
@@ -261,11 +263,13 @@ trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, 
   line << "trial " << std::setw(3) << number << "/" << o.trials << ": " << std::left << std::setw(7) << f.kind
        << std::right << " " << victim;
   if (applied) {
-    line << " at world " << fixed(fr["at_world_s"].get<double>()) << " s (wall +" << fixed(fr["after_s"].get<double>())
-         << " s)";
+    line << " at world " << fixed(fr["at_world_s"].get<double>()) << " s (wall +"
+         << fixed(fr["after_s"].get<double>()) << " s)";
     if (f.kind == "stop")
-      line << " for " << fixed(f.hold) << " s" << (fr.value("back_after_team_end", false) ? " [back after the team's end]" : "");
-    if (f.kind == "restart") line << ", back " << fixed(f.hold) << " s later" << (restarted ? "" : " [not restarted]");
+      line << " for " << fixed(f.hold) << " s"
+           << (fr.value("back_after_team_end", false) ? " [back after the team's end]" : "");
+    if (f.kind == "restart")
+      line << ", back " << fixed(f.hold) << " s later" << (restarted ? "" : " [not restarted]");
   } else {
     line << " [" << fault_note << "]";
   }
@@ -283,7 +287,8 @@ trial_result run_trial(const chaos_options& o, const task::scenario_spec& team, 
   for (const auto& d : t["never"])
     line << "\n    never: " << d["name"].get<std::string>() << " (" << d["node"].get<std::string>() << ")";
   for (const auto& d : t["done_lost"])
-    line << "\n    DONE lost: " << d["name"].get<std::string>() << " (" << d["node"].get<std::string>() << ")";
+    line << "\n    DONE lost: " << d["name"].get<std::string>() << " (" << d["node"].get<std::string>()
+         << ")";
   if (!t["reason"].get<std::string>().empty()) line << "\n    reason: " << t["reason"].get<std::string>();
   std::cout << line.str() << std::endl;
 
@@ -307,7 +312,8 @@ double median(std::vector<double> v) {
 }
 
 nlohmann::json summarize(const std::vector<nlohmann::json>& recs, const std::string& kind) {
-  int n = 0, done = 0, dup_trials = 0, duplicates = 0, in_flight = 0, after_end = 0, lost = 0, never = 0, orphans = 0, ok = 0, missed = 0;
+  int n = 0, done = 0, dup_trials = 0, duplicates = 0, in_flight = 0, after_end = 0, lost = 0, never = 0,
+      orphans = 0, ok = 0, missed = 0;
   std::vector<double> walls, makespans;
   nlohmann::json failed = nlohmann::json::array();
   for (const auto& r : recs) {
@@ -329,13 +335,23 @@ nlohmann::json summarize(const std::vector<nlohmann::json>& recs, const std::str
   }
   double total = 0, max_wall = 0;
   for (double w : walls) total += w, max_wall = std::max(max_wall, w);
-  return {{"kind", kind},          {"trials", n},          {"done", done},
-          {"ok", ok},              {"duplicates", duplicates}, {"trials_with_duplicates", dup_trials},
+  return {{"kind", kind},
+          {"trials", n},
+          {"done", done},
+          {"ok", ok},
+          {"duplicates", duplicates},
+          {"trials_with_duplicates", dup_trials},
           {"duplicates_in_flight", in_flight},
           {"duplicates_back_after_team_end", after_end},
-          {"done_lost", lost},     {"never", never},       {"orphans", orphans},
-          {"faults_missed", missed}, {"wall_s_median", median(walls)}, {"wall_s_max", max_wall},
-          {"wall_s_total", total}, {"makespan_median", median(makespans)}, {"failed_trials", failed}};
+          {"done_lost", lost},
+          {"never", never},
+          {"orphans", orphans},
+          {"faults_missed", missed},
+          {"wall_s_median", median(walls)},
+          {"wall_s_max", max_wall},
+          {"wall_s_total", total},
+          {"makespan_median", median(makespans)},
+          {"failed_trials", failed}};
 }
 
 void print_summary_line(const nlohmann::json& s) {
@@ -343,23 +359,20 @@ void print_summary_line(const nlohmann::json& s) {
             << s["trials"] << ", done " << s["done"] << ", duplicates " << s["duplicates"] << " (in "
             << s["trials_with_duplicates"] << " trials; " << s["duplicates_in_flight"]
             << " in flight at a kill, " << s["duplicates_back_after_team_end"]
-            << " by a stopped robot back after the team's end), DONE lost " << s["done_lost"] << ", never " << s["never"]
-            << ", orphans " << s["orphans"] << ", faults missed " << s["faults_missed"] << ", wall median "
-            << fixed(s["wall_s_median"].get<double>(), 1) << " s / max " << fixed(s["wall_s_max"].get<double>(), 1)
-            << " s / total " << fixed(s["wall_s_total"].get<double>(), 0) << " s, makespan median "
+            << " by a stopped robot back after the team's end), DONE lost " << s["done_lost"] << ", never "
+            << s["never"] << ", orphans " << s["orphans"] << ", faults missed " << s["faults_missed"]
+            << ", wall median " << fixed(s["wall_s_median"].get<double>(), 1) << " s / max "
+            << fixed(s["wall_s_max"].get<double>(), 1) << " s / total "
+            << fixed(s["wall_s_total"].get<double>(), 0) << " s, makespan median "
             << fixed(s["makespan_median"].get<double>()) << " s";
   if (!s["failed_trials"].empty()) std::cout << ", failed trials " << s["failed_trials"].dump();
   std::cout << "\n";
 }
 
 int run_chaos(chaos_options o) {
-  task::scenario_spec team;
-  try {
-    team = load_team(o);
-  } catch (const std::exception& e) {
-    print_errors(e);
-    return bad_input;
-  }
+  auto loaded = load_team_or_say(o);
+  if (!loaded) return bad_input;
+  task::scenario_spec team = std::move(*loaded);
   // Children are given the team file's absolute path: it is also how their processes are found.
   o.team_file = std::filesystem::absolute(o.team_file).string();
   if (o.stop_min > o.stop_max || o.restart_min > o.restart_max) {
@@ -380,17 +393,19 @@ int run_chaos(chaos_options o) {
     return bad_input;
   }
   if (o.seed == 0)
-    o.seed = static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count()) % 1000000007ull;
+    o.seed = static_cast<std::uint64_t>(std::chrono::system_clock::now().time_since_epoch().count()) %
+             1000000007ull;
   std::filesystem::path base =
-      o.out.empty() ? std::filesystem::temp_directory_path() / ("teamtree-chaos-" + std::to_string(getpid())) : std::filesystem::path(o.out);
+      o.out.empty() ? std::filesystem::temp_directory_path() / ("teamtree-chaos-" + std::to_string(getpid()))
+                    : std::filesystem::path(o.out);
   team_setup setup;
   if (!prepare_team(o, team, robots, base, setup)) return bad_input;
   std::filesystem::create_directories(base);
   install_stop_handlers();
-  std::cout << "chaos: team '" << team.team << "' (" << robots.size() << " robots, speed " << speed << "), " << o.trials
-            << " trials of " << o.kind << ", seed " << o.seed << ", faults " << fixed(o.from) << "-" << fixed(o.until)
-            << " wall s after the first start, loss timeout " << o.loss_timeout << " s, files in " << base.string()
-            << std::endl;
+  std::cout << "chaos: team '" << team.team << "' (" << robots.size() << " robots, speed " << speed << "), "
+            << o.trials << " trials of " << o.kind << ", seed " << o.seed << ", faults " << fixed(o.from)
+            << "-" << fixed(o.until) << " wall s after the first start, loss timeout " << o.loss_timeout
+            << " s, files in " << base.string() << std::endl;
 
   std::mt19937_64 gen(o.seed);
   auto uniform = [&](double a, double b) { return std::uniform_real_distribution<double>(a, b)(gen); };
@@ -417,8 +432,10 @@ int run_chaos(chaos_options o) {
   std::cout << "chaos summary (seed " << o.seed << ", " << fixed(elapsed(began), 0) << " s):\n";
   nlohmann::json summary = nlohmann::json::array();
   std::vector<std::string> shown{"all"};
-  if (o.kind == "mixed") shown.insert(shown.end(), kinds.begin(), kinds.end());
-  else shown = {o.kind};
+  if (o.kind == "mixed")
+    shown.insert(shown.end(), kinds.begin(), kinds.end());
+  else
+    shown = {o.kind};
   for (const auto& k2 : shown) {
     auto s = summarize(recs, k2);
     if (s["trials"] == 0) continue;
@@ -426,9 +443,15 @@ int run_chaos(chaos_options o) {
     print_summary_line(s);
   }
   if (!o.json.empty()) {
-    nlohmann::json j{{"team", team.team},    {"team_file", o.team_file}, {"robots", robots.size()},
-                     {"speed", speed},       {"kind", o.kind},           {"seed", o.seed},
-                     {"trials", recs},       {"summary", summary},       {"loss_timeout", o.loss_timeout},
+    nlohmann::json j{{"team", team.team},
+                     {"team_file", o.team_file},
+                     {"robots", robots.size()},
+                     {"speed", speed},
+                     {"kind", o.kind},
+                     {"seed", o.seed},
+                     {"trials", recs},
+                     {"summary", summary},
+                     {"loss_timeout", o.loss_timeout},
                      {"fault_window_s", {o.from, o.until}}};
     std::ofstream(o.json) << j.dump(2) << "\n";
   }
@@ -444,23 +467,32 @@ command add_chaos_command(CLI::App& app) {
   auto o = std::make_shared<chaos_options>();
   o->timeout = 120;
   CLI::App* sub = app.add_subcommand(
-      "chaos", "Fault trials: launch the team N times, each time killing, stopping or restarting a random robot");
-  sub->add_option("team", o->team_file, "Team file: a scenario with robots' ports and the world's port")->required();
+      "chaos",
+      "Fault trials: launch the team N times, each time killing, stopping or restarting a random robot");
+  sub->add_option("team", o->team_file, "Team file: a scenario with robots' ports and the world's port")
+      ->required();
   sub->add_option("--trials", o->trials, "How many trials (default 10)")->check(CLI::Range(1, 100000));
-  sub->add_option("--kind", o->kind, "kill (SIGKILL), stop (SIGSTOP, then SIGCONT), restart (SIGKILL, start again), mixed")
+  sub->add_option("--kind", o->kind,
+                  "kill (SIGKILL), stop (SIGSTOP, then SIGCONT), restart (SIGKILL, start again), mixed")
       ->check(CLI::IsMember({"kill", "stop", "restart", "mixed"}));
-  sub->add_option("--seed", o->seed, "Seed of the draws: robot, moment, durations (default: from the clock, printed)");
+  sub->add_option("--seed", o->seed,
+                  "Seed of the draws: robot, moment, durations (default: from the clock, printed)");
   sub->add_option("--json", o->json, "Write every trial's record and the summary as JSON to this file");
-  sub->add_option("--out", o->out, "Directory for the trials' files (default: a temporary one); failed trials keep theirs");
+  sub->add_option("--out", o->out,
+                  "Directory for the trials' files (default: a temporary one); failed trials keep theirs");
   sub->add_flag("--keep-all", o->keep_all, "Keep every trial's files, not only the failed ones'");
-  sub->add_option("--fault-from", o->from, "The fault comes at least this many wall seconds after the first start")
+  sub->add_option("--fault-from", o->from,
+                  "The fault comes at least this many wall seconds after the first start")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--fault-until", o->until,
                   "... and at most this many (default: the team's lower bound in wall seconds)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--stop-min", o->stop_min, "Shortest SIGSTOP, seconds (default 1)")->check(CLI::NonNegativeNumber);
-  sub->add_option("--stop-max", o->stop_max, "Longest SIGSTOP, seconds (default 5)")->check(CLI::NonNegativeNumber);
-  sub->add_option("--restart-min", o->restart_min, "Shortest time dead before a restart, seconds (default 0.1)")
+  sub->add_option("--stop-min", o->stop_min, "Shortest SIGSTOP, seconds (default 1)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--stop-max", o->stop_max, "Longest SIGSTOP, seconds (default 5)")
+      ->check(CLI::NonNegativeNumber);
+  sub->add_option("--restart-min", o->restart_min,
+                  "Shortest time dead before a restart, seconds (default 0.1)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--restart-max", o->restart_max, "Longest time dead before a restart, seconds (default 1)")
       ->check(CLI::NonNegativeNumber);

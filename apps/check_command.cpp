@@ -75,8 +75,10 @@ nlohmann::json to_json(const task::task_spec& spec, const task::task_tree& tree,
     j["infix"].push_back(task::to_infix(r));
   }
   j["robots"] = robots;
-  if (std::isinf(bound)) j["lower_bound"] = nullptr;
-  else j["lower_bound"] = bound;
+  if (std::isinf(bound))
+    j["lower_bound"] = nullptr;
+  else
+    j["lower_bound"] = bound;
   return j;
 }
 
@@ -92,7 +94,10 @@ int run_check(const check_options& o) {
     return bad_input;
   }
   task::task_tree tree = task::task_tree::build(in.task);
-  int robots = o.robots > 0 ? o.robots : (in.scenario && !in.scenario->robots.empty() ? static_cast<int>(in.scenario->robots.size()) : 1);
+  int robots =
+      o.robots > 0
+          ? o.robots
+          : (in.scenario && !in.scenario->robots.empty() ? static_cast<int>(in.scenario->robots.size()) : 1);
   double fastest = 1;
   if (in.scenario && !in.scenario->robots.empty()) {
     fastest = 0;
@@ -100,7 +105,8 @@ int run_check(const check_options& o) {
   }
   double bound = task::lower_bound(tree, robots, fastest);
   if (o.format == "prefix" || o.format == "infix") {
-    for (const auto& r : in.task.roots) std::cout << (o.format == "prefix" ? task::to_prefix(r) : task::to_infix(r)) << "\n";
+    for (const auto& r : in.task.roots)
+      std::cout << (o.format == "prefix" ? task::to_prefix(r) : task::to_infix(r)) << "\n";
     return ok;
   }
   if (o.format == "json") {
@@ -110,12 +116,15 @@ int run_check(const check_options& o) {
   size_t goals = 0;
   for (const auto& n : tree.nodes()) goals += n.is_leaf() ? 0 : 1;
   std::cout << "task " << in.task.name;
-  if (in.scenario) std::cout << " (scenario " << in.scenario->name << ", " << in.scenario->robots.size() << " robots)";
+  if (in.scenario)
+    std::cout << " (scenario " << in.scenario->name << ", " << in.scenario->robots.size() << " robots)";
   std::cout << "\n";
   for (const auto& n : tree.nodes()) std::cout << node_line(n) << "\n";
   std::cout << "fingerprint " << task::fingerprint(in.task) << "\n"
-            << "nodes " << tree.size() << " (" << goals << " goals, " << tree.size() - goals << " behaviors)\n"
-            << "lower bound " << seconds(bound) << " for " << robots << (robots == 1 ? " robot" : " robots") << "\n";
+            << "nodes " << tree.size() << " (" << goals << " goals, " << tree.size() - goals
+            << " behaviors)\n"
+            << "lower bound " << seconds(bound) << " for " << robots << (robots == 1 ? " robot" : " robots")
+            << "\n";
   return ok;
 }
 
@@ -123,7 +132,8 @@ int run_check(const check_options& o) {
 
 command add_check_command(CLI::App& app) {
   auto o = std::make_shared<check_options>();
-  CLI::App* sub = app.add_subcommand("check", "Validate a task or scenario file (or an expression) and show its tree");
+  CLI::App* sub =
+      app.add_subcommand("check", "Validate a task or scenario file (or an expression) and show its tree");
   add_task_source(sub, o->src);
   sub->add_option("--robots,-n", o->robots, "Team size for the lower bound (default: the scenario's, else 1)")
       ->check(CLI::PositiveNumber);

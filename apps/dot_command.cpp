@@ -39,7 +39,7 @@ int render(const std::string& dot, const std::string& out, const std::string& fo
     f << dot;
   }
   std::string fmt = "-T" + format;
-  std::vector<char*> argv{const_cast<char*>("dot"), fmt.data(), const_cast<char*>("-o"),
+  std::vector<char*> argv{const_cast<char*>("dot"),       fmt.data(), const_cast<char*>("-o"),
                           const_cast<char*>(out.c_str()), tmp.data(), nullptr};
   pid_t pid = 0;
   int rc = posix_spawnp(&pid, "dot", nullptr, nullptr, argv.data(), environ);
@@ -47,7 +47,8 @@ int render(const std::string& dot, const std::string& out, const std::string& fo
   if (rc == 0) waitpid(pid, &status, 0);
   std::remove(tmp.c_str());
   if (rc != 0) {
-    std::cerr << "error: Graphviz 'dot' not found: install graphviz to render " << out << ", or write a .dot file\n";
+    std::cerr << "error: Graphviz 'dot' not found: install graphviz to render " << out
+              << ", or write a .dot file\n";
     return run_failed;
   }
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
@@ -83,7 +84,8 @@ command add_dot_command(CLI::App& app) {
   auto o = std::make_shared<dot_options>();
   CLI::App* sub = app.add_subcommand("dot", "Draw the task tree as Graphviz DOT (or SVG/PNG/PDF with -o)");
   add_task_source(sub, o->src);
-  sub->add_option("--output,-o", o->out, "Output file: .dot (default stdout), or .svg/.png/.pdf rendered by Graphviz");
+  sub->add_option("--output,-o", o->out,
+                  "Output file: .dot (default stdout), or .svg/.png/.pdf rendered by Graphviz");
   return [o] { return run_dot(*o); };
 }
 

@@ -21,13 +21,9 @@ namespace teamtree::cli {
 namespace {
 
 int run_launch(const launch_options& o) {
-  task::scenario_spec team;
-  try {
-    team = load_team(o);
-  } catch (const std::exception& e) {
-    print_errors(e);
-    return bad_input;
-  }
+  auto loaded = load_team_or_say(o);
+  if (!loaded) return bad_input;
+  task::scenario_spec team = std::move(*loaded);
   auto robots = sim::team_of(team, o.robots);
   auto tree = task::task_tree::build(team.task);
   auto dir = std::filesystem::temp_directory_path() / ("teamtree-launch-" + std::to_string(getpid()));
@@ -49,10 +45,12 @@ int run_launch(const launch_options& o) {
     return run_failed;
   }
   int rc = ok;
-  switch (supervise(cs, start_wall + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                         std::chrono::duration<double>(o.timeout)),
+  switch (supervise(cs,
+                    start_wall + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                     std::chrono::duration<double>(o.timeout)),
                     print)) {
-    case team_end::robots_done: break;
+    case team_end::robots_done:
+      break;
     case team_end::signal:
       std::cerr << "launch: stopping the team (signal " << stop_signal.load() << ")\n";
       rc = 130;
@@ -68,7 +66,8 @@ int run_launch(const launch_options& o) {
   }
   stop_all(cs, print);
   std::vector<robot_process> ps;
-  for (size_t i = 1; i < cs.size(); ++i) ps.push_back({cs[i].robot, cs[i].name, read_report(cs[i].report_path), cs[i].ended});
+  for (size_t i = 1; i < cs.size(); ++i)
+    ps.push_back({cs[i].robot, cs[i].name, read_report(cs[i].report_path), cs[i].ended});
   if (!o.trace.empty() && !write_merged_trace(o.trace, dir, tags_of(ps), robots, tree)) {
     std::cerr << "error: cannot write " << o.trace << "\n";
     rc = rc == ok ? run_failed : rc;
@@ -86,10 +85,13 @@ int run_launch(const launch_options& o) {
 
 command add_launch_command(CLI::App& app) {
   auto o = std::make_shared<launch_options>();
-  CLI::App* sub = app.add_subcommand("launch", "Start the world and every robot of a team as processes on this machine");
-  sub->add_option("team", o->team_file, "Team file: a scenario with robots' ports and the world's port")->required();
+  CLI::App* sub =
+      app.add_subcommand("launch", "Start the world and every robot of a team as processes on this machine");
+  sub->add_option("team", o->team_file, "Team file: a scenario with robots' ports and the world's port")
+      ->required();
   sub->add_option("--json", o->json, "Write the team report as JSON to this file");
-  sub->add_option("--trace", o->trace, "Write the team's merged trace (every process's events) as JSON lines");
+  sub->add_option("--trace", o->trace,
+                  "Write the team's merged trace (every process's events) as JSON lines");
   add_launch_options(sub, *o);
   sub->add_flag("--quiet,-q", o->quiet, "Print only the launcher's own errors");
   return [o] { return run_launch(*o); };

@@ -1,13 +1,16 @@
 #include "live_output.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include "commands.hpp"
+#include "teamtree/actors/deadlines.hpp"
 
 namespace teamtree::cli {
 
@@ -31,7 +34,8 @@ bool followed(const std::string& e) {
 }  // namespace
 
 void install_stop_handlers() {
-  if (stop_pipe[0] < 0 && pipe(stop_pipe) != 0) stop_pipe[0] = stop_pipe[1] = -1;
+  // Close-on-exec: launch's children must not inherit it.
+  if (stop_pipe[0] < 0 && pipe2(stop_pipe, O_CLOEXEC) != 0) stop_pipe[0] = stop_pipe[1] = -1;
   struct sigaction sa {};
   sa.sa_handler = on_stop;
   sigemptyset(&sa.sa_mask);
@@ -40,13 +44,14 @@ void install_stop_handlers() {
 }
 
 int wait_for_stop_signal() {
+  bool pipe_ok = stop_pipe[0] >= 0;
   while (stop_signal.load() == 0) {
     char b;
-    if (stop_pipe[0] < 0) {
-      pause();  // no pipe: any signal wakes us
-      continue;
-    }
-    if (read(stop_pipe[0], &b, 1) < 0 && errno != EINTR) pause();
+    if (pipe_ok && read(stop_pipe[0], &b, 1) > 0) continue;
+    if (pipe_ok && errno == EINTR) continue;  // a signal in this thread: the flag says which
+    // No pipe (it could not be made) or it failed: look at the flag every watchdog period.
+    pipe_ok = false;
+    std::this_thread::sleep_for(actors::watchdog_period);
   }
   return stop_signal.load();
 }
@@ -57,9 +62,12 @@ std::string live_line(const actors::trace_event& e, const std::string& robot, co
   if (world ? !verbose : !followed(e.event)) return {};
   std::ostringstream line;
   line << "[" << std::fixed << std::setprecision(2) << std::setw(8) << e.t << "] " << robot << " ";
-  if (world) line << "world " << e.detail;
-  else if (e.node < 0) line << e.event << " robot " << e.detail;
-  else line << e.event << " " << tree.at(e.node).label() << " (" << tree.at(e.node).id << ")";
+  if (world)
+    line << "world " << e.detail;
+  else if (e.node < 0)
+    line << e.event << " robot " << e.detail;
+  else
+    line << e.event << " " << tree.at(e.node).label() << " (" << tree.at(e.node).id << ")";
   if (!world && e.node >= 0 && !e.detail.empty()) line << ": " << e.detail;
   return line.str();
 }

@@ -1,8 +1,8 @@
 // teamtree: the command-line entry point. Each subcommand lives in its own file.
 
-#include <CLI/CLI.hpp>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
 

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <thread>
 
+#include "task_input.hpp"
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/net/protocol.hpp"
 #include "teamtree/net/tls.hpp"
@@ -16,8 +17,9 @@ void add_transport_options(CLI::App* sub, team_options& o) {
   sub->add_option("--certs", o.certs,
                   "The team's certificate directory (default: beside the team file, TEAM.certs; make it with "
                   "`teamtree certs`)");
-  sub->add_flag("--insecure", o.insecure,
-                "Plain TCP, no certificates: anyone who can reach a port can join the team or freeze a process")
+  sub->add_flag(
+         "--insecure", o.insecure,
+         "Plain TCP, no certificates: anyone who can reach a port can join the team or freeze a process")
       ->excludes(sub->get_option("--certs"));
 }
 
@@ -28,12 +30,21 @@ task::scenario_spec load_team(const team_options& o) {
   return team;
 }
 
+std::optional<task::scenario_spec> load_team_or_say(const team_options& o) {
+  try {
+    return load_team(o);
+  } catch (const std::exception& e) {
+    print_errors(e);
+    return std::nullopt;
+  }
+}
+
 std::string certs_dir(const team_options& o) {
   return o.certs.empty() ? net::default_certs_dir(o.team_file).string() : o.certs;
 }
 
-bool make_certs(const std::string& dir, const task::scenario_spec& team, const std::vector<task::robot_spec>& robots,
-                bool force, bool quiet) {
+bool make_certs(const std::string& dir, const task::scenario_spec& team,
+                const std::vector<task::robot_spec>& robots, bool force, bool quiet) {
   std::vector<std::string> ids;
   for (const auto& r : robots) ids.push_back(r.id);
   net::certs_made made;
@@ -54,7 +65,8 @@ bool make_certs(const std::string& dir, const task::scenario_spec& team, const s
 std::string missing_certs_message(const std::string& who, const std::string& dir, const std::string& why,
                                   const std::string& team_file) {
   return "error: " + who + ": no usable certificates in " + dir + " (" + why + ")\n" +
-         "  make them with:  teamtree certs " + team_file + (dir == net::default_certs_dir(team_file).string() ? "" : " -o " + dir) +
+         "  make them with:  teamtree certs " + team_file +
+         (dir == net::default_certs_dir(team_file).string() ? "" : " -o " + dir) +
          "\n  (teamtree launch makes them itself), or pass --certs DIR;\n" +
          "  --insecure runs on plain TCP instead: anyone who can reach the ports can then join the team,\n" +
          "  and one packet can freeze a process\n";
@@ -88,15 +100,16 @@ bool configure_for_team(caf::actor_system_config& cfg, const team_options& o, co
   if (missing)
     std::cerr << missing_certs_message(who, tls.dir.string(), why, o.team_file);
   else
-    std::cerr << "error: " << who << ": cannot use the certificates in " << tls.dir.string() << ": " << why << "\n";
+    std::cerr << "error: " << who << ": cannot use the certificates in " << tls.dir.string() << ": " << why
+              << "\n";
   return false;
 }
 
 void exit_within(double seconds, int code, const std::string& who) {
   std::thread([=] {
     std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
-    std::cerr << who << ": CAF did not stop within " << seconds << " s (its network thread is busy): exiting now"
-              << std::endl;
+    std::cerr << who << ": CAF did not stop within " << seconds
+              << " s (its network thread is busy): exiting now" << std::endl;
     std::cout.flush();
     std::_Exit(code);
   }).detach();

@@ -34,6 +34,8 @@ void add_transport_options(CLI::App* sub, team_options& o);
 
 /// The team file, loaded and validated; throws task::task_error.
 task::scenario_spec load_team(const team_options& o);
+/// The same, its errors printed (FILE:LINE:COL each) instead: nothing when it has any.
+std::optional<task::scenario_spec> load_team_or_say(const team_options& o);
 
 /// The certificate directory of `o`: --certs, else beside the team file.
 std::string certs_dir(const team_options& o);
@@ -47,8 +49,8 @@ bool configure_for_team(caf::actor_system_config& cfg, const team_options& o, co
 
 /// Makes what is missing of the team's certificates in `dir` (all anew with `force`) and says
 /// what it made (unless quiet) or why it cannot (stderr, false).
-bool make_certs(const std::string& dir, const task::scenario_spec& team, const std::vector<task::robot_spec>& robots,
-                bool force, bool quiet);
+bool make_certs(const std::string& dir, const task::scenario_spec& team,
+                const std::vector<task::robot_spec>& robots, bool force, bool quiet);
 
 /// The message for certificates that are missing: how to make them, and what --insecure costs.
 std::string missing_certs_message(const std::string& who, const std::string& dir, const std::string& why,

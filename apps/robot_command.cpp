@@ -39,13 +39,9 @@ struct robot_options : team_options {
 
 int run_robot(const robot_options& o) {
   spdlog::set_level(o.verbose ? spdlog::level::debug : spdlog::level::warn);
-  task::scenario_spec team;
-  try {
-    team = load_team(o);
-  } catch (const std::exception& e) {
-    print_errors(e);
-    return bad_input;
-  }
+  auto loaded = load_team_or_say(o);
+  if (!loaded) return bad_input;
+  task::scenario_spec team = std::move(*loaded);
   auto robots = sim::team_of(team, o.robots);
   int me = -1;
   for (size_t i = 0; i < robots.size(); ++i)
@@ -53,8 +49,8 @@ int run_robot(const robot_options& o) {
   if (me < 0) {
     std::string ids;
     for (const auto& r : robots) ids += " " + r.id;
-    std::cerr << o.team_file << ": error: robot id '" << o.id << "' is not in team '" << team.team << "' (robots:" << ids
-              << ")\n";
+    std::cerr << o.team_file << ": error: robot id '" << o.id << "' is not in team '" << team.team
+              << "' (robots:" << ids << ")\n";
     return bad_input;
   }
   auto registry = behaviors::registry::with_builtins();
@@ -66,7 +62,8 @@ int run_robot(const robot_options& o) {
   }
   const std::string& my_id = robots[static_cast<size_t>(me)].id;
   caf::actor_system_config cfg;
-  if (!configure_for_team(cfg, o, net::cert_identity::robot(team.team, my_id), robots.size(), "robot '" + my_id + "'"))
+  if (!configure_for_team(cfg, o, net::cert_identity::robot(team.team, my_id), robots.size(),
+                          "robot '" + my_id + "'"))
     return bad_input;
   auto tree = std::make_shared<const task::task_tree>(task::task_tree::build(team.task));
   net::robot_process_config c;
@@ -79,6 +76,7 @@ int run_robot(const robot_options& o) {
   c.loss_timeout_s = o.loss_timeout;
   std::mutex out;
   c.warning = [](const std::string& line) { say(std::cerr, line); };
+  c.error = [](const std::string& line) { say(std::cerr, "error: " + line); };
   if (!o.quiet) {
     c.info = [](const std::string& line) { std::cout << line << std::endl; };
     c.notice = c.warning;
@@ -93,8 +91,7 @@ int run_robot(const robot_options& o) {
   c.stop_requested = [] { return stop_signal.load(); };
   c.on_stop = [my_id] { exit_within(2.0, 130, "robot '" + my_id + "'"); };
   auto res = net::run_robot_process(cfg, c);
-  if (!res.error.empty()) std::cerr << "error: " << res.error << "\n";
-  if (!res.ran) return res.status == net::robot_process_status::unreachable ? run_failed : bad_input;
+  if (!res.ran) return res.status == net::robot_process_status::bad_input ? bad_input : run_failed;
   const auto& report = res.report;
   if (!o.quiet) {
     std::cout << "robot '" << my_id << "': ";
@@ -104,7 +101,8 @@ int run_robot(const robot_options& o) {
     std::ofstream f(o.json);
     auto j = sim::to_json(report);
     j["robot"] = my_id;
-    j["stall_blocks"] = sim::blocks_to_json(res.blocks, *tree, robots);  // the team's reason is merged from all
+    j["stall_blocks"] =
+        sim::blocks_to_json(res.blocks, *tree, robots);  // the team's reason is merged from all
     // What it knows is DONE at its end (its own and its teammates' work): the team's final
     // state is the union over the robots' reports.
     auto d = done_state(report, *tree);
@@ -123,21 +121,27 @@ int run_robot(const robot_options& o) {
 command add_robot_command(CLI::App& app) {
   auto o = std::make_shared<robot_options>();
   CLI::App* sub = app.add_subcommand("robot", "Run one robot of a team as its own process");
-  sub->add_option("--team", o->team_file, "Team file: a scenario with robots' ports and the world's port")->required();
+  sub->add_option("--team", o->team_file, "Team file: a scenario with robots' ports and the world's port")
+      ->required();
   sub->add_option("--id", o->id, "This robot's id in the team file")->required();
-  sub->add_option("--robots,-n", o->robots, "The team is N identical robots r01… (ports: world port + 1 + rank)")
+  sub->add_option("--robots,-n", o->robots,
+                  "The team is N identical robots r01… (ports: world port + 1 + rank)")
       ->check(CLI::Range(1, 10000));
   sub->add_option("--speed", o->speed, "World seconds per wall second (default: the file's clock speed)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--json", o->json, "Write this robot's report as JSON to this file");
   sub->add_option("--trace", o->trace, "Write this robot's trace as JSON lines to this file");
-  sub->add_option("--scheduler", o->scheduler, "CAF scheduler policy: sharing (default, lower latency across processes) or stealing")
+  sub->add_option("--scheduler", o->scheduler,
+                  "CAF scheduler policy: sharing (default, lower latency across processes) or stealing")
       ->check(CLI::IsMember({"sharing", "stealing"}));
-  sub->add_option("--loss-timeout", o->loss_timeout, "Seconds without heartbeats before a teammate counts as lost (default 1)")
+  sub->add_option("--loss-timeout", o->loss_timeout,
+                  "Seconds without heartbeats before a teammate counts as lost (default 1)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--join-timeout", o->join_timeout, "Seconds to wait for teammates before starting (default 3)")
+  sub->add_option("--join-timeout", o->join_timeout,
+                  "Seconds to wait for teammates before starting (default 3)")
       ->check(CLI::NonNegativeNumber);
-  sub->add_option("--stall-timeout", o->stall_timeout, "Wall seconds without progress anywhere before 'stalled'")
+  sub->add_option("--stall-timeout", o->stall_timeout,
+                  "Wall seconds without progress anywhere before 'stalled'")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--threads,-t", o->threads, "CAF scheduler threads (default 2)")->check(CLI::Range(1, 256));
   add_transport_options(sub, *o);

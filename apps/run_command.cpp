@@ -103,11 +103,13 @@ int run_run(const run_cli_options& o) {
 
 command add_run_command(CLI::App& app) {
   auto o = std::make_shared<run_cli_options>();
-  CLI::App* sub = app.add_subcommand("run", "Run a team of simulated robots on a scenario (or a task file, one robot)");
+  CLI::App* sub =
+      app.add_subcommand("run", "Run a team of simulated robots on a scenario (or a task file, one robot)");
   sub->add_option("scenario", o->scenario, "Scenario YAML file (or a task file)")->required();
   sub->add_option("--clock", o->clock, "virtual (as fast as the machine allows, reproducible) or real")
       ->check(CLI::IsMember({"virtual", "real"}));
-  sub->add_option("--speed", o->speed, "Real clock: world seconds per wall second")->check(CLI::PositiveNumber);
+  sub->add_option("--speed", o->speed, "Real clock: world seconds per wall second")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--threads,-t", o->threads, "CAF scheduler threads (default 2)")->check(CLI::Range(1, 256));
   sub->add_option("--robots,-n", o->robots, "Run N identical robots instead of the scenario's team")
       ->check(CLI::Range(1, 1000000));

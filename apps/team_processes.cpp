@@ -41,7 +41,8 @@ std::string with_id(std::string word, const std::string& id) {
 }
 
 // Forks and execs `args` (looked up in PATH when `search`); its stdout and stderr go to a pipe.
-child start_child(const std::string& name, const std::string& robot, std::vector<std::string> args, bool search) {
+child start_child(const std::string& name, const std::string& robot, std::vector<std::string> args,
+                  bool search) {
   int fds[2];
   if (pipe2(fds, O_CLOEXEC) != 0) throw std::runtime_error("pipe failed");  // dup2 clears it for 1 and 2
   std::vector<char*> argv;
@@ -57,8 +58,10 @@ child start_child(const std::string& name, const std::string& robot, std::vector
     dup2(fds[1], STDERR_FILENO);
     close(fds[0]);
     close(fds[1]);
-    if (search) execvp(argv[0], argv.data());
-    else execv(argv[0], argv.data());
+    if (search)
+      execvp(argv[0], argv.data());
+    else
+      execv(argv[0], argv.data());
     _exit(127);
   }
   close(fds[1]);
@@ -84,19 +87,23 @@ child start_process(const team_setup& s, const std::string& name, const std::str
 }  // namespace
 
 void add_launch_options(CLI::App* sub, launch_options& o) {
-  sub->add_option("--robots,-n", o.robots, "N identical robots r01… instead of the file's team")->check(CLI::Range(1, 1000));
+  sub->add_option("--robots,-n", o.robots, "N identical robots r01… instead of the file's team")
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--speed", o.speed, "World seconds per wall second (default: the file's clock speed)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--loss-timeout", o.loss_timeout, "Seconds without heartbeats before a robot counts as lost")
+  sub->add_option("--loss-timeout", o.loss_timeout,
+                  "Seconds without heartbeats before a robot counts as lost")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub->add_option("--scheduler", o.scheduler, "CAF scheduler policy of the processes: sharing (default) or stealing")
+  sub->add_option("--scheduler", o.scheduler,
+                  "CAF scheduler policy of the processes: sharing (default) or stealing")
       ->check(CLI::IsMember({"sharing", "stealing"}));
   sub->add_option("--timeout", o.timeout, "Stop the team after this many wall seconds")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
-  sub->add_option("--join-timeout", o.join_timeout,
-                  "Seconds each robot waits for all its teammates before it starts (default 3, or 0.4 a robot)")
+  sub->add_option(
+         "--join-timeout", o.join_timeout,
+         "Seconds each robot waits for all its teammates before it starts (default 3, or 0.4 a robot)")
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--wrap", o.wrap,
                   "Start each process under this command prefix, {id} being the robot's id or 'world' "
@@ -104,8 +111,9 @@ void add_launch_options(CLI::App* sub, launch_options& o) {
   add_transport_options(sub, o);
 }
 
-bool prepare_team(const launch_options& o, const task::scenario_spec& team, const std::vector<task::robot_spec>& robots,
-                  const std::filesystem::path& dir, team_setup& out) {
+bool prepare_team(const launch_options& o, const task::scenario_spec& team,
+                  const std::vector<task::robot_spec>& robots, const std::filesystem::path& dir,
+                  team_setup& out) {
   // TLS unless --insecure: the certificates beside the team file, made when missing; a
   // directory given with --certs is used as it is.
   std::vector<std::string> transport{"--insecure"};
@@ -129,7 +137,8 @@ bool prepare_team(const launch_options& o, const task::scenario_spec& team, cons
   out.dir = dir;
   out.trace = !o.trace.empty();
   out.wrap = words(o.wrap);
-  out.common = {"--team", o.team_file, "--loss-timeout", std::to_string(o.loss_timeout), "--scheduler", o.scheduler};
+  out.common = {"--team",      o.team_file, "--loss-timeout", std::to_string(o.loss_timeout),
+                "--scheduler", o.scheduler};
   if (o.speed > 0) out.common.insert(out.common.end(), {"--speed", std::to_string(o.speed)});
   if (o.robots > 0) out.common.insert(out.common.end(), {"--robots", std::to_string(o.robots)});
   out.common.insert(out.common.end(), transport.begin(), transport.end());
@@ -148,7 +157,8 @@ child start_world(const team_setup& s) {
 
 child start_robot(const team_setup& s, const std::string& id, const std::string& tag) {
   std::string json = (s.dir / (tag + ".json")).string();
-  std::vector<std::string> a{s.exe, "robot", "--id", id, "--json", json, "--join-timeout", std::to_string(s.join)};
+  std::vector<std::string> a{s.exe,    "robot", "--id",           id,
+                             "--json", json,    "--join-timeout", std::to_string(s.join)};
   if (s.trace) a.insert(a.end(), {"--trace", (s.dir / (tag + ".trace.jsonl")).string()});
   a.insert(a.end(), s.common.begin(), s.common.end());
   child c = start_process(s, tag, id, a);
@@ -209,16 +219,17 @@ void stop_all(std::deque<child>& cs, const line_sink& sink, std::chrono::millise
   }
 }
 
-team_end supervise(std::deque<child>& cs, std::chrono::steady_clock::time_point deadline, const line_sink& sink,
-                   const std::function<void()>& tick,
+team_end supervise(std::deque<child>& cs, std::chrono::steady_clock::time_point deadline,
+                   const line_sink& sink, const std::function<void()>& tick,
                    const std::function<std::chrono::steady_clock::time_point()>& due) {
   for (;;) {
     std::vector<pollfd> fds;
     for (auto& c : cs)
       if (c.out >= 0) fds.push_back(pollfd{c.out, POLLIN, 0});
     auto wait = std::chrono::nanoseconds(actors::supervise_period);
-    if (due) wait = std::clamp<std::chrono::nanoseconds>(due() - std::chrono::steady_clock::now(),
-                                                         std::chrono::nanoseconds(0), wait);
+    if (due)
+      wait = std::clamp<std::chrono::nanoseconds>(due() - std::chrono::steady_clock::now(),
+                                                  std::chrono::nanoseconds(0), wait);
     timespec ts{0, static_cast<long>(wait.count())};
     ppoll(fds.data(), fds.size(), &ts, nullptr);
     for (auto& c : cs) pump(c, sink);

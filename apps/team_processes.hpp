@@ -37,16 +37,16 @@ void add_launch_options(CLI::App* sub, launch_options& o);
 
 /// One child process: its stdout and stderr go to one pipe, read without blocking.
 struct child {
-  std::string name;  // its tag: "world", a robot id, or "r3#2" for a robot's second process
-  std::string robot; // the robot id ("" for the world)
+  std::string name;   // its tag: "world", a robot id, or "r3#2" for a robot's second process
+  std::string robot;  // the robot id ("" for the world)
   pid_t pid = -1;
   int out = -1;  // read end of its stdout+stderr
   std::string partial;
   bool exited = false;
-  int status = 0;                      // as waitpid gives it
+  int status = 0;  // as waitpid gives it
   std::chrono::steady_clock::time_point started{};
-  std::vector<std::string> ended;      // node ids of its "end" lines: its completions, as printed
-  std::string report_path;             // its --json ("" for the world)
+  std::vector<std::string> ended;  // node ids of its "end" lines: its completions, as printed
+  std::string report_path;         // its --json ("" for the world)
 };
 
 /// Called with each complete line a child printed.
@@ -64,8 +64,9 @@ struct team_setup {
 
 /// The certificates (made beside the team file when missing; checked when given with --certs)
 /// and the arguments of every process. False when they cannot be had (said on stderr: exit 2).
-bool prepare_team(const launch_options& o, const task::scenario_spec& team, const std::vector<task::robot_spec>& robots,
-                  const std::filesystem::path& dir, team_setup& out);
+bool prepare_team(const launch_options& o, const task::scenario_spec& team,
+                  const std::vector<task::robot_spec>& robots, const std::filesystem::path& dir,
+                  team_setup& out);
 
 /// The world's process; its trace (with --trace) goes to dir/world.trace.jsonl.
 child start_world(const team_setup& s);
@@ -79,7 +80,8 @@ void pump(child& c, const line_sink& sink);
 void reap(std::deque<child>& cs);
 /// SIGTERM (and SIGCONT, for a stopped one) to every child still there, then SIGKILL to whoever
 /// is left after `grace`; every child reaped and its output read.
-void stop_all(std::deque<child>& cs, const line_sink& sink, std::chrono::milliseconds grace = std::chrono::seconds(3));
+void stop_all(std::deque<child>& cs, const line_sink& sink,
+              std::chrono::milliseconds grace = std::chrono::seconds(3));
 
 /// Why a supervised team ended.
 enum class team_end { robots_done, signal, timeout, world_ended };
@@ -87,8 +89,8 @@ enum class team_end { robots_done, signal, timeout, world_ended };
 /// Pumps and reaps the children (the first is the world) until every robot has exited, a stop
 /// signal comes, `deadline` passes or the world ends; `tick` runs every round (50 ms at most
 /// apart, and at the time `due` names: a fault lands when it is due, not at the next line).
-team_end supervise(std::deque<child>& cs, std::chrono::steady_clock::time_point deadline, const line_sink& sink,
-                   const std::function<void()>& tick = {},
+team_end supervise(std::deque<child>& cs, std::chrono::steady_clock::time_point deadline,
+                   const line_sink& sink, const std::function<void()>& tick = {},
                    const std::function<std::chrono::steady_clock::time_point()>& due = {});
 
 /// Live processes (not this one) whose command line contains `needle`, or whose parent is this

@@ -33,7 +33,8 @@ node_set with_goals(const task::task_tree& tree, node_set done) {
   return done;
 }
 
-bool has_completion_below(const task::task_tree& tree, task::node_index i, const std::map<task::node_index, int>& c) {
+bool has_completion_below(const task::task_tree& tree, task::node_index i,
+                          const std::map<task::node_index, int>& c) {
   const auto& n = tree.at(i);
   if (n.is_leaf()) return c.count(i) > 0;
   for (auto ch : n.children)
@@ -103,8 +104,9 @@ std::vector<std::string> tags_of(const std::vector<robot_process>& ps) {
 
 // The team's trace from every process's own: world-time order, and within an instant the
 // canonical order of an in-process run (round, robot rank with the world first, node index).
-bool write_merged_trace(const std::string& path, const std::filesystem::path& dir, const std::vector<std::string>& tags,
-                        const std::vector<task::robot_spec>& robots, const task::task_tree& tree) {
+bool write_merged_trace(const std::string& path, const std::filesystem::path& dir,
+                        const std::vector<std::string>& tags, const std::vector<task::robot_spec>& robots,
+                        const task::task_tree& tree) {
   struct line {
     double t;
     int robot;
@@ -140,8 +142,9 @@ void print_team_summary(std::ostream& out, const std::string& team, const nlohma
   out << "team '" << team << "': outcome " << t["outcome"].get<std::string>();
   if (!t["reason"].get<std::string>().empty()) out << " (" << t["reason"].get<std::string>() << ")";
   out << ", makespan " << t["makespan"].get<double>() << " s, duplicates " << t["duplicates"].get<int>()
-      << ", conflicts " << t["conflicts"].get<int>() << ", messages " << t["messages"]["local"].get<std::uint64_t>()
-      << " local / " << t["messages"]["remote"].get<std::uint64_t>() << " between robots\n";
+      << ", conflicts " << t["conflicts"].get<int>() << ", messages "
+      << t["messages"]["local"].get<std::uint64_t>() << " local / "
+      << t["messages"]["remote"].get<std::uint64_t>() << " between robots\n";
   for (auto& [id, r] : t["robots"].items()) {
     out << "  " << id << ":";
     for (const auto& b : r["behaviors"]) out << " " << b.get<std::string>();
@@ -153,7 +156,8 @@ void print_team_summary(std::ostream& out, const std::string& team, const nlohma
     for (const auto& w : d["by"]) out << " " << w.get<std::string>();
     out << "\n";
   }
-  for (const auto& l : t["lost"]) out << "  lost " << l["robot"].get<std::string>() << " at " << l["t"].get<double>() << " s\n";
+  for (const auto& l : t["lost"])
+    out << "  lost " << l["robot"].get<std::string>() << " at " << l["t"].get<double>() << " s\n";
   for (const auto& d : t["done_lost"])
     out << "  DONE lost: " << d["name"].get<std::string>() << " (" << d["node"].get<std::string>() << ")\n";
   out << std::flush;
@@ -169,8 +173,9 @@ nlohmann::json read_report(const std::string& path) {
   }
 }
 
-nlohmann::json merge_reports(const std::vector<robot_process>& ps, const std::vector<task::robot_spec>& robots,
-                             const task::task_tree& tree, double wall_s) {
+nlohmann::json merge_reports(const std::vector<robot_process>& ps,
+                             const std::vector<task::robot_spec>& robots, const task::task_tree& tree,
+                             double wall_s) {
   nlohmann::json t;
   bool any_done = false, any_failed = false, failed_reason = false;
   std::string reason;
@@ -198,7 +203,8 @@ nlohmann::json merge_reports(const std::vector<robot_process>& ps, const std::ve
   };
   for (const auto& p : ps) {
     auto& rr = t["robots"][p.robot];
-    if (!rr.contains("behaviors")) rr = {{"behaviors", nlohmann::json::array()}, {"nodes", nlohmann::json::array()}, {"busy", 0}};
+    if (!rr.contains("behaviors"))
+      rr = {{"behaviors", nlohmann::json::array()}, {"nodes", nlohmann::json::array()}, {"busy", 0}};
     rr["processes"] = rr.value("processes", 0) + 1;
     std::vector<std::string> completed = p.ended;  // no report: what it printed
     if (!p.report.is_object()) {
@@ -217,8 +223,10 @@ nlohmann::json merge_reports(const std::vector<robot_process>& ps, const std::ve
       } else if (outcome == "stalled" && reason.empty()) {
         reason = r.value("reason", "");
       }
-      if (outcome == "done") makespan = std::max(makespan, r.value("makespan", 0.0));
-      else last_seen = std::max(last_seen, r.value("makespan", 0.0));
+      if (outcome == "done")
+        makespan = std::max(makespan, r.value("makespan", 0.0));
+      else
+        last_seen = std::max(last_seen, r.value("makespan", 0.0));
       auto bs = sim::blocks_from_json(r.value("stall_blocks", nlohmann::json::array()), tree, robots);
       blocks.insert(blocks.end(), bs.begin(), bs.end());
       local += r["messages"].value("local", 0ull);
@@ -232,7 +240,8 @@ nlohmann::json merge_reports(const std::vector<robot_process>& ps, const std::ve
         const auto& mine = r["robots"][p.robot];
         for (const auto& k : {"busy", "work"}) rr[k] = rr.value(k, 0.0) + mine.value(k, 0.0);
         for (const auto& b : mine.value("behaviors", nlohmann::json::array())) rr["behaviors"].push_back(b);
-        for (const auto& n : mine.value("nodes", nlohmann::json::array())) completed.push_back(n.get<std::string>());
+        for (const auto& n : mine.value("nodes", nlohmann::json::array()))
+          completed.push_back(n.get<std::string>());
       }
       rr["peak_rss_kib"] = std::max(rr.value("peak_rss_kib", 0), r.value("peak_rss_kib", 0));
       rr["messages"] = r["messages"];
@@ -316,7 +325,8 @@ nlohmann::json merge_reports(const std::vector<robot_process>& ps, const std::ve
   t["wasted"] = wasted;
   t["messages"] = {{"local", local}, {"remote", remote}};
   std::sort(medians.begin(), medians.end());
-  t["decision_latency_us"] = {{"median", medians.empty() ? 0.0 : medians[medians.size() / 2]}, {"max", lat_max}};
+  t["decision_latency_us"] = {{"median", medians.empty() ? 0.0 : medians[medians.size() / 2]},
+                              {"max", lat_max}};
   t["wall_s"] = wall_s;
   t["reports"] = reports;
   return t;

@@ -43,8 +43,9 @@ nlohmann::json done_state(const sim::run_report& r, const task::task_tree& tree)
 
 /// The team's report (the keys of §8, and "duplicated", "done", "done_lost", "never",
 /// "completions", "inferred", "reports").
-nlohmann::json merge_reports(const std::vector<robot_process>& ps, const std::vector<task::robot_spec>& robots,
-                             const task::task_tree& tree, double wall_s);
+nlohmann::json merge_reports(const std::vector<robot_process>& ps,
+                             const std::vector<task::robot_spec>& robots, const task::task_tree& tree,
+                             double wall_s);
 
 /// The tags of the processes, in order.
 std::vector<std::string> tags_of(const std::vector<robot_process>& ps);
@@ -52,8 +53,9 @@ std::vector<std::string> tags_of(const std::vector<robot_process>& ps);
 /// The team's trace from every process's own (dir/world.trace.jsonl, dir/<tag>.trace.jsonl):
 /// world-time order, and within an instant the canonical order of an in-process run (round,
 /// robot rank with the world first, node index).
-bool write_merged_trace(const std::string& path, const std::filesystem::path& dir, const std::vector<std::string>& tags,
-                        const std::vector<task::robot_spec>& robots, const task::task_tree& tree);
+bool write_merged_trace(const std::string& path, const std::filesystem::path& dir,
+                        const std::vector<std::string>& tags, const std::vector<task::robot_spec>& robots,
+                        const task::task_tree& tree);
 
 /// The lines `launch` ends with: outcome, makespan, duplicates (and which), conflicts,
 /// messages, each robot's completions, the robots lost.

@@ -31,10 +31,14 @@ std::optional<json> load(const std::string& dir, const char* name) {
 std::string fig(double v) {
   char buf[64];
   double a = std::fabs(v);
-  if (a >= 100) std::snprintf(buf, sizeof buf, "%.0f", v);
-  else if (a >= 10) std::snprintf(buf, sizeof buf, "%.1f", v);
-  else if (a >= 1) std::snprintf(buf, sizeof buf, "%.2f", v);
-  else std::snprintf(buf, sizeof buf, "%.3f", v);
+  if (a >= 100)
+    std::snprintf(buf, sizeof buf, "%.0f", v);
+  else if (a >= 10)
+    std::snprintf(buf, sizeof buf, "%.1f", v);
+  else if (a >= 1)
+    std::snprintf(buf, sizeof buf, "%.2f", v);
+  else
+    std::snprintf(buf, sizeof buf, "%.3f", v);
   return buf;
 }
 
@@ -51,25 +55,28 @@ std::string count(const json& j, const char* key) {
 }
 
 void decision_latency(const json& d) {
-  std::cout << "**Decision latency in one process** (`bench/decision_latency`, " << count(d, "threads")
-            << " scheduler threads): from a behavior's `end` to the next behavior's `start`, against a ring of "
-               "plain CAF actors passing a small struct over the same number of hops.\n\n"
-               "| case | nodes | hops | teamtree median | max | the robot's own reaction | raw CAF, same hops | ratio |\n"
-               "|---|---|---|---|---|---|---|---|\n";
+  std::cout
+      << "**Decision latency in one process** (`bench/decision_latency`, " << count(d, "threads")
+      << " scheduler threads): from a behavior's `end` to the next behavior's `start`, against a ring of "
+         "plain CAF actors passing a small struct over the same number of hops.\n\n"
+         "| case | nodes | hops | teamtree median | max | the robot's own reaction | raw CAF, same hops | "
+         "ratio |\n"
+         "|---|---|---|---|---|---|---|---|\n";
   for (const auto& c : d["cases"])
-    std::cout << "| " << c.value("case", "?") << " | " << count(c, "nodes") << " | " << num(c, "hops") << " | "
-              << num(c, "latency_median_us") << " µs | " << num(c, "latency_max_us") << " µs | "
+    std::cout << "| " << c.value("case", "?") << " | " << count(c, "nodes") << " | " << num(c, "hops")
+              << " | " << num(c, "latency_median_us") << " µs | " << num(c, "latency_max_us") << " µs | "
               << num(c, "robot_reaction_median_us") << " µs | " << num(c, "raw_caf_same_hops_us") << " µs | "
               << num(c, "ratio") << "× |\n";
   std::cout << "\n";
 }
 
 void claim_latency(const json& d) {
-  std::cout << "**A peer message across processes** (`bench/claim_latency`, scheduler "
-            << d.value("scheduler", "?")
-            << "): a claim or completion from a node at one robot process to its peer at another, against half "
-               "of CAF's own remote round trip between two plain actors in two processes.\n\n"
-               "| transport | samples | raw CAF one-way | teamtree median | p90 | ratio |\n|---|---|---|---|---|---|\n";
+  std::cout
+      << "**A peer message across processes** (`bench/claim_latency`, scheduler " << d.value("scheduler", "?")
+      << "): a claim or completion from a node at one robot process to its peer at another, against half "
+         "of CAF's own remote round trip between two plain actors in two processes.\n\n"
+         "| transport | samples | raw CAF one-way | teamtree median | p90 | ratio "
+         "|\n|---|---|---|---|---|---|\n";
   for (const char* t : {"plain", "tls"}) {
     if (!d.contains(t)) continue;
     const auto& c = d[t];
@@ -83,10 +90,12 @@ void claim_latency(const json& d) {
 
 void team_stress(const json& d) {
   const auto& t = d["team"];
-  std::cout << "**A big team in one process** (`bench/team_stress --robots " << count(t, "robots") << " --nodes "
-            << count(t, "nodes") << "`, virtual clock, zero-duration behaviors so that only coordination costs)\n\n"
+  std::cout << "**A big team in one process** (`bench/team_stress --robots " << count(t, "robots")
+            << " --nodes " << count(t, "nodes")
+            << "`, virtual clock, zero-duration behaviors so that only coordination costs)\n\n"
             << "| figure | value |\n|---|---|\n"
-            << "| outcome, duplicates | " << t.value("outcome", "?") << ", " << count(t, "duplicates") << " |\n"
+            << "| outcome, duplicates | " << t.value("outcome", "?") << ", " << count(t, "duplicates")
+            << " |\n"
             << "| node actors | " << count(t, "node_actors") << " |\n"
             << "| run (first activation → end), with spawn and teardown | " << num(t, "run_wall_s") << " s, "
             << num(t, "wall_s") << " s |\n"
@@ -95,29 +104,32 @@ void team_stress(const json& d) {
             << "| memory a node actor on top of CAF's own (" << num(d, "raw_caf_actor_kib")
             << " KiB): spawned, at the peak | " << num(t, "overhead_per_node_actor_kib") << " KiB, "
             << num(t, "peak_overhead_per_node_actor_kib") << " KiB |\n"
-            << "| message rate, and against raw CAF's one-way flood | " << fig(t.value("messages_per_s", 0.0) / 1e6)
-            << " M/s, "
-            << num(t, "rate_vs_raw_flood") << "× |\n\n";
+            << "| message rate, and against raw CAF's one-way flood | "
+            << fig(t.value("messages_per_s", 0.0) / 1e6) << " M/s, " << num(t, "rate_vs_raw_flood")
+            << "× |\n\n";
 }
 
 void team_table(const json& d) {
   std::cout << "**How cost grows** (`bench/team_stress --table`):\n\n"
-               "| robots | nodes | outcome | duplicates | run (s) | with spawn and teardown (s) | messages within robots | "
-               "between robots | a node copy | the process's peak RSS so far (MiB) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+               "| robots | nodes | outcome | duplicates | run (s) | with spawn and teardown (s) | messages "
+               "within robots | "
+               "between robots | a node copy | the process's peak RSS so far (MiB) "
+               "|\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : d["runs"])
-    std::cout << "| " << count(r, "robots") << " | " << count(r, "nodes") << " | " << r.value("outcome", "?") << " | "
-              << count(r, "duplicates") << " | " << num(r, "run_wall_s") << " | " << num(r, "wall_s") << " | "
-              << count(r, "messages_local") << " | " << count(r, "messages_between_robots") << " | "
-              << num(r, "messages_per_node_and_robot") << " | "
-              << fig(r.value("peak_rss_kib", 0.0) / 1024.0) << " |\n";
+    std::cout << "| " << count(r, "robots") << " | " << count(r, "nodes") << " | " << r.value("outcome", "?")
+              << " | " << count(r, "duplicates") << " | " << num(r, "run_wall_s") << " | " << num(r, "wall_s")
+              << " | " << count(r, "messages_local") << " | " << count(r, "messages_between_robots") << " | "
+              << num(r, "messages_per_node_and_robot") << " | " << fig(r.value("peak_rss_kib", 0.0) / 1024.0)
+              << " |\n";
   std::cout << "\n";
 }
 
 void contest(const json& d) {
-  std::cout << "**Who gets a contested job, real clock** (`bench/contest`): two idle robots want one job; the "
-               "better-placed robot should do it.\n\n"
-               "| where | case | runs | done | better-placed robot did it | most conflicts in a run |\n"
-               "|---|---|---|---|---|---|\n";
+  std::cout
+      << "**Who gets a contested job, real clock** (`bench/contest`): two idle robots want one job; the "
+         "better-placed robot should do it.\n\n"
+         "| where | case | runs | done | better-placed robot did it | most conflicts in a run |\n"
+         "|---|---|---|---|---|---|\n";
   for (const char* where : {"in_process", "processes"}) {
     if (!d.contains(where)) continue;
     for (const auto& [name, c] : d[where].items())
@@ -137,9 +149,10 @@ int main(int argc, char** argv) {
   }
   std::string dir = argv[1];
   if (auto m = load(dir, "machine.json"))
-    std::cout << "Generated by `bench/run_all` on " << m->value("date", "?") << ", commit " << m->value("commit", "?")
-              << ", " << m->value("cpu", "?") << " (" << m->value("cores", 0) << " cores), load average before the run "
-              << m->value("load", "?") << ". Do not edit by hand: run `bench/run_all --readme README.md`.\n\n";
+    std::cout << "Generated by `bench/run_all` on " << m->value("date", "?") << ", commit "
+              << m->value("commit", "?") << ", " << m->value("cpu", "?") << " (" << m->value("cores", 0)
+              << " cores), load average before the run " << m->value("load", "?")
+              << ". Do not edit by hand: run `bench/run_all --readme README.md`.\n\n";
   if (auto d = load(dir, "decision_latency.json")) decision_latency(*d);
   if (auto d = load(dir, "claim_latency.json")) claim_latency(*d);
   if (auto d = load(dir, "team_stress.json")) team_stress(*d);

@@ -15,14 +15,15 @@
 
 #include <netinet/in.h>
 #include <signal.h>
-#include <sys/socket.h>
 #include <sys/prctl.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <caf/all.hpp>
 #include <caf/io/all.hpp>
+#include <caf/openssl/all.hpp>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -31,8 +32,6 @@
 #include <nlohmann/json.hpp>
 #include <random>
 #include <thread>
-
-#include <caf/openssl/all.hpp>
 
 #include "raw_caf.hpp"
 #include "teamtree/net/certs.hpp"
@@ -92,8 +91,10 @@ double raw_remote_rtt_us(const std::string& scheduler, int rounds, const std::st
     auto pong = sys.spawn([](caf::event_based_actor*) -> caf::behavior {
       return {[](const teamtree::bench::hop_msg& m) { return m; }};
     });
-    if (certs.empty()) (void)sys.middleman().publish(pong, static_cast<uint16_t>(port), "127.0.0.1", true);
-    else (void)caf::openssl::publish(pong, static_cast<uint16_t>(port), "127.0.0.1", true);
+    if (certs.empty())
+      (void)sys.middleman().publish(pong, static_cast<uint16_t>(port), "127.0.0.1", true);
+    else
+      (void)caf::openssl::publish(pong, static_cast<uint16_t>(port), "127.0.0.1", true);
     char c = 1;
     if (write(ready[1], &c, 1) != 1) _exit(1);
     pause();
@@ -109,11 +110,10 @@ double raw_remote_rtt_us(const std::string& scheduler, int rounds, const std::st
     caf::scoped_actor self{sys};
     caf::actor pong;
     auto mm = certs.empty() ? sys.middleman().actor_handle() : sys.openssl_manager().actor_handle();
-    self->request(mm, std::chrono::seconds(5), caf::connect_atom::value,
-                  std::string("127.0.0.1"), static_cast<uint16_t>(port))
-        .receive([&](const caf::node_id&, caf::strong_actor_ptr& p, const std::set<std::string>&) {
-                   pong = caf::actor_cast<caf::actor>(p);
-                 },
+    self->request(mm, std::chrono::seconds(5), caf::connect_atom::value, std::string("127.0.0.1"),
+                  static_cast<uint16_t>(port))
+        .receive([&](const caf::node_id&, caf::strong_actor_ptr& p,
+                     const std::set<std::string>&) { pong = caf::actor_cast<caf::actor>(p); },
                  [](caf::error&) {});
     for (int i = 0; pong && i < rounds; ++i) {
       auto t0 = std::chrono::steady_clock::now();
@@ -177,22 +177,25 @@ nlohmann::json measure(const std::string& scheduler, int steps, bool tls, int ga
   std::string tree;
   for (int i = 0; i < steps; ++i) tree += (i ? " THEN b" : "b") + std::to_string(i);
   std::ofstream team(dir / "team.yaml");
-  team << "team: claim_bench\ntask:\n  task: chain\n  tree: \"" << tree << "\"\n  defaults: {duration: 0.02, capabilities: [arm]}\n"
+  team << "team: claim_bench\ntask:\n  task: chain\n  tree: \"" << tree
+       << "\"\n  defaults: {duration: 0.02, capabilities: [arm]}\n"
        << "robots:\n  - {id: r1, capabilities: [arm]}\n  - {id: r2}\n"
        << "world: {port: " << base << "}\nclock: {kind: real, speed: 1}\n";
   team.close();
   std::string exe = TEAMTREE_BINARY, file = (dir / "team.yaml").string();
-  std::vector<std::string> transport = tls ? std::vector<std::string>{"--certs", certs} : std::vector<std::string>{"--insecure"};
+  std::vector<std::string> transport =
+      tls ? std::vector<std::string>{"--certs", certs} : std::vector<std::string>{"--insecure"};
   auto args = [&](std::vector<std::string> a) {
     a.insert(a.end(), transport.begin(), transport.end());
     return a;
   };
-  pid_t world = spawn(args({exe, "world", "--team", file, "--scheduler", scheduler}), (dir / "world.log").string());
-  pid_t r1 = spawn(args({exe, "robot", "--team", file, "--id", "r1", "-q", "--trace", (dir / "r1.jsonl").string(),
-                         "--scheduler", scheduler}),
+  pid_t world =
+      spawn(args({exe, "world", "--team", file, "--scheduler", scheduler}), (dir / "world.log").string());
+  pid_t r1 = spawn(args({exe, "robot", "--team", file, "--id", "r1", "-q", "--trace",
+                         (dir / "r1.jsonl").string(), "--scheduler", scheduler}),
                    (dir / "r1.log").string());
-  pid_t r2 = spawn(args({exe, "robot", "--team", file, "--id", "r2", "-q", "--trace", (dir / "r2.jsonl").string(),
-                         "--scheduler", scheduler}),
+  pid_t r2 = spawn(args({exe, "robot", "--team", file, "--id", "r2", "-q", "--trace",
+                         (dir / "r2.jsonl").string(), "--scheduler", scheduler}),
                    (dir / "r2.log").string());
   int st1 = 0, st2 = 0;
   waitpid(r1, &st1, 0);
@@ -222,10 +225,14 @@ int main(int argc, char** argv) {
   int steps = 40;
   int gap_ms = 2;  // between raw pings; the team's peer messages come every 20 ms
   for (int i = 1; i + 1 < argc; ++i) {
-    if (!std::strcmp(argv[i], "--scheduler")) scheduler = argv[++i];
-    else if (!std::strcmp(argv[i], "--steps")) steps = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--transport")) transport = argv[++i];
-    else if (!std::strcmp(argv[i], "--raw-gap-ms")) gap_ms = std::atoi(argv[++i]);
+    if (!std::strcmp(argv[i], "--scheduler"))
+      scheduler = argv[++i];
+    else if (!std::strcmp(argv[i], "--steps"))
+      steps = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--transport"))
+      transport = argv[++i];
+    else if (!std::strcmp(argv[i], "--raw-gap-ms"))
+      gap_ms = std::atoi(argv[++i]);
   }
   nlohmann::json out;
   out["scheduler"] = scheduler;
@@ -237,7 +244,8 @@ int main(int argc, char** argv) {
     auto t = out["tls"]["peer_message_one_way_median_us"].get<double>();
     auto rp = out["plain"]["raw_caf_one_way_us"].get<double>();
     auto rt = out["tls"]["raw_caf_one_way_us"].get<double>();
-    out["tls_cost"] = {{"peer_message_median_us", t - p}, {"raw_caf_one_way_us", rt - rp},
+    out["tls_cost"] = {{"peer_message_median_us", t - p},
+                       {"raw_caf_one_way_us", rt - rp},
                        {"peer_message_ratio", p > 0 ? t / p : 0}};
   }
   std::cout << out.dump(2) << "\n";

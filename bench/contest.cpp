@@ -46,25 +46,31 @@ behaviors:
 )";
 
 std::string scenario_text(const std::string& head, int port) {
-  return head + "task: task.yaml\n"
-                "robots:\n"
-                "  - {id: r1, position: [5, 0]}\n"
-                "  - {id: r2, position: [0, 0]}\n"
-                "world:\n"
-                "  host: 127.0.0.1\n"
-                "  port: " + std::to_string(port) + "\n"
-                "  objects: {spot: [0, 0], spot_a: [5, 0], spot_b: [0, 0]}\n"
-                "clock: {kind: real, speed: 100}\n";
+  return head +
+         "task: task.yaml\n"
+         "robots:\n"
+         "  - {id: r1, position: [5, 0]}\n"
+         "  - {id: r2, position: [0, 0]}\n"
+         "world:\n"
+         "  host: 127.0.0.1\n"
+         "  port: " +
+         std::to_string(port) +
+         "\n"
+         "  objects: {spot: [0, 0], spot_a: [5, 0], spot_b: [0, 0]}\n"
+         "clock: {kind: real, speed: 100}\n";
 }
 
 struct tally {
   int runs = 0, better = 0, done = 0, max_conflicts = 0;
   nlohmann::json json() const {
-    return {{"runs", runs}, {"better_placed_did_it", better}, {"done", done}, {"max_conflicts", max_conflicts}};
+    return {
+        {"runs", runs}, {"better_placed_did_it", better}, {"done", done}, {"max_conflicts", max_conflicts}};
   }
 };
 
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
 
 tally in_process(const char* task, int runs, const fs::path& dir) {
   write(dir / "task.yaml", task);
@@ -120,9 +126,12 @@ int main(int argc, char** argv) {
   bool procs = false;
   std::string teamtree = TEAMTREE_BINARY;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc) runs = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--processes")) procs = true;
-    else if (!std::strcmp(argv[i], "--teamtree") && i + 1 < argc) teamtree = argv[++i];
+    if (!std::strcmp(argv[i], "--runs") && i + 1 < argc)
+      runs = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--processes"))
+      procs = true;
+    else if (!std::strcmp(argv[i], "--teamtree") && i + 1 < argc)
+      teamtree = argv[++i];
     else {
       std::cerr << "usage: contest [--runs N] [--processes] [--teamtree PATH]\n";
       return 2;

@@ -11,8 +11,8 @@
 // the leaf: up + down + 3. The raw figure is the same number of hops along a ring of plain
 // actors passing a small struct.
 
-#include <caf/all.hpp>
 #include <algorithm>
+#include <caf/all.hpp>
 #include <cstring>
 #include <iostream>
 #include <nlohmann/json.hpp>

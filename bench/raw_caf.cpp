@@ -11,8 +11,6 @@ namespace {
 using lap_atom = caf::atom_constant<caf::atom("bn_lap")>;
 }  // namespace
 
-
-
 template <class Msg>
 double ring_hop_us(caf::actor_system& sys, int ring, int laps, int repeats, Msg token) {
   std::vector<double> samples;
@@ -23,16 +21,17 @@ double ring_hop_us(caf::actor_system& sys, int ring, int laps, int repeats, Msg 
     std::vector<caf::actor> actors(static_cast<size_t>(ring));
     auto next = std::make_shared<std::vector<caf::actor>>(static_cast<size_t>(ring));
     for (int i = 0; i < ring; ++i) {
-      (*next)[static_cast<size_t>(i)] = sys.spawn([next, i, ring, laps, done](caf::event_based_actor* a) -> caf::behavior {
-        auto left = std::make_shared<int>(laps);
-        return {[=](const Msg& m) {
-          if (i == ring - 1 && --*left == 0) {
-            a->send(done, lap_atom::value);
-            return;
-          }
-          a->send((*next)[static_cast<size_t>((i + 1) % ring)], m);
-        }};
-      });
+      (*next)[static_cast<size_t>(i)] =
+          sys.spawn([next, i, ring, laps, done](caf::event_based_actor* a) -> caf::behavior {
+            auto left = std::make_shared<int>(laps);
+            return {[=](const Msg& m) {
+              if (i == ring - 1 && --*left == 0) {
+                a->send(done, lap_atom::value);
+                return;
+              }
+              a->send((*next)[static_cast<size_t>((i + 1) % ring)], m);
+            }};
+          });
     }
     auto t0 = std::chrono::steady_clock::now();
     self->send((*next)[0], token);
@@ -73,7 +72,9 @@ double raw_flood_rate(caf::actor_system& sys, int count) {
   return count / d.count();
 }
 
-void register_bench_messages(caf::actor_system_config& cfg) { cfg.add_message_type<hop_msg>("bench.hop_msg"); }
+void register_bench_messages(caf::actor_system_config& cfg) {
+  cfg.add_message_type<hop_msg>("bench.hop_msg");
+}
 
 long rss_kib() {
   std::ifstream f("/proc/self/status");

@@ -35,7 +35,8 @@ struct options {
 
 nlohmann::json run_once(int robots, int nodes, std::uint64_t seed, int threads) {
   auto registry = behaviors::registry::with_builtins();
-  auto scenario = bench::scenario_for(bench::random_tree(nodes, seed), 0.0, robots, task::clock_kind::virtual_clock);
+  auto scenario =
+      bench::scenario_for(bench::random_tree(nodes, seed), 0.0, robots, task::clock_kind::virtual_clock);
   auto tree = task::task_tree::build(scenario.task);
   sim::run_options opt;
   opt.threads = threads;
@@ -44,21 +45,22 @@ nlohmann::json run_once(int robots, int nodes, std::uint64_t seed, int threads) 
   double node_actors = static_cast<double>(tree.size()) * robots;
   double msgs = static_cast<double>(report.messages_local + report.messages_remote);
   double growth = static_cast<double>(report.peak_rss_kib - before);
-  return {{"robots", robots},
-          {"nodes", tree.size()},
-          {"node_actors", node_actors},
-          {"outcome", std::string(sim::to_string(report.result))},
-          {"duplicates", report.duplicates},
-          {"conflicts", report.conflicts},
-          {"wall_s", report.wall_s},
-          {"messages_local", report.messages_local},
-          {"messages_between_robots", report.messages_remote},
-          {"run_wall_s", report.run_wall_s},
-          {"messages_per_s", report.run_wall_s > 0 ? msgs / report.run_wall_s : 0},
-          {"messages_per_node_and_robot", msgs / node_actors},
-          {"peak_rss_kib", report.peak_rss_kib},
-          {"rss_growth_per_node_actor_kib", growth / node_actors},
-          {"rss_spawned_per_node_actor_kib", static_cast<double>(report.rss_spawned_kib - before) / node_actors}};
+  return {
+      {"robots", robots},
+      {"nodes", tree.size()},
+      {"node_actors", node_actors},
+      {"outcome", std::string(sim::to_string(report.result))},
+      {"duplicates", report.duplicates},
+      {"conflicts", report.conflicts},
+      {"wall_s", report.wall_s},
+      {"messages_local", report.messages_local},
+      {"messages_between_robots", report.messages_remote},
+      {"run_wall_s", report.run_wall_s},
+      {"messages_per_s", report.run_wall_s > 0 ? msgs / report.run_wall_s : 0},
+      {"messages_per_node_and_robot", msgs / node_actors},
+      {"peak_rss_kib", report.peak_rss_kib},
+      {"rss_growth_per_node_actor_kib", growth / node_actors},
+      {"rss_spawned_per_node_actor_kib", static_cast<double>(report.rss_spawned_kib - before) / node_actors}};
 }
 
 }  // namespace
@@ -67,15 +69,23 @@ int main(int argc, char** argv) {
   options o;
   for (int i = 1; i < argc; ++i) {
     auto arg = [&](const char* name) { return !std::strcmp(argv[i], name) && i + 1 < argc; };
-    if (arg("--robots")) o.robots = std::atoi(argv[++i]);
-    else if (arg("--nodes")) o.nodes = std::atoi(argv[++i]);
-    else if (arg("--seed")) o.seed = std::strtoull(argv[++i], nullptr, 10);
-    else if (arg("--threads")) o.threads = std::atoi(argv[++i]);
-    else if (arg("--max-robots")) o.max_robots = std::atoi(argv[++i]);
-    else if (arg("--max-nodes")) o.max_nodes = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--table")) o.table = true;
+    if (arg("--robots"))
+      o.robots = std::atoi(argv[++i]);
+    else if (arg("--nodes"))
+      o.nodes = std::atoi(argv[++i]);
+    else if (arg("--seed"))
+      o.seed = std::strtoull(argv[++i], nullptr, 10);
+    else if (arg("--threads"))
+      o.threads = std::atoi(argv[++i]);
+    else if (arg("--max-robots"))
+      o.max_robots = std::atoi(argv[++i]);
+    else if (arg("--max-nodes"))
+      o.max_nodes = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--table"))
+      o.table = true;
     else {
-      std::cerr << "usage: team_stress [--robots R] [--nodes N] [--seed S] [--threads T] | --table [--max-robots R] [--max-nodes N]\n";
+      std::cerr << "usage: team_stress [--robots R] [--nodes N] [--seed S] [--threads T] | --table "
+                   "[--max-robots R] [--max-nodes N]\n";
       return 2;
     }
   }
@@ -104,7 +114,8 @@ int main(int argc, char** argv) {
     double raw_kib = out["raw_caf_actor_kib"];
     t["overhead_per_node_actor_kib"] = t["rss_spawned_per_node_actor_kib"].get<double>() - raw_kib;
     t["peak_overhead_per_node_actor_kib"] = t["rss_growth_per_node_actor_kib"].get<double>() - raw_kib;
-    t["rate_vs_raw_flood"] = t["messages_per_s"].get<double>() / out["raw_caf_flood_msgs_per_s"].get<double>();
+    t["rate_vs_raw_flood"] =
+        t["messages_per_s"].get<double>() / out["raw_caf_flood_msgs_per_s"].get<double>();
   }
   std::cout << out.dump(2) << "\n";
 }

@@ -42,7 +42,8 @@ std::string random_tree(int nodes, std::uint64_t seed) {
   return random_node(nodes, 0, rng, next);
 }
 
-task::scenario_spec scenario_for(const std::string& expression, double duration, int robots, task::clock_kind clock) {
+task::scenario_spec scenario_for(const std::string& expression, double duration, int robots,
+                                 task::clock_kind clock) {
   task::scenario_spec s;
   s.name = "bench";
   s.task = task::task_from_expression(expression, "bench");

@@ -2,13 +2,12 @@
 // Runs the built `teamtree` binary (TEAMTREE_BINARY) and captures its exit code and output:
 // the CLI tests' one way of driving the command line.
 
-#include <catch2/catch.hpp>
-
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <catch2/catch.hpp>
 #include <string>
 #include <vector>
 

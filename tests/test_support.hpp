@@ -14,9 +14,15 @@ namespace teamtree::testing {
 
 namespace fs = std::filesystem;
 
-inline fs::path source_dir() { return fs::path(TEAMTREE_SOURCE_DIR); }
-inline fs::path data_dir() { return source_dir() / "tests" / "data"; }
-inline std::string data_file(const std::string& rel) { return (data_dir() / rel).string(); }
+inline fs::path source_dir() {
+  return fs::path(TEAMTREE_SOURCE_DIR);
+}
+inline fs::path data_dir() {
+  return source_dir() / "tests" / "data";
+}
+inline std::string data_file(const std::string& rel) {
+  return (data_dir() / rel).string();
+}
 
 inline std::string read_text(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -35,7 +41,7 @@ inline void write_text(const fs::path& p, const std::string& text) {
 
 /// A fresh directory under the system temp dir, removed with everything in it at scope exit.
 class temp_dir {
-public:
+ public:
   temp_dir() {
     std::string tmpl = (fs::temp_directory_path() / "teamtree-test-XXXXXX").string();
     if (!mkdtemp(tmpl.data())) throw std::runtime_error("mkdtemp failed");
@@ -56,7 +62,7 @@ public:
     return p.string();
   }
 
-private:
+ private:
   fs::path path_;
 };
 

@@ -12,8 +12,8 @@
 
 namespace teamtree::actors {
 
-using task::node_status;
 using task::collaboration;
+using task::node_status;
 using confirm_atom = caf::atom_constant<caf::atom("tt_confirm")>;
 
 leaf_state::~leaf_state() = default;
@@ -35,9 +35,15 @@ void guarded(leaf_ptr self, const char* where, F&& f) {
   }
 }
 
-const task::behavior_spec& spec_of(const leaf_state& st) { return st.ctx->tree->at(st.me).behavior; }
-bool is_exclusive(const leaf_state& st) { return st.ctx->tree->at(st.me).collab == collaboration::exclusive; }
-task::rank my_rank(const leaf_state& st) { return task::rank{st.score, st.ctx->robot}; }
+const task::behavior_spec& spec_of(const leaf_state& st) {
+  return st.ctx->tree->at(st.me).behavior;
+}
+bool is_exclusive(const leaf_state& st) {
+  return st.ctx->tree->at(st.me).collab == collaboration::exclusive;
+}
+task::rank my_rank(const leaf_state& st) {
+  return task::rank{st.score, st.ctx->robot};
+}
 
 // The level the arbiter sees: our parent's, plus what shared or joint peers add (§4).
 double team_level(const leaf_state& st) {
@@ -46,8 +52,8 @@ double team_level(const leaf_state& st) {
 }
 
 leaf_phase phase_of(const leaf_state& st) {
-  if (!st.running) return leaf_phase::idle;
-  if (st.confirming) return leaf_phase::working;
+  if (!st.running()) return leaf_phase::idle;
+  if (st.phase == run_phase::confirming) return leaf_phase::working;
   if (st.impl_paused) return leaf_phase::paused;
   return st.run && st.run->pending() ? leaf_phase::working : leaf_phase::holding;
 }
@@ -57,8 +63,8 @@ void report(leaf_ptr self) {
   const auto& ctx = *st.ctx;
   const task::tree_node& n = ctx.tree->at(st.me);
   // Peers first (§4): a claim must reach them as early as possible.
-  node_status ps = st.running ? node_status::active
-                              : (st.status == node_status::active ? node_status::inactive : st.status);
+  node_status ps = st.running() ? node_status::active
+                                : (st.status == node_status::active ? node_status::inactive : st.status);
   double pl = ps == node_status::active && !is_exclusive(st) ? st.input.level : 0;
   bool pa = ps == node_status::active && st.achieved;
   if (st.told.news(ps, pl, pa))
@@ -66,8 +72,9 @@ void report(leaf_ptr self) {
 
   task::child_view v;
   v.status = st.status;
-  v.active_here = st.running;
-  v.active_elsewhere = st.peers.claimed() && st.status != node_status::done && st.status != node_status::failed;
+  v.active_here = st.running();
+  v.active_elsewhere =
+      st.peers.claimed() && st.status != node_status::done && st.status != node_status::failed;
   // WHILE's "c is achieved" is team knowledge: here, or at a peer that maintains it.
   v.achieved = st.status != node_status::done && (st.achieved || st.peers.achieved());
   v.remaining = st.status == node_status::done ? 0 : n.behavior.duration;
@@ -76,7 +83,8 @@ void report(leaf_ptr self) {
       (st.remaining_matters && v.remaining != st.last_view.remaining)) {
     st.reported = true;
     st.last_view = v;
-    status_msg m{ctx.slot_of(st.me), v.status, v.active_here, v.active_elsewhere, v.achieved, v.remaining, {}};
+    status_msg m{ctx.slot_of(st.me), v.status, v.active_here, v.active_elsewhere, v.achieved,
+                 v.remaining,        {}};
     if (v.status == node_status::failed)
       m.fail_path = n.label() + "(" + n.id + "): " +
                     (!st.fail_reason.empty() ? st.fail_reason
@@ -105,8 +113,9 @@ void report(leaf_ptr self) {
   // changing (it sees the task coming) is no news for it.
   const leaf_msg& o = st.last_leaf;
   bool level_news = l.level != o.level && (l.enabled || o.enabled);
-  if (!st.leaf_reported || level_news || l.enabled != o.enabled || l.status != o.status || l.phase != o.phase ||
-      l.order != o.order || l.full != o.full || l.engaged != o.engaged || l.claims != o.claims || l.claim_score != o.claim_score || l.claim_robot != o.claim_robot ||
+  if (!st.leaf_reported || level_news || l.enabled != o.enabled || l.status != o.status ||
+      l.phase != o.phase || l.order != o.order || l.full != o.full || l.engaged != o.engaged ||
+      l.claims != o.claims || l.claim_score != o.claim_score || l.claim_robot != o.claim_robot ||
       l.claim_since != o.claim_since) {
     st.leaf_reported = true;
     st.last_leaf = l;
@@ -118,20 +127,20 @@ void report(leaf_ptr self) {
 void end_run(leaf_ptr self) {
   auto& st = self->state;
   if (st.run) st.run->close();
-  st.running = false;
-  st.confirming = false;
+  st.phase = run_phase::none;
   st.suspended = false;
   st.waiting = false;
   st.impl_paused = false;
   st.achieved = false;
   st.release_deferred = false;
+  st.confirm_deferred = false;
 }
 
 void abort_run(leaf_ptr self, const std::string& why) {
   auto& st = self->state;
-  if (!st.running) return;
+  if (!st.running()) return;
   guarded(self, "cancel()", [&] { st.impl->cancel(*st.run); });
-  if (!st.running) return;  // cancel() threw: the node failed
+  if (!st.running()) return;  // cancel() threw: the node failed
   end_run(self);
   st.status = node_status::inactive;
   st.ctx->trace(st.me, "abort", why);
@@ -140,23 +149,27 @@ void abort_run(leaf_ptr self, const std::string& why) {
 // Pauses or resumes the behavior so that it runs only while enabled and (joint) with enough agents.
 void update_pause(leaf_ptr self) {
   auto& st = self->state;
-  if (!st.running) return;
+  if (!st.running()) return;
   bool pause = st.suspended || st.waiting;
   if (pause == st.impl_paused) return;
   st.impl_paused = pause;
   guarded(self, pause ? "pause()" : "resume()", [&] {
-    if (pause) st.impl->pause(*st.run);
-    else st.impl->resume(*st.run);
+    if (pause)
+      st.impl->pause(*st.run);
+    else
+      st.impl->resume(*st.run);
   });
 }
 
 // Completions wait while this process is quarantined after a freeze, or while a teammate whose
 // state we wait for has not sent it: what we would complete may be theirs by now.
-bool held_back(const leaf_state& st) { return st.ctx->env->quarantined() || !st.awaiting_sync.empty(); }
+bool held_back(const leaf_state& st) {
+  return st.ctx->env->quarantined() || !st.awaiting_sync.empty();
+}
 
 void on_activation(leaf_ptr self) {
   auto& st = self->state;
-  if (st.running) {
+  if (st.running()) {
     if (st.input.level <= 0) {
       if (st.achieved && held_back(st)) {
         // A release ends the maintenance as done: a completion, held back like the others (the
@@ -165,7 +178,7 @@ void on_activation(leaf_ptr self) {
       } else if (st.achieved) {
         st.ctx->trace(st.me, "released");
         guarded(self, "release()", [&] { st.impl->release(*st.run); });  // maintenance: ends, done
-        if (st.running) abort_run(self, "released but did not end");
+        if (st.running()) abort_run(self, "released but did not end");
       } else {
         abort_run(self, "activation withdrawn");
       }
@@ -186,12 +199,13 @@ void on_activation(leaf_ptr self) {
 void check_joint(leaf_ptr self) {
   auto& st = self->state;
   const auto& b = spec_of(st);
-  if (!st.running || b.collab == collaboration::exclusive) return;
+  if (!st.running() || b.collab == collaboration::exclusive) return;
   auto v = task::joint_engagement(st.peers, my_rank(st), b.min_agents, b.max_agents);
   if (v.withdraw) {
     st.ctx->env->log().conflict(st.ctx->env->now() - st.started_at);
     abort_run(self, "joint behavior has " + std::to_string(v.engaged) + " agents, max_agents " +
-                        std::to_string(b.max_agents) + ": " + st.ctx->robot_id + " ranks lowest and withdraws");
+                        std::to_string(b.max_agents) + ": " + st.ctx->robot_id +
+                        " ranks lowest and withdraws");
     return;
   }
   if (v.short_of_agents != st.waiting) {
@@ -211,15 +225,15 @@ std::string score_text(double s) {
 // Exclusive: two robots ACTIVE on it resolve to the same winner on both sides (§5).
 void check_conflict(leaf_ptr self) {
   auto& st = self->state;
-  if (!st.running || !is_exclusive(st)) return;
+  if (!st.running() || !is_exclusive(st)) return;
   const task::claim* winner = task::exclusive_loser(st.peers, my_rank(st));
   if (!winner) return;
   const auto& ctx = *st.ctx;
   std::string why = winner->score != st.score
-                        ? ctx.robot_name(winner->robot) + " is better placed (score " + score_text(winner->score) +
-                              " against " + score_text(st.score) + " here)"
-                        : ctx.robot_name(winner->robot) + " is as well placed (score " + score_text(st.score) +
-                              ") and comes first in robot order";
+                        ? ctx.robot_name(winner->robot) + " is better placed (score " +
+                              score_text(winner->score) + " against " + score_text(st.score) + " here)"
+                        : ctx.robot_name(winner->robot) + " is as well placed (score " +
+                              score_text(st.score) + ") and comes first in robot order";
   ctx.env->log().conflict(ctx.env->now() - st.started_at);
   abort_run(self, "conflict: " + why + ": it keeps it");
 }
@@ -228,7 +242,7 @@ void on_peer(leaf_ptr self, const peer_msg& m) {
   auto& st = self->state;
   if (!st.peers.apply(task::peer_report{m.robot, m.status, m.level, m.score, m.since, m.achieved})) return;
   if (st.peers.done() && st.status != node_status::done) {
-    if (st.running) {
+    if (st.running()) {
       guarded(self, "cancel()", [&] { st.impl->cancel(*st.run); });
       end_run(self);
     }
@@ -236,7 +250,7 @@ void on_peer(leaf_ptr self, const peer_msg& m) {
     st.told.news(node_status::done, 0);  // adopted: not echoed
     st.ctx->trace(st.me, "done", "by a teammate");
   } else if (st.peers.failed() && st.status != node_status::done && st.status != node_status::failed) {
-    if (st.running) {
+    if (st.running()) {
       guarded(self, "cancel()", [&] { st.impl->cancel(*st.run); });
       end_run(self);
     }
@@ -259,7 +273,8 @@ void start_run(leaf_ptr self, const start_msg& m) {
   bool taken = is_exclusive(st)
                    ? !task::may_contest(st.peers.summary(), me, ctx.env->now(), ctx.env->claim_window())
                    : static_cast<int>(st.peers.claims().size()) >= spec.max_agents;
-  if (st.running || st.status == node_status::done || st.status == node_status::failed || st.input.level <= 0 || taken) {
+  if (st.running() || st.status == node_status::done || st.status == node_status::failed ||
+      st.input.level <= 0 || taken) {
     st.leaf_reported = false;  // a stale order: the arbiter's view was older; it learns ours
     report(self);
     return;
@@ -280,7 +295,7 @@ void start_run(leaf_ptr self, const start_msg& m) {
     return;
   }
   st.run = std::make_unique<leaf_context>(self, static_cast<std::uint64_t>(st.attempts));
-  st.running = true;
+  st.phase = run_phase::running;
   st.suspended = !st.input.enabled;
   st.waiting = false;
   st.impl_paused = false;
@@ -290,11 +305,11 @@ void start_run(leaf_ptr self, const start_msg& m) {
   ctx.trace(st.me, "start");
   report(self);  // the claim goes out before the behavior does anything
   guarded(self, "start()", [&] { st.impl->start(*st.run); });
-  if (!st.running) return;
+  if (!st.running()) return;
   if (st.suspended) ctx.trace(st.me, "suspend");
   check_conflict(self);  // a claim we contested: the verdict may already be known
   check_joint(self);
-  if (st.running && st.suspended && !st.impl_paused) {
+  if (st.running() && st.suspended && !st.impl_paused) {
     st.impl_paused = true;
     guarded(self, "pause()", [&] { st.impl->pause(*st.run); });
   }
@@ -304,7 +319,7 @@ void start_run(leaf_ptr self, const start_msg& m) {
 void fail_on_exception(leaf_ptr self, const std::string& where, const std::string& what) {
   auto& st = self->state;
   if (st.run) st.run->close();
-  st.running = false;
+  st.phase = run_phase::none;
   st.suspended = st.waiting = st.impl_paused = st.achieved = false;
   st.status = node_status::failed;
   st.failures = std::max(st.failures, 1);
@@ -320,7 +335,6 @@ void into_behavior(leaf_ptr self, const char* where, F&& f) {
   report(self);
 }
 
-
 // The team's state is known again: what came due meanwhile happens now, unless a teammate's
 // DONE or stronger claim has ended the run in between (its timers are then void).
 void release_held(leaf_ptr self) {
@@ -334,6 +348,10 @@ void release_held(leaf_ptr self) {
     if (st.run) into_behavior(self, "a timer", [&] { st.run->fire(tok); });
   for (const auto& j : jobs)
     if (st.run) into_behavior(self, "a job's completion", [&] { st.run->job_ended(j); });
+  if (std::exchange(st.confirm_deferred, false) && st.phase == run_phase::confirming) {
+    st.phase = run_phase::running;
+    on_run_succeeded(self);
+  }
   if (std::exchange(st.release_deferred, false)) on_activation(self);
 }
 
@@ -343,8 +361,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
   self->state.world_actor = std::move(world);
   const auto& c = *self->state.ctx;
   self->state.remaining_matters = c.remaining_matters(me);
-  if (c.team_size > 1 && !c.peer_groups.empty()) self->join(c.peer_groups[static_cast<size_t>(me)]);
-  self->send(c.robot_actor, ready_atom::value);  // see goal_node: no work before every node is
+  c.enter_team(self, me);
   return {
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard();
@@ -387,12 +404,18 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         // Our teammates may have taken what we run while we were frozen: we yield to any of
         // their claims (the lowest rank), and say so when we link again.
         // (The lowest finite score: CAF 0.17 cannot serialize an infinity — it loops forever.)
-        if (st.running) st.score = std::numeric_limits<double>::lowest();
+        if (st.running()) st.score = std::numeric_limits<double>::lowest();
       },
       [self](confirm_atom, int attempt) {
         auto& st = self->state;
-        if (!st.confirming || attempt != st.attempts || !st.running) return;  // aborted or adopted meanwhile
-        st.confirming = false;
+        if (st.phase != run_phase::confirming || attempt != st.attempts)
+          return;              // aborted or adopted meanwhile
+        st.ctx->env->alive();  // as a timer: it may come late, after a freeze
+        if (held_back(st)) {
+          st.confirm_deferred = true;
+          return;
+        }
+        st.phase = run_phase::running;
         on_run_succeeded(self);
       },
       [self](const quarantine_over_msg& m) {
@@ -403,21 +426,16 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
       [self](const world_update_msg& m) {
         auto g = self->state.ctx->env->guard();
         auto& st = self->state;
-        if (!st.running) return;
+        if (!st.running()) return;
         st.world[m.predicate] = m.value;
         // Also while paused: a maintenance behavior must know that its condition was lost.
-        into_behavior(self, "world_changed()", [&] { st.impl->world_changed(*st.run, m.predicate, m.value); });
+        into_behavior(self, "world_changed()",
+                      [&] { st.impl->world_changed(*st.run, m.predicate, m.value); });
       },
       [self](const peer_msg& m) {
         auto g = self->state.ctx->env->remote_guard();
         auto& st = self->state;
-        if (m.robot == st.ctx->robot) return;  // our own copy of a group message
-        if (!well_formed(m, st.me, st.ctx->team_size)) {
-          // Bad input (an unknown node or robot, a status out of range): named and dropped.
-          spdlog::warn("robot {} node {}: dropped a malformed peer message (node #{}, robot #{})", st.ctx->robot_id,
-                       st.ctx->tree->at(st.me).id, m.node, m.robot);
-          return;
-        }
+        if (!st.ctx->takes(st.me, m)) return;
         // A whole state is sent only once the sender has linked with us again: it is no late
         // claim of a robot we lost, though our robot's link news (revive) may still be on the
         // way — its claim must count, or we would take what it holds.
@@ -432,8 +450,9 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         st.links.add(m.robot, m.node);
         // The whole state at once to the new (or returning) copy, always (it may be waiting for
         // it after a freeze); a conflict it reveals is settled by the usual rule on both sides.
-        node_status s = st.running ? node_status::active : st.status;
-        if (s != node_status::done && s != node_status::failed && s != node_status::active) s = node_status::inactive;
+        node_status s = st.running() ? node_status::active : st.status;
+        if (s != node_status::done && s != node_status::failed && s != node_status::active)
+          s = node_status::inactive;
         double lvl = s == node_status::active && !is_exclusive(st) ? st.input.level : 0;
         st.ctx->env->send_remote(self, m.node,
                                  peer_msg{st.me, st.ctx->robot, s, lvl, st.score, st.started_at,
@@ -461,7 +480,7 @@ void on_run_succeeded(leaf_ptr self) {
     // A success within the claim window of its start (an instant condition, a short job) waits
     // the window out: a teammate's claim made at the same moment may still outrank ours, and a
     // completion that the verdict then takes back would be a duplicate.
-    st.confirming = true;
+    st.phase = run_phase::confirming;
     self->delayed_send(self, env.wall_for(early), confirm_atom::value, st.attempts);
     report(self);
     return;
@@ -471,7 +490,8 @@ void on_run_succeeded(leaf_ptr self) {
   st.ctx->trace(st.me, "end");
   report(self);
   // Across processes the world remembers it too, for a teammate that hears it only later.
-  if (env.across_processes()) env.send_world(self, st.world_actor, world_set_msg{done_mark(st.me, st.ctx->robot), true});
+  if (env.across_processes())
+    env.send_world(self, st.world_actor, world_set_msg{done_mark(st.me, st.ctx->robot), true});
 }
 
 void on_run_failed(leaf_ptr self, std::string reason) {

@@ -63,7 +63,8 @@ void recompute(caf::stateful_actor<goal_state>* self) {
   for (size_t i = 0; i < out.size(); ++i) {
     if (out[i] == st.sent[i]) continue;
     st.sent[i] = out[i];
-    ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(n.children[i])], activation_msg{out[i].level, out[i].enabled});
+    ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(n.children[i])],
+                       activation_msg{out[i].level, out[i].enabled});
   }
 
   // Claims and levels go to the peers. DONE and FAILED do not: every copy derives them from
@@ -77,17 +78,21 @@ void recompute(caf::stateful_actor<goal_state>* self) {
     // which is all an OR above it needs (see docs/design-notes.md: levels of shared goals).
     double told_level = n.collab == task::collaboration::joint ? st.input.level : 0;
     double lvl = st.status == node_status::active ? told_level : 0;
-    if (st.told.news(st.status, lvl)) ctx.tell_peers(self, peer_msg{st.me, ctx.robot, st.status, lvl, 0, 0, false}, st.links);
+    if (st.told.news(st.status, lvl))
+      ctx.tell_peers(self, peer_msg{st.me, ctx.robot, st.status, lvl, 0, 0, false}, st.links);
   }
 
   task::child_view v;
   v.status = st.status;
   v.active_here = st.status == node_status::active;
-  v.active_elsewhere = st.peers.claimed() && st.status != node_status::done && st.status != node_status::failed;
+  v.active_elsewhere =
+      st.peers.claimed() && st.status != node_status::done && st.status != node_status::failed;
   v.achieved = st.status == node_status::done;
   v.remaining = st.status == node_status::done ? 0 : task::remaining_work(n.kind, st.children);
-  bool changed = !st.reported || v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
-                 v.active_elsewhere != st.last_view.active_elsewhere || (st.remaining_matters && v.remaining != st.last_view.remaining);
+  bool changed = !st.reported || v.status != st.last_view.status ||
+                 v.active_here != st.last_view.active_here ||
+                 v.active_elsewhere != st.last_view.active_elsewhere ||
+                 (st.remaining_matters && v.remaining != st.last_view.remaining);
   // A root reports to its robot, which needs only the end of the task (DONE or FAILED).
   if (n.parent < 0 && v.status != node_status::done && v.status != node_status::failed) {
     st.reported = true;
@@ -105,7 +110,8 @@ void recompute(caf::stateful_actor<goal_state>* self) {
         m.fail_path += " > " + st.child_fail_paths[i];
         break;
       }
-    if (st.peers.failed() && m.fail_path.find('>') == std::string::npos) m.fail_path += ": failed at a teammate";
+    if (st.peers.failed() && m.fail_path.find('>') == std::string::npos)
+      m.fail_path += ": failed at a teammate";
   }
   ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
 }
@@ -128,9 +134,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
   // Until a child reports, it needs its whole work.
   for (size_t i = 0; i < n.children.size(); ++i)
     st.children[i].remaining = st.ctx->initial_remaining[static_cast<size_t>(n.children[i])];
-  if (st.ctx->team_size > 1 && !st.ctx->peer_groups.empty()) self->join(st.ctx->peer_groups[static_cast<size_t>(me)]);
-  // Initialized (and in its peer group): the robot starts no work before every node is.
-  self->send(st.ctx->robot_actor, ready_atom::value);
+  st.ctx->enter_team(self, me);
   return {
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard();
@@ -140,7 +144,8 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
       [self](const status_msg& m) {
         auto g = self->state.ctx->env->guard();
         auto& st = self->state;
-        if (m.slot < 0 || static_cast<size_t>(m.slot) >= st.children.size() || m.status > node_status::failed) return;
+        if (m.slot < 0 || static_cast<size_t>(m.slot) >= st.children.size() || m.status > node_status::failed)
+          return;
         auto& c = st.children[static_cast<size_t>(m.slot)];
         c.status = m.status;
         c.active_here = m.active_here;
@@ -153,15 +158,10 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
       [self](const peer_msg& m) {
         auto g = self->state.ctx->env->remote_guard();
         auto& st = self->state;
-        if (m.robot == st.ctx->robot) return;  // our own copy of a group message
-        if (!well_formed(m, st.me, st.ctx->team_size)) {
-          // Bad input (an unknown node or robot, a status out of range): named and dropped.
-          spdlog::warn("robot {} node {}: dropped a malformed peer message (node #{}, robot #{})", st.ctx->robot_id,
-                       st.ctx->tree->at(st.me).id, m.node, m.robot);
-          return;
-        }
+        if (!st.ctx->takes(st.me, m)) return;
         if (m.sync) st.peers.revive(m.robot);  // linked again (see behavior_node)
-        if (st.peers.apply(task::peer_report{m.robot, m.status, m.level, m.score, m.since, m.achieved})) recompute(self);
+        if (st.peers.apply(task::peer_report{m.robot, m.status, m.level, m.score, m.since, m.achieved}))
+          recompute(self);
       },
       [self](const peer_link_msg& m) {
         auto g = self->state.ctx->env->guard();
@@ -170,8 +170,12 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         st.links.add(m.robot, m.node);  // the same copy again after a freeze: tell it again
         // The whole state at once to the new (or returning) copy: what is done, what is held.
         auto s = st.status;
-        if (s == node_status::done || s == node_status::failed || (s == node_status::active && st.peers_care)) {
-          double lvl = s == node_status::active && st.ctx->tree->at(st.me).collab == task::collaboration::joint ? st.input.level : 0;
+        if (s == node_status::done || s == node_status::failed ||
+            (s == node_status::active && st.peers_care)) {
+          double lvl =
+              s == node_status::active && st.ctx->tree->at(st.me).collab == task::collaboration::joint
+                  ? st.input.level
+                  : 0;
           st.ctx->env->send_remote(self, m.node, peer_msg{st.me, st.ctx->robot, s, lvl, 0, 0, false});
         }
       },

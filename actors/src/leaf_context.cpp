@@ -22,12 +22,17 @@ leaf_context::leaf_context(self_ptr self, std::uint64_t generation) : self_(self
   const auto& ctx = *self->state.ctx;
   // Seeded per run, robot, node and attempt: reproducible whatever the thread count.
   std::uint64_t s = ctx.seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(ctx.robot) << 40) ^
-                    (static_cast<std::uint64_t>(self->state.me) << 16) ^ static_cast<std::uint64_t>(self->state.attempts);
+                    (static_cast<std::uint64_t>(self->state.me) << 16) ^
+                    static_cast<std::uint64_t>(self->state.attempts);
   rng_.seed(s);
 }
 
-run_env& leaf_context::env() const { return *self_->state.ctx->env; }
-double leaf_context::now() const { return env().now(); }
+run_env& leaf_context::env() const {
+  return *self_->state.ctx->env;
+}
+double leaf_context::now() const {
+  return env().now();
+}
 
 bool leaf_context::holds(const std::string& p) const {
   auto it = self_->state.world.find(p);
@@ -40,8 +45,8 @@ behaviors::timer_id leaf_context::after(double world_seconds, std::function<void
   const auto& ctx = *self_->state.ctx;
   if (env().virtual_clock()) {
     env().send(self_, env().clock(),
-               schedule_msg{env().now() + world_seconds, caf::actor_cast<caf::actor>(self_), ctx.robot, self_->state.me,
-                            token(id)});
+               schedule_msg{env().now() + world_seconds, caf::actor_cast<caf::actor>(self_), ctx.robot,
+                            self_->state.me, token(id)});
   } else {
     env().begin_timer();
     self_->delayed_send(self_, env().wall_for(world_seconds), timer_msg{token(id)});
@@ -125,7 +130,11 @@ void leaf_context::achieved(bool h) {
   if (!closed_) on_run_achieved(self_, h);
 }
 
-const task::behavior_spec& leaf_context::spec() const { return self_->state.ctx->tree->at(self_->state.me).behavior; }
-double leaf_context::speed() const { return self_->state.ctx->speed; }
+const task::behavior_spec& leaf_context::spec() const {
+  return self_->state.ctx->tree->at(self_->state.me).behavior;
+}
+double leaf_context::speed() const {
+  return self_->state.ctx->speed;
+}
 
 }  // namespace teamtree::actors

@@ -17,7 +17,7 @@
 namespace teamtree::actors {
 
 class leaf_context : public behaviors::behavior_context {
-public:
+ public:
   using self_ptr = caf::stateful_actor<leaf_state>*;
   leaf_context(self_ptr self, std::uint64_t generation);
 
@@ -46,7 +46,7 @@ public:
   /// Something of this run is pending (a timer or a job): the behavior is making progress.
   bool pending() const { return !timers_.empty() || !jobs_.empty(); }
 
-private:
+ private:
   run_env& env() const;
   std::uint64_t token(behaviors::timer_id id) const { return (generation_ << 32) | id; }
   void finish_job(behaviors::timer_id id, bool failed, std::string reason);

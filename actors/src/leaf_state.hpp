@@ -3,13 +3,13 @@
 
 #include <caf/all.hpp>
 #include <map>
-#include <set>
-#include <vector>
 #include <memory>
+#include <set>
 #include <string>
+#include <vector>
 
-#include "teamtree/actors/messages.hpp"
 #include "node_context.hpp"
+#include "teamtree/actors/messages.hpp"
 #include "teamtree/behaviors/behavior.hpp"
 #include "teamtree/task/peers.hpp"
 
@@ -17,14 +17,20 @@ namespace teamtree::actors {
 
 class leaf_context;
 
+/// Where a behavior node's run stands: none; running (maybe paused); confirming — the
+/// behavior succeeded early and waits out the claim window (real clock) before it is DONE.
+enum class run_phase : std::uint8_t { none, running, confirming };
+
 struct leaf_state {
   static inline const char* name = "teamtree.behavior";
   node_context_ptr ctx;
   task::node_index me = 0;
   task::activation input;
   task::node_status status = task::node_status::inactive;
-  // A run: started, possibly paused for either of two reasons, possibly holding its condition.
-  bool running = false;
+  // A run: started, possibly paused for either of two reasons (both may hold at once),
+  // possibly holding its condition.
+  run_phase phase = run_phase::none;
+  bool running() const { return phase != run_phase::none; }
   bool suspended = false;    // WHILE's condition lost: not enabled
   bool waiting = false;      // joint: short of agents
   bool impl_paused = false;  // the behavior is paused (suspended or waiting)
@@ -32,8 +38,8 @@ struct leaf_state {
   double suitability = 1;    // this robot's, from the arbiter
   double score = 0;          // level × suitability when the run started: our rank's score
   double started_at = 0;
-  std::uint64_t order = 0;    // the last start order handled
-  bool confirming = false;    // real clock: an early success waits out the claim window
+  std::uint64_t order = 0;  // the last start order handled
+  bool confirming = false;  // real clock: an early success waits out the claim window
   int failures = 0;
   std::string fail_reason;
   int attempts = 0;
@@ -56,6 +62,7 @@ struct leaf_state {
   std::vector<std::uint64_t> deferred_timers;
   std::vector<job_done_msg> deferred_jobs;
   bool release_deferred = false;  // a release (maintenance ends done) came meanwhile
+  bool confirm_deferred = false;  // an early success's claim window ended meanwhile
   ~leaf_state();
 };
 

@@ -12,29 +12,40 @@ namespace teamtree::actors {
 
 std::string to_string(task_outcome o) {
   switch (o) {
-    case task_outcome::done: return "done";
-    case task_outcome::failed: return "failed";
-    case task_outcome::stalled: return "stalled";
+    case task_outcome::done:
+      return "done";
+    case task_outcome::failed:
+      return "failed";
+    case task_outcome::stalled:
+      return "stalled";
   }
   return "?";
 }
 
 std::string to_string(leaf_phase p) {
   switch (p) {
-    case leaf_phase::idle: return "idle";
-    case leaf_phase::working: return "working";
-    case leaf_phase::holding: return "holding";
-    case leaf_phase::paused: return "paused";
+    case leaf_phase::idle:
+      return "idle";
+    case leaf_phase::working:
+      return "working";
+    case leaf_phase::holding:
+      return "holding";
+    case leaf_phase::paused:
+      return "paused";
   }
   return "?";
 }
 
 std::string to_string(robot_activity a) {
   switch (a) {
-    case robot_activity::idle: return "idle";
-    case robot_activity::working: return "working";
-    case robot_activity::holding: return "holding";
-    case robot_activity::starting: return "starting";
+    case robot_activity::idle:
+      return "idle";
+    case robot_activity::working:
+      return "working";
+    case robot_activity::holding:
+      return "holding";
+    case robot_activity::starting:
+      return "starting";
   }
   return "?";
 }

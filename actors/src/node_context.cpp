@@ -1,5 +1,7 @@
 #include "node_context.hpp"
 
+#include <spdlog/spdlog.h>
+
 namespace teamtree::actors {
 
 int node_context::slot_of(task::node_index i) const {
@@ -25,6 +27,19 @@ void node_context::trace(task::node_index node, std::string event, std::string d
   double t = env->now();
   env->last_progress.store(t);
   env->log().record(trace_event{t, env->round(), robot, node, std::move(event), std::move(detail), 0});
+}
+
+void node_context::enter_team(caf::event_based_actor* self, task::node_index me) const {
+  if (team_size > 1 && !peer_groups.empty()) self->join(peer_groups[static_cast<size_t>(me)]);
+  self->send(robot_actor, ready_atom::value);
+}
+
+bool node_context::takes(task::node_index me, const peer_msg& m) const {
+  if (m.robot == robot) return false;  // our own copy of a group message
+  if (well_formed(m, me, team_size)) return true;
+  spdlog::warn("robot {} node {}: dropped a malformed peer message (node #{}, robot #{})", robot_id,
+               tree->at(me).id, m.node, m.robot);
+  return false;
 }
 
 }  // namespace teamtree::actors

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "teamtree/actors/messages.hpp"
 #include "peer_links.hpp"
+#include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/run_env.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/task/task_tree.hpp"
@@ -25,7 +25,7 @@ struct node_context {
   caf::actor robot_actor;
   std::vector<caf::actor> nodes;  // by node index
   int team_size = 1;
-  std::vector<std::string> team_ids;  // robot ids by index, for messages people read
+  std::vector<std::string> team_ids;      // robot ids by index, for messages people read
   std::vector<double> initial_remaining;  // per node: task::initial_remaining(tree)
   /// Per node index: the group of that node's copies on every robot of the team.
   std::vector<caf::group> peer_groups;
@@ -45,6 +45,15 @@ struct node_context {
 
   /// A robot's id for people ("#3" for an index outside the team).
   std::string robot_name(int index) const;
+
+  /// A node actor's start, the same for goals and behaviors: into its peer group (a team in
+  /// one process), then ready for the robot, which starts no work before every node is.
+  void enter_team(caf::event_based_actor* self, task::node_index me) const;
+
+  /// Whether node `me` takes peer message `m`: not its own copy of a group message, and well
+  /// formed (a known node and robot, a status in range); bad input is named in the log and
+  /// dropped.
+  bool takes(task::node_index me, const peer_msg& m) const;
 
   /// Sends a §4 message to the node's peer copies: the in-process group and the copies
   /// linked in other processes.

@@ -16,8 +16,9 @@ bool peer_links::add(int robot, caf::actor node) {
 }
 
 void peer_links::remove(int robot) {
-  links_.erase(std::remove_if(links_.begin(), links_.end(), [robot](const auto& l) { return l.first == robot; }),
-               links_.end());
+  links_.erase(
+      std::remove_if(links_.begin(), links_.end(), [robot](const auto& l) { return l.first == robot; }),
+      links_.end());
 }
 
 }  // namespace teamtree::actors

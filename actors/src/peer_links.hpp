@@ -9,13 +9,13 @@
 namespace teamtree::actors {
 
 class peer_links {
-public:
+ public:
   /// False when that robot's copy was already linked (to the same actor).
   bool add(int robot, caf::actor node);
   void remove(int robot);
   const std::vector<std::pair<int, caf::actor>>& all() const { return links_; }
 
-private:
+ private:
   std::vector<std::pair<int, caf::actor>> links_;
 };
 

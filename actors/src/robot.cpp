@@ -8,10 +8,10 @@
 #include <set>
 
 #include "behavior_node.hpp"
-#include "teamtree/actors/deadlines.hpp"
 #include "goal_node.hpp"
-#include "teamtree/actors/messages.hpp"
 #include "node_context.hpp"
+#include "teamtree/actors/deadlines.hpp"
+#include "teamtree/actors/messages.hpp"
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/choice.hpp"
 #include "teamtree/task/peers.hpp"
@@ -82,14 +82,14 @@ struct robot_state {
 using robot_ptr = caf::stateful_actor<robot_state>*;
 
 class view_adapter : public behaviors::world_view {
-public:
+ public:
   explicit view_adapter(const std::map<std::string, bool>& w) : w_(w) {}
   bool holds(const std::string& p) const override {
     auto it = w_.find(p);
     return it != w_.end() && it->second;
   }
 
-private:
+ private:
   const std::map<std::string, bool>& w_;
 };
 
@@ -119,7 +119,8 @@ std::vector<task::candidate> candidates(robot_state& st, bool wanted_only) {
     c.finished = l.last.status == node_status::done || l.last.status == node_status::failed;
     c.suitability = l.suitability;
     if (spec.collab == task::collaboration::exclusive) {
-      task::claims_summary claims{l.last.claims, task::rank{l.last.claim_score, l.last.claim_robot}, l.last.claim_since};
+      task::claims_summary claims{l.last.claims, task::rank{l.last.claim_score, l.last.claim_robot},
+                                  l.last.claim_since};
       c.claimed = !task::may_contest(claims, task::rank{c.score(), st.cfg.index}, now, window);
     } else {
       c.claimed = l.last.full;
@@ -140,8 +141,7 @@ std::vector<task::candidate> candidates(robot_state& st, bool wanted_only) {
 
 void tell_team(robot_ptr self, const robot_state_msg& m) {
   auto& st = self->state;
-  if (st.team_group)
-    st.cfg.env->send_peers(self, st.team_group, static_cast<int>(st.cfg.team.size()), m);
+  if (st.team_group) st.cfg.env->send_peers(self, st.team_group, static_cast<int>(st.cfg.team.size()), m);
   for (const auto& [r, a] : st.remote_robots) {
     (void)r;
     st.cfg.env->send_remote(self, a, m);
@@ -181,7 +181,8 @@ void act(robot_ptr self, const std::vector<task::node_index>& chosen) {
     if (v) world_true.push_back(p);
   for (task::node_index n : chosen) {
     const auto& res = st.ctx->tree->at(n).behavior.resources;
-    bool free = std::none_of(res.begin(), res.end(), [&](const std::string& r) { return st.busy_resources.count(r); });
+    bool free = std::none_of(res.begin(), res.end(),
+                             [&](const std::string& r) { return st.busy_resources.count(r); });
     if (!free || st.held.count(n)) continue;
     st.held[n] = robot_state::hold{res, ++st.orders};
     st.busy_resources.insert(res.begin(), res.end());
@@ -231,8 +232,10 @@ void on_root_status(robot_ptr self, const status_msg& m) {
   auto& st = self->state;
   if (m.slot < 0 || static_cast<size_t>(m.slot) >= st.roots.size() || st.ended) return;
   st.roots[static_cast<size_t>(m.slot)] = m.status;
-  bool all_done = std::all_of(st.roots.begin(), st.roots.end(), [](node_status s) { return s == node_status::done; });
-  bool any_failed = std::any_of(st.roots.begin(), st.roots.end(), [](node_status s) { return s == node_status::failed; });
+  bool all_done =
+      std::all_of(st.roots.begin(), st.roots.end(), [](node_status s) { return s == node_status::done; });
+  bool any_failed =
+      std::any_of(st.roots.begin(), st.roots.end(), [](node_status s) { return s == node_status::failed; });
   if (!all_done && !any_failed) return;
   st.ended = true;
   st.cfg.env->ended.store(true);
@@ -256,14 +259,16 @@ std::vector<task::leaf_block> explain(robot_state& st) {
     // Running with nothing pending: a condition that never comes, a behavior that makes no
     // progress. (A maintenance behavior holding its condition does its job.)
     if (st.leaves[i].last.phase == leaf_phase::holding && spec.kind != "maintain")
-      stuck[i] = spec.kind == "condition" ? "condition '" + spec.condition + "'" : "something outside the team (nothing pending)";
+      stuck[i] = spec.kind == "condition" ? "condition '" + spec.condition + "'"
+                                          : "something outside the team (nothing pending)";
     for (const auto& [n, h] : st.held) {
       const auto& res = h.resources;
       bool overlap = std::any_of(res.begin(), res.end(), [&](const std::string& r) {
         return std::find(spec.resources.begin(), spec.resources.end(), r) != spec.resources.end();
       });
-      if (overlap) busy_with[i] += (busy_with[i].empty() ? "" : ", ") + st.ctx->tree->at(n).label() + " (" +
-                                   st.ctx->tree->at(n).id + ")";
+      if (overlap)
+        busy_with[i] += (busy_with[i].empty() ? "" : ", ") + st.ctx->tree->at(n).label() + " (" +
+                        st.ctx->tree->at(n).id + ")";
     }
     if (spec.collab == task::collaboration::exclusive) continue;
     if (st.leaves[i].able_in_team < spec.min_agents)
@@ -312,9 +317,11 @@ void end_quarantine(robot_ptr self, bool force) {
   if (!held && !force) return;
   st.cfg.env->end_quarantine();
   st.relinking = false;
-  if (held) st.ctx->trace(-1, "resynced", force ? "deadline passed: going on without the teammates missing" : "");
+  if (held)
+    st.ctx->trace(-1, "resynced", force ? "deadline passed: going on without the teammates missing" : "");
   st.awaiting.clear();
-  for (const auto& l : st.leaves) st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], quarantine_over_msg{force});
+  for (const auto& l : st.leaves)
+    st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], quarantine_over_msg{force});
   changed(self);
 }
 
@@ -380,7 +387,8 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
   if (ctx->team_size > 1 && st.cfg.in_process_team) {
     // One group per node: the copies of that node on every robot of the team.
     auto& groups = self->system().groups();
-    for (size_t i = 0; i < tree.size(); ++i) ctx->peer_groups.push_back(groups.get_local("teamtree/node/" + tree.nodes()[i].id));
+    for (size_t i = 0; i < tree.size(); ++i)
+      ctx->peer_groups.push_back(groups.get_local("teamtree/node/" + tree.nodes()[i].id));
     st.team_group = groups.get_local("teamtree/robots");
     self->join(st.team_group);
   }
@@ -399,15 +407,17 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
     l.node = idx;
     l.last.node = idx;
     for (const auto& cap : n.behavior.capabilities)
-      if (std::find(st.cfg.spec.capabilities.begin(), st.cfg.spec.capabilities.end(), cap) == st.cfg.spec.capabilities.end())
+      if (std::find(st.cfg.spec.capabilities.begin(), st.cfg.spec.capabilities.end(), cap) ==
+          st.cfg.spec.capabilities.end())
         l.missing_capabilities.push_back(cap);
     l.capable = l.missing_capabilities.empty();
     l.suitability = task::suitability_for(n.behavior, st.cfg.spec, st.cfg.objects);
     l.able_in_team = 0;
     for (const auto& r : st.cfg.team)
-      l.able_in_team += std::all_of(n.behavior.capabilities.begin(), n.behavior.capabilities.end(), [&](const std::string& c) {
-        return std::find(r.capabilities.begin(), r.capabilities.end(), c) != r.capabilities.end();
-      });
+      l.able_in_team += std::all_of(
+          n.behavior.capabilities.begin(), n.behavior.capabilities.end(), [&](const std::string& c) {
+            return std::find(r.capabilities.begin(), r.capabilities.end(), c) != r.capabilities.end();
+          });
     l.urgency = task::urgency(tree, idx, measures);
     l.probe = st.cfg.registry->create(n.behavior);  // kinds were checked before the run
     st.leaf_of[idx] = st.leaves.size();
@@ -448,8 +458,10 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
           // A teammate's DONE, remembered by the world: its leaf takes it as the teammate's
           // word (uncounted, like any message from another process).
           if (m.value && robot != st.cfg.index && static_cast<size_t>(robot) < st.cfg.team.size() &&
-              static_cast<size_t>(node) < st.ctx->nodes.size() && st.ctx->tree->at(node).kind == task::node_kind::behavior)
-            self->send(st.ctx->nodes[static_cast<size_t>(node)], peer_msg{node, robot, node_status::done, 0, 0, 0, false, false});
+              static_cast<size_t>(node) < st.ctx->nodes.size() &&
+              st.ctx->tree->at(node).kind == task::node_kind::behavior)
+            self->send(st.ctx->nodes[static_cast<size_t>(node)],
+                       peer_msg{node, robot, node_status::done, 0, 0, 0, false, false});
           return;
         }
         st.world[m.predicate] = m.value;
@@ -462,8 +474,9 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
       [self](const decide_msg&) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
-        st.chosen = st.ended ? std::vector<task::node_index>{}
-                             : task::choose(candidates(st, true), st.busy_resources, &st.team, st.ctx->tree.get());
+        st.chosen = st.ended
+                        ? std::vector<task::node_index>{}
+                        : task::choose(candidates(st, true), st.busy_resources, &st.team, st.ctx->tree.get());
         double best = 0;
         if (!st.chosen.empty()) {
           const auto& l = st.leaves[st.leaf_of[st.chosen.front()]];
@@ -496,7 +509,8 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
       [self](const robot_state_msg& m) {
         auto g = self->state.cfg.env->remote_guard();
         auto& st = self->state;
-        if (m.robot == st.cfg.index || !well_formed(m, static_cast<std::int32_t>(st.team.idle.size()))) return;
+        if (m.robot == st.cfg.index || !well_formed(m, static_cast<std::int32_t>(st.team.idle.size())))
+          return;
         auto& was = st.teammates[static_cast<size_t>(m.robot)];
         if (!st.cfg.in_process_team && was != m.activity) {
           // A team across processes: this process's watchdog counts its teammates' work too.
@@ -571,14 +585,18 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         auto g = self->state.cfg.env->guard();
         auto& st = self->state;
         explanation_msg m{st.cfg.index, explain(st)};
-        if (st.cfg.env->virtual_clock()) st.cfg.env->send(self, st.cfg.env->clock(), std::move(m));
-        else self->send(st.cfg.driver, std::move(m));
+        if (st.cfg.env->virtual_clock())
+          st.cfg.env->send(self, st.cfg.env->clock(), std::move(m));
+        else
+          self->send(st.cfg.driver, std::move(m));
       },
   };
 }
 
 }  // namespace
 
-caf::actor spawn_robot(caf::actor_system& sys, robot_config cfg) { return sys.spawn(robot_actor, std::move(cfg)); }
+caf::actor spawn_robot(caf::actor_system& sys, robot_config cfg) {
+  return sys.spawn(robot_actor, std::move(cfg));
+}
 
 }  // namespace teamtree::actors

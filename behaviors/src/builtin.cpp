@@ -7,7 +7,7 @@ namespace teamtree::behaviors {
 namespace {
 
 class timed : public behavior {
-public:
+ public:
   void start(behavior_context& ctx) override {
     left_ = ctx.spec().duration / ctx.speed();
     resume(ctx);
@@ -23,7 +23,7 @@ public:
   }
   void cancel(behavior_context& ctx) override { ctx.cancel_timer(timer_); }
 
-private:
+ private:
   void finish(behavior_context& ctx) {
     const auto& s = ctx.spec();
     if (s.failure_rate > 0 && std::uniform_real_distribution<double>(0, 1)(ctx.rng()) < s.failure_rate) {
@@ -40,7 +40,7 @@ private:
 
 // Succeeds once its condition holds; paused (suspended), it waits to be resumed.
 class condition : public behavior {
-public:
+ public:
   void start(behavior_context& ctx) override {
     paused_ = false;
     if (ctx.holds(ctx.spec().condition)) ctx.succeed();
@@ -51,14 +51,14 @@ public:
     if (!paused_ && p == ctx.spec().condition && v) ctx.succeed();
   }
 
-private:
+ private:
   bool paused_ = false;
 };
 
 // Makes its condition true unless it holds, says achieved, and keeps it: a loss is reported at
 // once (also while paused) and restored (not while paused). Released, it is done.
 class maintain : public behavior {
-public:
+ public:
   void start(behavior_context& ctx) override {
     paused_ = false;
     check(ctx);
@@ -80,7 +80,7 @@ public:
     ctx.succeed();
   }
 
-private:
+ private:
   // The condition as it is now: achieved when it holds (someone else may have made it true
   // meanwhile: the restoring stops), else lost and, unless paused, being restored.
   void check(behavior_context& ctx) {
@@ -111,8 +111,14 @@ private:
 
 }  // namespace
 
-std::unique_ptr<behavior> make_timed(const task::behavior_spec&) { return std::make_unique<timed>(); }
-std::unique_ptr<behavior> make_condition(const task::behavior_spec&) { return std::make_unique<condition>(); }
-std::unique_ptr<behavior> make_maintain(const task::behavior_spec&) { return std::make_unique<maintain>(); }
+std::unique_ptr<behavior> make_timed(const task::behavior_spec&) {
+  return std::make_unique<timed>();
+}
+std::unique_ptr<behavior> make_condition(const task::behavior_spec&) {
+  return std::make_unique<condition>();
+}
+std::unique_ptr<behavior> make_maintain(const task::behavior_spec&) {
+  return std::make_unique<maintain>();
+}
 
 }  // namespace teamtree::behaviors

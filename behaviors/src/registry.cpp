@@ -10,19 +10,21 @@ namespace teamtree::behaviors {
 namespace {
 // One blocking call; the context runs it on a worker and reports back.
 class blocking_behavior : public behavior {
-public:
+ public:
   explicit blocking_behavior(blocking_job job) : job_(std::move(job)) {}
   void start(behavior_context& ctx) override {
     auto job = job_;
     task::behavior_spec spec = ctx.spec();
     ctx.run_blocking([job, spec] { return job(spec); },
                      [&ctx](std::optional<std::string> failure) {
-                       if (failure) ctx.fail(*failure);
-                       else ctx.succeed();
+                       if (failure)
+                         ctx.fail(*failure);
+                       else
+                         ctx.succeed();
                      });
   }
 
-private:
+ private:
   blocking_job job_;
 };
 }  // namespace
@@ -35,7 +37,9 @@ registry registry::with_builtins() {
   return r;
 }
 
-void registry::add(const std::string& kind, behavior_factory factory) { factories_[kind] = std::move(factory); }
+void registry::add(const std::string& kind, behavior_factory factory) {
+  factories_[kind] = std::move(factory);
+}
 
 void registry::add_blocking(const std::string& kind, blocking_job job) {
   add(kind, [job](const task::behavior_spec&) { return std::make_unique<blocking_behavior>(job); });

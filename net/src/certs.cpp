@@ -148,8 +148,8 @@ ossl_ptr<X509> new_cert(const cert_identity& who, EVP_PKEY* key, X509* issuer, E
   X509_set_pubkey(c.get(), key);
   X509_NAME* name = X509_get_subject_name(c.get());
   auto put = [&](const char* field, const std::string& v) {
-    X509_NAME_add_entry_by_txt(name, field, MBSTRING_UTF8, reinterpret_cast<const unsigned char*>(v.c_str()), -1, -1,
-                               0);
+    X509_NAME_add_entry_by_txt(name, field, MBSTRING_UTF8, reinterpret_cast<const unsigned char*>(v.c_str()),
+                               -1, -1, 0);
   };
   bool ca = who.role == "ca";
   put("O", who.team);
@@ -178,7 +178,8 @@ ossl_ptr<X509> new_cert(const cert_identity& who, EVP_PKEY* key, X509* issuer, E
 class dir_lock {
  public:
   explicit dir_lock(const fs::path& dir) : fd_(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC)) {
-    if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0) throw certs_error(dir.string() + ": cannot lock: " + std::strerror(errno));
+    if (fd_ < 0 || ::flock(fd_, LOCK_EX) != 0)
+      throw certs_error(dir.string() + ": cannot lock: " + std::strerror(errno));
   }
   ~dir_lock() { ::close(fd_); }
   dir_lock(const dir_lock&) = delete;
@@ -226,7 +227,8 @@ std::optional<cert_identity> identity_of(X509* cert) {
     const GENERAL_NAME* g = sk_GENERAL_NAME_value(sans.get(), i);
     if (g->type != GEN_URI) continue;
     const ASN1_STRING* s = g->d.uniformResourceIdentifier;
-    std::string uri(reinterpret_cast<const char*>(ASN1_STRING_get0_data(s)), static_cast<size_t>(ASN1_STRING_length(s)));
+    std::string uri(reinterpret_cast<const char*>(ASN1_STRING_get0_data(s)),
+                    static_cast<size_t>(ASN1_STRING_length(s)));
     agreed = agreed || uri == san_uri(who);
   }
   if (!agreed) return std::nullopt;
@@ -241,8 +243,12 @@ std::string cert_identity::describe() const {
   return "robot '" + id + "' of team '" + team + "'";
 }
 
-fs::path ca_cert_path(const fs::path& dir) { return dir / "ca.crt"; }
-fs::path ca_key_path(const fs::path& dir) { return dir / "ca.key"; }
+fs::path ca_cert_path(const fs::path& dir) {
+  return dir / "ca.crt";
+}
+fs::path ca_key_path(const fs::path& dir) {
+  return dir / "ca.key";
+}
 
 cert_files files_for(const fs::path& dir, const cert_identity& who) {
   std::string stem = who.role == "world" ? "world" : "robot-" + who.id;
@@ -276,15 +282,18 @@ std::string check_cert_files(const fs::path& ca_path, const cert_files& files, c
   if (!cert) return files.cert.string() + ": not a PEM certificate";
   if (!key) return files.key.string() + ": not a PEM private key (an encrypted key is not supported)";
   auto ca_who = detail::identity_of(ca.get());
-  if (!ca_who || ca_who->role != "ca") return ca_path.string() + ": not the CA certificate of a teamtree team";
+  if (!ca_who || ca_who->role != "ca")
+    return ca_path.string() + ": not the CA certificate of a teamtree team";
   if (ca_who->team != who.team)
     return ca_path.string() + ": the CA of team '" + ca_who->team + "', not of team '" + who.team + "'";
   auto v = verify_against(ca.get(), cert.get());
   if (!v.empty()) return files.cert.string() + ": not valid with the CA " + ca_path.string() + ": " + v;
   auto cert_who = detail::identity_of(cert.get());
-  if (!cert_who) return files.cert.string() + ": not a teamtree certificate (" + detail::subject_of(cert.get()) + ")";
+  if (!cert_who)
+    return files.cert.string() + ": not a teamtree certificate (" + detail::subject_of(cert.get()) + ")";
   if (*cert_who != who)
-    return files.cert.string() + ": the certificate of " + cert_who->describe() + ", not of " + who.describe();
+    return files.cert.string() + ": the certificate of " + cert_who->describe() + ", not of " +
+           who.describe();
   if (X509_check_private_key(cert.get(), key.get()) != 1) {
     ERR_clear_error();
     return files.key.string() + ": not the key of " + files.cert.string();
@@ -292,8 +301,8 @@ std::string check_cert_files(const fs::path& ca_path, const cert_files& files, c
   return {};
 }
 
-certs_made make_team_certs(const fs::path& dir, const std::string& team, const std::vector<std::string>& robot_ids,
-                           bool force) {
+certs_made make_team_certs(const fs::path& dir, const std::string& team,
+                           const std::vector<std::string>& robot_ids, bool force) {
   std::error_code ec;
   if (!fs::exists(dir, ec)) {
     fs::create_directories(dir, ec);
@@ -317,13 +326,15 @@ certs_made make_team_certs(const fs::path& dir, const std::string& team, const s
     ERR_clear_error();
     auto who = detail::identity_of(ca.get());
     if (!who || who->role != "ca")
-      throw certs_error(ca_cert_path(dir).string() + ": not a teamtree CA certificate; --force makes a new CA");
+      throw certs_error(ca_cert_path(dir).string() +
+                        ": not a teamtree CA certificate; --force makes a new CA");
     if (who->team != team)
       throw certs_error(dir.string() + " holds the CA of team '" + who->team + "', not of team '" + team +
                         "': use another directory, or --force to replace it (and every certificate)");
     have_ca = true;
     std::string kerr;
-    std::string key_pem = fs::exists(ca_key_path(dir), ec) ? read_file(ca_key_path(dir), kerr) : std::string();
+    std::string key_pem =
+        fs::exists(ca_key_path(dir), ec) ? read_file(ca_key_path(dir), kerr) : std::string();
     if (!key_pem.empty()) ca_key = parse_key(key_pem);
     ERR_clear_error();
     if (!ca_key || X509_check_private_key(ca.get(), ca_key.get()) != 1) {

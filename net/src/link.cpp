@@ -1,12 +1,13 @@
 #include "teamtree/net/link.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <caf/io/all.hpp>
 #include <cstdlib>
 #include <deque>
 #include <map>
 #include <random>
-#include <spdlog/spdlog.h>
 
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/messages.hpp"
@@ -25,14 +26,14 @@ struct link_state {
   link_config cfg;
   struct peer {
     caf::actor link;
-    caf::actor robot_actor;         // its robot and node directory, from its hello
+    caf::actor robot_actor;  // its robot and node directory, from its hello
     std::vector<caf::actor> nodes;
     bool alive = false;
     bool confirmed = false;  // it accepted us too: told to the driver as linked
-    bool left = false;  // said bye: its task was done; not knocked on again
+    bool left = false;       // said bye: its task was done; not knocked on again
     bool connecting = false;
-    int attempt = 0;     // which connect() the callbacks in flight belong to
-    caf::actor dialed;   // its link while our hello is on the way (monitored)
+    int attempt = 0;          // which connect() the callbacks in flight belong to
+    caf::actor dialed;        // its link while our hello is on the way (monitored)
     bool holds_slot = false;  // one of the dials in flight
     std::chrono::milliseconds backoff = actors::link_retry_min;
   };
@@ -45,7 +46,9 @@ struct link_state {
 using link_ptr = link_self_type::stateful_pointer<link_state>;
 
 // A teammate's link: hello handles travel dynamically typed, the link speaks link_api.
-link_api as_link(const caf::actor& a) { return caf::actor_cast<link_api>(a); }
+link_api as_link(const caf::actor& a) {
+  return caf::actor_cast<link_api>(a);
+}
 
 // To our robot and our driver (dynamically typed; neither looks at the sender).
 template <class... Ts>
@@ -76,8 +79,14 @@ void release_slot(link_ptr self, std::int32_t robot) {
 
 hello_msg my_hello(link_ptr self) {
   const auto& c = self->state.cfg;
-  return hello_msg{protocol_version, c.team, c.robots[static_cast<size_t>(c.me)].id, c.me, c.fingerprint,
-                   caf::actor_cast<caf::actor>(self), c.robot, c.nodes};
+  return hello_msg{protocol_version,
+                   c.team,
+                   c.robots[static_cast<size_t>(c.me)].id,
+                   c.me,
+                   c.fingerprint,
+                   caf::actor_cast<caf::actor>(self),
+                   c.robot,
+                   c.nodes};
 }
 
 // A teammate passed the handshake: its node actors and ours now talk directly. `confirmed`: it
@@ -133,7 +142,8 @@ std::string foreign_actors(const hello_msg& h, const caf::node_id& sender) {
 
 // We refuse `h`: our driver logs it (not fatal), the other side is told why.
 hello_reply refuse(link_ptr self, const hello_msg& h, const std::string& why) {
-  tell(self->state.cfg.driver, refused_msg{"refused a process claiming to be '" + h.robot_id + "': " + why, false});
+  tell(self->state.cfg.driver,
+       refused_msg{"refused a process claiming to be '" + h.robot_id + "': " + why, false});
   return hello_reply{false, why, my_hello(self)};
 }
 
@@ -154,75 +164,80 @@ void connect(link_ptr self, std::int32_t robot) {
   auto current = [=] { return self->state.peers[robot].attempt == attempt; };
   const auto& c = self->state.cfg;
   const auto& spec = c.robots[static_cast<size_t>(robot)];
-  connect_to(self, spec.host, static_cast<std::uint16_t>(c.ports[static_cast<size_t>(robot)]),
-             [=](caf::expected<remote_actor> found) {
-            if (!current()) return;
-            if (!found) return retry_later(self, robot, "connect: " + self->system().render(found.error()));
-            auto peer = caf::actor_cast<caf::actor>(found->handle);
-            if (!peer) return retry_later(self, robot, "no actor on its port");
-            auto not_link = interface_mismatch<link_api>(self->system(), *found);
-            if (!not_link.empty()) {
-              tell(self->state.cfg.driver,
-                   refused_msg{"refusing the process on the port of robot '" + spec.id + "': " + not_link, false});
-              self->state.peers[robot].backoff = actors::link_retry_max;
-              return retry_later(self, robot);
-            }
-            spdlog::debug("link: connected to robot #{}, hello sent", robot);
-            // Watched while the hello is on the way: its connection may close under it.
-            self->state.peers[robot].dialed = peer;
-            self->monitor(peer);
-            self->request(as_link(peer), actors::hello_deadline, my_hello(self))
-                .then(
-                    [=](const hello_reply& r) {
-                      if (!current()) {
-                        // Our dial crossed the teammate's: we accepted its hello meanwhile, which
-                        // made this dial moot. Its acceptance of ours still confirms the link, and
-                        // it waits for our hello_done as we wait for its: without this both
-                        // waited out the join timeout (seen with six robot processes under load).
-                        auto& p = self->state.peers[robot];
-                        if (r.accepted && p.alive && p.link == r.me.link && !p.confirmed) {
-                          accept(self, r.me, true);
-                          self->send(as_link(peer), hello_done_msg{self->state.cfg.me});
-                        }
-                        return;
-                      }
-                      self->state.peers[robot].connecting = false;
-                      release_slot(self, robot);
-                      if (!r.accepted) {
-                        tell(self->state.cfg.driver, refused_msg{"refused by robot '" + spec.id + "': " + r.reason});
-                        return;
-                      }
-                      const auto& c2 = self->state.cfg;
-                      auto why = check_hello(r.me, c2.team, c2.fingerprint, c2.robots, c2.me);
-                      if (!why.empty()) {
-                        tell(self->state.cfg.driver, refused_msg{"refusing robot '" + spec.id + "': " + why});
-                        return;
-                      }
-                      // Whoever listens on robot's port must be robot, speaking from its own
-                      // process, with robot's certificate: else it is not our teammate (yet).
-                      why = r.me.robot != robot ? "robot '" + r.me.robot_id + "' answered on the port of robot '" +
-                                                      spec.id + "'"
-                                                : foreign_actors(r.me, peer.node());
-                      auto impostor = [=](const std::string& w) {
-                        tell(self->state.cfg.driver, refused_msg{"refusing the process on the port of robot '" + spec.id + "': " + w, false});
-                        self->state.peers[robot].backoff = actors::link_retry_max;
-                        retry_later(self, robot);
-                      };
-                      if (!why.empty()) return impostor(why);
-                      self->state.peers[robot].connecting = true;  // until the check is done
-                      check_peer(self, peer.node(), cert_identity::robot(c2.team, spec.id),
-                                 [=](const std::string& w) {
-                                   if (!current()) return;
-                                   self->state.peers[robot].connecting = false;
-                                   if (!w.empty()) return impostor("robot '" + spec.id + "': " + w);
-                                   accept(self, r.me, true);
-                                   self->send(as_link(peer), hello_done_msg{self->state.cfg.me});
-                                 });
-                    },
-                    [=](caf::error& e) {
-                      if (current()) retry_later(self, robot, "hello: " + self->system().render(e));
-                    });
-          });
+  connect_to(
+      self, spec.host, static_cast<std::uint16_t>(c.ports[static_cast<size_t>(robot)]),
+      [=](caf::expected<remote_actor> found) {
+        if (!current()) return;
+        if (!found) return retry_later(self, robot, "connect: " + self->system().render(found.error()));
+        auto peer = caf::actor_cast<caf::actor>(found->handle);
+        if (!peer) return retry_later(self, robot, "no actor on its port");
+        auto not_link = interface_mismatch<link_api>(self->system(), *found);
+        if (!not_link.empty()) {
+          tell(
+              self->state.cfg.driver,
+              refused_msg{"refusing the process on the port of robot '" + spec.id + "': " + not_link, false});
+          self->state.peers[robot].backoff = actors::link_retry_max;
+          return retry_later(self, robot);
+        }
+        spdlog::debug("link: connected to robot #{}, hello sent", robot);
+        // Watched while the hello is on the way: its connection may close under it.
+        self->state.peers[robot].dialed = peer;
+        self->monitor(peer);
+        self->request(as_link(peer), actors::hello_deadline, my_hello(self))
+            .then(
+                [=](const hello_reply& r) {
+                  if (!current()) {
+                    // Our dial crossed the teammate's: we accepted its hello meanwhile, which
+                    // made this dial moot. Its acceptance of ours still confirms the link, and
+                    // it waits for our hello_done as we wait for its: without this both
+                    // waited out the join timeout (seen with six robot processes under load).
+                    auto& p = self->state.peers[robot];
+                    if (r.accepted && p.alive && p.link == r.me.link && !p.confirmed) {
+                      accept(self, r.me, true);
+                      self->send(as_link(peer), hello_done_msg{self->state.cfg.me});
+                    }
+                    return;
+                  }
+                  self->state.peers[robot].connecting = false;
+                  release_slot(self, robot);
+                  if (!r.accepted) {
+                    tell(self->state.cfg.driver,
+                         refused_msg{"refused by robot '" + spec.id + "': " + r.reason});
+                    return;
+                  }
+                  const auto& c2 = self->state.cfg;
+                  auto why = check_hello(r.me, c2.team, c2.fingerprint, c2.robots, c2.me);
+                  if (!why.empty()) {
+                    tell(self->state.cfg.driver, refused_msg{"refusing robot '" + spec.id + "': " + why});
+                    return;
+                  }
+                  // Whoever listens on robot's port must be robot, speaking from its own
+                  // process, with robot's certificate: else it is not our teammate (yet).
+                  why = r.me.robot != robot
+                            ? "robot '" + r.me.robot_id + "' answered on the port of robot '" + spec.id + "'"
+                            : foreign_actors(r.me, peer.node());
+                  auto impostor = [=](const std::string& w) {
+                    tell(self->state.cfg.driver,
+                         refused_msg{"refusing the process on the port of robot '" + spec.id + "': " + w,
+                                     false});
+                    self->state.peers[robot].backoff = actors::link_retry_max;
+                    retry_later(self, robot);
+                  };
+                  if (!why.empty()) return impostor(why);
+                  self->state.peers[robot].connecting = true;  // until the check is done
+                  check_peer(self, peer.node(), cert_identity::robot(c2.team, spec.id),
+                             [=](const std::string& w) {
+                               if (!current()) return;
+                               self->state.peers[robot].connecting = false;
+                               if (!w.empty()) return impostor("robot '" + spec.id + "': " + w);
+                               accept(self, r.me, true);
+                               self->send(as_link(peer), hello_done_msg{self->state.cfg.me});
+                             });
+                },
+                [=](caf::error& e) {
+                  if (current()) retry_later(self, robot, "hello: " + self->system().render(e));
+                });
+      });
 }
 
 link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
@@ -246,9 +261,12 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
     auto rank = static_cast<std::int32_t>(r);
     if (rank == me) continue;
     auto gap = actors::link_rank_stagger * (std::abs(rank - me) - 1);
-    if (rank < me) self->delayed_send(self, actors::link_higher_rank_delay + gap, retry_atom::value, rank);
-    else if (gap.count() == 0) connect(self, rank);
-    else self->delayed_send(self, gap, retry_atom::value, rank);
+    if (rank < me)
+      self->delayed_send(self, actors::link_higher_rank_delay + gap, retry_atom::value, rank);
+    else if (gap.count() == 0)
+      connect(self, rank);
+    else
+      self->delayed_send(self, gap, retry_atom::value, rank);
   }
   self->set_down_handler([=](caf::down_msg& dm) {
     for (auto& [r, p] : self->state.peers) {
@@ -279,7 +297,8 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
         auto duplicate = [=] {
           auto it = self->state.peers.find(h.robot);
           return it != self->state.peers.end() && it->second.alive && it->second.link != h.link
-                     ? "duplicate robot id '" + h.robot_id + "': a live process already is '" + h.robot_id + "'"
+                     ? "duplicate robot id '" + h.robot_id + "': a live process already is '" + h.robot_id +
+                           "'"
                      : std::string();
         };
         if (why.empty()) why = duplicate();
@@ -303,7 +322,8 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
       [=](const hello_done_msg& m) {
         auto it = self->state.peers.find(m.robot);
         auto sender = self->current_sender();
-        if (it == self->state.peers.end() || !it->second.alive || !sender || sender->address() != it->second.link.address())
+        if (it == self->state.peers.end() || !it->second.alive || !sender ||
+            sender->address() != it->second.link.address())
           return;
         auto& p = it->second;
         if (p.confirmed) return;
@@ -345,6 +365,8 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
 
 }  // namespace
 
-link_actor_type spawn_link(caf::actor_system& sys, link_config cfg) { return sys.spawn(link_actor, std::move(cfg)); }
+link_actor_type spawn_link(caf::actor_system& sys, link_config cfg) {
+  return sys.spawn(link_actor, std::move(cfg));
+}
 
 }  // namespace teamtree::net

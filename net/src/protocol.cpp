@@ -20,13 +20,16 @@ std::string check_hello(const hello_msg& h, const std::string& team, const std::
                         const std::vector<task::robot_spec>& robots, std::int32_t me) {
   const std::string who = "robot '" + h.robot_id + "'";
   if (h.protocol != protocol_version)
-    return who + " speaks protocol " + std::to_string(h.protocol) + ", this robot " + std::to_string(protocol_version);
+    return who + " speaks protocol " + std::to_string(h.protocol) + ", this robot " +
+           std::to_string(protocol_version);
   if (h.team != team) return who + " belongs to team '" + h.team + "', not '" + team + "'";
   if (h.fingerprint != fingerprint)
     return who + " has task fingerprint " + h.fingerprint + ", this robot " + fingerprint +
            ": robots with different tasks refuse to team up";
-  if (h.robot < 0 || static_cast<size_t>(h.robot) >= robots.size() || robots[static_cast<size_t>(h.robot)].id != h.robot_id)
-    return who + " is not robot #" + std::to_string(h.robot) + " of the team file here: different team files?";
+  if (h.robot < 0 || static_cast<size_t>(h.robot) >= robots.size() ||
+      robots[static_cast<size_t>(h.robot)].id != h.robot_id)
+    return who + " is not robot #" + std::to_string(h.robot) +
+           " of the team file here: different team files?";
   if (h.robot == me) return "duplicate robot id '" + h.robot_id + "': this robot is '" + h.robot_id + "' too";
   return {};
 }

@@ -37,10 +37,10 @@ world_found connect_world(caf::scoped_actor& self, const task::scenario_spec& te
     } else if (handshake_failed) {
       auto tls = tls_refusal(port);
       last = tls ? *tls
-                 : uses_tls(self->system())
-                       ? "the connection closed during the handshake"
-                       : "the connection closed during the handshake: a world that speaks TLS? (this process runs "
-                         "--insecure)";
+             : uses_tls(self->system())
+                 ? "the connection closed during the handshake"
+                 : "the connection closed during the handshake: a world that speaks TLS? (this process runs "
+                   "--insecure)";
     }
     refusals = handshake_failed ? refusals + 1 : 0;
     if (refusals >= 3) return {std::nullopt, last};
@@ -73,6 +73,7 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
   auto fail = [&](robot_process_status s, std::string why) {
     res.status = s;
     res.error = std::move(why);
+    if (!res.error.empty()) tell(c.error, res.error);  // at once: the shutdown may take a while
     return res;
   };
   run_env env(false, team.clock.speed, run_env::counting::this_process);
@@ -93,8 +94,9 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
                       std::to_string(team.world_port) +
                       " refused this robot, or what answers there is not it: " + found.refused);
     if (!found.world)
-      return fail(robot_process_status::unreachable, who + ": cannot reach the world of team '" + team.team + "' at " +
-                                                         team.world_host + ":" + std::to_string(team.world_port));
+      return fail(robot_process_status::unreachable, who + ": cannot reach the world of team '" + team.team +
+                                                         "' at " + team.world_host + ":" +
+                                                         std::to_string(team.world_port));
     auto world = *found.world;
     std::int64_t epoch = 0;
     std::string world_team;
@@ -105,14 +107,16 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
               epoch = ns;
             },
             [&](caf::error& e) { world_team = sys.render(e); });
-    if (epoch == 0) return fail(robot_process_status::unreachable, who + ": the world did not answer (" + world_team + ")");
+    if (epoch == 0)
+      return fail(robot_process_status::unreachable, who + ": the world did not answer (" + world_team + ")");
     if (world_team != team.team)
-      return fail(robot_process_status::bad_input, who + ": the world at " + team.world_host + ":" +
-                                                       std::to_string(team.world_port) + " belongs to team '" +
-                                                       world_team + "', not '" + team.team + "'");
+      return fail(robot_process_status::bad_input,
+                  who + ": the world at " + team.world_host + ":" + std::to_string(team.world_port) +
+                      " belongs to team '" + world_team + "', not '" + team.team + "'");
     env.set_epoch_ns(epoch);
     // Robots talk to the world through a local proxy that finds it again after a loss.
-    auto proxy = spawn_world_proxy(sys, team.team, team.world_host, static_cast<std::uint16_t>(team.world_port), world);
+    auto proxy = spawn_world_proxy(sys, team.team, team.world_host,
+                                   static_cast<std::uint16_t>(team.world_port), world);
 
     auto rc = sim::robot_config_for(team, tree, robots, c.me, team.seed, *c.registry);
     rc.env = &env;
@@ -129,19 +133,20 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
     bool ready = false;
     self->receive([&](ready_atom) { ready = true; }, caf::after(spawn_deadline) >> [] {});
     std::vector<caf::actor> nodes;
-    std::string no_nodes = "its node actors were not ready within " + std::to_string(spawn_deadline.count()) + " s";
+    std::string no_nodes =
+        "its node actors were not ready within " + std::to_string(spawn_deadline.count()) + " s";
     if (ready)
       self->request(robot, directory_deadline, directory_atom::value)
           .receive([&](std::vector<caf::actor>& d) { nodes = std::move(d); },
                    [&](caf::error& e) { no_nodes = "no node directory: " + sys.render(e); });
     if (nodes.empty()) {
       shutdown_actors();
-      return fail(robot_process_status::unreachable, who + ": " + no_nodes);
+      return fail(robot_process_status::not_started, who + ": " + no_nodes);
     }
     self->send(proxy, world_subscribe_msg{robot});
 
-    link_config lc{team.team, task::fingerprint(team.task), c.me, robots, ports, robot, nodes,
-                   caf::actor_cast<caf::actor>(self)};
+    link_config lc{team.team, task::fingerprint(team.task),     c.me, robots, ports, robot,
+                   nodes,     caf::actor_cast<caf::actor>(self)};
     auto link = spawn_link(sys, std::move(lc));
     const auto& host = me_spec.host;
     // reuse: a robot that restarts must get its port back while old connections linger.
@@ -155,18 +160,22 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
       std::string why = sys.render(port.error());
       shutdown();
       return fail(robot_process_status::bad_input, who + ": cannot listen on " + host + ":" +
-                                                       std::to_string(ports[static_cast<size_t>(c.me)]) + " (" + why +
-                                                       "): is another robot '" + my_id + "' running?");
+                                                       std::to_string(ports[static_cast<size_t>(c.me)]) +
+                                                       " (" + why + "): is another robot '" + my_id +
+                                                       "' running?");
     }
     tell(c.info, who + " of team '" + team.team + "' listening on " + host + ":" + std::to_string(*port));
-    if (!uses_tls(sys)) tell(c.warning, "warning: " + who + ": plain TCP (--insecure): anyone who can reach its port can join the team");
+    if (!uses_tls(sys))
+      tell(c.warning,
+           "warning: " + who + ": plain TCP (--insecure): anyone who can reach its port can join the team");
 
     // Team news, the same while meeting the team and while working.
     std::set<int> live;
     auto on_linked = [&](const linked_msg& m) { live.insert(m.robot); };
-    auto on_lost = [&](const lost_msg& m) {
+    // While meeting the team a loss is a warning (the run starts without that teammate).
+    auto on_lost = [&](const lost_msg& m, const std::function<void(const std::string&)>& say) {
       live.erase(m.robot);
-      tell(c.notice, who + ": lost robot '" + robots[static_cast<size_t>(m.robot)].id + "': " + m.why);
+      tell(say, who + ": lost robot '" + robots[static_cast<size_t>(m.robot)].id + "': " + m.why);
     };
     // Logs a refusal; true when it is this robot that was refused (fatal).
     auto refusal = [&](const refused_msg& m) {
@@ -183,9 +192,10 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
     env.alive();
     while (!refused && live.size() + 1 < robots.size() && std::chrono::steady_clock::now() < join_deadline &&
            stop_signal() == 0) {
-      self->receive(on_linked, [&](const lost_msg& m) { on_lost(m); },
-                    [&](const refused_msg& m) { refused = refusal(m) || refused; },
-                    caf::after(watchdog_period) >> [] {});
+      self->receive(
+          on_linked, [&](const lost_msg& m) { on_lost(m, c.notice); },
+          [&](const refused_msg& m) { refused = refusal(m) || refused; },
+          caf::after(watchdog_period) >> [] {});
       env.alive();
     }
     if (refused) {
@@ -196,8 +206,8 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
     env.send(self.ptr(), robot, go_atom::value);
 
     res.ran = true;
-    sim::run_driver driver(self.ptr(), env, *tree, robots, {robot}, c.stall_timeout_s, sim::last_event_at(team),
-                           sim::run_driver::end_wait::at_once);
+    sim::run_driver driver(self.ptr(), env, *tree, robots, {robot}, c.stall_timeout_s,
+                           sim::last_event_at(team), sim::run_driver::end_wait::at_once);
     end = driver.run(
         [&] {
           int sig = stop_signal();
@@ -206,14 +216,14 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
           driver.stop(sim::outcome::stalled, "stopped by signal " + std::to_string(sig));
           if (c.on_stop) c.on_stop();
         },
-        on_linked, [&](const lost_msg& m) { on_lost(m); },
+        on_linked, [&](const lost_msg& m) { on_lost(m, c.notice); },
         [&](frozen_atom, double gap) {
           tell(c.notice, who + ": this process was frozen for " + std::to_string(gap) +
                              " s: holding completions until the team's state is known");
           self->send(link, resync_atom::value);
         },
         [&](const refused_msg& m) {
-          if (!refusal(m)) return;  // we refused a stranger: logged, we go on
+          if (!refusal(m)) return;                       // we refused a stranger: logged, we go on
           res.status = robot_process_status::bad_input;  // the refusal was told
           driver.stop(sim::outcome::failed, m.reason);
         });

@@ -5,8 +5,8 @@
 #include <spdlog/spdlog.h>
 #include <sys/socket.h>
 
-#include <caf/io/network/native_socket.hpp>
 #include <algorithm>
+#include <caf/io/network/native_socket.hpp>
 #include <condition_variable>
 #include <map>
 #include <mutex>
@@ -32,8 +32,8 @@ struct conn {
   enum class state { pending, established, failed } st = state::pending;
   bool counted = false;  // in the pending count
   std::optional<cert_identity> peer;
-  std::string why;     // why it failed, when we know better than OpenSSL's error queue
-  std::string kind;    // kind of failure, for the log summary
+  std::string why;   // why it failed, when we know better than OpenSSL's error queue
+  std::string kind;  // kind of failure, for the log summary
   std::uint64_t last_read = 0;
 };
 
@@ -41,7 +41,7 @@ struct conn {
 // the others counted.
 struct drop_log {
   std::set<std::pair<std::string, std::string>> seen;  // (address, kind)
-  std::map<std::string, int> suppressed;              // kind → count since the last summary
+  std::map<std::string, int> suppressed;               // kind → count since the last summary
   clock_type::time_point last_summary = clock_type::now();
 };
 
@@ -49,7 +49,7 @@ struct guard {
   std::mutex m;
   std::condition_variable cv;
   guard_settings settings;
-  STACK_OF(X509)* trusted = nullptr;  // the team's CA, parsed once
+  STACK_OF(X509) * trusted = nullptr;  // the team's CA, parsed once
   int ssl_index = -1;
   std::set<conn*> conns;
   std::size_t pending = 0;
@@ -197,7 +197,8 @@ void on_info(const SSL* s, int where, int ret) {
         if (!c->server) the_guard->failed_connects.erase(c->port);
       }
     }
-    if (ms >= 0) spdlog::debug("tls: handshake {} {}:{} in {:.1f} ms", c->server ? "from" : "to", c->addr, c->port, ms);
+    if (ms >= 0)
+      spdlog::debug("tls: handshake {} {}:{} in {:.1f} ms", c->server ? "from" : "to", c->addr, c->port, ms);
     return;
   }
   if ((where & SSL_CB_EXIT) && ret <= 0) {
@@ -235,8 +236,8 @@ int on_verify(X509_STORE_CTX* x, void*) {
   int ok = X509_verify_cert(x);
   std::lock_guard<std::mutex> lock(the_guard->m);
   if (ok <= 0) {
-    c->why = "its certificate (" + subject + ") is not of this team's CA: " +
-             X509_verify_cert_error_string(X509_STORE_CTX_get_error(x));
+    c->why = "its certificate (" + subject +
+             ") is not of this team's CA: " + X509_verify_cert_error_string(X509_STORE_CTX_get_error(x));
     c->kind = "certificate";
     return 0;
   }
@@ -297,10 +298,13 @@ void watch() {
     g.cv.wait_for(lock, std::chrono::milliseconds(100));
     auto now = clock_type::now();
     for (conn* c : g.conns) {
-      if (c->st != conn::state::pending || c->kind == "timeout" || now - c->start < g.settings.handshake_timeout)
+      if (c->st != conn::state::pending || c->kind == "timeout" ||
+          now - c->start < g.settings.handshake_timeout)
         continue;
-      c->why = "no complete TLS handshake within " +
-               std::to_string(std::chrono::duration<double>(g.settings.handshake_timeout).count()).substr(0, 4) + " s";
+      c->why =
+          "no complete TLS handshake within " +
+          std::to_string(std::chrono::duration<double>(g.settings.handshake_timeout).count()).substr(0, 4) +
+          " s";
       c->kind = "timeout";
       ::shutdown(c->fd, SHUT_RDWR);
     }
@@ -319,7 +323,8 @@ void install_tls_guard(const guard_settings& s) {
   static std::once_flag once;
   std::call_once(once, [] {
     the_guard = new guard;
-    the_guard->ssl_index = CRYPTO_get_ex_new_index(CRYPTO_EX_INDEX_SSL, 0, nullptr, nullptr, nullptr, on_free_ssl);
+    the_guard->ssl_index =
+        CRYPTO_get_ex_new_index(CRYPTO_EX_INDEX_SSL, 0, nullptr, nullptr, nullptr, on_free_ssl);
     CRYPTO_get_ex_new_index(CRYPTO_EX_INDEX_SSL_CTX, 0, nullptr, on_new_ctx, nullptr, nullptr);
     std::thread(watch).detach();
   });
@@ -328,7 +333,8 @@ void install_tls_guard(const guard_settings& s) {
   if (!the_guard->trusted) the_guard->trusted = sk_X509_new_null();
   while (sk_X509_num(the_guard->trusted) > 0) X509_free(sk_X509_pop(the_guard->trusted));
   ossl_ptr<BIO> bio(BIO_new_mem_buf(s.ca_pem.data(), static_cast<int>(s.ca_pem.size())));
-  while (X509* ca = PEM_read_bio_X509(bio.get(), nullptr, nullptr, nullptr)) sk_X509_push(the_guard->trusted, ca);
+  while (X509* ca = PEM_read_bio_X509(bio.get(), nullptr, nullptr, nullptr))
+    sk_X509_push(the_guard->trusted, ca);
   ERR_clear_error();  // the end of the PEM data
 }
 

@@ -41,7 +41,8 @@ void reconnect(proxy_ptr self) {
     // The process on the world's port must be a world, holding the world's certificate (with TLS).
     check_peer(self, world.node(), cert_identity::world(self->state.team), [=](const std::string& tls_why) {
       auto& s = self->state;
-      auto why = tls_why.empty() ? interface_mismatch<sim::world_actor_type>(self->system(), *found) : tls_why;
+      auto why =
+          tls_why.empty() ? interface_mismatch<sim::world_actor_type>(self->system(), *found) : tls_why;
       if (!why.empty()) {
         spdlog::warn("world proxy: the process at {}:{} is not the world: {}", s.host, s.port, why);
         return retry(actors::world_impostor_retry);
@@ -71,8 +72,10 @@ proxy_type::behavior_type world_proxy(proxy_ptr self, std::string team, std::str
   return {
       [=](const actors::world_set_msg& m) {
         auto& st = self->state;
-        if (st.world) self->send(st.world, m);
-        else st.waiting.push_back(m);
+        if (st.world)
+          self->send(st.world, m);
+        else
+          st.waiting.push_back(m);
       },
       [=](const actors::world_subscribe_msg& m) {
         // Also again (after a freeze): the world answers with its whole state each time.
@@ -86,8 +89,8 @@ proxy_type::behavior_type world_proxy(proxy_ptr self, std::string team, std::str
 
 }  // namespace
 
-actors::world_api spawn_world_proxy(caf::actor_system& sys, std::string team, std::string host, std::uint16_t port,
-                                    sim::world_actor_type world) {
+actors::world_api spawn_world_proxy(caf::actor_system& sys, std::string team, std::string host,
+                                    std::uint16_t port, sim::world_actor_type world) {
   return sys.spawn(world_proxy, std::move(team), std::move(host), port, std::move(world));
 }
 

@@ -4,9 +4,10 @@
 
 namespace teamtree::sim {
 
-actors::robot_config robot_config_for(const task::scenario_spec& scenario, std::shared_ptr<const task::task_tree> tree,
-                                      const std::vector<task::robot_spec>& team, int index, std::uint64_t seed,
-                                      const behaviors::registry& registry) {
+actors::robot_config robot_config_for(const task::scenario_spec& scenario,
+                                      std::shared_ptr<const task::task_tree> tree,
+                                      const std::vector<task::robot_spec>& team, int index,
+                                      std::uint64_t seed, const behaviors::registry& registry) {
   actors::robot_config rc;
   rc.tree = std::move(tree);
   rc.index = index;
@@ -77,7 +78,8 @@ void run_driver::on_explanation(const actors::explanation_msg& m) {
 }
 
 void run_driver::on_down(const caf::down_msg& m) {
-  stop(outcome::failed, "a robot actor ended: " + self_->system().render(m.reason));
+  stop(outcome::failed, std::string(robot_actors_.size() == 1 ? "the" : "a") +
+                            " robot actor ended: " + self_->system().render(m.reason));
 }
 
 void run_driver::stall(const std::vector<task::leaf_block>& blocks) {

@@ -4,11 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <set>
 
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/choice.hpp"
-#include <iomanip>
-#include <set>
 
 namespace teamtree::sim {
 
@@ -42,7 +42,8 @@ void summarize_trace(run_report& r, const task::task_tree& tree) {
           rb.busy += std::max(0.0, until(e.t) - until(busy_from[static_cast<size_t>(e.robot)]));
       }
       // A joint behavior's helpers took part: it is theirs too.
-      if (e.event == "end" || (e.event == "done" && was_running && n.collab != task::collaboration::exclusive)) {
+      if (e.event == "end" ||
+          (e.event == "done" && was_running && n.collab != task::collaboration::exclusive)) {
         rb.behaviors.push_back(n.name);
         rb.nodes.push_back(n.id);
         if (n.collab == task::collaboration::exclusive) ++ends[e.node];
@@ -53,8 +54,8 @@ void summarize_trace(run_report& r, const task::task_tree& tree) {
   for (const auto& [node, count] : ends) r.duplicates += count > 1 ? count - 1 : 0;
 }
 
-run_report make_report(actors::run_env& env, const task::task_tree& tree, const std::vector<task::robot_spec>& robots,
-                       outcome result, std::string reason) {
+run_report make_report(actors::run_env& env, const task::task_tree& tree,
+                       const std::vector<task::robot_spec>& robots, outcome result, std::string reason) {
   run_report report;
   report.result = result;
   report.reason = std::move(reason);
@@ -68,7 +69,8 @@ run_report make_report(actors::run_env& env, const task::task_tree& tree, const 
     if (e.event == "done" && !root_done.count(e.node)) root_done[e.node] = e.t;
     if (e.event == "failed" && failed_at < 0) failed_at = e.t;
   }
-  if (failed_at >= 0) report.makespan = failed_at;
+  if (failed_at >= 0)
+    report.makespan = failed_at;
   else if (root_done.size() == tree.roots().size()) {
     report.makespan = 0;
     for (const auto& [root, t] : root_done) report.makespan = std::max(report.makespan, t);
@@ -143,8 +145,8 @@ std::vector<task::leaf_block> blocks_from_json(const nlohmann::json& j, const ta
       if (robots[i].id == b.value("robot", "")) lb.robot = static_cast<int>(i);
     bool known = false;
     for (auto k : {task::block_kind::precondition, task::block_kind::capability, task::block_kind::resources,
-                   task::block_kind::team_too_small, task::block_kind::short_engaged, task::block_kind::not_enabled,
-                   task::block_kind::stuck})
+                   task::block_kind::team_too_small, task::block_kind::short_engaged,
+                   task::block_kind::not_enabled, task::block_kind::stuck})
       if (task::to_string(k) == b.value("kind", "")) {
         lb.kind = k;
         known = true;
@@ -163,7 +165,9 @@ nlohmann::json to_json(const run_report& r) {
   j["lower_bound"] = std::isinf(r.lower_bound) ? nlohmann::json(nullptr) : nlohmann::json(r.lower_bound);
   j["efficiency"] = r.efficiency;
   j["robots"] = nlohmann::json::object();
-  for (const auto& rb : r.robots) j["robots"][rb.id] = {{"behaviors", rb.behaviors}, {"nodes", rb.nodes}, {"busy", rb.busy}, {"work", rb.work}};
+  for (const auto& rb : r.robots)
+    j["robots"][rb.id] = {
+        {"behaviors", rb.behaviors}, {"nodes", rb.nodes}, {"busy", rb.busy}, {"work", rb.work}};
   j["conflicts"] = r.conflicts;
   j["duplicates"] = r.duplicates;
   j["wasted"] = r.wasted;
@@ -182,8 +186,9 @@ std::string trace_jsonl(const run_report& r, const task::task_tree& tree) {
   for (const auto& e : r.trace) {
     nlohmann::json j;
     j["t"] = e.t;
-    j["robot"] = e.robot >= 0 && static_cast<size_t>(e.robot) < r.robots.size() ? r.robots[static_cast<size_t>(e.robot)].id
-                                                                                : std::string("world");
+    j["robot"] = e.robot >= 0 && static_cast<size_t>(e.robot) < r.robots.size()
+                     ? r.robots[static_cast<size_t>(e.robot)].id
+                     : std::string("world");
     if (e.node >= 0) {
       j["node"] = tree.at(e.node).id;
       j["name"] = tree.at(e.node).label();
@@ -201,7 +206,8 @@ void print_summary(std::ostream& out, const run_report& r) {
   out << "\n";
   out << std::fixed << std::setprecision(2);
   out << "makespan: " << r.makespan << " s";
-  if (!std::isinf(r.lower_bound)) out << "  (lower bound " << r.lower_bound << " s, efficiency " << r.efficiency << ")";
+  if (!std::isinf(r.lower_bound))
+    out << "  (lower bound " << r.lower_bound << " s, efficiency " << r.efficiency << ")";
   out << "\n";
   for (const auto& rb : r.robots) {
     out << "robot " << rb.id << ": busy " << rb.busy << " s, ran";
@@ -209,10 +215,11 @@ void print_summary(std::ostream& out, const run_report& r) {
     for (const auto& b : rb.behaviors) out << " " << b;
     out << "\n";
   }
-  out << "conflicts: " << r.conflicts << "  duplicates: " << r.duplicates << "  wasted: " << r.wasted << " s\n";
+  out << "conflicts: " << r.conflicts << "  duplicates: " << r.duplicates << "  wasted: " << r.wasted
+      << " s\n";
   out << "messages: " << r.messages_local << " local, " << r.messages_remote << " between robots\n";
-  out << std::setprecision(1) << "decision latency: median " << r.latency_median_us << " us, max " << r.latency_max_us
-      << " us\n";
+  out << std::setprecision(1) << "decision latency: median " << r.latency_median_us << " us, max "
+      << r.latency_max_us << " us\n";
   out << std::setprecision(3) << "wall time: " << r.wall_s << " s, peak RSS " << r.peak_rss_kib << " KiB\n";
   out.unsetf(std::ios::fixed);
 }

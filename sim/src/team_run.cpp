@@ -3,25 +3,24 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <caf/all.hpp>
 #include <cstdlib>
 #include <fstream>
 #include <set>
-#include <caf/all.hpp>
 
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/robot.hpp"
-#include "virtual_clock.hpp"
 #include "teamtree/sim/run_driver.hpp"
 #include "teamtree/sim/world_actor.hpp"
 #include "teamtree/task/bounds.hpp"
+#include "virtual_clock.hpp"
 
 namespace teamtree::sim {
 
 using namespace teamtree::actors;
 
 namespace {
-
 
 long current_rss_kib() {
   std::ifstream f("/proc/self/status");
@@ -33,7 +32,9 @@ long current_rss_kib() {
 
 }  // namespace
 
-void check_behavior_kinds(const task::scenario_spec& s, const behaviors::registry& reg) { reg.check_kinds(s.task); }
+void check_behavior_kinds(const task::scenario_spec& s, const behaviors::registry& reg) {
+  reg.check_kinds(s.task);
+}
 
 std::vector<task::robot_spec> team_of(const task::scenario_spec& s, int count) {
   std::vector<task::robot_spec> robots = s.robots;
@@ -43,7 +44,8 @@ std::vector<task::robot_spec> team_of(const task::scenario_spec& s, int count) {
     std::set<std::string> caps;
     for (const auto& r : s.robots) caps.insert(r.capabilities.begin(), r.capabilities.end());
     if (s.robots.empty())
-      for (const auto& [name, b] : s.task.behaviors) caps.insert(b.capabilities.begin(), b.capabilities.end());
+      for (const auto& [name, b] : s.task.behaviors)
+        caps.insert(b.capabilities.begin(), b.capabilities.end());
     proto.capabilities.assign(caps.begin(), caps.end());
     int n = count > 0 ? count : 1;
     int width = static_cast<int>(std::to_string(n).size());
@@ -59,7 +61,8 @@ std::vector<task::robot_spec> team_of(const task::scenario_spec& s, int count) {
   return robots;
 }
 
-run_report run_scenario(const task::scenario_spec& scenario, const run_options& opt, const behaviors::registry& registry) {
+run_report run_scenario(const task::scenario_spec& scenario, const run_options& opt,
+                        const behaviors::registry& registry) {
   check_behavior_kinds(scenario, registry);
   auto tree = std::make_shared<const task::task_tree>(task::task_tree::build(scenario.task));
   auto robots = team_of(scenario, opt.robots);
@@ -87,7 +90,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
         opt.on_event(e, e.robot >= 0 ? robots[static_cast<size_t>(e.robot)].id : "world", *tree);
       });
     caf::scoped_actor driver{sys};
-    auto world = sys.spawn(world_actor, &env, scenario.predicates, scenario.events, false, std::string());
+    auto world = spawn_world(sys, &env, scenario.predicates, scenario.events);
     std::vector<caf::actor> robot_actors;
     for (size_t i = 0; i < robots.size(); ++i) {
       auto rc = robot_config_for(scenario, tree, robots, static_cast<int>(i), seed, registry);
@@ -106,10 +109,11 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     report.rss_before_kib = rss_before;
     // No robot starts before every node actor of the team is initialized (in its peer group).
     for (size_t ready = 0; ready < robot_actors.size();)
-      driver->receive([&](ready_atom) { ++ready; },
-                      [&](const caf::down_msg& dm) {
-                        throw std::runtime_error("a robot actor ended while starting: " + sys.render(dm.reason));
-                      });
+      driver->receive(
+          [&](ready_atom) { ++ready; },
+          [&](const caf::down_msg& dm) {
+            throw std::runtime_error("a robot actor ended while starting: " + sys.render(dm.reason));
+          });
     env.start_wall_clock();
     auto run_start = std::chrono::steady_clock::now();
     // Hold the run busy while it is set up, so the clock cannot see a quiet moment midway.
@@ -118,7 +122,9 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     for (size_t i = 0; i < scenario.events.size(); ++i) {
       const auto& ev = scenario.events[i];
       if (virt)
-        env.send(driver.ptr(), clock, schedule_msg{ev.at, caf::actor_cast<caf::actor>(world), -1, static_cast<std::int64_t>(i), i});
+        env.send(
+            driver.ptr(), clock,
+            schedule_msg{ev.at, caf::actor_cast<caf::actor>(world), -1, static_cast<std::int64_t>(i), i});
       else {
         env.begin_timer();
         caf::delayed_anon_send(world, env.wall_for(ev.at), timer_msg{i});  // not holding the driver

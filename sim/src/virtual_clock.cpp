@@ -82,14 +82,15 @@ void on_quiescent(clock_ptr self) {
       st.now = clock_state::phase::stopped;
       run_env::tell(self, st.driver, stalled_msg{st.blocks});
       return;
-    case clock_state::phase::stopped: return;
+    case clock_state::phase::stopped:
+      return;
   }
 }
 
 }  // namespace
 
 actors::clock_api::behavior_type virtual_clock(clock_ptr self, run_env* env, std::vector<caf::actor> robots,
-                            caf::actor driver) {
+                                               caf::actor driver) {
   auto& st = self->state;
   st.env = env;
   st.robots = std::move(robots);

@@ -4,9 +4,9 @@
 // run_env is zero, which is exact, not guessed. At each quiescent point:
 //   after events:        robots decide (decide_msg: each computes its choice, sends nothing)
 //   after deciding:      the robots that chose something act (act_msg), one at a time, the best
-//                        score first (ties: robot-id order), each followed by quiescence, then all decide again; if nobody
-//                        chose anything, the next event (timer or world event) is delivered: one
-//                        at a time, in (time, robot, node, token) order
+//                        score first (ties: robot-id order), each followed by quiescence, then all decide
+//                        again; if nobody chose anything, the next event (timer or world event) is delivered:
+//                        one at a time, in (time, robot, node, token) order
 // Acting one robot at a time keeps every wave of consequences (claims, refusals, joins) free of
 // races between robots, so even the transient states in the trace are reproducible.
 //   a blocking job runs: time stands still until it ends (rounds at this instant go on)
@@ -43,6 +43,6 @@ struct clock_state {
 using clock_ptr = actors::clock_api::stateful_pointer<clock_state>;
 
 actors::clock_api::behavior_type virtual_clock(clock_ptr self, actors::run_env* env,
-                            std::vector<caf::actor> robots, caf::actor driver);
+                                               std::vector<caf::actor> robots, caf::actor driver);
 
 }  // namespace teamtree::sim

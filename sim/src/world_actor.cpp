@@ -1,14 +1,25 @@
 #include "teamtree/sim/world_actor.hpp"
 
-#include "teamtree/actors/messages.hpp"
-
 #include <algorithm>
+
+#include "teamtree/actors/messages.hpp"
 
 namespace teamtree::sim {
 
 using namespace teamtree::actors;
 
 namespace {
+
+struct world_state {
+  static inline const char* name = "teamtree.world";
+  actors::run_env* env = nullptr;
+  std::map<std::string, bool> predicates;
+  std::vector<task::world_event> events;  // scheduled by index (timer token)
+  std::vector<caf::actor> subscribers;
+  bool send_state = false;  // tell a new subscriber the whole world (robots that join late)
+  std::string team;         // whose world it is (robots in other processes check it)
+};
+
 void set(world_actor_type::stateful_pointer<world_state> self, const std::string& p, bool v) {
   auto& st = self->state;
   auto it = st.predicates.find(p);
@@ -21,15 +32,15 @@ void set(world_actor_type::stateful_pointer<world_state> self, const std::string
   // The team's done marks are the runtime's memory, not world changes a user traces.
   std::int32_t node = 0, robot = 0;
   if (!actors::parse_done_mark(p, node, robot))
-    st.env->log().record(trace_event{st.env->now(), st.env->round(), -1, -1, "world", p + "=" + (v ? "true" : "false"), 0});
+    st.env->log().record(
+        trace_event{st.env->now(), st.env->round(), -1, -1, "world", p + "=" + (v ? "true" : "false"), 0});
   for (const auto& s : st.subscribers) st.env->send(self, s, world_update_msg{p, v});
 }
-}  // namespace
 
-world_actor_type::behavior_type world_actor(world_actor_type::stateful_pointer<world_state> self, run_env* env,
-                                            std::map<std::string, bool> predicates,
-                                            std::vector<task::world_event> events, bool send_state_on_subscribe,
-                                            std::string team) {
+world_actor_type::behavior_type world_actor(world_actor_type::stateful_pointer<world_state> self,
+                                            run_env* env, std::map<std::string, bool> predicates,
+                                            std::vector<task::world_event> events,
+                                            bool send_state_on_subscribe, std::string team) {
   self->state.send_state = send_state_on_subscribe;
   self->state.team = std::move(team);
   self->state.env = env;
@@ -40,7 +51,8 @@ world_actor_type::behavior_type world_actor(world_actor_type::stateful_pointer<w
   // handle is dead by then, so it is replaced, not kept.
   self->set_down_handler([self](const caf::down_msg& dm) {
     auto& subs = self->state.subscribers;
-    subs.erase(std::remove_if(subs.begin(), subs.end(), [&](const caf::actor& a) { return a.address() == dm.source; }),
+    subs.erase(std::remove_if(subs.begin(), subs.end(),
+                              [&](const caf::actor& a) { return a.address() == dm.source; }),
                subs.end());
   });
   return {
@@ -74,6 +86,15 @@ world_actor_type::behavior_type world_actor(world_actor_type::stateful_pointer<w
         for (const auto& [p, v] : self->state.events[m.token].set) set(self, p, v);
       },
   };
+}
+
+}  // namespace
+
+world_actor_type spawn_world(caf::actor_system& sys, actors::run_env* env,
+                             std::map<std::string, bool> predicates, std::vector<task::world_event> events,
+                             bool send_state_on_subscribe, std::string team) {
+  return sys.spawn(world_actor, env, std::move(predicates), std::move(events), send_state_on_subscribe,
+                   std::move(team));
 }
 
 }  // namespace teamtree::sim

@@ -4,9 +4,12 @@ namespace teamtree::task {
 
 std::string_view to_string(collaboration c) {
   switch (c) {
-    case collaboration::exclusive: return "exclusive";
-    case collaboration::shared: return "shared";
-    case collaboration::joint: return "joint";
+    case collaboration::exclusive:
+      return "exclusive";
+    case collaboration::shared:
+      return "shared";
+    case collaboration::joint:
+      return "joint";
   }
   return "?";
 }

@@ -36,10 +36,13 @@ work_measure measure(const task_tree& tree, node_index node) {
   return all[static_cast<size_t>(node)];
 }
 
-std::vector<work_measure> measure_all(const task_tree& tree) { return measure_all(tree, leaf_work::duration); }
+std::vector<work_measure> measure_all(const task_tree& tree) {
+  return measure_all(tree, leaf_work::duration);
+}
 
 namespace {
-work_measure combine(const task_tree& tree, node_index node, const std::vector<work_measure>& all, leaf_work w) {
+work_measure combine(const task_tree& tree, node_index node, const std::vector<work_measure>& all,
+                     leaf_work w) {
   const tree_node& n = tree.at(node);
   if (n.is_leaf()) {
     double agents = n.collab == collaboration::joint ? n.behavior.min_agents : 1;
@@ -77,7 +80,8 @@ work_measure combine(const task_tree& tree, node_index node, const std::vector<w
           }
         }
         break;
-      case node_kind::behavior: break;
+      case node_kind::behavior:
+        break;
     }
     first = false;
   }
@@ -126,7 +130,9 @@ double lower_bound(const task_tree& tree, int robots, double max_speed) {
   return bound / max_speed;
 }
 
-double urgency(const task_tree& tree, node_index leaf) { return urgency(tree, leaf, measure_all(tree)); }
+double urgency(const task_tree& tree, node_index leaf) {
+  return urgency(tree, leaf, measure_all(tree));
+}
 
 double urgency(const task_tree& tree, node_index leaf, const std::vector<work_measure>& measures) {
   return tree.at(leaf).behavior.duration + measures[static_cast<size_t>(leaf)].work_after;

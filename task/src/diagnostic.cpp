@@ -21,8 +21,8 @@ std::string format(const diagnostic& d) {
 namespace {
 std::string summary_message(severity level, std::size_t omitted) {
   const char* what = level == severity::error ? "error" : "warning";
-  return "… and " + std::to_string(omitted) + " more " + what + (omitted == 1 ? "" : "s") + " (the limit is " +
-         std::to_string(limits::max_errors) + " " + what + "s)";
+  return "… and " + std::to_string(omitted) + " more " + what + (omitted == 1 ? "" : "s") +
+         " (the limit is " + std::to_string(limits::max_errors) + " " + what + "s)";
 }
 }  // namespace
 
@@ -31,8 +31,10 @@ void add_diagnostic(std::vector<diagnostic>& list, diagnostic d) {
   diagnostic* summary = nullptr;
   for (auto& have : list) {
     if (have.level != d.level) continue;
-    if (have.omitted > 0) summary = &have;
-    else ++shown;
+    if (have.omitted > 0)
+      summary = &have;
+    else
+      ++shown;
   }
   const std::size_t count = d.omitted > 0 ? d.omitted : 1;
   if (d.omitted == 0 && !summary && shown < limits::max_errors) {

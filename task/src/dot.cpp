@@ -41,7 +41,8 @@ std::string to_dot(const task_tree& tree) {
       label += n.id;
       attrs = "shape=ellipse";
       if (n.collab == collaboration::joint) {
-        label += "\\njoint " + std::to_string(n.behavior.min_agents) + ".." + std::to_string(n.behavior.max_agents);
+        label += "\\njoint " + std::to_string(n.behavior.min_agents) + ".." +
+                 std::to_string(n.behavior.max_agents);
         attrs = "shape=ellipse, peripheries=2";
       } else if (n.behavior.kind == "maintain") {
         label += "\\nmaintain";
@@ -54,7 +55,8 @@ std::string to_dot(const task_tree& tree) {
       }
       label += "\\n";
       label += n.id;
-      attrs = n.collab == collaboration::exclusive ? "shape=box, style=\"rounded,bold\"" : "shape=box, style=rounded";
+      attrs = n.collab == collaboration::exclusive ? "shape=box, style=\"rounded,bold\""
+                                                   : "shape=box, style=rounded";
     }
     out += "  ";
     append_dot_id(out, n);

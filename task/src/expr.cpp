@@ -7,11 +7,16 @@ namespace teamtree::task {
 
 std::string_view to_string(node_kind k) {
   switch (k) {
-    case node_kind::then_node: return "THEN";
-    case node_kind::or_node: return "OR";
-    case node_kind::and_node: return "AND";
-    case node_kind::while_node: return "WHILE";
-    case node_kind::behavior: return "BEHAVIOR";
+    case node_kind::then_node:
+      return "THEN";
+    case node_kind::or_node:
+      return "OR";
+    case node_kind::and_node:
+      return "AND";
+    case node_kind::while_node:
+      return "WHILE";
+    case node_kind::behavior:
+      return "BEHAVIOR";
   }
   return "?";
 }

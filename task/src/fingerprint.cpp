@@ -22,16 +22,19 @@ std::string list(const std::vector<std::string>& xs) {
 
 std::string canonical_form(const task_spec& task) {
   std::string out;
-  for (size_t i = 0; i < task.roots.size(); ++i) out += "root " + std::to_string(i) + " " + to_prefix(task.roots[i]) + "\n";
+  for (size_t i = 0; i < task.roots.size(); ++i)
+    out += "root " + std::to_string(i) + " " + to_prefix(task.roots[i]) + "\n";
   for (const auto& [id, g] : task.goals)
-    if (g.collab != collaboration::shared) out += "goal " + id + " " + std::string(to_string(g.collab)) + "\n";
+    if (g.collab != collaboration::shared)
+      out += "goal " + id + " " + std::string(to_string(g.collab)) + "\n";
   for (const auto& [name, b] : task.behaviors) {  // std::map: sorted by name
     out += "behavior " + name + " kind=" + b.kind + " duration=" + num(b.duration) +
            " pre=" + list(b.preconditions) + " eff=" + list(b.effects) + " caps=" + list(b.capabilities) +
            " res=" + list(b.resources) + " collab=" + std::string(to_string(b.collab)) +
            " agents=" + std::to_string(b.min_agents) + ".." + std::to_string(b.max_agents) +
            " suit=" + num(b.suitability) + " fail=" + num(b.failure_rate) +
-           " retries=" + std::to_string(b.max_retries) + " object=" + b.object + " cond=" + b.condition + "\n";
+           " retries=" + std::to_string(b.max_retries) + " object=" + b.object + " cond=" + b.condition +
+           "\n";
   }
   // Only rules other than the defaults: a task's fingerprint stays what it was before they
   // could be set, and a robot running other rules is refused at the handshake.

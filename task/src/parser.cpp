@@ -9,12 +9,18 @@ namespace teamtree::task {
 
 namespace {
 
-bool ident_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+bool ident_start(char c) {
+  return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+}
 bool ident_char(char c) {
   return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.' || c == '-';
 }
-bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
-bool is_punct(char c) { return c == '(' || c == ')' || c == ','; }
+bool is_space(char c) {
+  return std::isspace(static_cast<unsigned char>(c)) != 0;
+}
+bool is_punct(char c) {
+  return c == '(' || c == ')' || c == ',';
+}
 
 enum class tok { ident, op, lparen, rparen, comma, end };
 
@@ -30,7 +36,7 @@ struct token {
 // mapped to the enclosing file. Recursion is bounded: every level of it opens a '(', and
 // limits::max_depth of those is all the text may nest.
 class parser {
-public:
+ public:
   parser(std::string_view text, const text_origin& origin) : text_(text), origin_(origin) {
     ahead_.reserve(2);  // peek() hands out references: they must not move
   }
@@ -42,7 +48,7 @@ public:
     return e;
   }
 
-private:
+ private:
   [[noreturn]] void fail(source_pos pos, std::string msg) const {
     throw task_error(diagnostic{severity::error, origin_.file, pos.line, pos.col, std::move(msg)});
   }
@@ -52,18 +58,22 @@ private:
     return source_pos{origin_.line + line - 1, line == 1 ? origin_.col + col - 1 : col};
   }
 
-  static std::string pos_text(source_pos p) {
-    return std::to_string(p.line) + ":" + std::to_string(p.col);
-  }
+  static std::string pos_text(source_pos p) { return std::to_string(p.line) + ":" + std::to_string(p.col); }
 
   static std::string describe(const token& t) {
     switch (t.type) {
-      case tok::ident: return quote(t.text);
-      case tok::op: return "operator " + std::string(t.text);
-      case tok::lparen: return "'('";
-      case tok::rparen: return "')'";
-      case tok::comma: return "','";
-      case tok::end: return "end of expression";
+      case tok::ident:
+        return quote(t.text);
+      case tok::op:
+        return "operator " + std::string(t.text);
+      case tok::lparen:
+        return "'('";
+      case tok::rparen:
+        return "')'";
+      case tok::comma:
+        return "','";
+      case tok::end:
+        return "end of expression";
     }
     return "token";
   }
@@ -96,14 +106,14 @@ private:
     while (j < text_.size() && !is_space(text_[j]) && !is_punct(text_[j])) ++j;
     const std::string_view word = text_.substr(i_, j - i_);
     if (word.size() > limits::max_name_length && utf8_length(word) > limits::max_name_length)
-      fail(t.pos, "name longer than " + std::to_string(limits::max_name_length) + " characters (the limit): " +
-                      quote(word));
+      fail(t.pos, "name longer than " + std::to_string(limits::max_name_length) +
+                      " characters (the limit): " + quote(word));
     for (size_t k = 0; k < word.size(); ++k) {
       if (k == 0 ? ident_start(word[k]) : ident_char(word[k])) continue;
       const size_t n = detail::utf8_sequence(word, k);
-      fail(at(line_, col_ + static_cast<int>(k)),
-           "unexpected character " + quote(word.substr(k, n == 0 ? 1 : n)) +
-               ": expected a behavior name, an operator, '(' or ')'");
+      fail(at(line_, col_ + static_cast<int>(k)), "unexpected character " +
+                                                      quote(word.substr(k, n == 0 ? 1 : n)) +
+                                                      ": expected a behavior name, an operator, '(' or ')'");
     }
     t.text = word;
     if (auto k = operator_from_keyword(word)) {
@@ -140,7 +150,7 @@ private:
 
   // One more level of '(' for as long as it lives.
   class level {
-  public:
+   public:
     level(parser& p, source_pos open) : p_(p) {
       if (++p_.depth_ > limits::max_depth)
         p_.fail(open, "nesting deeper than " + std::to_string(limits::max_depth) + " levels (the limit)");
@@ -149,7 +159,7 @@ private:
     level(const level&) = delete;
     level& operator=(const level&) = delete;
 
-  private:
+   private:
     parser& p_;
   };
 
@@ -167,8 +177,8 @@ private:
       token op = take();
       if (first_op && op.op != first_op->op)
         fail(operands.back().pos, "mixed " + std::string(to_string(first_op->op)) + " and " +
-                                      std::string(to_string(op.op)) + " at " +
-                                      pos_text(operands.back().pos) + ": add parentheses");
+                                      std::string(to_string(op.op)) + " at " + pos_text(operands.back().pos) +
+                                      ": add parentheses");
       if (!first_op) {
         first_op = op;
         count_node(operands.front().pos);
@@ -203,8 +213,8 @@ private:
 
   void expect_close(const token& open) {
     if (peek().type != tok::rparen)
-      fail(peek().pos, "expected ')' to close '(' at " + pos_text(open.pos) + " but found " +
-                           describe(peek()));
+      fail(peek().pos,
+           "expected ')' to close '(' at " + pos_text(open.pos) + " but found " + describe(peek()));
     take();
   }
 
@@ -228,9 +238,8 @@ private:
       } else if (t.type == tok::end) {
         fail(t.pos, "expected ')' to close '(' at " + pos_text(open.pos) + " but found end of expression");
       } else {
-        fail(t.pos, "expected a behavior name or '(OPERATOR ...' inside " +
-                        std::string(to_string(op.op)) + " at " + pos_text(op.pos) +
-                        " but found " + describe(t));
+        fail(t.pos, "expected a behavior name or '(OPERATOR ...' inside " + std::string(to_string(op.op)) +
+                        " at " + pos_text(op.pos) + " but found " + describe(t));
       }
     }
     take();
@@ -240,12 +249,12 @@ private:
 
   void check_arity(node_kind k, size_t n, source_pos pos) const {
     if (k == node_kind::while_node && n != 2)
-      fail(pos, "WHILE at " + pos_text(pos) + " takes exactly two children (x and c), got " +
-                    std::to_string(n));
+      fail(pos,
+           "WHILE at " + pos_text(pos) + " takes exactly two children (x and c), got " + std::to_string(n));
     if (n == 0) fail(pos, "empty " + std::string(to_string(k)) + " goal at " + pos_text(pos));
     if (n == 1)
-      fail(pos, std::string(to_string(k)) + " at " + pos_text(pos) +
-                    " has one child: a goal needs two or more");
+      fail(pos,
+           std::string(to_string(k)) + " at " + pos_text(pos) + " has one child: a goal needs two or more");
   }
 
   std::string_view text_;

@@ -13,7 +13,9 @@ std::vector<size_t> line_starts(const std::string& s) {
   return out;
 }
 
-bool is_space(char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; }
+bool is_space(char c) {
+  return std::isspace(static_cast<unsigned char>(c)) != 0;
+}
 
 // How many other characters the source may hold before a decoded one (quotes, an escape
 // such as \u00e9, a comment marker): past that, the scalar has ended or was decoded from
@@ -57,7 +59,8 @@ source_pos scalar_positions::map(source_pos p) const {
   if (i < to_source_.size() && to_source_[i] >= 0) return file_pos(static_cast<size_t>(to_source_[i]));
   // Whitespace or the end: just after the nearest mapped character before it (past the
   // mapped part, its last character: no walk back over a long unmapped rest).
-  if (i >= mapped_end_) return last_mapped_ >= 0 ? file_pos(static_cast<size_t>(last_mapped_) + 1) : file_pos(mark_offset_);
+  if (i >= mapped_end_)
+    return last_mapped_ >= 0 ? file_pos(static_cast<size_t>(last_mapped_) + 1) : file_pos(mark_offset_);
   for (size_t j = i; j-- > 0;)
     if (to_source_[j] >= 0) return file_pos(static_cast<size_t>(to_source_[j]) + 1);
   return file_pos(mark_offset_);

@@ -11,7 +11,7 @@
 namespace teamtree::task::detail {
 
 class scalar_positions {
-public:
+ public:
   /// mark_line and mark_col are yaml-cpp's 0-based mark of the scalar; source_line_starts
   /// are the offsets of the source's lines (computed once a file: a nested tree has a scalar
   /// a leaf) and must outlive this object.
@@ -24,7 +24,7 @@ public:
   /// Maps every position of a parsed tree.
   void map_tree(expr& e) const;
 
-private:
+ private:
   source_pos file_pos(size_t offset) const;
 
   const std::vector<size_t>& source_line_starts_;

@@ -15,9 +15,9 @@ namespace {
 
 using detail::yaml_fields;
 
-const std::vector<std::string> scenario_keys{"scenario", "team",   "description", "task",  "robots",
-                                             "world",    "events", "clock",       "seed",  "strict",
-                                             "stall_timeout", "rules"};
+const std::vector<std::string> scenario_keys{"scenario", "team",   "description",   "task",
+                                             "robots",   "world",  "events",        "clock",
+                                             "seed",     "strict", "stall_timeout", "rules"};
 const std::vector<std::string> robot_keys{"id",          "kind",        "capabilities", "position", "speed",
                                           "suitability", "description", "host",         "port"};
 const std::vector<std::string> world_keys{"predicates", "objects", "host", "port"};
@@ -32,8 +32,8 @@ void read_rules(const YAML::Node& n, yaml_fields& f, rule_params& out) {
   if (n["beta"]) f.get_double(n["beta"], "'beta' of 'rules'", out.boost, 0, rule_params::max_boost);
   if (n["lookahead"] && f.get_int(n["lookahead"], "'lookahead' of 'rules'", out.lookahead, 0) &&
       out.lookahead > rule_params::max_lookahead) {
-    f.error(n["lookahead"], "'lookahead' of 'rules' is " + std::to_string(out.lookahead) + ": expected at most " +
-                                std::to_string(rule_params::max_lookahead));
+    f.error(n["lookahead"], "'lookahead' of 'rules' is " + std::to_string(out.lookahead) +
+                                ": expected at most " + std::to_string(rule_params::max_lookahead));
   }
 }
 
@@ -79,7 +79,8 @@ void read_robot(const YAML::Node& n, yaml_fields& f, size_t index, scenario_spec
     return;
   }
   if (!f.get_string(n["id"], "'id' of " + what, r.id)) return;
-  if (!is_identifier(r.id)) f.error(n["id"], "robot id " + quote(r.id) + " is not a name ([A-Za-z_][A-Za-z0-9_.-]*)");
+  if (!is_identifier(r.id))
+    f.error(n["id"], "robot id " + quote(r.id) + " is not a name ([A-Za-z_][A-Za-z0-9_.-]*)");
   const std::string rw = "robot " + quote(r.id);
   if (n["capabilities"]) f.get_names(n["capabilities"], "'capabilities' of " + rw, r.capabilities, false);
   if (n["position"]) {
@@ -88,7 +89,8 @@ void read_robot(const YAML::Node& n, yaml_fields& f, size_t index, scenario_spec
   }
   if (n["kind"]) {
     f.get_string(n["kind"], "'kind' of " + rw, r.kind);
-    if (r.kind != "robot" && r.kind != "human") f.error(n["kind"], "unknown kind " + quote(r.kind) + " of " + rw + ": expected robot or human");
+    if (r.kind != "robot" && r.kind != "human")
+      f.error(n["kind"], "unknown kind " + quote(r.kind) + " of " + rw + ": expected robot or human");
   }
   if (n["host"]) f.get_string(n["host"], "'host' of " + rw, r.host);
   if (n["port"]) f.get_int(n["port"], "'port' of " + rw, r.port, 1);
@@ -109,7 +111,8 @@ void read_robot(const YAML::Node& n, yaml_fields& f, size_t index, scenario_spec
   }
   auto [first, fresh] = seen.emplace(r.id, r.pos.line);
   if (!fresh)
-    f.error(n["id"], "duplicate robot id " + quote(r.id) + " (first at line " + std::to_string(first->second) + ")");
+    f.error(n["id"],
+            "duplicate robot id " + quote(r.id) + " (first at line " + std::to_string(first->second) + ")");
   s.robots.push_back(std::move(r));
 }
 
@@ -155,9 +158,12 @@ scenario_spec load_scenario_yaml(const YAML::Node& root, const std::string& text
     throw task_error(f.errors());
   }
   f.check_keys(root, scenario_keys, "the scenario");
-  if (root["scenario"]) f.get_string(root["scenario"], "'scenario'", s.name);
-  else if (root["team"]) f.get_string(root["team"], "'team'", s.name);
-  else f.error(root, "missing 'scenario' (or 'team'): its name");
+  if (root["scenario"])
+    f.get_string(root["scenario"], "'scenario'", s.name);
+  else if (root["team"])
+    f.get_string(root["team"], "'team'", s.name);
+  else
+    f.error(root, "missing 'scenario' (or 'team'): its name");
   if (root["team"]) f.get_string(root["team"], "'team'", s.team);
   if (s.team.empty()) s.team = s.name;
 
@@ -213,7 +219,8 @@ scenario_spec load_scenario_yaml(const YAML::Node& root, const std::string& text
     if (w["host"]) f.get_string(w["host"], "'world.host'", s.world_host);
     if (w["port"]) {
       f.get_int(w["port"], "'world.port'", s.world_port, 1);
-      if (s.world_port > 65000) f.error(w["port"], "'world.port' must leave room for the robots' ports (at most 65000)");
+      if (s.world_port > 65000)
+        f.error(w["port"], "'world.port' must leave room for the robots' ports (at most 65000)");
     }
     if (w["objects"] && f.is_map(w["objects"], "'world.objects'") &&
         f.check_length(w["objects"], limits::max_list_length, "'world.objects'") &&
@@ -228,7 +235,8 @@ scenario_spec load_scenario_yaml(const YAML::Node& root, const std::string& text
   }
   if (root["events"]) {
     YAML::Node es = root["events"];
-    if (!es.IsSequence()) f.error(es, "expected a list of events for 'events'");
+    if (!es.IsSequence())
+      f.error(es, "expected a list of events for 'events'");
     else if (f.check_length(es, limits::max_list_length, "'events'"))
       for (size_t i = 0; i < es.size(); ++i) {
         YAML::Node e = es[i];
@@ -236,10 +244,14 @@ scenario_spec load_scenario_yaml(const YAML::Node& root, const std::string& text
         if (!f.check_keys(e, event_keys, what)) continue;
         world_event ev;
         ev.pos = yaml_fields::pos_of(e);
-        if (!e["at"]) f.error(e, "missing 'at' (world seconds) of " + what);
-        else f.get_double(e["at"], "'at' of " + what, ev.at, 0, std::numeric_limits<double>::infinity());
-        if (!e["set"]) f.error(e, "missing 'set' (predicates to change) of " + what);
-        else read_predicates(e["set"], f, "'set' of " + what, ev.set);
+        if (!e["at"])
+          f.error(e, "missing 'at' (world seconds) of " + what);
+        else
+          f.get_double(e["at"], "'at' of " + what, ev.at, 0, std::numeric_limits<double>::infinity());
+        if (!e["set"])
+          f.error(e, "missing 'set' (predicates to change) of " + what);
+        else
+          read_predicates(e["set"], f, "'set' of " + what, ev.set);
         s.events.push_back(ev);
       }
   }
@@ -248,11 +260,16 @@ scenario_spec load_scenario_yaml(const YAML::Node& root, const std::string& text
     if (c["kind"]) {
       std::string k;
       f.get_string(c["kind"], "'kind' of 'clock'", k);
-      if (k == "virtual") s.clock.kind = clock_kind::virtual_clock;
-      else if (k == "real") s.clock.kind = clock_kind::real_clock;
-      else f.error(c["kind"], "unknown clock " + quote(k) + ": expected virtual or real");
+      if (k == "virtual")
+        s.clock.kind = clock_kind::virtual_clock;
+      else if (k == "real")
+        s.clock.kind = clock_kind::real_clock;
+      else
+        f.error(c["kind"], "unknown clock " + quote(k) + ": expected virtual or real");
     }
-    if (c["speed"]) f.get_double(c["speed"], "'speed' of 'clock'", s.clock.speed, 1e-9, std::numeric_limits<double>::infinity());
+    if (c["speed"])
+      f.get_double(c["speed"], "'speed' of 'clock'", s.clock.speed, 1e-9,
+                   std::numeric_limits<double>::infinity());
   }
   if (root["seed"]) {
     std::uint64_t seed = 0;
@@ -264,7 +281,8 @@ scenario_spec load_scenario_yaml(const YAML::Node& root, const std::string& text
   }
   if (root["strict"]) f.get_bool(root["strict"], "'strict'", s.strict);
   if (root["stall_timeout"])
-    f.get_double(root["stall_timeout"], "'stall_timeout'", s.stall_timeout_s, 0, std::numeric_limits<double>::infinity());
+    f.get_double(root["stall_timeout"], "'stall_timeout'", s.stall_timeout_s, 0,
+                 std::numeric_limits<double>::infinity());
   if (root["rules"]) read_rules(root["rules"], f, s.task.rules);
 
   if (f.errors().empty()) {
@@ -280,7 +298,8 @@ scenario_spec load_scenario_yaml(const YAML::Node& root, const std::string& text
       auto& w = s.task.warnings;
       w.erase(std::remove_if(w.begin(), w.end(),
                              [&](const diagnostic& d) {
-                               return std::any_of(alone.begin(), alone.end(), [&](const diagnostic& a) { return same(a, d); });
+                               return std::any_of(alone.begin(), alone.end(),
+                                                  [&](const diagnostic& a) { return same(a, d); });
                              }),
               w.end());
     }

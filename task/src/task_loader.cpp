@@ -15,20 +15,22 @@ namespace teamtree::task::detail {
 
 namespace {
 
-const std::vector<std::string> task_keys{"task", "description", "tree", "goals", "defaults",
-                                         "behaviors"};
-const std::vector<std::string> behavior_keys{
-    "kind",        "duration",   "preconditions", "effects",      "capabilities",
-    "resources",   "collaboration", "min_agents", "max_agents",   "suitability",
-    "failure_rate", "max_retries", "object",      "condition",    "description"};
+const std::vector<std::string> task_keys{"task", "description", "tree", "goals", "defaults", "behaviors"};
+const std::vector<std::string> behavior_keys{"kind",         "duration",    "preconditions", "effects",
+                                             "capabilities", "resources",   "collaboration", "min_agents",
+                                             "max_agents",   "suitability", "failure_rate",  "max_retries",
+                                             "object",       "condition",   "description"};
 const std::vector<std::string> goal_keys{"name", "collaboration", "description"};
 
 bool read_collaboration(const YAML::Node& n, yaml_fields& f, collaboration& out) {
   std::string s;
   if (!f.get_string(n, "collaboration", s)) return false;
-  if (s == "exclusive") out = collaboration::exclusive;
-  else if (s == "shared") out = collaboration::shared;
-  else if (s == "joint") out = collaboration::joint;
+  if (s == "exclusive")
+    out = collaboration::exclusive;
+  else if (s == "shared")
+    out = collaboration::shared;
+  else if (s == "joint")
+    out = collaboration::joint;
   else {
     std::string msg = "unknown collaboration " + quote(s) + ": expected exclusive, shared or joint";
     std::string near = closest_match(s, {"exclusive", "shared", "joint"});
@@ -53,19 +55,32 @@ void read_behavior(const YAML::Node& n, yaml_fields& f, behavior_spec& b, const 
     if (key == "kind") {
       f.get_string(v, field, b.kind);
       if (!b.kind.empty() && !is_identifier(b.kind)) f.error(v, "expected a behavior kind name for " + field);
-    } else if (key == "duration") f.get_double(v, field, b.duration, 0, inf);
-    else if (key == "preconditions") f.get_names(v, field, b.preconditions, true);
-    else if (key == "effects") f.get_names(v, field, b.effects, true);
-    else if (key == "capabilities") f.get_names(v, field, b.capabilities, false);
-    else if (key == "resources") f.get_names(v, field, b.resources, false);
-    else if (key == "collaboration") read_collaboration(v, f, b.collab);
-    else if (key == "min_agents") min_given = f.get_int(v, field, b.min_agents, 1);
-    else if (key == "max_agents") max_given = f.get_int(v, field, b.max_agents, 1);
-    else if (key == "suitability") f.get_double(v, field, b.suitability, 0, inf);
-    else if (key == "failure_rate") f.get_double(v, field, b.failure_rate, 0, 1);
-    else if (key == "max_retries") f.get_int(v, field, b.max_retries, 0);
-    else if (key == "object") f.get_string(v, field, b.object);
-    else if (key == "condition") f.get_string(v, field, b.condition);
+    } else if (key == "duration")
+      f.get_double(v, field, b.duration, 0, inf);
+    else if (key == "preconditions")
+      f.get_names(v, field, b.preconditions, true);
+    else if (key == "effects")
+      f.get_names(v, field, b.effects, true);
+    else if (key == "capabilities")
+      f.get_names(v, field, b.capabilities, false);
+    else if (key == "resources")
+      f.get_names(v, field, b.resources, false);
+    else if (key == "collaboration")
+      read_collaboration(v, f, b.collab);
+    else if (key == "min_agents")
+      min_given = f.get_int(v, field, b.min_agents, 1);
+    else if (key == "max_agents")
+      max_given = f.get_int(v, field, b.max_agents, 1);
+    else if (key == "suitability")
+      f.get_double(v, field, b.suitability, 0, inf);
+    else if (key == "failure_rate")
+      f.get_double(v, field, b.failure_rate, 0, 1);
+    else if (key == "max_retries")
+      f.get_int(v, field, b.max_retries, 0);
+    else if (key == "object")
+      f.get_string(v, field, b.object);
+    else if (key == "condition")
+      f.get_string(v, field, b.condition);
   }
   // A joint behavior needs two unless told otherwise; it admits as many as it needs.
   if (b.collab == collaboration::joint) {
@@ -102,7 +117,8 @@ struct tree_reader {
 
   void count(const YAML::Node& n, size_t more) {
     nodes += more;
-    if (nodes > limits::max_nodes) fail(n, "more than " + std::to_string(limits::max_nodes) + " nodes (the limit)");
+    if (nodes > limits::max_nodes)
+      fail(n, "more than " + std::to_string(limits::max_nodes) + " nodes (the limit)");
   }
 
   expr read(const YAML::Node& n, const std::string& id, int level = 1) {
@@ -138,7 +154,8 @@ struct tree_reader {
         throw task_error(mapped);
       }
     }
-    if (!n.IsMap()) fail(n, "expected an expression or a map with one operator (then, or, and, while) for node " + id);
+    if (!n.IsMap())
+      fail(n, "expected an expression or a map with one operator (then, or, and, while) for node " + id);
     count(n, 1);
     std::optional<node_kind> kind;
     YAML::Node children;
@@ -155,8 +172,9 @@ struct tree_reader {
       } else if (key == "collaboration") {
         has_goal = read_collaboration(it->second, f, goal.collab) || has_goal;
       } else if (key != "description") {
-        std::string near =
-            f.counting_only() ? "" : closest_match(key, {"then", "or", "and", "while", "name", "collaboration"});
+        std::string near = f.counting_only()
+                               ? ""
+                               : closest_match(key, {"then", "or", "and", "while", "name", "collaboration"});
         f.error(it->first, "unknown key " + quote(key) + " in node " + id +
                                (near.empty() ? ": expected then, or, and, while, name or collaboration"
                                              : ": did you mean '" + near + "'?"));
@@ -214,8 +232,10 @@ task_spec read_task(const YAML::Node& root, yaml_fields& f) {
     throw task_error(f.errors());
   }
   f.check_keys(root, task_keys, "the task");
-  if (root["task"]) f.get_string(root["task"], "'task'", spec.name);
-  else f.error(root, "missing 'task': the task's name");
+  if (root["task"])
+    f.get_string(root["task"], "'task'", spec.name);
+  else
+    f.error(root, "missing 'task': the task's name");
   if (!root["tree"]) {
     f.error(root, "missing 'tree': an expression such as \"a THEN (b OR c)\" or a nested tree");
     throw task_error(f.errors());
@@ -227,7 +247,8 @@ task_spec read_task(const YAML::Node& root, yaml_fields& f) {
   try {
     if (tree.IsSequence()) {
       size_t i = 0;
-      for (auto it = tree.begin(); it != tree.end(); ++it, ++i) spec.roots.push_back(reader.read(*it, std::to_string(i)));
+      for (auto it = tree.begin(); it != tree.end(); ++it, ++i)
+        spec.roots.push_back(reader.read(*it, std::to_string(i)));
       if (spec.roots.empty()) f.error(tree, "empty 'tree': expected at least one root");
     } else {
       spec.roots.push_back(reader.read(tree, "0"));
@@ -282,7 +303,9 @@ task_spec load_task_yaml(const YAML::Node& root, const std::string& text, const 
   return spec;
 }
 
-bool is_scenario(const YAML::Node& root) { return root.IsMap() && (root["scenario"] || root["team"]); }
+bool is_scenario(const YAML::Node& root) {
+  return root.IsMap() && (root["scenario"] || root["team"]);
+}
 
 }  // namespace teamtree::task::detail
 
@@ -292,7 +315,9 @@ task_spec load_task_text(const std::string& text, const std::string& file) {
   return detail::load_task_yaml(detail::load_yaml_text(text, file), text, file);
 }
 
-task_spec load_task_file(const std::string& path) { return load_task_text(detail::read_input_file(path), path); }
+task_spec load_task_file(const std::string& path) {
+  return load_task_text(detail::read_input_file(path), path);
+}
 
 bool is_scenario_file(const std::string& path) {
   return detail::is_scenario(detail::load_yaml_text(detail::read_input_file(path), path));

@@ -18,9 +18,9 @@ inline std::size_t utf8_sequence(std::string_view text, std::size_t i) {
   for (std::size_t k = 1; k < n; ++k)
     if ((byte(i + k) & 0xc0) != 0x80) return 0;
   const unsigned char c1 = byte(i + 1);
-  if (c == 0xe0 && c1 < 0xa0) return 0;  // overlong
+  if (c == 0xe0 && c1 < 0xa0) return 0;   // overlong
   if (c == 0xed && c1 >= 0xa0) return 0;  // surrogate
-  if (c == 0xf0 && c1 < 0x90) return 0;  // overlong
+  if (c == 0xf0 && c1 < 0x90) return 0;   // overlong
   if (c == 0xf4 && c1 >= 0x90) return 0;  // above U+10FFFF
   return n;
 }

@@ -61,7 +61,8 @@ struct checker {
       if (n.is_leaf()) continue;
       std::string where = std::string(to_string(n.kind)) + " node " + n.id;
       if (n.kind == node_kind::while_node && n.children.size() != 2)
-        error(n.pos, where + " takes exactly two children (x and c), got " + std::to_string(n.children.size()));
+        error(n.pos,
+              where + " takes exactly two children (x and c), got " + std::to_string(n.children.size()));
       else if (n.children.empty())
         error(n.pos, "empty goal: " + where + " has no children");
       else if (n.children.size() == 1)
@@ -85,7 +86,8 @@ struct checker {
       }
       if (g.name.empty()) continue;
       auto [it, fresh] = by_name.emplace(g.name, id);
-      if (!fresh) error(g.pos, "duplicate goal name " + quote(g.name) + " (nodes " + it->second + " and " + id + ")");
+      if (!fresh)
+        error(g.pos, "duplicate goal name " + quote(g.name) + " (nodes " + it->second + " and " + id + ")");
       if (task.behaviors.count(g.name))
         error(g.pos, "goal name " + quote(g.name) + " of node " + id + " is also a behavior's name");
     }
@@ -108,7 +110,8 @@ struct checker {
       if ((b.kind == "condition" || b.kind == "maintain") && b.condition.empty())
         error(p, b.kind + " behavior " + quote(name) + " needs a 'condition' (a world predicate)");
       if (scenario && scenario->strict && !b.described)
-        error(u->second, "behavior " + quote(name) + " is used in the tree but not described (the scenario is strict)");
+        error(u->second,
+              "behavior " + quote(name) + " is used in the tree but not described (the scenario is strict)");
       else if (!b.described && name.size() >= 3)
         warn_one_edit(name, u->second);
     }
@@ -126,8 +129,10 @@ struct checker {
       if (cost > one_edit_budget) return;
       one_edit_budget -= cost;
       if (edit_distance(name, other) != 1) continue;
-      warning(where, "behavior " + quote(name) + " is used in the tree but not described (it runs with the "
-                     "defaults): did you mean " + quote(other) + "?");
+      warning(where, "behavior " + quote(name) +
+                         " is used in the tree but not described (it runs with the "
+                         "defaults): did you mean " +
+                         quote(other) + "?");
       return;
     }
   }
@@ -157,13 +162,15 @@ struct checker {
                              : !l.value;  // absent predicates are false
         if (initially || can.count({l.predicate, l.value})) continue;
         if (scenario)
-          warning(b.pos, "behavior " + quote(name) + " has precondition " + quote(text) +
-                             " that nothing can make hold (not the world, an event, an effect or a maintenance "
-                             "behavior): it can never start");
+          warning(b.pos,
+                  "behavior " + quote(name) + " has precondition " + quote(text) +
+                      " that nothing can make hold (not the world, an event, an effect or a maintenance "
+                      "behavior): it can never start");
         else
-          warning(b.pos, "behavior " + quote(name) + " has precondition " + quote(text) +
-                             " that nothing in the task can make hold: the world or the events of its scenario "
-                             "must, or it can never start");
+          warning(b.pos,
+                  "behavior " + quote(name) + " has precondition " + quote(text) +
+                      " that nothing in the task can make hold: the world or the events of its scenario "
+                      "must, or it can never start");
       }
   }
 
@@ -173,16 +180,20 @@ struct checker {
     for (const auto& r : scenario->robots) caps.insert(r.capabilities.begin(), r.capabilities.end());
     for (const auto& [name, b] : task.behaviors)
       for (const auto& c : b.capabilities)
-        if (!caps.count(c)) error(b.pos, "behavior " + quote(name) + " needs capability " + quote(c) + " that no robot of scenario " + quote(scenario->name) + " has");
+        if (!caps.count(c))
+          error(b.pos, "behavior " + quote(name) + " needs capability " + quote(c) +
+                           " that no robot of scenario " + quote(scenario->name) + " has");
     for (const auto& r : scenario->robots)
       for (const auto& [bname, v] : r.suitability)
         if (!task.behaviors.count(bname)) {
           (void)v;
-          scenario_error(r.pos, "robot " + quote(r.id) + " gives a suitability for " + quote(bname) + ", which is no behavior of the task");
+          scenario_error(r.pos, "robot " + quote(r.id) + " gives a suitability for " + quote(bname) +
+                                    ", which is no behavior of the task");
         }
     for (const auto& [name, b] : task.behaviors)
       if (!b.object.empty() && !scenario->objects.count(b.object))
-        error(b.pos, "behavior " + quote(name) + " refers to object " + quote(b.object) + " that the scenario's world does not place");
+        error(b.pos, "behavior " + quote(name) + " refers to object " + quote(b.object) +
+                         " that the scenario's world does not place");
   }
 };
 

@@ -43,7 +43,8 @@ bool yaml_fields::check_keys(const YAML::Node& map, const std::vector<std::strin
     if (known) continue;
     std::string msg = "unknown key " + quote(key) + " in " + what;
     std::string near = counting_only() ? "" : closest_match(key, allowed);
-    if (!near.empty()) msg += ": did you mean '" + near + "'?";
+    if (!near.empty())
+      msg += ": did you mean '" + near + "'?";
     else {
       msg += " (expected one of:";
       for (const auto& a : allowed) msg += " " + a;
@@ -68,8 +69,8 @@ bool yaml_fields::get_string(const YAML::Node& n, const std::string& what, std::
 
 bool yaml_fields::check_name(const YAML::Node& at, const std::string& s, const std::string& what) {
   if (s.rfind(limits::reserved_name_prefix, 0) == 0) {
-    error(at, what + " starts with '" + limits::reserved_name_prefix + "', which is reserved for the runtime: " +
-                  quote(s));
+    error(at, what + " starts with '" + limits::reserved_name_prefix +
+                  "', which is reserved for the runtime: " + quote(s));
     return false;
   }
   if (s.size() <= limits::max_name_length || utf8_length(s) <= limits::max_name_length) return true;
@@ -100,8 +101,8 @@ const std::vector<size_t>& yaml_fields::line_starts() {
   return line_starts_;
 }
 
-bool yaml_fields::get_double(const YAML::Node& n, const std::string& what, double& out,
-                             double min, double max) {
+bool yaml_fields::get_double(const YAML::Node& n, const std::string& what, double& out, double min,
+                             double max) {
   double v = 0;
   if (!n.IsScalar() || !YAML::convert<double>::decode(n, v)) {
     error(n, "expected a number for " + what);
@@ -145,10 +146,11 @@ bool yaml_fields::get_bool(const YAML::Node& n, const std::string& what, bool& o
   return true;
 }
 
-bool yaml_fields::get_names(const YAML::Node& n, const std::string& what,
-                            std::vector<std::string>& out, bool allow_negation) {
+bool yaml_fields::get_names(const YAML::Node& n, const std::string& what, std::vector<std::string>& out,
+                            bool allow_negation) {
   std::vector<YAML::Node> items;
-  if (n.IsScalar()) items.push_back(n);
+  if (n.IsScalar())
+    items.push_back(n);
   else if (n.IsSequence()) {
     if (!check_length(n, limits::max_list_length, what)) return false;
     for (const auto& i : n) items.push_back(i);

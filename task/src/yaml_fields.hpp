@@ -13,7 +13,7 @@
 namespace teamtree::task::detail {
 
 class yaml_fields {
-public:
+ public:
   explicit yaml_fields(std::string file) : file_(std::move(file)) {}
 
   const std::string& file() const { return file_; }
@@ -43,15 +43,13 @@ public:
   const std::vector<size_t>& line_starts();
 
   /// Checks that `map` is a map whose keys are all in `allowed`; names the unknown ones.
-  bool check_keys(const YAML::Node& map, const std::vector<std::string>& allowed,
-                  const std::string& what);
+  bool check_keys(const YAML::Node& map, const std::vector<std::string>& allowed, const std::string& what);
 
   bool is_map(const YAML::Node& n, const std::string& what);
   /// Duplicate keys are errors (YAML would silently keep the last).
   bool check_unique_keys(const YAML::Node& map, const std::string& what);
   bool get_string(const YAML::Node& n, const std::string& what, std::string& out);
-  bool get_double(const YAML::Node& n, const std::string& what, double& out, double min,
-                  double max);
+  bool get_double(const YAML::Node& n, const std::string& what, double& out, double min, double max);
   bool get_int(const YAML::Node& n, const std::string& what, int& out, int min);
   bool get_bool(const YAML::Node& n, const std::string& what, bool& out);
   /// A list of identifiers, or one identifier alone.
@@ -69,7 +67,7 @@ public:
   /// starts with limits::reserved_name_prefix.
   bool check_name(const YAML::Node& at, const std::string& s, const std::string& what);
 
-private:
+ private:
   std::string file_;
   std::string source_;
   std::vector<size_t> line_starts_;

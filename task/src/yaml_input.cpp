@@ -1,14 +1,13 @@
 #include "yaml_input.hpp"
 
-#include <yaml-cpp/depthguard.h>
-
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <yaml-cpp/depthguard.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <algorithm>
 #include <utility>
 #include <vector>
 
@@ -92,7 +91,8 @@ void check_input_size(std::string_view text, const std::string& file, const std:
       ++at.col;
     }
   }
-  fail(file, at, what + " larger than " + std::to_string(limits::max_file_bytes) + " bytes (1 MiB, the limit)");
+  fail(file, at,
+       what + " larger than " + std::to_string(limits::max_file_bytes) + " bytes (1 MiB, the limit)");
 }
 
 namespace {
@@ -100,7 +100,8 @@ namespace {
 // Walks the document as the readers will, aliases spelled out, and stops at the limit: a
 // few bytes of `&a [*a, *a]` would otherwise make every reader walk for ever.
 void check_expansion(const YAML::Node& root, size_t text_bytes, const std::string& file) {
-  const size_t limit = std::min(limits::max_expanded_yaml, limits::max_expansion_per_byte * std::max<size_t>(text_bytes, 64));
+  const size_t limit =
+      std::min(limits::max_expanded_yaml, limits::max_expansion_per_byte * std::max<size_t>(text_bytes, 64));
   size_t nodes = 0, bytes = 0;
   auto visit = [&](const YAML::Node& n) {
     ++nodes;
@@ -108,7 +109,8 @@ void check_expansion(const YAML::Node& root, size_t text_bytes, const std::strin
     if (nodes > limit || bytes > limit) {
       const auto m = n.Mark();
       fail(file, {m.line + 1, m.column + 1},
-           "aliases expand the document past " + std::to_string(limit) + (nodes > limit ? " nodes" : " bytes of scalars") +
+           "aliases expand the document past " + std::to_string(limit) +
+               (nodes > limit ? " nodes" : " bytes of scalars") +
                " (the limit: " + std::to_string(limits::max_expansion_per_byte) + " a byte of the file, " +
                std::to_string(limits::max_expanded_yaml) + " in all)");
     }
@@ -137,7 +139,8 @@ void check_expansion(const YAML::Node& root, size_t text_bytes, const std::strin
 YAML::Node load_yaml_text(const std::string& text, const std::string& file) {
   check_input_size(text, file);
   if (auto at = yaml_nesting_beyond(text, limits::max_yaml_depth))
-    fail(file, *at, "YAML nesting deeper than " + std::to_string(limits::max_yaml_depth) + " levels (the limit)");
+    fail(file, *at,
+         "YAML nesting deeper than " + std::to_string(limits::max_yaml_depth) + " levels (the limit)");
   YAML::Node root;
   try {
     root = YAML::Load(text);

@@ -7,12 +7,14 @@ namespace teamtree::task::detail {
 
 namespace {
 
-bool blank(char c) { return c == ' ' || c == '\t' || c == '\r'; }
+bool blank(char c) {
+  return c == ' ' || c == '\t' || c == '\r';
+}
 
 // One pass over the lines. Block collections are a stack of (column, sequence or map); flow
 // brackets count on top of them; what is inside a scalar is skipped.
 class nesting_scan {
-public:
+ public:
   nesting_scan(std::string_view text, int max) : t_(text), max_(max) {}
 
   std::optional<source_pos> run() {
@@ -29,7 +31,7 @@ public:
     return found_;
   }
 
-private:
+ private:
   struct open_node {
     int col;
     bool seq;
@@ -65,7 +67,8 @@ private:
       return;
     }
     if (empty || t_[p] == '#') return;
-    if (p == b && (t_.substr(b, 3) == "---" || t_.substr(b, 3) == "...") && (b + 3 == e || blank(t_[b + 3]))) {
+    if (p == b && (t_.substr(b, 3) == "---" || t_.substr(b, 3) == "...") &&
+        (b + 3 == e || blank(t_[b + 3]))) {
       block_.clear();  // a new document
       scan_value(b + 3, e, -1);
       return;
@@ -95,7 +98,8 @@ private:
   void open(int col, bool seq, size_t p) {
     // A sequence may sit at its parent key's column; anything else at a column closes
     // what is deeper, and at the same column of the same kind it is a sibling.
-    while (!block_.empty() && (block_.back().col > col || (block_.back().col == col && block_.back().seq && !seq)))
+    while (!block_.empty() &&
+           (block_.back().col > col || (block_.back().col == col && block_.back().seq && !seq)))
       block_.pop_back();
     if (!block_.empty() && block_.back().col == col && block_.back().seq == seq) return;
     block_.push_back({col, seq});
@@ -124,7 +128,8 @@ private:
       q = skip_blanks(q + 1, e);
       return q < e && t_[q] == ':' && indicator(q, e) ? q + 1 : std::string_view::npos;
     }
-    if (t_[q] == '[' || t_[q] == '{' || t_[q] == '|' || t_[q] == '>' || t_[q] == '#') return std::string_view::npos;
+    if (t_[q] == '[' || t_[q] == '{' || t_[q] == '|' || t_[q] == '>' || t_[q] == '#')
+      return std::string_view::npos;
     for (; q < e; ++q) {
       if (t_[q] == '#' && q > p && blank(t_[q - 1])) return std::string_view::npos;
       if (t_[q] == ':' && indicator(q, e)) return q + 1;

@@ -43,8 +43,9 @@ inline caf::behavior recording(caf::event_based_actor* self, inbox_ptr box) {
 }
 
 class actor_fixture {
-public:
-  actor_fixture() : sys_(configure(cfg_)), sched_(dynamic_cast<caf::scheduler::test_coordinator&>(sys_.scheduler())) {}
+ public:
+  actor_fixture()
+      : sys_(configure(cfg_)), sched_(dynamic_cast<caf::scheduler::test_coordinator&>(sys_.scheduler())) {}
   ~actor_fixture() { stop(); }
   actor_fixture(const actor_fixture&) = delete;
   actor_fixture& operator=(const actor_fixture&) = delete;
@@ -83,7 +84,7 @@ public:
     return a;
   }
 
-private:
+ private:
   static caf::actor_system_config& configure(caf::actor_system_config& cfg) {
     cfg.set("scheduler.policy", caf::atom("testing"));
     cfg.set("logger.file-verbosity", caf::atom("quiet"));

@@ -3,9 +3,8 @@
 // what it may do, takes in its peer copies' reports (docs/semantics.md §4) and tells its parent
 // the team view (§2).
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 
 #include "node_fixture.hpp"
 
@@ -52,7 +51,8 @@ SCENARIO("behavior_node/an activation tells the robot that the leaf may start", 
   }
 }
 
-SCENARIO("behavior_node/a teammate's claim and completion reach the parent and the robot", "[actors][behavior][peers]") {
+SCENARIO("behavior_node/a teammate's claim and completion reach the parent and the robot",
+         "[actors][behavior][peers]") {
   GIVEN("leaf a of a THEN b, enabled") {
     node_fixture f("a THEN b", leaf, 2);
     f.tell(activation_msg{1.0, true});

@@ -13,7 +13,9 @@ using tt::node_status;
 
 namespace {
 
-bool same(const activation_msg& m, double level, bool enabled) { return m.level == Approx(level) && m.enabled == enabled; }
+bool same(const activation_msg& m, double level, bool enabled) {
+  return m.level == Approx(level) && m.enabled == enabled;
+}
 
 status_msg child_status(int slot, node_status s, bool active_here = false, bool active_elsewhere = false) {
   status_msg m;
@@ -26,7 +28,8 @@ status_msg child_status(int slot, node_status s, bool active_here = false, bool 
 
 }  // namespace
 
-SCENARIO("goal_node/a THEN activates its first step and shows the next one a·d, not enabled", "[actors][goal]") {
+SCENARIO("goal_node/a THEN activates its first step and shows the next one a·d, not enabled",
+         "[actors][goal]") {
   GIVEN("the root of a THEN b THEN c") {
     node_fixture f("a THEN b THEN c", 0);
     WHEN("it receives (1, enabled)") {
@@ -116,7 +119,9 @@ SCENARIO("goal_node/a root tells its robot only that the task ended", "[actors][
     WHEN("a becomes active, then done") {
       f.tell(child_status(0, node_status::active, true));
       f.tell(child_status(0, node_status::done));
-      THEN("the robot hears nothing") { CHECK(f.robot().count<status_msg>() == 0); }
+      THEN("the robot hears nothing") {
+        CHECK(f.robot().count<status_msg>() == 0);
+      }
       AND_WHEN("b fails") {
         f.tell(child_status(1, node_status::failed));
         THEN("the robot hears FAILED once, with the path of failing nodes") {

@@ -22,7 +22,7 @@ namespace ta = teamtree::actors;
 namespace tt = teamtree::task;
 
 class node_fixture : public actor_fixture {
-public:
+ public:
   /// The tree of `expr` with `rules`; node `me` under test, the others probes; a team of
   /// `team_size` robots, this one robot 0 ("r1").
   node_fixture(const std::string& expr, tt::node_index me, int team_size = 1, tt::rule_params rules = {})
@@ -52,8 +52,9 @@ public:
     auto [robot, box] = probe_spawning(
         [this, ctx, world = world.first](caf::event_based_actor* self) {
           ctx->robot_actor = caf::actor_cast<caf::actor>(self);
-          return ctx_->tree->at(me_).is_leaf() ? ta::spawn_behavior_node(self, ctx, me_, caf::actor_cast<ta::world_api>(world))
-                                                : ta::spawn_goal_node(self, ctx, me_);
+          return ctx_->tree->at(me_).is_leaf()
+                     ? ta::spawn_behavior_node(self, ctx, me_, caf::actor_cast<ta::world_api>(world))
+                     : ta::spawn_goal_node(self, ctx, me_);
         },
         node_);
     robot_ = box;
@@ -78,7 +79,7 @@ public:
     run();
   }
 
-private:
+ private:
   ta::run_env env_;
   behaviors::registry registry_ = behaviors::registry::with_builtins();
   tt::node_index me_;

@@ -1,11 +1,12 @@
 // The world actor (sim/src/world_actor.cpp), alone, on the deterministic scheduler: robots
 // subscribe and write predicates; every change, and only a change, goes to every subscriber.
 
+#include "teamtree/sim/world_actor.hpp"
+
 #include <catch2/catch.hpp>
 
 #include "actor_fixture.hpp"
 #include "teamtree/actors/messages.hpp"
-#include "teamtree/sim/world_actor.hpp"
 
 using namespace teamtree::testing::actors;
 namespace ta = teamtree::actors;
@@ -19,8 +20,8 @@ namespace {
 struct world_fixture : actor_fixture {
   explicit world_fixture(bool send_state = false)
       : world(keep(caf::actor_cast<caf::actor>(
-            sys().spawn(ts::world_actor, &env, std::map<std::string, bool>{{"door_open", true}},
-                        std::vector<teamtree::task::world_event>{}, send_state, std::string("crew"))))) {
+            ts::spawn_world(sys(), &env, std::map<std::string, bool>{{"door_open", true}},
+                            std::vector<teamtree::task::world_event>{}, send_state, std::string("crew"))))) {
     run();
   }
   ~world_fixture() { stop(); }  // before env goes
@@ -33,7 +34,9 @@ struct world_fixture : actor_fixture {
   caf::actor world;
 };
 
-bool is(const world_update_msg& m, const std::string& p, bool v) { return m.predicate == p && m.value == v; }
+bool is(const world_update_msg& m, const std::string& p, bool v) {
+  return m.predicate == p && m.value == v;
+}
 
 }  // namespace
 
@@ -44,7 +47,9 @@ SCENARIO("world_actor/a change goes to every subscriber, once, and only a change
     auto [r2, box2] = w.probe();
     w.tell(world_subscribe_msg{r1});
     w.tell(world_subscribe_msg{r2});
-    THEN("in one process a subscriber is told nothing on subscribing") { CHECK(box1->got.empty()); }
+    THEN("in one process a subscriber is told nothing on subscribing") {
+      CHECK(box1->got.empty());
+    }
     WHEN("a robot sets cup_held") {
       w.tell(world_set_msg{"cup_held", true});
       THEN("both hear cup_held=true, and the trace records it") {
@@ -106,8 +111,9 @@ SCENARIO("done marks name a node and a robot, and nothing else parses as one", "
   CHECK(ta::parse_done_mark(ta::done_mark(12, 3), node, robot));
   CHECK(node == 12);
   CHECK(robot == 3);
-  for (const char* p : {"cup_held", "teamtree.done/", "teamtree.done/1", "teamtree.done/1/", "teamtree.done/a/1",
-                        "teamtree.done/1/2/3", "teamtree.done/-1/2", "teamtree.done/1/99999999999", "teamtree.done/1/2x"}) {
+  for (const char* p :
+       {"cup_held", "teamtree.done/", "teamtree.done/1", "teamtree.done/1/", "teamtree.done/a/1",
+        "teamtree.done/1/2/3", "teamtree.done/-1/2", "teamtree.done/1/99999999999", "teamtree.done/1/2x"}) {
     INFO(p);
     CHECK_FALSE(ta::parse_done_mark(p, node, robot));
   }

@@ -1,13 +1,12 @@
 // The `teamtree` binary: `check` and `dot`, their outputs, exit codes and error messages.
 
-#include <catch2/catch.hpp>
-
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
@@ -20,9 +19,8 @@
 #include "teamtree/task/loader.hpp"
 #include "teamtree/task/task_tree.hpp"
 
-
-using teamtree::testing::data_file;
 using teamtree::testing::cli_result;
+using teamtree::testing::data_file;
 using teamtree::testing::read_text;
 using teamtree::testing::run_cli;
 using teamtree::testing::temp_dir;
@@ -31,8 +29,9 @@ namespace tt = teamtree::task;
 
 namespace {
 
-
-std::string first_line(const std::string& s) { return s.substr(0, s.find('\n')); }
+std::string first_line(const std::string& s) {
+  return s.substr(0, s.find('\n'));
+}
 
 std::vector<std::string> lines_of(const std::string& s) {
   std::vector<std::string> out;
@@ -46,14 +45,15 @@ bool has_line(const std::string& text, const std::string& line) {
   return std::find(ls.begin(), ls.end(), line) != ls.end();
 }
 
-bool have_graphviz() { return fs::exists("/usr/bin/dot"); }
+bool have_graphviz() {
+  return fs::exists("/usr/bin/dot");
+}
 
 const std::regex error_start(R"(^[^:\s]+:[0-9]+:[0-9]+: error: .+)");
 
 }  // namespace
 
-TEST_CASE("cli/check on a valid task file exits 0 and prints the tree, fingerprint and node count",
-          "[cli]") {
+TEST_CASE("cli/check on a valid task file exits 0 and prints the tree, fingerprint and node count", "[cli]") {
   const std::string path = data_file("good/tea_task.yaml");
   auto r = run_cli({"check", path});
   INFO(r.err);
@@ -141,7 +141,8 @@ TEST_CASE("cli/check --expr on a valid expression exits 0", "[cli]") {
 }
 
 TEST_CASE("cli/check --format prefix and infix print each root on a line", "[cli]") {
-  auto p = run_cli({"check", "--expr", "a THEN ((b OR c) AND (d THEN e THEN (f WHILE g)))", "--format", "prefix"});
+  auto p =
+      run_cli({"check", "--expr", "a THEN ((b OR c) AND (d THEN e THEN (f WHILE g)))", "--format", "prefix"});
   CHECK(p.code == 0);
   CHECK(p.out == "(THEN a (AND (OR b c) (THEN d e (WHILE f g))))\n");
   auto i = run_cli({"check", "--expr", "(THEN a (AND (THEN b c) (OR d e (WHILE f g))))", "-f", "infix"});
@@ -174,14 +175,17 @@ TEST_CASE("cli/check --format json describes the task as JSON", "[cli]") {
     CHECK(jn.at("id") == n.id);
     CHECK(jn.at("kind") == std::string(tt::to_string(n.kind)));
     CHECK(jn.at("collaboration") == std::string(tt::to_string(n.collab)));
-    if (n.parent >= 0) CHECK(jn.at("parent") == tree.at(n.parent).id);
-    else CHECK_FALSE(jn.contains("parent"));
+    if (n.parent >= 0)
+      CHECK(jn.at("parent") == tree.at(n.parent).id);
+    else
+      CHECK_FALSE(jn.contains("parent"));
     if (n.is_leaf()) CHECK(jn.at("duration") == n.behavior.duration);
     if (!n.name.empty()) CHECK(jn.at("name") == n.name);
   }
   CHECK(j["nodes"][0].at("name") == "serve");
-  CHECK(j.at("prefix") == nlohmann::json::array(
-                              {"(AND (THEN cup (AND sugar tea)) (THEN left_bread (OR meat lettuce) right_bread))"}));
+  CHECK(j.at("prefix") ==
+        nlohmann::json::array(
+            {"(AND (THEN cup (AND sugar tea)) (THEN left_bread (OR meat lettuce) right_bread))"}));
   CHECK(j.at("infix").size() == 1);
   CHECK(j.at("robots") == 1);
   CHECK(j.at("lower_bound") == 12.0);
@@ -298,7 +302,8 @@ TEST_CASE("cli/dot -o x.dot writes the graph to the file", "[cli][dot]") {
   REQUIRE(fs::exists(out));
   CHECK(read_text(out) == run_cli({"dot", data_file("good/tea_task.yaml")}).out);
   // A place it cannot write is an error, not a crash.
-  auto bad = run_cli({"dot", data_file("good/tea_task.yaml"), "-o", (dir.path() / "no/such/dir/x.dot").string()});
+  auto bad =
+      run_cli({"dot", data_file("good/tea_task.yaml"), "-o", (dir.path() / "no/such/dir/x.dot").string()});
   CHECK(bad.code != 0);
   CHECK_FALSE(bad.err.empty());
 }

@@ -2,10 +2,9 @@
 // exit code 2, a short output and the limit it broke — never a crash, a hang or a flood.
 // The files are made here, in a temporary directory.
 
-#include <catch2/catch.hpp>
-
 #include <sys/stat.h>
 
+#include <catch2/catch.hpp>
 #include <string>
 #include <vector>
 
@@ -26,9 +25,9 @@ std::string repeat(const std::string& s, size_t n) {
 }
 
 struct hostile {
-  std::string name;     // the file, in the temp dir
+  std::string name;  // the file, in the temp dir
   std::string text;
-  std::string expect;   // what stderr must say (the limit)
+  std::string expect;  // what stderr must say (the limit)
 };
 
 std::vector<hostile> hostile_files() {
@@ -36,12 +35,14 @@ std::vector<hostile> hostile_files() {
   for (int i = 0; i < 150; ++i) long_name += "aé";  // 300 characters
   const std::string deeper = "nesting deeper than 200 levels (the limit)";
   return {
-      {"deep_infix.yaml", "task: t\ntree: \"" + repeat("(", 10000) + "a" + repeat(")", 10000) + "\"\n", deeper},
-      {"deep_prefix.yaml", "task: t\ntree: \"" + repeat("(THEN a ", 10000) + "b" + repeat(")", 10000) + "\"\n",
+      {"deep_infix.yaml", "task: t\ntree: \"" + repeat("(", 10000) + "a" + repeat(")", 10000) + "\"\n",
        deeper},
-      {"deep_while.yaml", "task: t\ntree: \"" + repeat("(a WHILE ", 10000) + "b" + repeat(")", 10000) + "\"\n",
-       deeper},
-      {"deep_nested.yaml", "task: t\ntree: " + repeat("{then: [a, ", 10000) + "b" + repeat("]}", 10000) + "\n",
+      {"deep_prefix.yaml",
+       "task: t\ntree: \"" + repeat("(THEN a ", 10000) + "b" + repeat(")", 10000) + "\"\n", deeper},
+      {"deep_while.yaml",
+       "task: t\ntree: \"" + repeat("(a WHILE ", 10000) + "b" + repeat(")", 10000) + "\"\n", deeper},
+      {"deep_nested.yaml",
+       "task: t\ntree: " + repeat("{then: [a, ", 10000) + "b" + repeat("]}", 10000) + "\n",
        "YAML nesting deeper than 450 levels (the limit)"},
       {"deep_nested_block.yaml",
        [] {
@@ -58,10 +59,12 @@ std::vector<hostile> hostile_files() {
        "regular file"},
       {"big.yaml", "task: t\ntree: a THEN b\n#" + std::string(2 << 20, 'x') + "\n",
        "error: file larger than 1048576 bytes (1 MiB, the limit)"},
-      {"bad_list.yaml", "task: t\ntree: a\nbehaviors:\n  a: {capabilities: [" + repeat("1, ", 100000) + "]}\n",
+      {"bad_list.yaml",
+       "task: t\ntree: a\nbehaviors:\n  a: {capabilities: [" + repeat("1, ", 100000) + "]}\n",
        "bad_list.yaml:4:30022: error: more than 10000 entries in 'capabilities' of behavior 'a' (the limit)"},
       {"long_name.yaml", "task: t\ntree: a THEN " + long_name + "\n",
-       "long_name.yaml:2:14: error: name longer than 256 characters (the limit): '" + repeat("aé", 32) + "…'"},
+       "long_name.yaml:2:14: error: name longer than 256 characters (the limit): '" + repeat("aé", 32) +
+           "…'"},
       {"many_robots.yaml",
        "scenario: s\ntask: {task: t, tree: a}\nrobots:\n" + repeat("  - {id: r}\n", 10001),
        "many_robots.yaml:10004:5: error: more than 10000 robots in 'robots' (the limit)"},

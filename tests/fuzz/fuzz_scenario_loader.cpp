@@ -16,7 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
     scenario_spec s = load_scenario_text(text, file);
-    teamtree::fuzz::require(!s.robots.empty() && s.robots.size() <= limits::max_robots, "a team within the limit");
+    teamtree::fuzz::require(!s.robots.empty() && s.robots.size() <= limits::max_robots,
+                            "a team within the limit");
     teamtree::fuzz::exercise(s.task, static_cast<int>(s.robots.size()));
   } catch (const task_error& e) {
     teamtree::fuzz::check_error(e);

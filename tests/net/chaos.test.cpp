@@ -31,16 +31,19 @@ TEST_CASE("chaos: one trial of each fault ends done, nothing twice, no DONE lost
   for (const std::string kind : {"kill", "stop", "restart"}) {
     INFO("kind " << kind);
     auto json = (t.dir() / (kind + ".json")).string();
-    auto& c = t.start("chaos-" + kind, {"chaos", team, "--trials", "1", "--kind", kind, "--seed", "7", "--stop-max", "2",
-                                        "--json", json, "--out", (t.dir() / ("trials-" + kind)).string()});
+    auto& c =
+        t.start("chaos-" + kind, {"chaos", team, "--trials", "1", "--kind", kind, "--seed", "7", "--stop-max",
+                                  "2", "--json", json, "--out", (t.dir() / ("trials-" + kind)).string()});
     auto code = c.wait(60s);
     INFO(t.output("chaos-" + kind));
     REQUIRE(code.has_value());
     CHECK(*code == 0);
     const std::string out = c.out();
-    CHECK(process::find_line(out, std::regex("^trial +1/1: " + kind + " +r[1-4] at world [0-9.]+ s .*-> done .*, twice 0, "
+    CHECK(process::find_line(out, std::regex("^trial +1/1: " + kind +
+                                             " +r[1-4] at world [0-9.]+ s .*-> done .*, twice 0, "
                                              "never 0, DONE lost 0, orphans 0, .* ok$")));
-    CHECK(process::find_line(out, std::regex("^  " + kind + " +trials 1, done 1, duplicates 0 .*DONE lost 0, never 0, "
+    CHECK(process::find_line(out, std::regex("^  " + kind +
+                                             " +trials 1, done 1, duplicates 0 .*DONE lost 0, never 0, "
                                              "orphans 0, faults missed 0")));
     auto j = read_json(json);
     REQUIRE(j.is_object());
@@ -61,7 +64,8 @@ TEST_CASE("chaos: one trial of each fault ends done, nothing twice, no DONE lost
   }
 }
 
-TEST_CASE("chaos: robots stopped right after the team's start complete nothing twice", "[net][processes][chaos]") {
+TEST_CASE("chaos: robots stopped right after the team's start complete nothing twice",
+          "[net][processes][chaos]") {
   // docs/semantics.md §8: freeze detection is armed before the first behavior starts. A robot
   // stopped within the first 50 ms of its run used to complete its overdue timer on SIGCONT
   // before it noticed the freeze (2–3 of 8 such trials had a duplicate).
@@ -69,9 +73,9 @@ TEST_CASE("chaos: robots stopped right after the team's start complete nothing t
   auto team = chaos_team(t);
   t.certs(team);
   auto json = (t.dir() / "early.json").string();
-  auto& c = t.start("chaos-early", {"chaos", team, "--trials", "6", "--kind", "stop", "--seed", "7", "--fault-until",
-                                    "0.05", "--stop-min", "1.5", "--stop-max", "2.5", "--json", json, "--out",
-                                    (t.dir() / "trials-early").string()});
+  auto& c = t.start("chaos-early", {"chaos", team, "--trials", "6", "--kind", "stop", "--seed", "7",
+                                    "--fault-until", "0.05", "--stop-min", "1.5", "--stop-max", "2.5",
+                                    "--json", json, "--out", (t.dir() / "trials-early").string()});
   auto code = c.wait(150s);
   INFO(t.output("chaos-early"));
   REQUIRE(code.has_value());

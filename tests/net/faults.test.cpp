@@ -339,9 +339,10 @@ SCENARIO("a hung robot whose behavior ran out while it was stopped does not comp
   }
 }
 
-SCENARIO("a robot stopped while it holds a WHILE's condition, back after its team has finished, does not end "
-         "it again",
-         "[net][processes][faults][sigstop][bug]") {
+SCENARIO(
+    "a robot stopped while it holds a WHILE's condition, back after its team has finished, does not end "
+    "it again",
+    "[net][processes][faults][sigstop][bug]") {
   // docs/semantics.md §8: a release ends a maintenance as done, so after a freeze it is held back
   // like any completion until the team's state is known. Here the world's state, which the victim
   // gets on its return, names pour's DONE before steady's: releasing at once would end steady twice.

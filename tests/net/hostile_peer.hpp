@@ -84,9 +84,9 @@ inline std::string random_bytes(size_t n, unsigned seed) {
 /// is 2 GB long. A plain-TCP CAF port allocates the whole payload before reading it.
 inline std::string basp_header_2gb() {
   std::string h(32, '\0');
-  h[0] = 2;                            // operation: direct_message
-  h[4] = static_cast<char>(0x80);      // payload_len = 0x80000000
-  h[31] = 1;                           // dest_actor = 1
+  h[0] = 2;                        // operation: direct_message
+  h[4] = static_cast<char>(0x80);  // payload_len = 0x80000000
+  h[31] = 1;                       // dest_actor = 1
   return h;
 }
 

@@ -174,9 +174,9 @@ SCENARIO("SIGINT to launch mid-run stops every child and exits 130", "[net][proc
 
 SCENARIO("the merged report of a stalled launch says why it stalled",
          "[net][processes][launch][stall][bug]") {
-  // docs/semantics.md §8, §9: outcome stalled "with why", naming what each blocked node waits for. Seen: every
-  // robot's own report has reason "b (0.1) waits for precondition 'never_true'", the merged team
-  // report (launch --json, and its summary line) has reason "".
+  // docs/semantics.md §8, §9: outcome stalled "with why", naming what each blocked node waits for. Seen:
+  // every robot's own report has reason "b (0.1) waits for precondition 'never_true'", the merged team report
+  // (launch --json, and its summary line) has reason "".
   GIVEN("a team file with stall_timeout 0.5 whose second step waits for a predicate never true") {
     net_team t;
     t.write("stuck.yaml",

@@ -51,7 +51,8 @@ int run_command(const std::vector<std::string>& argv, const fs::path& dir, std::
 // eth0 (10.77.0.<n>/24) wired to the bridge.
 class netns_lab {
  public:
-  netns_lab(std::vector<std::string> hosts, const fs::path& scratch) : hosts_(std::move(hosts)), scratch_(scratch) {
+  netns_lab(std::vector<std::string> hosts, const fs::path& scratch)
+      : hosts_(std::move(hosts)), scratch_(scratch) {
     ip_ = ip_binary();
     if (ip_.empty()) {
       why_ = "no 'ip' command (iproute2)";
@@ -79,10 +80,12 @@ class netns_lab {
       const auto& h = hosts_[i];
       if (!ok_ip({"netns", "add", ns(h)})) return;
       made_.push_back(ns(h));
-      if (!ok_ip({"-n", hub(), "link", "add", port(h), "type", "veth", "peer", "name", "eth0", "netns", ns(h)}) ||
+      if (!ok_ip({"-n", hub(), "link", "add", port(h), "type", "veth", "peer", "name", "eth0", "netns",
+                  ns(h)}) ||
           !ok_ip({"-n", hub(), "link", "set", port(h), "master", "br0", "up"}) ||
           !ok_ip({"-n", ns(h), "addr", "add", address(i) + "/24", "dev", "eth0"}) ||
-          !ok_ip({"-n", ns(h), "link", "set", "eth0", "up"}) || !ok_ip({"-n", ns(h), "link", "set", "lo", "up"}))
+          !ok_ip({"-n", ns(h), "link", "set", "eth0", "up"}) ||
+          !ok_ip({"-n", ns(h), "link", "set", "lo", "up"}))
         return;
     }
     ready_ = true;
@@ -187,10 +190,11 @@ std::vector<live_event> launch_events(const process& l) {
   return parse_events(robots_only.str());
 }
 
-bool has(const std::vector<live_event>& ev, const std::string& robot, const std::string& event, const std::string& label,
-         double after = -1) {
+bool has(const std::vector<live_event>& ev, const std::string& robot, const std::string& event,
+         const std::string& label, double after = -1) {
   for (const auto& e : ev)
-    if (e.robot == robot && e.event == event && (label.empty() || e.label == label) && e.t >= after) return true;
+    if (e.robot == robot && e.event == event && (label.empty() || e.label == label) && e.t >= after)
+      return true;
   return false;
 }
 
@@ -216,7 +220,8 @@ SCENARIO("a robot cut off by the network: both sides go on, the heal loses no DO
 
   GIVEN("the team at work, the victim running a behavior every robot can do") {
     // Not an OR's child or the WHILE: the team needs exactly this one behavior done.
-    static const std::set<std::string> skip{"fetch_near", "fetch_far", "paint_fast", "paint_slow", "pour", "steady"};
+    static const std::set<std::string> skip{"fetch_near", "fetch_far", "paint_fast",
+                                            "paint_slow", "pour",      "steady"};
     std::optional<live_event> running;
     wait_until(
         [&] {
@@ -247,14 +252,16 @@ SCENARIO("a robot cut off by the network: both sides go on, the heal loses no DO
               taken = taken || has(ev, p, "start", running->label, since);
             }
             bool victim_goes_on = has(ev, victim, "end", running->label, since);
-            for (const auto& e : ev) victim_goes_on = victim_goes_on || (e.robot == victim && e.event == "start" && e.t > since);
+            for (const auto& e : ev)
+              victim_goes_on = victim_goes_on || (e.robot == victim && e.event == "start" && e.t > since);
             // The cut lasts twice the loss timeout at least: the deliberate fault, not a wait.
             bool long_enough = seconds_d(clock_type::now() - cut_at).count() >= 2.0;
             return (peers_lost && victim_lost && taken && victim_goes_on && long_enough) || !l.running();
           },
           30s);
       double split_s = seconds_d(clock_type::now() - cut_at).count();
-      INFO("split for " << split_s << " s; the victim was running " << running->label << " (" << running->node << ")");
+      INFO("split for " << split_s << " s; the victim was running " << running->label << " (" << running->node
+                        << ")");
       INFO(output());
       auto ev = launch_events(l);
       {  // each side went on without the other (checked here: one run of the scenario)
@@ -280,7 +287,8 @@ SCENARIO("a robot cut off by the network: both sides go on, the heal loses no DO
           // Linked again: a peer joined it, or it joined a peer, after the cut.
           bool relinked = false;
           for (const auto& p : peers)
-            relinked = relinked || has(all, p, "joined", victim, since) || has(all, victim, "joined", p, since);
+            relinked =
+                relinked || has(all, p, "joined", victim, since) || has(all, victim, "joined", p, since);
           CHECK(relinked);
           CHECK(r.value("outcome", "") == "done");
           CHECK(r["done_lost"].empty());
@@ -298,7 +306,8 @@ SCENARIO("a robot cut off by the network: both sides go on, the heal loses no DO
           for (const auto& d : r["duplicated"]) {
             listed += static_cast<int>(d["by"].size()) - 1;
             CHECK(ends[d["node"].get<std::string>()] == static_cast<int>(d["by"].size()));
-            CHECK(process::find_line(l.out(), std::regex("^  duplicated \\S+ \\(" + d["node"].get<std::string>() + "\\) by")));
+            CHECK(process::find_line(
+                l.out(), std::regex("^  duplicated \\S+ \\(" + d["node"].get<std::string>() + "\\) by")));
           }
           CHECK(listed == dups);
           CHECK(*code == (dups > 0 ? 3 : 0));

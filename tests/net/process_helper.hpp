@@ -73,6 +73,10 @@ class process {
     if (pid_ == 0) {  // only async-signal-safe calls from here to exec
       ::prctl(PR_SET_PDEATHSIG, SIGKILL);
       if (::getppid() != parent) ::_exit(126);
+      // A process group of its own, whose parent (the test) is in another group of the same
+      // session: never an orphaned group, which the kernel sends SIGHUP when one of its members
+      // exits while another is stopped — a SIGSTOPped robot must survive its teammates' exits.
+      ::setpgid(0, 0);
       ::dup2(in_fd, STDIN_FILENO);
       ::dup2(out_fd, STDOUT_FILENO);
       ::dup2(err_fd, STDERR_FILENO);

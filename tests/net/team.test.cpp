@@ -340,7 +340,8 @@ SCENARIO("a robot still meeting its team holds no place in spreading", "[net][pr
   // join timeout while its idle teammates deferred to it (they knew it linked, and idle).
   GIVEN("a team of four on \"a AND b\"; r4 never starts, r2 waits 30 s for it, r1 and r3 0.5 s") {
     net_team t(6);
-    t.write("task.yaml", "task: pair\ntree: \"a AND b\"\nbehaviors:\n  a: {duration: 1}\n  b: {duration: 1}\n");
+    t.write("task.yaml",
+            "task: pair\ntree: \"a AND b\"\nbehaviors:\n  a: {duration: 1}\n  b: {duration: 1}\n");
     auto team = t.write_team("team.yaml", "join_wait", "task.yaml", {"r1", "r2", "r3", "r4"}, 1);
     t.world(team);
     auto& r2 = t.robot(team, "r2", {"--join-timeout", "30"});

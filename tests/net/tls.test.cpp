@@ -1,9 +1,8 @@
-// Authenticated teams (docs/semantics.md §8 "Strangers", README "Authenticated teams"): the processes of a team speak
-// TLS with certificates of the team's own CA, made by `teamtree certs` (or by `launch`); a
-// process without one cannot deliver a message; hostile connections to the world's or a
-// robot's port (garbage, a BASP header announcing 2 GB, half a TLS handshake that stalls, 200
-// idle connections) are dropped, logged once, and change nothing; without certificates and
-// without --insecure the processes refuse to start.
+// Authenticated teams (docs/semantics.md §8 "Strangers", README "Authenticated teams"): the processes of a
+// team speak TLS with certificates of the team's own CA, made by `teamtree certs` (or by `launch`); a process
+// without one cannot deliver a message; hostile connections to the world's or a robot's port (garbage, a BASP
+// header announcing 2 GB, half a TLS handshake that stalls, 200 idle connections) are dropped, logged once,
+// and change nothing; without certificates and without --insecure the processes refuse to start.
 
 #include <openssl/pem.h>
 #include <openssl/x509v3.h>
@@ -115,7 +114,8 @@ std::string verify(const std::string& ca, const std::string& cert) {
   X509_STORE_add_cert(store, a);
   X509_STORE_CTX* ctx = X509_STORE_CTX_new();
   X509_STORE_CTX_init(ctx, store, c, nullptr);
-  std::string out = X509_verify_cert(ctx) == 1 ? "" : X509_verify_cert_error_string(X509_STORE_CTX_get_error(ctx));
+  std::string out =
+      X509_verify_cert(ctx) == 1 ? "" : X509_verify_cert_error_string(X509_STORE_CTX_get_error(ctx));
   X509_STORE_CTX_free(ctx);
   X509_STORE_free(store);
   X509_free(a);
@@ -184,15 +184,17 @@ void check_siege(net_team& t, const std::vector<process*>& rs, process& victim, 
       CHECK(r.hwm_before > 0);
       CHECK(r.hwm_after - r.hwm_before < 16 * 1024);
       AND_THEN("the victim logged the drops, a line for each kind, not one for each connection") {
-        bool logged =
-            wait_until([&] { return count_lines(t.output(victim_tag), "tls: dropped a connection") >= 3; }, 5s);
+        bool logged = wait_until(
+            [&] { return count_lines(t.output(victim_tag), "tls: dropped a connection") >= 3; }, 5s);
         const std::string out = t.output(victim_tag);
         CHECK(logged);
         CHECK(out.find("not a TLS peer of this team") != std::string::npos);
         CHECK(out.find("no complete TLS handshake within") != std::string::npos);
         CHECK(out.find("TLS handshakes at once") != std::string::npos);
         CHECK(count_lines(out, "tls: dropped") <= 8);
-        AND_THEN("the team completes the task once, nobody lost") { expect_team_done(t, rs); }
+        AND_THEN("the team completes the task once, nobody lost") {
+          expect_team_done(t, rs);
+        }
       }
     }
   }
@@ -200,7 +202,8 @@ void check_siege(net_team& t, const std::vector<process*>& rs, process& victim, 
 
 }  // namespace
 
-SCENARIO("a team launched without certificates gets its own CA and completes over TLS", "[net][tls][launch]") {
+SCENARIO("a team launched without certificates gets its own CA and completes over TLS",
+         "[net][tls][launch]") {
   GIVEN("the tea team file at speed 4 and no certificates beside it") {
     net_team t;
     auto team = t.write_tea_team("team.yaml", "tea_tls_launch", 4);
@@ -213,7 +216,8 @@ SCENARIO("a team launched without certificates gets its own CA and completes ove
       REQUIRE(code.has_value());
       THEN("it made the certificates beside the team file, and the team is done once, with TLS") {
         CHECK(*code == 0);
-        for (const char* f : {"ca.crt", "ca.key", "world.crt", "robot-r1.crt", "robot-r2.key", "robot-r3.crt"})
+        for (const char* f :
+             {"ca.crt", "ca.key", "world.crt", "robot-r1.crt", "robot-r2.key", "robot-r3.crt"})
           CHECK(fs::exists(fs::path(net_team::certs_dir(team)) / f));
         CHECK(l.out().find("--insecure") == std::string::npos);
         auto r = read_json(json);
@@ -236,8 +240,9 @@ SCENARIO("a process without a certificate of the team's CA cannot join or delive
     auto rs = start_trio(t, team).robots;
     REQUIRE(all_joined(t, 10s));
 
-    WHEN("r4 starts with its certificates, then on plain TCP (--insecure), and a TLS client knocks on r1's "
-         "port with another CA's certificate, with none, and with a teammate's") {
+    WHEN(
+        "r4 starts with its certificates, then on plain TCP (--insecure), and a TLS client knocks on r1's "
+        "port with another CA's certificate, with none, and with a teammate's") {
       auto& r4 = t.robot(rogue, "r4", {}, "r4");
       auto c4 = r4.wait(20s);
       auto& r4i = t.robot(rogue, "r4", {"--insecure"}, "r4-insecure");
@@ -257,7 +262,8 @@ SCENARIO("a process without a certificate of the team's CA cannot join or delive
         CHECK(r4i.err().find("TLS") != std::string::npos);
         CHECK(events_of(t.events({"r4", "r4-insecure"}), "start").empty());
         AND_THEN("only the teammate's certificate gets through to CAF on r1's port (its BASP handshake)") {
-          INFO("other CA: " << other_ca.error << "; none: " << none.error << "; teammate: " << teammate.error);
+          INFO("other CA: " << other_ca.error << "; none: " << none.error
+                            << "; teammate: " << teammate.error);
           CHECK(other_ca.app_bytes == 0);
           CHECK(none.app_bytes == 0);
           CHECK(teammate.handshake);
@@ -303,7 +309,8 @@ SCENARIO("hostile connections to a robot's port during a run change nothing", "[
   }
 }
 
-TEST_CASE("teamtree certs makes a CA and a key and certificate per robot and for the world", "[net][tls][certs]") {
+TEST_CASE("teamtree certs makes a CA and a key and certificate per robot and for the world",
+          "[net][tls][certs]") {
   net_team t;
   auto team = t.write_tea_team("team.yaml", "tea certs/team", 4);  // a name with a space and a slash
   t.certs(team);
@@ -314,7 +321,8 @@ TEST_CASE("teamtree certs makes a CA and a key and certificate per robot and for
     std::string file, unit, cn, uri;
   };
   std::vector<who> all{{"world", "world", "world", "teamtree:tea%20certs%2Fteam/world"}};
-  for (const auto& id : trio) all.push_back({"robot-" + id, "robot", id, "teamtree:tea%20certs%2Fteam/robot/" + id});
+  for (const auto& id : trio)
+    all.push_back({"robot-" + id, "robot", id, "teamtree:tea%20certs%2Fteam/robot/" + id});
   for (const auto& w : all) {
     INFO(w.file);
     const std::string crt = dir + "/" + w.file + ".crt", key = dir + "/" + w.file + ".key";

@@ -95,9 +95,9 @@ inline task::scenario_spec load_yaml(const teamtree::testing::temp_dir& dir, con
 
 inline std::string report(const std::string& label, const std::string& yaml, const comparison& c) {
   std::ostringstream s;
-  s << label << ": " << c.what << "\n--- scenario\n" << yaml << "--- runtime: " << c.rt.outcome << " (" << c.rt.reason
-    << ") makespan " << c.rt.makespan << " conflicts " << c.rt.conflicts << " rounds " << c.rt.rounds
-    << " (oracle " << c.o.rounds << ")\n"
+  s << label << ": " << c.what << "\n--- scenario\n"
+    << yaml << "--- runtime: " << c.rt.outcome << " (" << c.rt.reason << ") makespan " << c.rt.makespan
+    << " conflicts " << c.rt.conflicts << " rounds " << c.rt.rounds << " (oracle " << c.o.rounds << ")\n"
     << c.rt.trace << "--- " << c.oracle_trace;
   return s.str();
 }

@@ -19,9 +19,12 @@ namespace teamtree::oracle {
 
 std::string_view to_string(outcome o) {
   switch (o) {
-    case outcome::done: return "done";
-    case outcome::failed: return "failed";
-    case outcome::stalled: return "stalled";
+    case outcome::done:
+      return "done";
+    case outcome::failed:
+      return "failed";
+    case outcome::stalled:
+      return "stalled";
   }
   return "?";
 }
@@ -31,7 +34,6 @@ namespace {
 using task::collaboration;
 using task::node_index;
 using task::node_kind;
-
 
 enum class status { inactive, active, done, failed };
 enum class leaf_kind { timed, condition, maintain };
@@ -51,7 +53,7 @@ struct copy_state {
   bool failed = false;       // own status FAILED
   double work_left = 0;      // world seconds of work at speed 1
   double seg_start = 0;
-  std::uint64_t timer = 0;   // token of the pending timer, 0 for none
+  std::uint64_t timer = 0;  // token of the pending timer, 0 for none
   double timer_at = 0;
   int starts = 0;
   int failures = 0;
@@ -92,7 +94,7 @@ struct choice_item {
 };
 
 class model {
-public:
+ public:
   model(const task::scenario_spec& s, const options& o)
       : s_(s), opt_(o), tree_(task::task_tree::build(s.task)), robots_(team_in_order(s)) {
     R_ = static_cast<int>(robots_.size());
@@ -121,7 +123,9 @@ public:
       if (!nd.is_leaf()) continue;
       const auto& b = nd.behavior;
       auto& li = leaf_[n];
-      li.kind = b.kind == "condition" ? leaf_kind::condition : b.kind == "maintain" ? leaf_kind::maintain : leaf_kind::timed;
+      li.kind = b.kind == "condition"  ? leaf_kind::condition
+                : b.kind == "maintain" ? leaf_kind::maintain
+                                       : leaf_kind::timed;
       li.duration = b.duration;
       for (auto& p : b.preconditions) li.pre.push_back(task::parse_literal(p));
       for (auto& p : b.effects) li.eff.push_back(task::parse_literal(p));
@@ -149,7 +153,8 @@ public:
         const auto& rb = robots_[r];
         bool ok = true;
         for (auto& cap : b.capabilities)
-          if (std::find(rb.capabilities.begin(), rb.capabilities.end(), cap) == rb.capabilities.end()) ok = false;
+          if (std::find(rb.capabilities.begin(), rb.capabilities.end(), cap) == rb.capabilities.end())
+            ok = false;
         capable_[r][n] = ok;
         if (ok) ++li.able;
         auto it = rb.suitability.find(b.name);
@@ -212,7 +217,7 @@ public:
     return res_;
   }
 
-private:
+ private:
   // ---------------------------------------------------------------- views (§2, §3)
 
   bool holds(const std::string& p) const {
@@ -241,8 +246,8 @@ private:
       for (int n = N_ - 1; n >= 0; --n) {
         const auto& nd = tree_.at(n);
         if (nd.is_leaf()) {
-          status_[r][n] = any_done_[n]     ? status::done
-                          : any_failed_[n] ? status::failed
+          status_[r][n] = any_done_[n]       ? status::done
+                          : any_failed_[n]   ? status::failed
                           : c_[r][n].running ? status::active
                                              : status::inactive;
           continue;
@@ -250,8 +255,7 @@ private:
         status_[r][n] = goal_status(r, n);
         // §2 exclusive goal: once ACTIVE on a robot it stays ACTIVE there (claimed) until it is
         // DONE or FAILED.
-        if (nd.collab == collaboration::exclusive)
-          gclaim_[r][n] = status_[r][n] == status::active;
+        if (nd.collab == collaboration::exclusive) gclaim_[r][n] = status_[r][n] == status::active;
       }
     }
     // Remaining work (§1, §2): equal on every robot.
@@ -322,7 +326,8 @@ private:
         if (any_failed) return status::failed;
         if (st(nd.children[0]) == status::done) return status::done;
         break;
-      default: break;
+      default:
+        break;
     }
     if (nd.collab == collaboration::exclusive && gclaim_[r][n]) return status::active;
     return any_active ? status::active : status::inactive;
@@ -354,7 +359,9 @@ private:
     const activation in = act_[r][n];
     const double a = in.a > 0 ? in.a + peers_add : in.a;
     const double d = 0.5, beta = 0.5, eps = 1e-9;
-    auto give = [&](node_index c, double level, bool enabled) { act_[r][c] = {level, enabled && in.e && level > 0}; };
+    auto give = [&](node_index c, double level, bool enabled) {
+      act_[r][c] = {level, enabled && in.e && level > 0};
+    };
     const status st = status_[r][n];
     if (st == status::done || st == status::failed || !(a > 0) || yields(r, n)) {
       for (auto c : nd.children) act_[r][c] = {0, false};
@@ -366,9 +373,12 @@ private:
         size_t k = 0;
         while (k < nd.children.size() && cst(nd.children[k]) == status::done) ++k;
         for (size_t i = 0; i < nd.children.size(); ++i) {
-          if (i == k) give(nd.children[i], a, true);
-          else if (i == k + 1) give(nd.children[i], a * d, false);
-          else act_[r][nd.children[i]] = {0, false};
+          if (i == k)
+            give(nd.children[i], a, true);
+          else if (i == k + 1)
+            give(nd.children[i], a * d, false);
+          else
+            act_[r][nd.children[i]] = {0, false};
         }
         break;
       }
@@ -382,25 +392,32 @@ private:
         }
         if (chosen >= 0) {
           for (size_t i = 0; i < nd.children.size(); ++i) {
-            if (static_cast<int>(i) == chosen) give(nd.children[i], a, true);
-            else act_[r][nd.children[i]] = {0, false};
+            if (static_cast<int>(i) == chosen)
+              give(nd.children[i], a, true);
+            else
+              act_[r][nd.children[i]] = {0, false};
           }
         } else {
           double cmin = 1e300;
           for (auto c : nd.children)
             if (cst(c) != status::failed) cmin = std::min(cmin, remaining_[c]);
           for (auto c : nd.children) {
-            if (cst(c) == status::failed) act_[r][c] = {0, false};
-            else give(c, a * (cmin + eps) / (remaining_[c] + eps), true);
+            if (cst(c) == status::failed)
+              act_[r][c] = {0, false};
+            else
+              give(c, a * (cmin + eps) / (remaining_[c] + eps), true);
           }
         }
         break;
       }
       case node_kind::and_node:
         for (auto c : nd.children) {
-          if (cst(c) == status::done) act_[r][c] = {0, false};
-          else if (cst(c) == status::active) give(c, a * (1 + beta), true);
-          else give(c, a, true);
+          if (cst(c) == status::done)
+            act_[r][c] = {0, false};
+          else if (cst(c) == status::active)
+            give(c, a * (1 + beta), true);
+          else
+            give(c, a, true);
         }
         break;
       case node_kind::while_node: {
@@ -411,11 +428,14 @@ private:
         }
         give(c, a, true);
         bool held = cst(c) == status::done || (tree_.at(c).is_leaf() ? achieved_[c] != 0 : false);
-        if (held) give(x, a, true);
-        else give(x, a * d, false);
+        if (held)
+          give(x, a, true);
+        else
+          give(x, a * d, false);
         break;
       }
-      default: break;
+      default:
+        break;
     }
   }
 
@@ -810,7 +830,9 @@ private:
       trace(r, n, "suspend");
     }
     switch (li.kind) {
-      case leaf_kind::timed: c.work_left = li.duration; break;
+      case leaf_kind::timed:
+        c.work_left = li.duration;
+        break;
       case leaf_kind::condition:  // §6: at once if it holds at start; paused, it waits
         if (holds(li.cond) && !c.suspended) succeed(r, n);
         break;
@@ -897,7 +919,9 @@ std::vector<task::robot_spec> team_in_order(const task::scenario_spec& scenario)
   return robots;
 }
 
-result run(const task::scenario_spec& scenario, const options& opt) { return model(scenario, opt).run(); }
+result run(const task::scenario_spec& scenario, const options& opt) {
+  return model(scenario, opt).run();
+}
 
 std::string format_trace(const result& r, const task::scenario_spec& scenario) {
   auto tree = task::task_tree::build(scenario.task);

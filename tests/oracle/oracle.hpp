@@ -32,7 +32,8 @@ struct trace_event {
   double t = 0;
   int robot = -1;  // robot index; -1 for the world
   int node = -1;   // node index; -1 for world changes
-  std::string event;  // start end fail failed abort suspend resume wait join achieved lost released done world
+  std::string
+      event;  // start end fail failed abort suspend resume wait join achieved lost released done world
   std::string detail;
 };
 
@@ -45,12 +46,12 @@ struct robot_result {
 struct result {
   outcome result = outcome::stalled;
   std::string reason;
-  double makespan = 0;  // done/failed: the ending instant; stalled: the instant it stalled
+  double makespan = 0;               // done/failed: the ending instant; stalled: the instant it stalled
   std::vector<robot_result> robots;  // in robot order
   std::vector<trace_event> trace;
   int duplicates = 0;
   std::uint64_t rounds = 0;  // decision rounds, the last of each instant (choosing nothing) included
-  bool gave_up = false;  // hit max_rounds_per_instant or max_events
+  bool gave_up = false;      // hit max_rounds_per_instant or max_events
 };
 
 /// The team in robot order: ids sorted with numbers compared as numbers (r2 < r10).

@@ -6,8 +6,8 @@
 // (1), TEAMTREE_ORACLE_REAL_SEEDS (500), TEAMTREE_ORACLE_SPEED (500) run more or fewer locally;
 // TEAMTREE_ORACLE_REAL_DENSE=1 makes the real-clock scenarios dense.
 
-#include <catch2/catch.hpp>
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <iostream>
 #include <map>
@@ -58,7 +58,8 @@ std::string one_line(std::string s) {
 // Strict: every seed must agree on outcome and makespan, the completed behaviors per robot, and
 // the runtime must report no duplicate. No disagreement is set apart. Seed k is generator seed
 // k + offset.
-void virtual_seeds(const char* label, long first, long count, std::uint64_t offset, const to::generator_options& g) {
+void virtual_seeds(const char* label, long first, long count, std::uint64_t offset,
+                   const to::generator_options& g) {
   temp_dir dir;
   auto t0 = std::chrono::steady_clock::now();
   long agree = 0, behaviors_differ = 0, shown = 0;
@@ -73,7 +74,9 @@ void virtual_seeds(const char* label, long first, long count, std::uint64_t offs
     try {
       s = load_yaml(dir, yaml);
     } catch (const std::exception& e) {
-      FAIL_CHECK(label << " seed " << seed << ": the loader refused a generated scenario: " << e.what() << "\n" << yaml);
+      FAIL_CHECK(label << " seed " << seed << ": the loader refused a generated scenario: " << e.what()
+                       << "\n"
+                       << yaml);
       continue;
     }
     auto c = compare(s);
@@ -90,8 +93,8 @@ void virtual_seeds(const char* label, long first, long count, std::uint64_t offs
     if (c.agree) ++behaviors_differ;
     bad.push_back(seed);
     kept.push_back(keep(std::string(label) + "_seed_" + std::to_string(seed) + ".yaml", yaml,
-                        std::string("oracle_test ") + label + " seed " + std::to_string(seed) + " (generator seed " +
-                            std::to_string(gseed) + "): " + one_line(c.what)));
+                        std::string("oracle_test ") + label + " seed " + std::to_string(seed) +
+                            " (generator seed " + std::to_string(gseed) + "): " + one_line(c.what)));
     if (shown++ < 3) {
       INFO(report(std::string(label) + " seed " + std::to_string(seed), yaml, c));
       CHECK(c.agree);
@@ -99,8 +102,8 @@ void virtual_seeds(const char* label, long first, long count, std::uint64_t offs
     }
   }
   std::ostringstream summary;
-  summary << label << " (virtual clock): " << agree << " of " << count << " seeds (from " << first << ") agree ("
-          << behaviors_differ << " differ only in completed behaviors); runtime outcomes:";
+  summary << label << " (virtual clock): " << agree << " of " << count << " seeds (from " << first
+          << ") agree (" << behaviors_differ << " differ only in completed behaviors); runtime outcomes:";
   for (auto& [k, v] : outcomes) summary << " " << k << " " << v;
   summary << "; " << seconds_since(t0) << " s; disagreeing seeds:";
   for (size_t i = 0; i < bad.size() && i < 60; ++i) summary << " " << bad[i];
@@ -115,14 +118,17 @@ void virtual_seeds(const char* label, long first, long count, std::uint64_t offs
 }  // namespace
 
 TEST_CASE("oracle/random_scenarios_agree_with_the_runtime_under_the_virtual_clock", "[oracle][virtual]") {
-  virtual_seeds("virtual", env_long("TEAMTREE_ORACLE_FIRST", 1), env_long("TEAMTREE_ORACLE_SEEDS", 2000), 0, {});
+  virtual_seeds("virtual", env_long("TEAMTREE_ORACLE_FIRST", 1), env_long("TEAMTREE_ORACLE_SEEDS", 2000), 0,
+                {});
 }
 
 // More robots, joint behaviors, failures, ORs and special goals (generator_options::dense).
-TEST_CASE("oracle/dense_random_scenarios_agree_with_the_runtime_under_the_virtual_clock", "[oracle][virtual][dense]") {
+TEST_CASE("oracle/dense_random_scenarios_agree_with_the_runtime_under_the_virtual_clock",
+          "[oracle][virtual][dense]") {
   to::generator_options g;
   g.dense = true;
-  virtual_seeds("dense", env_long("TEAMTREE_ORACLE_FIRST", 1), env_long("TEAMTREE_ORACLE_DENSE_SEEDS", 1000), 2000000, g);
+  virtual_seeds("dense", env_long("TEAMTREE_ORACLE_FIRST", 1), env_long("TEAMTREE_ORACLE_DENSE_SEEDS", 1000),
+                2000000, g);
 }
 
 // Real clock: who is first depends on timing, so only what must hold whatever the timing is
@@ -166,15 +172,16 @@ TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_fini
       continue;
     }
     bad.push_back(seed);
-    kept.push_back(keep("real_seed_" + std::to_string(seed) + ".yaml",
-                        std::regex_replace(yaml, std::regex("clock: \\{kind: virtual\\}"),
-                                           "clock: {kind: real, speed: " + std::to_string(static_cast<long>(speed)) + "}"),
-                        "oracle_test real seed " + std::to_string(seed) + " (generator seed " +
-                            std::to_string(seed + 1000000) + "): " + one_line(why)));
+    kept.push_back(keep(
+        "real_seed_" + std::to_string(seed) + ".yaml",
+        std::regex_replace(yaml, std::regex("clock: \\{kind: virtual\\}"),
+                           "clock: {kind: real, speed: " + std::to_string(static_cast<long>(speed)) + "}"),
+        "oracle_test real seed " + std::to_string(seed) + " (generator seed " +
+            std::to_string(seed + 1000000) + "): " + one_line(why)));
     if (shown++ < 3) {
       INFO("real seed " << seed << ": " << why << "\n--- scenario\n"
-                        << yaml << "--- runtime " << rt.outcome << " (" << rt.reason << ") makespan " << rt.makespan
-                        << "\n"
+                        << yaml << "--- runtime " << rt.outcome << " (" << rt.reason << ") makespan "
+                        << rt.makespan << "\n"
                         << rt.trace << "--- " << to::format_trace(o, s));
       CHECK(why.empty());
     }
@@ -184,7 +191,8 @@ TEST_CASE("oracle/the_runtime_finishes_under_the_real_clock_what_the_oracle_fini
           << ") consistent; " << seconds_since(t0) << " s; inconsistent seeds:";
   for (size_t i = 0; i < bad.size() && i < 60; ++i) summary << " " << bad[i];
   for (size_t i = 0; i < kept.size() && i < 10; ++i) summary << "\n  kept " << kept[i];
-  summary << "\n  finished by the runtime and not by the oracle (timing): " << runtime_only.size() << " seeds:";
+  summary << "\n  finished by the runtime and not by the oracle (timing): " << runtime_only.size()
+          << " seeds:";
   for (size_t i = 0; i < runtime_only.size() && i < 30; ++i) summary << " " << runtime_only[i];
   std::cout << summary.str() << std::endl;
   INFO(summary.str());

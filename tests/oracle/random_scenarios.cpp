@@ -43,8 +43,9 @@ struct behavior {
 };
 
 class generator {
-public:
-  generator(std::uint64_t seed, const generator_options& opt) : rng_(seed * 7919 + 17), opt_(opt), seed_(seed) {}
+ public:
+  generator(std::uint64_t seed, const generator_options& opt)
+      : rng_(seed * 7919 + 17), opt_(opt), seed_(seed) {}
 
   std::string make() {
     int n_robots = pick_int(1, opt_.max_robots);
@@ -62,7 +63,8 @@ public:
       robots_.push_back(r);
     }
     int n_objects = placed ? pick_int(0, 3) : 0;
-    for (int i = 0; i < n_objects; ++i) objects_.push_back({"o" + std::to_string(i), {pick_int(0, 6), pick_int(0, 6)}});
+    for (int i = 0; i < n_objects; ++i)
+      objects_.push_back({"o" + std::to_string(i), {pick_int(0, 6), pick_int(0, 6)}});
     failures_ = !opt_.real_clock_safe && chance(dense(0.15, 0.6));
 
     std::vector<std::string> avail;
@@ -91,13 +93,15 @@ public:
     }
 
     for (auto& r : robots_)
-      if (!behaviors_.empty() && chance(0.1)) r.suit[behaviors_[pick_index(behaviors_.size())].name] = pick({2.0, 0.5});
+      if (!behaviors_.empty() && chance(0.1))
+        r.suit[behaviors_[pick_index(behaviors_.size())].name] = pick({2.0, 0.5});
 
     std::ostringstream y;
     y << "# random scenario, seed " << seed_ << (opt_.real_clock_safe ? " (real-clock safe)" : "") << "\n";
     y << "scenario: random_" << seed_ << "\n";
     y << "task:\n  task: random_" << seed_ << "\n";
-    if (roots.size() == 1) y << "  tree: \"" << roots[0] << "\"\n";
+    if (roots.size() == 1)
+      y << "  tree: \"" << roots[0] << "\"\n";
     else {
       y << "  tree:\n";
       for (auto& r : roots) y << "    - \"" << r << "\"\n";
@@ -151,14 +155,15 @@ public:
       std::stable_sort(events_.begin(), events_.end(), [](const ev& a, const ev& b) { return a.at < b.at; });
       y << "events:\n";
       for (auto& e : events_)
-        y << "  - {at: " << num(e.at) << ", set: {" << e.pred << ": " << (e.value ? "true" : "false") << "}}\n";
+        y << "  - {at: " << num(e.at) << ", set: {" << e.pred << ": " << (e.value ? "true" : "false")
+          << "}}\n";
     }
     y << "clock: {kind: virtual}\n";
     y << "seed: " << seed_ << "\n";
     return y.str();
   }
 
-private:
+ private:
   struct result {
     std::string expr;
     std::vector<std::string> sure;  // predicates set on every way this subtree can complete
@@ -210,7 +215,8 @@ private:
 
   std::string resources_timed() {
     if (chance(dense(0.65, 0.35))) return "";
-    return pick<const char*>({"[left_arm]", "[right_arm]", "[left_arm, right_arm]", "[body, left_arm]", "[body, right_arm]"});
+    return pick<const char*>(
+        {"[left_arm]", "[right_arm]", "[left_arm, right_arm]", "[body, left_arm]", "[body, right_arm]"});
   }
 
   result leaf(const std::vector<std::string>& avail) {
@@ -239,10 +245,13 @@ private:
     std::vector<std::string> pre, eff;
     if (!avail.empty() && chance(0.3)) pre.push_back(avail[pick_index(avail.size())]);
     if (chance(0.05)) pre.push_back("!z" + std::to_string(pick_int(0, 2)));  // never set
-    if (!opt_.real_clock_safe && chance(0.02)) pre.push_back("u" + std::to_string(next_p_++));  // never set: a stall
+    if (!opt_.real_clock_safe && chance(0.02))
+      pre.push_back("u" + std::to_string(next_p_++));  // never set: a stall
     if (chance(0.4)) eff.push_back("p" + std::to_string(next_p_++));
-    if (!conds_.empty() && chance(0.1)) eff.push_back("!" + conds_[pick_index(conds_.size())]);
-    else if (!conds_.empty() && chance(0.04)) eff.push_back(conds_[pick_index(conds_.size())]);  // another makes it
+    if (!conds_.empty() && chance(0.1))
+      eff.push_back("!" + conds_[pick_index(conds_.size())]);
+    else if (!conds_.empty() && chance(0.04))
+      eff.push_back(conds_[pick_index(conds_.size())]);  // another makes it
     if (!pre.empty()) b << ", preconditions: " << list(pre, true);
     if (!eff.empty()) b << ", effects: " << list(eff, true);
     auto res = resources_timed();
@@ -291,9 +300,12 @@ private:
     double r = std::uniform_real_distribution<double>(0, 1)(rng_);
     // Real-clock safe: a resource of its own, so that whoever maintains it blocks nothing else
     // (which robot holds a condition for long depends on timing).
-    if (opt_.real_clock_safe) b << ", resources: [hold_" << cond << "]";
-    else if (r < 0.5) b << ", resources: [left_arm]";
-    else if (r < 0.7) b << ", resources: [right_arm]";
+    if (opt_.real_clock_safe)
+      b << ", resources: [hold_" << cond << "]";
+    else if (r < 0.5)
+      b << ", resources: [left_arm]";
+    else if (r < 0.7)
+      b << ", resources: [right_arm]";
     common(b, capabilities(1));
     b << "}";
     spec.yaml = b.str();
@@ -305,8 +317,10 @@ private:
     if (budget < 3 || chance(0.12)) return leaf(avail);
     // Now and then an exclusive goal (§2: one robot does the whole of it). Not for the real
     // clock: which robot claims it first depends on timing, and its capabilities with it.
-    if (!opt_.real_clock_safe && chance(dense(0.06, 0.1))) special_goals_.push_back({id, "exclusive"});
-    else if (!opt_.real_clock_safe && chance(dense(0.04, 0.1))) special_goals_.push_back({id, "joint"});
+    if (!opt_.real_clock_safe && chance(dense(0.06, 0.1)))
+      special_goals_.push_back({id, "exclusive"});
+    else if (!opt_.real_clock_safe && chance(dense(0.04, 0.1)))
+      special_goals_.push_back({id, "joint"});
     double r = std::uniform_real_distribution<double>(0, 1)(rng_);
     if (r < 0.2) {  // WHILE(x, maintain), now and then WHILE(x, a timed behavior): held once DONE
       auto x = node(budget - 2, avail, id + ".0");
@@ -329,8 +343,10 @@ private:
       auto c = node(share[i], op == "THEN" ? av : avail, id + "." + std::to_string(i));
       expr += " " + c.expr;
       if (op == "THEN") av.insert(av.end(), c.sure.begin(), c.sure.end());
-      if (op == "OR") alt.push_back(c.sure);
-      else sure.insert(sure.end(), c.sure.begin(), c.sure.end());
+      if (op == "OR")
+        alt.push_back(c.sure);
+      else
+        sure.insert(sure.end(), c.sure.begin(), c.sure.end());
     }
     return {expr + ")", sure};
   }
@@ -351,6 +367,8 @@ private:
 
 }  // namespace
 
-std::string random_scenario(std::uint64_t seed, const generator_options& opt) { return generator(seed, opt).make(); }
+std::string random_scenario(std::uint64_t seed, const generator_options& opt) {
+  return generator(seed, opt).make();
+}
 
 }  // namespace teamtree::oracle

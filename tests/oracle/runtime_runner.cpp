@@ -1,12 +1,12 @@
 #include "runtime_runner.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/sim/run_report.hpp"
 #include "teamtree/sim/team_run.hpp"
 #include "teamtree/task/task_tree.hpp"
-
-#include <algorithm>
-#include <cstdio>
 
 namespace teamtree::oracle {
 
@@ -39,17 +39,19 @@ runtime_result run_runtime(const task::scenario_spec& scenario, const runtime_op
   // happened first, which the canonical order of trace_jsonl hides.
   auto tree = task::task_tree::build(scenario.task);
   auto events = report.trace;
-  std::stable_sort(events.begin(), events.end(), [](const actors::trace_event& a, const actors::trace_event& b) {
-    if (a.t != b.t) return a.t < b.t;
-    return a.seq < b.seq;
-  });
+  std::stable_sort(events.begin(), events.end(),
+                   [](const actors::trace_event& a, const actors::trace_event& b) {
+                     if (a.t != b.t) return a.t < b.t;
+                     return a.seq < b.seq;
+                   });
   for (const auto& e : events) {
     char t[32];
     std::snprintf(t, sizeof t, "%8.3f", e.t);
-    r.trace += std::string("[") + t + "] #" + std::to_string(e.round) + " " +
-               (e.robot >= 0 && static_cast<size_t>(e.robot) < r.ids.size() ? r.ids[static_cast<size_t>(e.robot)]
-                                                                             : std::string("world")) +
-               " " + e.event;
+    r.trace +=
+        std::string("[") + t + "] #" + std::to_string(e.round) + " " +
+        (e.robot >= 0 && static_cast<size_t>(e.robot) < r.ids.size() ? r.ids[static_cast<size_t>(e.robot)]
+                                                                     : std::string("world")) +
+        " " + e.event;
     if (e.node >= 0) r.trace += " " + tree.at(e.node).label() + " (" + tree.at(e.node).id + ")";
     if (!e.detail.empty()) r.trace += " " + e.detail;
     r.trace += "\n";

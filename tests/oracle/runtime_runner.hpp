@@ -13,9 +13,9 @@ namespace teamtree::oracle {
 
 struct runtime_options {
   bool real_clock = false;
-  double speed = 1;              // real clock: world seconds per wall second
+  double speed = 1;  // real clock: world seconds per wall second
   int threads = 2;
-  double stall_timeout_s = 5;    // real clock
+  double stall_timeout_s = 5;  // real clock
   std::optional<std::uint64_t> seed;
 };
 
@@ -25,9 +25,9 @@ struct runtime_result {
   double makespan = 0;
   int duplicates = 0;
   int conflicts = 0;
-  std::uint64_t rounds = 0;  // decision rounds of the virtual clock
-  std::vector<std::string> ids;                      // the team in robot order (sim::team_of)
-  std::vector<std::vector<std::string>> behaviors;   // per robot, completed behaviors in order
+  std::uint64_t rounds = 0;                         // decision rounds of the virtual clock
+  std::vector<std::string> ids;                     // the team in robot order (sim::team_of)
+  std::vector<std::vector<std::string>> behaviors;  // per robot, completed behaviors in order
   std::string trace;  // one line an event, in arrival order within an instant, with its round
   double wall_s = 0;
 };

@@ -1,9 +1,8 @@
 // Behaviors plugged in by users (registry::add, add_blocking), behaviors that misbehave,
 // unknown kinds, and the real clock: runs to completion and stall detection.
 
-#include <catch2/catch.hpp>
-
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <mutex>
 #include <thread>
@@ -17,7 +16,7 @@ namespace {
 
 /// A user behavior: takes its duration on the run's clock, then rings (sets `chimed`).
 class chime : public tb::behavior {
-public:
+ public:
   explicit chime(std::atomic<int>* starts) : starts_(starts) {}
   void start(tb::behavior_context& ctx) override {
     ++*starts_;
@@ -28,14 +27,14 @@ public:
   }
   void cancel(tb::behavior_context& ctx) override { ctx.cancel_timer(timer_); }
 
-private:
+ private:
   std::atomic<int>* starts_;
   tb::timer_id timer_ = 0;
 };
 
 /// A user behavior with its own precondition, beyond the spec's: the world must say "go".
 class gated : public tb::behavior {
-public:
+ public:
   bool preconditions_hold(const tt::behavior_spec& spec, const tb::world_view& w) const override {
     return w.holds("go") && tb::behavior::preconditions_hold(spec, w);
   }
@@ -43,7 +42,7 @@ public:
 };
 
 class bomb : public tb::behavior {
-public:
+ public:
   void start(tb::behavior_context&) override { throw std::runtime_error("bomb went off in start()"); }
 };
 
@@ -108,8 +107,9 @@ events: [{at: 4, set: {go: true}}]
   CHECK(r.report.makespan == Approx(4.0));
 }
 
-SCENARIO("a blocking job registered with add_blocking runs off the scheduler and the virtual clock waits for it",
-         "[run][behaviors][blocking]") {
+SCENARIO(
+    "a blocking job registered with add_blocking runs off the scheduler and the virtual clock waits for it",
+    "[run][behaviors][blocking]") {
   temp_dir dir;
   std::atomic<int> calls{0};
   std::mutex m;
@@ -156,7 +156,8 @@ robots: [{id: r1}]
   }
 }
 
-SCENARIO("a blocking job that reports a failure fails its behavior with that reason", "[run][behaviors][blocking]") {
+SCENARIO("a blocking job that reports a failure fails its behavior with that reason",
+         "[run][behaviors][blocking]") {
   temp_dir dir;
   std::atomic<int> calls{0};
   auto reg = tb::registry::with_builtins();
@@ -220,9 +221,11 @@ SCENARIO("run_options.on_event sees every event of the trace as it happens, with
   std::mutex m;
   std::vector<std::pair<std::string, std::string>> live;  // (robot id, event)
   ts::run_options o;
-  o.on_event = [&](const teamtree::actors::trace_event& e, const std::string& robot, const tt::task_tree& tree) {
+  o.on_event = [&](const teamtree::actors::trace_event& e, const std::string& robot,
+                   const tt::task_tree& tree) {
     std::lock_guard<std::mutex> lock(m);
-    live.emplace_back(robot, e.node >= 0 ? e.event + " " + tree.at(e.node).label() : e.event + " " + e.detail);
+    live.emplace_back(robot,
+                      e.node >= 0 ? e.event + " " + tree.at(e.node).label() : e.event + " " + e.detail);
   };
   auto r = run_file(config("tea_and_sandwich_1robot.yaml"), o);
   REQUIRE(r.report.result == ts::outcome::done);
@@ -248,7 +251,9 @@ robots: [{id: r1}]
 )Y");
   int events = 0;
   ts::run_options o;
-  o.on_event = [&](const teamtree::actors::trace_event&, const std::string&, const tt::task_tree&) { ++events; };
+  o.on_event = [&](const teamtree::actors::trace_event&, const std::string&, const tt::task_tree&) {
+    ++events;
+  };
   try {
     ts::run_scenario(s, o, tb::registry::with_builtins());
     FAIL("run_scenario accepted an unknown kind");

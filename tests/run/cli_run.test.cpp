@@ -1,15 +1,14 @@
 // `teamtree run`: live start/end lines and the summary, --json (docs/semantics.md §9 keys), --trace
 // (JSON lines in world-time order), and the exit codes: 0 done, 1 failed or stalled, 2 bad input.
 
-#include <catch2/catch.hpp>
-
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <nlohmann/json.hpp>
+#include <catch2/catch.hpp>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <regex>
 #include <string>
 #include <vector>
@@ -17,16 +16,14 @@
 #include "../cli_runner.hpp"
 #include "../test_support.hpp"
 
-
-using teamtree::testing::data_file;
 using teamtree::testing::cli_result;
+using teamtree::testing::data_file;
 using teamtree::testing::read_text;
 using teamtree::testing::run_cli;
 using teamtree::testing::source_dir;
 using teamtree::testing::temp_dir;
 
 namespace {
-
 
 std::vector<std::string> lines_of(const std::string& s) {
   std::vector<std::string> out;
@@ -40,7 +37,9 @@ bool has_line(const std::string& text, const std::string& line) {
   return std::find(ls.begin(), ls.end(), line) != ls.end();
 }
 
-std::string tea() { return (source_dir() / "configs" / "tea_and_sandwich_1robot.yaml").string(); }
+std::string tea() {
+  return (source_dir() / "configs" / "tea_and_sandwich_1robot.yaml").string();
+}
 
 const char* stall_yaml = R"Y(scenario: stalls
 task:
@@ -54,7 +53,8 @@ world: {predicates: {door_open: false}}
 
 }  // namespace
 
-SCENARIO("teamtree run on tea-and-sandwich exits 0 and prints start/end lines and the summary", "[cli][run]") {
+SCENARIO("teamtree run on tea-and-sandwich exits 0 and prints start/end lines and the summary",
+         "[cli][run]") {
   auto r = run_cli({"run", tea()});
   INFO(r.out << "\nstderr:\n" << r.err);
   REQUIRE(r.code == 0);
@@ -168,7 +168,7 @@ SCENARIO("teamtree run on the real clock reports a stall within --stall-timeout 
   temp_dir out;
   const std::string json = (out.path() / "r.json").string();
   auto r = run_cli({"run", dir.write("stall.yaml", stall_yaml), "--clock", "real", "--speed", "10",
-                     "--stall-timeout", "0.3", "-q", "--json", json});
+                    "--stall-timeout", "0.3", "-q", "--json", json});
   CHECK(r.code == 1);
   auto j = nlohmann::json::parse(read_text(json));
   CHECK(j.at("outcome") == "stalled");
@@ -253,7 +253,8 @@ robots: [{id: r1}]
       std::map<int, int> codes;
       for (int i = 0; i < 40; ++i) ++codes[run_cli({"run", path, "--clock", clock, "--speed", "100"}).code];
       std::string seen;
-      for (const auto& [code, n] : codes) seen += "exit " + std::to_string(code) + ": " + std::to_string(n) + " runs; ";
+      for (const auto& [code, n] : codes)
+        seen += "exit " + std::to_string(code) + ": " + std::to_string(n) + " runs; ";
       INFO(seen);
       THEN("every run exits 0") {
         CHECK(codes.size() == 1);

@@ -3,7 +3,6 @@
 // scheduler threads and across repeated runs.
 
 #include <catch2/catch.hpp>
-
 #include <random>
 
 #include "run_support.hpp"
@@ -104,7 +103,9 @@ SCENARIO("the virtual clock gives the same trace and report for tea-and-sandwich
          "[run][determinism]") {
   GIVEN("configs/tea_and_sandwich_1robot.yaml") {
     auto s = load_file(config("tea_and_sandwich_1robot.yaml"));
-    THEN("runs with 1 and 2 threads, repeated, agree line by line") { check_reproducible(s, 10); }
+    THEN("runs with 1 and 2 threads, repeated, agree line by line") {
+      check_reproducible(s, 10);
+    }
   }
 }
 
@@ -112,7 +113,9 @@ SCENARIO("the virtual clock gives the same trace and report for the paper's Figu
          "[run][determinism][while]") {
   GIVEN("configs/paper_figure1.yaml, whose last step is a WHILE") {
     auto s = load_file(config("paper_figure1.yaml"));
-    THEN("runs with 1 and 2 threads, repeated, agree line by line") { check_reproducible(s, 20); }
+    THEN("runs with 1 and 2 threads, repeated, agree line by line") {
+      check_reproducible(s, 20);
+    }
   }
 }
 
@@ -138,7 +141,9 @@ SCENARIO("the virtual clock gives the same trace and report for a generated 60+ 
         CHECK(r.report.duplicates == 0);
       }
     }
-    THEN("runs with 1 and 2 threads, repeated, agree line by line") { check_reproducible(s, 5); }
+    THEN("runs with 1 and 2 threads, repeated, agree line by line") {
+      check_reproducible(s, 5);
+    }
   }
 }
 

@@ -3,7 +3,6 @@
 // behaviors take, on the virtual clock or the real one: nothing polls.
 
 #include <catch2/catch.hpp>
-
 #include <cstdlib>
 
 #include "run_support.hpp"
@@ -23,15 +22,28 @@ std::string quiet_task(double scale) {
          "  task: quiet\n"
          "  tree: \"a THEN (x WHILE c) THEN (b OR e) THEN z\"\n"
          "  behaviors:\n"
-         "    a: {duration: " + d(1) + "}\n"
-         "    x: {duration: " + d(3) + ", resources: [hand]}\n"
-         "    c: {kind: maintain, condition: held, duration: " + d(0.5) + ", resources: [base]}\n"
-         "    b: {duration: " + d(1) + ", preconditions: [never]}\n"
-         "    e: {duration: " + d(2) + "}\n"
-         "    z: {duration: " + d(1) + "}\n"
+         "    a: {duration: " +
+         d(1) +
+         "}\n"
+         "    x: {duration: " +
+         d(3) +
+         ", resources: [hand]}\n"
+         "    c: {kind: maintain, condition: held, duration: " +
+         d(0.5) +
+         ", resources: [base]}\n"
+         "    b: {duration: " +
+         d(1) +
+         ", preconditions: [never]}\n"
+         "    e: {duration: " +
+         d(2) +
+         "}\n"
+         "    z: {duration: " +
+         d(1) +
+         "}\n"
          "robots: [{id: r1}]\n"
          "world: {predicates: {held: false, never: false}}\n"
-         "events: [{at: " + d(3) + ", set: {held: false}}]\n";
+         "events: [{at: " +
+         d(3) + ", set: {held: false}}]\n";
 }
 
 }  // namespace
@@ -56,9 +68,11 @@ SCENARIO("on the virtual clock, the message count does not grow with the duratio
   }
   GIVEN("a task with a single behavior of duration 10 and of duration 10000") {
     auto one = [&](const std::string& dur) {
-      return run(scenario_from(dir, "scenario: one\ntask: {task: one, tree: \"a THEN b\", behaviors: {a: {duration: " +
-                                        dur + "}}}\nrobots: [{id: r1}]\n",
-                               "one_" + dur + ".yaml"));
+      return run(scenario_from(
+          dir,
+          "scenario: one\ntask: {task: one, tree: \"a THEN b\", behaviors: {a: {duration: " + dur +
+              "}}}\nrobots: [{id: r1}]\n",
+          "one_" + dur + ".yaml"));
     };
     auto r10 = one("10"), r10000 = one("10000");
     THEN("the message counts are equal") {

@@ -23,7 +23,9 @@ namespace ts = teamtree::sim;
 namespace tb = teamtree::behaviors;
 using teamtree::actors::trace_event;
 
-inline std::string config(const std::string& name) { return (source_dir() / "configs" / name).string(); }
+inline std::string config(const std::string& name) {
+  return (source_dir() / "configs" / name).string();
+}
 
 /// One finished run with the tree its node indices refer to.
 struct run_result {
@@ -71,8 +73,8 @@ struct run_result {
   /// The trace, for INFO() on failure.
   std::string dump() const {
     std::ostringstream s;
-    s << "outcome " << ts::to_string(report.result) << " (" << report.reason << ") makespan " << report.makespan
-      << "\n"
+    s << "outcome " << ts::to_string(report.result) << " (" << report.reason << ") makespan "
+      << report.makespan << "\n"
       << jsonl();
     return s.str();
   }

@@ -31,7 +31,8 @@ void check_then_order(const run_result& r) {
   for (size_t k = 0; k < r.report.trace.size(); ++k) {
     const auto& e = r.report.trace[k];
     if (e.node < 0 || e.event != "start") continue;
-    for (tt::node_index a = r.tree.at(e.node).parent, child = e.node; a >= 0; child = a, a = r.tree.at(a).parent) {
+    for (tt::node_index a = r.tree.at(e.node).parent, child = e.node; a >= 0;
+         child = a, a = r.tree.at(a).parent) {
       if (r.tree.at(a).kind != tt::node_kind::then_node) continue;
       for (auto prev : r.tree.at(a).children) {
         if (prev == child) break;
@@ -103,8 +104,9 @@ SCENARIO("THEN never starts a later step before every earlier step is done, what
   }
 }
 
-TEST_CASE("the random failures of the THEN-order task depend on the seed (the seeds above cover different runs)",
-          "[run][semantics][then]") {
+TEST_CASE(
+    "the random failures of the THEN-order task depend on the seed (the seeds above cover different runs)",
+    "[run][semantics][then]") {
   temp_dir dir;
   auto spec = scenario_from(dir, then_task);
   std::set<std::string> traces;
@@ -197,8 +199,9 @@ robots: [{id: r1}]
 SCENARIO("WHILE runs x only while c holds, suspends it when c is lost and releases c when x is done",
          "[run][semantics][while]") {
   temp_dir dir;
-  GIVEN("x WHILE c, c a maintain behavior of duration 1 on another resource, and a world event at t=3 "
-        "that makes c's condition false while x runs") {
+  GIVEN(
+      "x WHILE c, c a maintain behavior of duration 1 on another resource, and a world event at t=3 "
+      "that makes c's condition false while x runs") {
     auto r = run(scenario_from(dir, R"Y(scenario: while_suspend
 task:
   task: while_suspend
@@ -312,8 +315,9 @@ robots: [{id: r1}]
       CHECK(r.count("b", "start") == 0);
       CHECK(r.count("inner", "failed") == 1);
       CHECK(r.count("top", "failed") == 1);
-      CHECK_THAT(r.report.reason, Catch::Contains("top") && Catch::Contains("inner") && Catch::Contains("f") &&
-                                      Catch::Contains("0.1.0") && Catch::Contains("0.1"));
+      CHECK_THAT(r.report.reason, Catch::Contains("top") && Catch::Contains("inner") &&
+                                      Catch::Contains("f") && Catch::Contains("0.1.0") &&
+                                      Catch::Contains("0.1"));
       CHECK(r.report.reason.find("top") < r.report.reason.find("inner"));
       CHECK(r.report.reason.find("inner") < r.report.reason.find("0.1.0"));
       CHECK(r.report.makespan == Approx(3.0));

@@ -1,12 +1,13 @@
 // The input limits of limits.hpp: each is an error with file:line:col that names the limit,
 // never a crash, a hang or a flood; the largest legal inputs still load, print and measure.
 
-#include <catch2/catch.hpp>
+#include "teamtree/task/limits.hpp"
 
 #include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <functional>
 #include <string>
 #include <vector>
@@ -15,7 +16,6 @@
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/dot.hpp"
 #include "teamtree/task/fingerprint.hpp"
-#include "teamtree/task/limits.hpp"
 #include "teamtree/task/loader.hpp"
 #include "teamtree/task/parser.hpp"
 #include "teamtree/task/printer.hpp"
@@ -99,10 +99,14 @@ const std::string deeper = "nesting deeper than 200 levels (the limit)";
 const std::string too_many_nodes = "more than 100000 nodes (the limit)";
 
 // A THEN chain nested `levels` deep in prefix form: (THEN a (THEN a ... (THEN a b)...)).
-std::string prefix_chain(size_t levels) { return repeat("(THEN a ", levels) + "b" + repeat(")", levels); }
+std::string prefix_chain(size_t levels) {
+  return repeat("(THEN a ", levels) + "b" + repeat(")", levels);
+}
 
 // The same as nested YAML maps in flow style: {then: [a, {then: [a, ... b]}]}.
-std::string nested_chain(size_t levels) { return repeat("{then: [a, ", levels) + "b" + repeat("]}", levels); }
+std::string nested_chain(size_t levels) {
+  return repeat("{then: [a, ", levels) + "b" + repeat("]}", levels);
+}
 
 }  // namespace
 
@@ -202,7 +206,8 @@ TEST_CASE("limits/a nested YAML tree of the deepest legal depth passes the YAML 
 // ---------------------------------------------------------------------------------------------
 // Size
 
-TEST_CASE("limits/an expression of more than 100000 nodes is an error at the node past the limit", "[limits]") {
+TEST_CASE("limits/an expression of more than 100000 nodes is an error at the node past the limit",
+          "[limits]") {
   // 99,999 leaves and their THEN: 100,000 nodes.
   const std::string ok = repeat("a THEN ", 99998) + "b";
   CHECK(parse_expression(ok).children.size() == 99999);
@@ -217,7 +222,8 @@ TEST_CASE("limits/a nested YAML tree of more than 100000 nodes is an error at th
   const std::string text = "task: t\ntree: {then: [" + repeat("a, ", 100000) + "b]}\n";
   check_at(task_text_error(text), "t.yaml", pos_at(text, nth(text, "a, ", 100000)), too_many_nodes);
   // Over several roots: the root that passes the limit.
-  const std::string roots = "task: t\ntree:\n  - " + repeat("a AND ", 60000) + "b\n  - " + repeat("a AND ", 60000) + "b\n";
+  const std::string roots =
+      "task: t\ntree:\n  - " + repeat("a AND ", 60000) + "b\n  - " + repeat("a AND ", 60000) + "b\n";
   check_at(task_text_error(roots), "t.yaml", {4, 5}, too_many_nodes);
 }
 
@@ -290,7 +296,8 @@ TEST_CASE("limits/a file larger than 1 MiB is an error at the place where the li
   CHECK_THROWS_AS(is_scenario_file(path), task_error);
   // An expression too.
   auto x = error_of([&] { (void)task_from_expression(std::string(limits::max_file_bytes + 1, 'a')); });
-  check_at(x.diagnostics().at(0), "<expr>", {1, 1048577}, "expression larger than 1048576 bytes (1 MiB, the limit)");
+  check_at(x.diagnostics().at(0), "<expr>", {1, 1048577},
+           "expression larger than 1048576 bytes (1 MiB, the limit)");
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -334,7 +341,8 @@ TEST_CASE("limits/a scenario's task path gets the same checks, reported at 'task
       {"/dev/zero", "cannot open the task file '/dev/zero': it is a character device, not a regular file"},
       {"fifo", "cannot open the task file '" + fifo + "': it is a FIFO, not a regular file"},
       {".", "cannot open the task file '" + dir.path().string() + "/.': it is a directory, not a file"},
-      {"none.yaml", "cannot open the task file '" + dir.path().string() + "/none.yaml': No such file or directory"},
+      {"none.yaml",
+       "cannot open the task file '" + dir.path().string() + "/none.yaml': No such file or directory"},
   };
   for (const auto& p : probes) {
     INFO(p.task);
@@ -393,9 +401,11 @@ TEST_CASE("limits/a character that is not allowed is shown whole, however many b
         "unexpected character '\xf0\x9f\xa4\x96': expected a behavior name, an operator, '(' or ')'");
   // A byte that starts no character, and a control character, are written as escapes.
   auto stray = error_of([&] { (void)parse_expression("a\x80"); });
-  CHECK(stray.diagnostics().at(0).message == "unexpected character '\\x80': expected a behavior name, an operator, '(' or ')'");
+  CHECK(stray.diagnostics().at(0).message ==
+        "unexpected character '\\x80': expected a behavior name, an operator, '(' or ')'");
   auto bell = error_of([&] { (void)parse_expression("a\x07"); });
-  CHECK(bell.diagnostics().at(0).message == "unexpected character '\\x07': expected a behavior name, an operator, '(' or ')'");
+  CHECK(bell.diagnostics().at(0).message ==
+        "unexpected character '\\x07': expected a behavior name, an operator, '(' or ')'");
 }
 
 TEST_CASE("limits/quote shortens between UTF-8 characters and escapes what is not printable", "[limits]") {
@@ -408,7 +418,7 @@ TEST_CASE("limits/quote shortens between UTF-8 characters and escapes what is no
   CHECK(q == "'" + euros.substr(0, 64 * 3) + "…'");
   CHECK(valid_utf8(q));
   CHECK(quote("a\nb\tc\x01") == "'a\\nb\\tc\\x01'");
-  CHECK(quote("\xe2\x82") == "'\\xe2\\x82'");  // a truncated sequence
+  CHECK(quote("\xe2\x82") == "'\\xe2\\x82'");           // a truncated sequence
   CHECK(quote("\xed\xa0\x80") == "'\\xed\\xa0\\x80'");  // a surrogate
   CHECK(quote("abcdef", 3) == "'abc…'");
   CHECK(utf8_length("a€b") == 3);
@@ -504,12 +514,14 @@ TEST_CASE("limits/aliases that spell out more than a file could hold are an erro
   const std::string padded = "#" + std::string(200000, 'x') + "\n" + laughs;
   CHECK(task_text_error(padded).message == message(2097152));
   // Ordinary reuse stays legal.
-  task_spec t = load_task_text("task: t\ntree: a AND b\nbehaviors:\n  a: &d {duration: 3}\n  b: *d\n", "t.yaml");
+  task_spec t =
+      load_task_text("task: t\ntree: a AND b\nbehaviors:\n  a: &d {duration: 3}\n  b: *d\n", "t.yaml");
   CHECK(t.behaviors.at("b").duration == 3);
 }
 
 TEST_CASE("limits/task_tree::find walks the id and takes only its exact spelling", "[limits]") {
-  task_tree t = task_tree::build(task_from_expression("a THEN (b OR c OR d OR e OR f OR g OR h OR i OR j OR k OR l)"));
+  task_tree t =
+      task_tree::build(task_from_expression("a THEN (b OR c OR d OR e OR f OR g OR h OR i OR j OR k OR l)"));
   CHECK(t.find("0") == 0);
   CHECK(t.at(t.find("0.1.10")).name == "l");
   CHECK(t.find("0.1.11") == -1);
@@ -551,8 +563,8 @@ TEST_CASE("limits/the largest legal inputs load, print, measure and draw", "[lim
   CHECK(lower_bound(dt, 1) == 200);
 
   // 100,000 nodes 200 levels deep: a chain with a wide THEN at its bottom, nested in YAML.
-  std::string wide = "task: t\ntree: " + repeat("{then: [a, ", 198) + "{then: [" + repeat("a, ", 99600) + "b]}" +
-                     repeat("]}", 198) + "\n";
+  std::string wide = "task: t\ntree: " + repeat("{then: [a, ", 198) + "{then: [" + repeat("a, ", 99600) +
+                     "b]}" + repeat("]}", 198) + "\n";
   task_spec big = load_task_text(wide, "t.yaml");
   task_tree bt = task_tree::build(big);
   CHECK(bt.size() == 198 * 2 + 1 + 99601);
@@ -568,8 +580,10 @@ TEST_CASE("limits/the largest legal inputs load, print, measure and draw", "[lim
 // ---------------------------------------------------------------------------------------------
 // What the fuzzers found (tests/fuzz/); each input is also in the fuzzers' corpus.
 
-TEST_CASE("limits/fuzz: a yaml-cpp message that quotes a byte of the input stays valid UTF-8", "[limits][fuzz]") {
+TEST_CASE("limits/fuzz: a yaml-cpp message that quotes a byte of the input stays valid UTF-8",
+          "[limits][fuzz]") {
   // corpus/fuzz_task_loader/regress_yaml_message_bytes: yaml-cpp put the raw byte 0xfc
   // of a bad escape into its message.
-  check_at(task_text_error("task: \"\\\xfc\"\n"), "t.yaml", {1, 10}, "malformed YAML: unknown escape character: \\xfc");
+  check_at(task_text_error("task: \"\\\xfc\"\n"), "t.yaml", {1, 10},
+           "malformed YAML: unknown escape character: \\xfc");
 }

@@ -1,15 +1,15 @@
 // Task and scenario files (YAML): what good files give, and that every bad file fails with
 // file:line:col and the message its first line expects.
 
-#include <catch2/catch.hpp>
+#include "teamtree/task/loader.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <string>
 #include <vector>
 
 #include "../test_support.hpp"
 #include "teamtree/task/fingerprint.hpp"
-#include "teamtree/task/loader.hpp"
 #include "teamtree/task/printer.hpp"
 #include "teamtree/task/task_tree.hpp"
 
@@ -23,8 +23,10 @@ namespace {
 // Loads a task or a scenario file and returns the error it raises; fails when it loads.
 task_error load_error(const std::string& path) {
   try {
-    if (is_scenario_file(path)) (void)load_scenario_file(path);
-    else (void)load_task_file(path);
+    if (is_scenario_file(path))
+      (void)load_scenario_file(path);
+    else
+      (void)load_task_file(path);
   } catch (const task_error& e) {
     return e;
   }
@@ -38,12 +40,13 @@ const behavior_spec& behavior(const task_spec& t, const std::string& name) {
   return it->second;
 }
 
-std::vector<std::string> v(std::initializer_list<const char*> xs) { return {xs.begin(), xs.end()}; }
+std::vector<std::string> v(std::initializer_list<const char*> xs) {
+  return {xs.begin(), xs.end()};
+}
 
 }  // namespace
 
-TEST_CASE("loader/every file in tests/data/bad fails with the message its first line expects",
-          "[loader]") {
+TEST_CASE("loader/every file in tests/data/bad fails with the message its first line expects", "[loader]") {
   std::vector<fs::path> files;
   for (const auto& entry : fs::directory_iterator(teamtree::testing::data_dir() / "bad"))
     if (entry.is_regular_file() && entry.path().extension() == ".yaml") files.push_back(entry.path());
@@ -58,8 +61,10 @@ TEST_CASE("loader/every file in tests/data/bad fails with the message its first 
     const std::string expected = text.substr(tag.size(), text.find('\n') - tag.size());
     REQUIRE(expected.find(": error: ") != std::string::npos);
     try {
-      if (is_scenario_file(file.string())) (void)load_scenario_file(file.string());
-      else (void)load_task_file(file.string());
+      if (is_scenario_file(file.string()))
+        (void)load_scenario_file(file.string());
+      else
+        (void)load_task_file(file.string());
       FAIL_CHECK("loaded without error; expected " << expected);
     } catch (const task_error& e) {
       CHECK_THAT(std::string(e.what()), Catch::Contains(expected));
@@ -136,8 +141,7 @@ TEST_CASE("loader/described behaviors inherit the file's defaults for fields the
   CHECK(lettuce.kind == "timed");
 }
 
-TEST_CASE("loader/undescribed behaviors get the defaults and the position of their first use",
-          "[loader]") {
+TEST_CASE("loader/undescribed behaviors get the defaults and the position of their first use", "[loader]") {
   task_spec t = load_task_file(data_file("good/tea_task.yaml"));
   for (const char* name : {"tea", "left_bread", "right_bread"}) {
     INFO(name);
@@ -270,7 +274,8 @@ TEST_CASE("loader/every problem of a file is reported, not only the first", "[lo
   INFO(e.what());
   CHECK(e.diagnostics().size() >= 4);
   auto has = [&](const std::string& s) {
-    return std::any_of(messages.begin(), messages.end(), [&](const std::string& m) { return m.find(s) != std::string::npos; });
+    return std::any_of(messages.begin(), messages.end(),
+                       [&](const std::string& m) { return m.find(s) != std::string::npos; });
   };
   CHECK(has("expected a number for 'duration' of behavior 'a'"));
   CHECK(has("'min_agents' of behavior 'a' is 0: expected at least 1"));
@@ -292,8 +297,7 @@ TEST_CASE("loader/a missing file is an error naming the file", "[loader]") {
   CHECK_THROWS_AS(is_scenario_file(path), task_error);
 }
 
-TEST_CASE("loader/is_scenario_file tells scenarios from tasks by the top-level 'scenario' key",
-          "[loader]") {
+TEST_CASE("loader/is_scenario_file tells scenarios from tasks by the top-level 'scenario' key", "[loader]") {
   CHECK(is_scenario_file(data_file("good/scenarios/two_robots.yaml")));
   CHECK(is_scenario_file(data_file("good/inline_scenario.yaml")));
   CHECK_FALSE(is_scenario_file(data_file("good/tea_task.yaml")));
@@ -346,8 +350,7 @@ TEST_CASE("loader/a scenario names its task by a path relative to the scenario f
 TEST_CASE("loader/a relative task path works from any scenario directory", "[loader]") {
   temp_dir dir;
   dir.write("tasks/t.yaml", "task: moved\ntree: a OR b\n");
-  auto scen = dir.write("deep/er/s.yaml",
-                        "scenario: s\ntask: ../../tasks/t.yaml\nrobots:\n  - {id: r1}\n");
+  auto scen = dir.write("deep/er/s.yaml", "scenario: s\ntask: ../../tasks/t.yaml\nrobots:\n  - {id: r1}\n");
   scenario_spec s = load_scenario_file(scen);
   CHECK(s.task.name == "moved");
   CHECK(to_prefix(s.task.roots.at(0)) == "(OR a b)");
@@ -385,7 +388,8 @@ TEST_CASE("loader/a scenario's rules reach the task, its tree and its fingerprin
   temp_dir dir;
   const std::string head = "scenario: s\ntask: {task: t, tree: a THEN b THEN c}\nrobots:\n  - {id: r1}\n";
   scenario_spec plain = load_scenario_file(dir.write("plain.yaml", head));
-  scenario_spec ruled = load_scenario_file(dir.write("ruled.yaml", head + "rules: {d: 0.25, beta: 2, lookahead: 0}\n"));
+  scenario_spec ruled =
+      load_scenario_file(dir.write("ruled.yaml", head + "rules: {d: 0.25, beta: 2, lookahead: 0}\n"));
   CHECK(ruled.task.rules.decay == 0.25);
   CHECK(ruled.task.rules.boost == 2);
   CHECK(ruled.task.rules.lookahead == 0);
@@ -393,7 +397,8 @@ TEST_CASE("loader/a scenario's rules reach the task, its tree and its fingerprin
   // Other rules make another team: a robot running them is refused at the handshake.
   CHECK(fingerprint(ruled.task) != fingerprint(plain.task));
   // The defaults said out loud are the defaults: the fingerprint of a task without rules stays.
-  scenario_spec same = load_scenario_file(dir.write("same.yaml", head + "rules: {d: 0.5, beta: 0.5, lookahead: 1}\n"));
+  scenario_spec same =
+      load_scenario_file(dir.write("same.yaml", head + "rules: {d: 0.5, beta: 0.5, lookahead: 1}\n"));
   CHECK(fingerprint(same.task) == fingerprint(plain.task));
   // A key left out keeps its default.
   scenario_spec some = load_scenario_file(dir.write("some.yaml", head + "rules: {lookahead: 3}\n"));
@@ -427,11 +432,11 @@ TEST_CASE("loader/a non-strict scenario lets undescribed behaviors run on defaul
   CHECK_THAT(e.diagnostics()[0].message, Catch::Contains("'drop' is used in the tree but not described"));
 }
 
-TEST_CASE("loader/a capability no robot has is an error at the behavior, naming the scenario",
-          "[loader]") {
+TEST_CASE("loader/a capability no robot has is an error at the behavior, naming the scenario", "[loader]") {
   temp_dir dir;
   dir.write("t.yaml", "task: t\ntree: weld THEN paint\nbehaviors:\n  weld: {capabilities: [torch]}\n");
-  auto scen = dir.write("s.yaml", "scenario: painters\ntask: t.yaml\nrobots:\n  - {id: p1, capabilities: [brush]}\n");
+  auto scen =
+      dir.write("s.yaml", "scenario: painters\ntask: t.yaml\nrobots:\n  - {id: p1, capabilities: [brush]}\n");
   auto e = load_error(scen);
   REQUIRE(e.diagnostics().size() == 1);
   const auto& d = e.diagnostics()[0];
@@ -440,7 +445,8 @@ TEST_CASE("loader/a capability no robot has is an error at the behavior, naming 
   CHECK(d.col == 3);
   CHECK(d.message == "behavior 'weld' needs capability 'torch' that no robot of scenario 'painters' has");
   // Give a robot the torch and it loads.
-  auto ok = dir.write("ok.yaml", "scenario: welders\ntask: t.yaml\nrobots:\n  - {id: p1, capabilities: [brush, torch]}\n");
+  auto ok = dir.write(
+      "ok.yaml", "scenario: welders\ntask: t.yaml\nrobots:\n  - {id: p1, capabilities: [brush, torch]}\n");
   CHECK_NOTHROW(load_scenario_file(ok));
 }
 
@@ -501,8 +507,8 @@ TEST_CASE("loader/a NaN where a number is expected is an error", "[loader][bug]"
     auto path = dir.write(field + ".yaml", text);
     CHECK_THROWS_AS(load_task_file(path), task_error);
   }
-  auto scen = dir.write("s.yaml",
-                        "scenario: s\ntask: {task: t, tree: a THEN b}\nrobots: [{id: r1, speed: .nan}]\n");
+  auto scen =
+      dir.write("s.yaml", "scenario: s\ntask: {task: t, tree: a THEN b}\nrobots: [{id: r1, speed: .nan}]\n");
   CHECK_THROWS_AS(load_scenario_file(scen), task_error);
 }
 

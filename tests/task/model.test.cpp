@@ -1,8 +1,7 @@
 // The task model: node ids and names, the fingerprint, DOT export, work bounds and robot order.
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <functional>
@@ -13,11 +12,11 @@
 #include "../test_support.hpp"
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/dot.hpp"
-#include "teamtree/task/scenario_spec.hpp"
 #include "teamtree/task/fingerprint.hpp"
 #include "teamtree/task/loader.hpp"
 #include "teamtree/task/parser.hpp"
 #include "teamtree/task/printer.hpp"
+#include "teamtree/task/scenario_spec.hpp"
 #include "teamtree/task/task_tree.hpp"
 #include "teamtree/task/validate.hpp"
 
@@ -57,7 +56,9 @@ void make_joint(task_spec& s, const std::string& name, int min_agents, int max_a
   b.max_agents = max_agents;
 }
 
-double bound(const task_spec& s, int robots) { return lower_bound(task_tree::build(s), robots); }
+double bound(const task_spec& s, int robots) {
+  return lower_bound(task_tree::build(s), robots);
+}
 
 // The DOT statement line of a node, e.g. `  "n0.1" [label=..., shape=box];`.
 std::string dot_line(const std::string& dot, const std::string& id) {
@@ -74,7 +75,9 @@ size_t count(const std::string& hay, const std::string& needle) {
   return n;
 }
 
-bool have_graphviz() { return fs::exists("/usr/bin/dot"); }
+bool have_graphviz() {
+  return fs::exists("/usr/bin/dot");
+}
 
 // Runs `dot -Tsvg` on the text; true when Graphviz accepts it and writes an SVG.
 bool graphviz_accepts(const std::string& dot_text) {
@@ -224,7 +227,8 @@ TEST_CASE("model/an expression and a file that says the same have one fingerprin
                         "behaviors:\n"
                         "  a: {duration: 1, description: ignored too}\n");
   CHECK(fingerprint(load_task_file(path)) == fingerprint(task_from_expression("a THEN b")));
-  CHECK(fingerprint(task_from_expression("a then b", "x")) == fingerprint(task_from_expression("a THEN b", "y")));
+  CHECK(fingerprint(task_from_expression("a then b", "x")) ==
+        fingerprint(task_from_expression("a THEN b", "y")));
 }
 
 TEST_CASE("model/the fingerprint changes with the tree shape, a kind or the child order",
@@ -237,7 +241,8 @@ TEST_CASE("model/the fingerprint changes with the tree shape, a kind or the chil
   CHECK(fingerprint(task_from_expression("b THEN a THEN c")) != base);
   CHECK(fingerprint(task_from_expression("a THEN b THEN d")) != base);
   CHECK(fingerprint(task_from_expression("a THEN b THEN c THEN c")) != base);
-  CHECK(fingerprint(task_from_expression("(a WHILE b) AND c")) != fingerprint(task_from_expression("(a AND b) AND c")));
+  CHECK(fingerprint(task_from_expression("(a WHILE b) AND c")) !=
+        fingerprint(task_from_expression("(a AND b) AND c")));
 
   // A second root is another task.
   task_spec two = task_from_expression("a THEN b THEN c");
@@ -246,8 +251,7 @@ TEST_CASE("model/the fingerprint changes with the tree shape, a kind or the chil
   CHECK(fingerprint(two) != base);
 }
 
-TEST_CASE("model/the fingerprint changes when any field of a behavior spec changes",
-          "[model][fingerprint]") {
+TEST_CASE("model/the fingerprint changes when any field of a behavior spec changes", "[model][fingerprint]") {
   const task_spec base = load_task_file(data_file("good/fp_infix.yaml"));
   const auto fp = fingerprint(base);
   const std::vector<std::pair<std::string, std::function<void(behavior_spec&)>>> edits{
@@ -257,7 +261,10 @@ TEST_CASE("model/the fingerprint changes when any field of a behavior spec chang
       {"precondition negated", [](behavior_spec& b) { b.preconditions = {"!p"}; }},
       {"effects", [](behavior_spec& b) { b.effects = {"r"}; }},
       {"capabilities", [](behavior_spec& b) { b.capabilities = {"leg"}; }},
-      {"resources", [](behavior_spec& b) { b.resources = {"body", "arm"}; }},
+      {"resources",
+       [](behavior_spec& b) {
+         b.resources = {"body", "arm"};
+       }},
       {"collaboration", [](behavior_spec& b) { b.collab = collaboration::shared; }},
       {"min_agents", [](behavior_spec& b) { b.min_agents = 2; }},
       {"max_agents", [](behavior_spec& b) { b.max_agents = 2; }},
@@ -305,7 +312,8 @@ TEST_CASE("model/the fingerprint of a file changes when its goal is made exclusi
   temp_dir dir;
   auto shared = dir.write("a.yaml", "task: t\ntree: {and: [x, y], name: g}\n");
   auto exclusive = dir.write("b.yaml", "task: t\ntree: {and: [x, y], name: g, collaboration: exclusive}\n");
-  auto by_map = dir.write("c.yaml", "task: t\ntree: x AND y\ngoals: {\"0\": {name: h, collaboration: exclusive}}\n");
+  auto by_map =
+      dir.write("c.yaml", "task: t\ntree: x AND y\ngoals: {\"0\": {name: h, collaboration: exclusive}}\n");
   CHECK(fingerprint(load_task_file(shared)) == fingerprint(task_from_expression("x AND y")));
   CHECK(fingerprint(load_task_file(exclusive)) != fingerprint(load_task_file(shared)));
   CHECK(fingerprint(load_task_file(exclusive)) == fingerprint(load_task_file(by_map)));

@@ -1,15 +1,15 @@
 // The task language of docs/semantics.md §1: infix and prefix forms, errors with positions, and
 // print/parse round trips.
 
-#include <catch2/catch.hpp>
+#include "teamtree/task/parser.hpp"
 
+#include <catch2/catch.hpp>
 #include <cctype>
 #include <functional>
 #include <random>
 #include <string>
 #include <vector>
 
-#include "teamtree/task/parser.hpp"
 #include "teamtree/task/printer.hpp"
 
 using namespace teamtree::task;
@@ -28,7 +28,9 @@ diagnostic parse_error(std::string_view text, const text_origin& origin = {}) {
   return {};
 }
 
-std::string prefix_of(std::string_view text) { return to_prefix(parse_expression(text)); }
+std::string prefix_of(std::string_view text) {
+  return to_prefix(parse_expression(text));
+}
 
 // Offset of a 1-based (line, col) in text.
 size_t offset_of(const std::string& text, source_pos p) {
@@ -142,11 +144,11 @@ TEST_CASE("parser/operators are case-insensitive in both forms", "[parser]") {
 }
 
 TEST_CASE("parser/identifiers are [A-Za-z_][A-Za-z0-9_.-]* and not keywords", "[parser]") {
-  for (const char* ok : {"a", "_", "Z9", "a.b", "a-b", "left_bread", "_x.y-z_1", "x.", "a--", "THENx",
-                         "or_", "AND1", "While-"})
+  for (const char* ok : {"a", "_", "Z9", "a.b", "a-b", "left_bread", "_x.y-z_1", "x.", "a--", "THENx", "or_",
+                         "AND1", "While-"})
     CHECK(is_identifier(ok));
-  for (const char* bad : {"", "9a", ".a", "-a", "a b", "a/b", "a$", "THEN", "then", "Or", "AND",
-                          "while", "a(b", "é"})
+  for (const char* bad :
+       {"", "9a", ".a", "-a", "a b", "a/b", "a$", "THEN", "then", "Or", "AND", "while", "a(b", "é"})
     CHECK_FALSE(is_identifier(bad));
 
   auto e = parse_expression("_x.y-z_1 AND THENx AND or_");
@@ -299,8 +301,7 @@ TEST_CASE("parser/same_tree compares kinds, names and children, not positions", 
 
 TEST_CASE("parser/printers give the canonical prefix and a bare top-level infix", "[parser]") {
   auto e = expr::goal(node_kind::and_node,
-                      {expr::goal(node_kind::then_node, {expr::leaf("a"), expr::leaf("b")}),
-                       expr::leaf("c"),
+                      {expr::goal(node_kind::then_node, {expr::leaf("a"), expr::leaf("b")}), expr::leaf("c"),
                        expr::goal(node_kind::while_node, {expr::leaf("x"), expr::leaf("h")})});
   CHECK(to_prefix(e) == "(AND (THEN a b) c (WHILE x h))");
   CHECK(to_infix(e) == "(a THEN b) AND c AND (x WHILE h)");
@@ -320,15 +321,17 @@ struct tree_gen {
   int uniform(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng); }
 
   std::string name() {
-    static const std::vector<std::string> tricky{"Then_", "ORx",  "and.1", "WHILE-", "_",
-                                                 "x.",    "a--",  "thenthen", "O", "AN"};
-    if (uniform(0, 9) == 0) return tricky[static_cast<size_t>(uniform(0, static_cast<int>(tricky.size()) - 1))];
+    static const std::vector<std::string> tricky{"Then_", "ORx", "and.1",    "WHILE-", "_",
+                                                 "x.",    "a--", "thenthen", "O",      "AN"};
+    if (uniform(0, 9) == 0)
+      return tricky[static_cast<size_t>(uniform(0, static_cast<int>(tricky.size()) - 1))];
     static const std::string first = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ_";
     static const std::string rest = first + "0123456789.-";
     for (;;) {
       std::string s(1, first[static_cast<size_t>(uniform(0, static_cast<int>(first.size()) - 1))]);
       int len = uniform(0, 6);
-      for (int i = 0; i < len; ++i) s += rest[static_cast<size_t>(uniform(0, static_cast<int>(rest.size()) - 1))];
+      for (int i = 0; i < len; ++i)
+        s += rest[static_cast<size_t>(uniform(0, static_cast<int>(rest.size()) - 1))];
       if (is_identifier(s)) return s;
     }
   }
@@ -347,11 +350,16 @@ struct tree_gen {
   // Whitespace of any kind between tokens, sometimes a newline.
   std::string space() {
     switch (uniform(0, 5)) {
-      case 0: return "  ";
-      case 1: return "\n";
-      case 2: return "\t";
-      case 3: return " \n   ";
-      default: return " ";
+      case 0:
+        return "  ";
+      case 1:
+        return "\n";
+      case 2:
+        return "\t";
+      case 3:
+        return " \n   ";
+      default:
+        return " ";
     }
   }
   std::string keyword(node_kind k) {

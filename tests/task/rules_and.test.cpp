@@ -101,7 +101,8 @@ TEST_CASE("and/a FAILED goal gives every child nothing, its running child too", 
 }
 
 TEST_CASE("and/level 0 in gives every child nothing", "[rules][and]") {
-  auto out = child_activations(node_kind::and_node, nothing(), node_status::active, {active_here(), inactive()});
+  auto out =
+      child_activations(node_kind::and_node, nothing(), node_status::active, {active_here(), inactive()});
   CHECK(out == std::vector<activation>{nothing(), nothing()});
 }
 

@@ -11,7 +11,6 @@
 // Every lower bound below is compared with a makespan computed by hand for the same case.
 
 #include <catch2/catch.hpp>
-
 #include <cmath>
 #include <map>
 #include <string>
@@ -151,7 +150,8 @@ TEST_CASE("bounds/an infeasible alternative of an OR does not make the task infe
   CHECK(lb <= 5);
 }
 
-TEST_CASE("bounds/an infeasible cheapest alternative still leaves a bound below the makespan", "[rules][bounds]") {
+TEST_CASE("bounds/an infeasible cheapest alternative still leaves a bound below the makespan",
+          "[rules][bounds]") {
   // (j AND a) OR b, j needing 3 of 2 robots: only b can be done, optimal 5.
   auto s = spec_of("(j AND a) OR b", {{"j", 1}, {"a", 1}, {"b", 5}});
   make_joint(s, "j", 3, 3);
@@ -210,8 +210,9 @@ TEST_CASE("bounds/several roots: the longest root's critical path counts", "[rul
 // --- measure -------------------------------------------------------------------------------
 
 TEST_CASE("bounds/measure: critical path and total work of each goal kind", "[rules][bounds]") {
-  auto t = task_tree::build(spec_of("a THEN (b OR c) THEN (d AND e) THEN (f WHILE g)",
-                                    {{"a", 1}, {"b", 5}, {"c", 2}, {"d", 3}, {"e", 4}, {"f", 6}, {"g", 0.5}}));
+  auto t =
+      task_tree::build(spec_of("a THEN (b OR c) THEN (d AND e) THEN (f WHILE g)",
+                               {{"a", 1}, {"b", 5}, {"c", 2}, {"d", 3}, {"e", 4}, {"f", 6}, {"g", 0.5}}));
   auto m = [&](const std::string& id) { return measure(t, t.find(id)); };
   CHECK(m("0.1").critical_path == 2);
   CHECK(m("0.1").total_work == 2);

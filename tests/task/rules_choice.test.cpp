@@ -9,9 +9,8 @@
 //                | place past the last tied leaf: start nothing; else the tied leaf at its place first
 //   suitability  | the spec's or the robot's override, / (1 + distance to the object) when both placed
 
-#include <catch2/catch.hpp>
-
 #include <array>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <optional>
@@ -79,14 +78,18 @@ std::vector<node_index> pick(const std::vector<candidate>& leaves, std::set<std:
 struct team {
   std::vector<robot_spec> robots;
   object_places objects;
-  team_availability as(int me, std::vector<bool> idle) const { return team_availability{me, std::move(idle), &robots, &objects}; }
+  team_availability as(int me, std::vector<bool> idle) const {
+    return team_availability{me, std::move(idle), &robots, &objects};
+  }
 };
 
 }  // namespace
 
 // --- eligible ------------------------------------------------------------------------------
 
-TEST_CASE("choice/an enabled leaf with a level is eligible", "[rules][choice]") { CHECK(eligible(ready(0))); }
+TEST_CASE("choice/an enabled leaf with a level is eligible", "[rules][choice]") {
+  CHECK(eligible(ready(0)));
+}
 
 TEST_CASE("choice/each condition of §5 alone makes a leaf ineligible", "[rules][choice]") {
   auto c = ready(0);
@@ -135,7 +138,7 @@ TEST_CASE("choice/only eligible leaves are chosen", "[rules][choice]") {
 
 TEST_CASE("choice/the higher score is chosen first: level times suitability", "[rules][choice]") {
   auto a = ready(1, 1.0, body);
-  a.suitability = 0.5;  // score 0.5
+  a.suitability = 0.5;          // score 0.5
   auto b = ready(2, 0.8, arm);  // score 0.8
   CHECK(pick({a, b}) == std::vector<node_index>{2, 1});
 }
@@ -184,7 +187,8 @@ TEST_CASE("choice/nothing eligible: nothing chosen", "[rules][choice]") {
 
 // --- choose: spreading ---------------------------------------------------------------------
 
-SCENARIO("choice/of two idle robots only the better placed reaches for a single best leaf", "[rules][choice][spread]") {
+SCENARIO("choice/of two idle robots only the better placed reaches for a single best leaf",
+         "[rules][choice][spread]") {
   GIVEN("two idle, equally able robots r1 and r2, one best leaf and a worse one") {
     team t{{robot("r1"), robot("r2")}, {}};
     auto pick_b = behavior("pick");
@@ -192,7 +196,9 @@ SCENARIO("choice/of two idle robots only the better placed reaches for a single 
     std::vector<candidate> leaves{of_behavior(ready(3, 1.0), pick_b), of_behavior(ready(5, 0.5), place_b)};
     WHEN("r1 (robot 0) chooses") {
       auto at = t.as(0, {true, true});
-      THEN("it takes the best leaf") { CHECK(choose(leaves, {}, &at) == std::vector<node_index>{3}); }
+      THEN("it takes the best leaf") {
+        CHECK(choose(leaves, {}, &at) == std::vector<node_index>{3});
+      }
     }
     WHEN("r2 (robot 1) chooses") {
       auto at = t.as(1, {true, true});
@@ -240,7 +246,8 @@ TEST_CASE("choice/leaves tied in score but not urgency are not spread", "[rules]
   // The tie is for score and urgency: robot 1 is second for the single most urgent leaf.
   team t{{robot("r1"), robot("r2")}, {}};
   auto b = behavior("pick");
-  std::vector<candidate> leaves{of_behavior(with_urgency(ready(2), 3), b), of_behavior(with_urgency(ready(4), 2), b)};
+  std::vector<candidate> leaves{of_behavior(with_urgency(ready(2), 3), b),
+                                of_behavior(with_urgency(ready(4), 2), b)};
   auto at = t.as(1, {true, true});
   CHECK(choose(leaves, {}, &at).empty());
 }
@@ -259,7 +266,9 @@ SCENARIO("choice/the better-placed idle teammate goes first", "[rules][choice][s
     WHEN("robot 2 chooses") {
       auto at = t.as(2, {true, false, true});
       std::vector<candidate> leaves{of_behavior(ready(1), b, 2.0)};
-      THEN("it takes the leaf") { CHECK(choose(leaves, {}, &at) == std::vector<node_index>{1}); }
+      THEN("it takes the leaf") {
+        CHECK(choose(leaves, {}, &at) == std::vector<node_index>{1});
+      }
     }
   }
 }
@@ -317,10 +326,12 @@ TEST_CASE("choice/a robot that runs something does not spread", "[rules][choice]
 
 TEST_CASE("choice/without a team there is no spreading", "[rules][choice][spread]") {
   auto b = behavior("pick");
-  CHECK(choose({of_behavior(ready(3), b), of_behavior(ready(1), b)}, {}, nullptr) == std::vector<node_index>{1});
+  CHECK(choose({of_behavior(ready(3), b), of_behavior(ready(1), b)}, {}, nullptr) ==
+        std::vector<node_index>{1});
 }
 
-TEST_CASE("choice/a tied leaf spread to a teammate is theirs, even on a free resource", "[rules][choice][spread]") {
+TEST_CASE("choice/a tied leaf spread to a teammate is theirs, even on a free resource",
+          "[rules][choice][spread]") {
   // Two idle robots, two tied leaves on different resources: each takes its own. Taking the
   // other's too would make both start it (an instant behavior then completes twice).
   team t{{robot("r1"), robot("r2")}, {}};
@@ -375,7 +386,8 @@ TEST_CASE("choice/no distance unless both robot and object are placed", "[rules]
   b.suitability = 0.6;
   object_places objects{{"crate", {3, 4}}};
   CHECK(suitability_for(b, robot("r1"), objects) == 0.6);  // robot has no position
-  CHECK(suitability_for(b, robot("r1", {}, {}, std::array<double, 2>{0, 0}), {}) == 0.6);  // object not placed
+  CHECK(suitability_for(b, robot("r1", {}, {}, std::array<double, 2>{0, 0}), {}) ==
+        0.6);  // object not placed
   auto unplaced = behavior("pick");
   unplaced.suitability = 0.6;
   CHECK(suitability_for(unplaced, robot("r1", {}, {}, std::array<double, 2>{0, 0}), objects) == 0.6);

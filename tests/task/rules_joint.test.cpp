@@ -7,9 +7,8 @@
 //   > max_agents         | withdraws if at least max_agents of the others outrank it
 //                        | (higher score, then lower robot index)
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <numeric>
 #include <vector>
 

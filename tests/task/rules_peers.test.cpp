@@ -10,7 +10,6 @@
 //   INACTIVE once on leaving ACTIVE, nothing while inactive.
 
 #include <catch2/catch.hpp>
-
 #include <climits>
 
 #include "rules_views.hpp"
@@ -24,9 +23,15 @@ namespace {
 peer_report claim_of(int robot, double score = 1, double since = 0, double level = 0, bool achieved = false) {
   return peer_report{robot, node_status::active, level, score, since, achieved};
 }
-peer_report done_by(int robot) { return peer_report{robot, node_status::done, 0, 0, 0, false}; }
-peer_report failed_at(int robot) { return peer_report{robot, node_status::failed, 0, 0, 0, false}; }
-peer_report inactive_at(int robot) { return peer_report{robot, node_status::inactive, 0, 0, 0, false}; }
+peer_report done_by(int robot) {
+  return peer_report{robot, node_status::done, 0, 0, 0, false};
+}
+peer_report failed_at(int robot) {
+  return peer_report{robot, node_status::failed, 0, 0, 0, false};
+}
+peer_report inactive_at(int robot) {
+  return peer_report{robot, node_status::inactive, 0, 0, 0, false};
+}
 
 const claim* claim_by(const peer_state& s, int robot) {
   for (const auto& c : s.claims())
@@ -48,7 +53,9 @@ SCENARIO("peers/DONE is adopted for good", "[rules][peers]") {
       s.apply(claim_of(3));
       s.apply(failed_at(3));
       s.drop_robot(2);
-      THEN("the node stays DONE") { CHECK(s.done()); }
+      THEN("the node stays DONE") {
+        CHECK(s.done());
+      }
     }
   }
 }
@@ -179,7 +186,9 @@ SCENARIO("peers/a lost robot's claim is dropped and its late claims ignored unti
       }
       AND_WHEN("a claim from robot 2 still in flight arrives") {
         CHECK_FALSE(s.apply(claim_of(2, 0.7, 1.5)));
-        THEN("it is ignored") { CHECK_FALSE(s.claimed()); }
+        THEN("it is ignored") {
+          CHECK_FALSE(s.claimed());
+        }
       }
       AND_WHEN("robot 2 is linked again and claims anew") {
         s.revive(2);

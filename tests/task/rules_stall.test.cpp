@@ -14,7 +14,6 @@
 //   "b (0.1) waits for precondition 'door_open'"
 
 #include <catch2/catch.hpp>
-
 #include <string>
 #include <vector>
 
@@ -70,7 +69,9 @@ node_index at(const task_tree& t, const std::string& id) {
   return i;
 }
 
-task_tree tree_of(const std::string& text) { return task_tree::build(task_from_expression(text)); }
+task_tree tree_of(const std::string& text) {
+  return task_tree::build(task_from_expression(text));
+}
 
 candidate lacking_precondition(node_index n) {
   auto c = wanted(n);
@@ -97,8 +98,8 @@ namespace Catch {
 template <>
 struct StringMaker<leaf_block> {
   static std::string convert(const leaf_block& b) {
-    return "{node " + std::to_string(b.node) + ", robot " + std::to_string(b.robot) + ", " + to_string(b.kind) +
-           ", '" + b.detail + "'}";
+    return "{node " + std::to_string(b.node) + ", robot " + std::to_string(b.robot) + ", " +
+           to_string(b.kind) + ", '" + b.detail + "'}";
   }
 };
 }  // namespace Catch
@@ -143,13 +144,15 @@ TEST_CASE("stall/a joint leaf engaged here and short of agents is blocked", "[ru
   auto c = wanted(2);
   c.running = true;
   f.add(c, {}, {}, "needs 2 engaged at once");
-  CHECK(f.blocks(0) == std::vector<leaf_block>{block(2, 0, block_kind::short_engaged, "needs 2 engaged at once")});
+  CHECK(f.blocks(0) ==
+        std::vector<leaf_block>{block(2, 0, block_kind::short_engaged, "needs 2 engaged at once")});
 }
 
 TEST_CASE("stall/a joint leaf whose team has too few able robots is blocked as such", "[rules][stall]") {
   robot_facts f;
   f.add(wanted(2), {}, {}, "needs 3, the team has 2 able");
-  CHECK(f.blocks(0) == std::vector<leaf_block>{block(2, 0, block_kind::team_too_small, "needs 3, the team has 2 able")});
+  CHECK(f.blocks(0) ==
+        std::vector<leaf_block>{block(2, 0, block_kind::team_too_small, "needs 3, the team has 2 able")});
 }
 
 TEST_CASE("stall/every false precondition of a leaf is a block of its own", "[rules][stall]") {
@@ -204,7 +207,8 @@ SCENARIO("stall/a precondition that blocks every robot is said once", "[rules][s
     std::vector<leaf_block> blocks{block(b, 0, block_kind::precondition, "door_open"),
                                    block(b, 1, block_kind::precondition, "door_open")};
     THEN("the reason is the §8 sentence") {
-      CHECK(stall_reasons(blocks, t, two_robots) == std::vector<std::string>{"b (0.1) waits for precondition 'door_open'"});
+      CHECK(stall_reasons(blocks, t, two_robots) ==
+            std::vector<std::string>{"b (0.1) waits for precondition 'door_open'"});
     }
   }
 }
@@ -214,14 +218,15 @@ SCENARIO("stall/a WHILE's x not enabled anywhere names the condition nobody achi
     auto t = tree_of("a AND (pour WHILE hold)");
     node_index pour = at(t, "0.1.0");
     node_index hold = at(t, "0.1.1");
-    std::vector<leaf_block> blocks{block(pour, 0, block_kind::not_enabled), block(pour, 1, block_kind::not_enabled),
+    std::vector<leaf_block> blocks{block(pour, 0, block_kind::not_enabled),
+                                   block(pour, 1, block_kind::not_enabled),
                                    block(hold, 0, block_kind::precondition, "tap_open"),
                                    block(hold, 1, block_kind::precondition, "tap_open")};
     THEN("pour's sentence is the one of §8, then hold's own") {
       CHECK(stall_reasons(blocks, t, two_robots) ==
-            std::vector<std::string>{
-                "pour (0.1.0) is not enabled anywhere: its WHILE (0.1) waits for hold (0.1.1), achieved by nobody",
-                "hold (0.1.1) waits for precondition 'tap_open'"});
+            std::vector<std::string>{"pour (0.1.0) is not enabled anywhere: its WHILE (0.1) waits for hold "
+                                     "(0.1.1), achieved by nobody",
+                                     "hold (0.1.1) waits for precondition 'tap_open'"});
     }
   }
 }
@@ -231,10 +236,12 @@ SCENARIO("stall/a THEN successor waiting for its earlier step is not named", "[r
     auto t = tree_of("a THEN b");
     node_index a = at(t, "0.0");
     node_index b = at(t, "0.1");
-    std::vector<leaf_block> blocks{block(a, 0, block_kind::precondition, "p"), block(b, 0, block_kind::not_enabled),
-                                   block(a, 1, block_kind::precondition, "p"), block(b, 1, block_kind::not_enabled)};
+    std::vector<leaf_block> blocks{
+        block(a, 0, block_kind::precondition, "p"), block(b, 0, block_kind::not_enabled),
+        block(a, 1, block_kind::precondition, "p"), block(b, 1, block_kind::not_enabled)};
     THEN("only a is named") {
-      CHECK(stall_reasons(blocks, t, two_robots) == std::vector<std::string>{"a (0.0) waits for precondition 'p'"});
+      CHECK(stall_reasons(blocks, t, two_robots) ==
+            std::vector<std::string>{"a (0.0) waits for precondition 'p'"});
     }
   }
 }
@@ -243,8 +250,9 @@ TEST_CASE("stall/one sentence per node, in node order", "[rules][stall]") {
   auto t = tree_of("a AND b AND c");
   node_index a = at(t, "0.0"), c = at(t, "0.2");
   // Blocks arrive in any order (robot by robot); the reasons follow the node order.
-  std::vector<leaf_block> blocks{block(c, 0, block_kind::precondition, "q"), block(a, 0, block_kind::precondition, "p"),
-                                 block(c, 1, block_kind::precondition, "q"), block(a, 1, block_kind::precondition, "p")};
+  std::vector<leaf_block> blocks{
+      block(c, 0, block_kind::precondition, "q"), block(a, 0, block_kind::precondition, "p"),
+      block(c, 1, block_kind::precondition, "q"), block(a, 1, block_kind::precondition, "p")};
   CHECK(stall_reasons(blocks, t, two_robots) ==
         std::vector<std::string>{"a (0.0) waits for precondition 'p'", "c (0.2) waits for precondition 'q'"});
 }
@@ -266,7 +274,8 @@ TEST_CASE("stall/reasons that differ by robot merge into one sentence for the no
   CHECK(s.find("no robot has") == std::string::npos);
 }
 
-SCENARIO("stall/a WHILE that is itself a later THEN step is not named for its condition", "[rules][stall][bug]") {
+SCENARIO("stall/a WHILE that is itself a later THEN step is not named for its condition",
+         "[rules][stall][bug]") {
   GIVEN("a THEN (pour WHILE hold): a waits for p; pour and hold not enabled on both robots") {
     auto t = tree_of("a THEN (pour WHILE hold)");
     node_index a = at(t, "0.0");
@@ -279,7 +288,8 @@ SCENARIO("stall/a WHILE that is itself a later THEN step is not named for its co
       blocks.push_back(block(hold, r, block_kind::not_enabled));
     }
     THEN("only a is named: pour and hold wait for their earlier THEN step, not for each other") {
-      CHECK(stall_reasons(blocks, t, two_robots) == std::vector<std::string>{"a (0.0) waits for precondition 'p'"});
+      CHECK(stall_reasons(blocks, t, two_robots) ==
+            std::vector<std::string>{"a (0.0) waits for precondition 'p'"});
     }
   }
 }

@@ -9,7 +9,6 @@
 //   remaining work: THEN, AND, WHILE sum their children's; OR its cheapest child not FAILED.
 
 #include <catch2/catch.hpp>
-
 #include <map>
 #include <string>
 
@@ -67,7 +66,8 @@ TEST_CASE("status/a child active only elsewhere leaves the goal INACTIVE here", 
   CHECK(goal_status(node_kind::while_node, {inactive(), held_elsewhere()}) == node_status::inactive);
 }
 
-TEST_CASE("status/a goal with some but not all children DONE and none active is INACTIVE", "[rules][status]") {
+TEST_CASE("status/a goal with some but not all children DONE and none active is INACTIVE",
+          "[rules][status]") {
   CHECK(goal_status(node_kind::then_node, {done(), inactive()}) == node_status::inactive);
   CHECK(goal_status(node_kind::and_node, {inactive(), done()}) == node_status::inactive);
 }
@@ -184,7 +184,8 @@ TEST_CASE("status/initial remaining work with several roots is kept per root", "
   CHECK(initial_of(t, "1") == 3);
 }
 
-TEST_CASE("status/a maintenance or condition leaf's initial remaining work is its duration", "[rules][status]") {
+TEST_CASE("status/a maintenance or condition leaf's initial remaining work is its duration",
+          "[rules][status]") {
   // §2's table: a leaf's remaining is its duration until DONE; only the lower bound (§1) counts
   // condition and maintenance behaviors 0.
   task_spec s = task_from_expression("x WHILE hold");

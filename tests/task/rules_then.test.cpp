@@ -77,7 +77,9 @@ SCENARIO("then/a step DONE at a peer counts as DONE here", "[rules][then]") {
     std::vector<child_view> c{by_peer, inactive()};
     WHEN("the goal receives (1, enabled)") {
       auto out = then_of(full(), c);
-      THEN("the second step is enabled on this robot") { CHECK(out[1] == enabled(1.0)); }
+      THEN("the second step is enabled on this robot") {
+        CHECK(out[1] == enabled(1.0));
+      }
     }
   }
 }
@@ -145,7 +147,8 @@ TEST_CASE("then/a FAILED goal gives every child nothing", "[rules][then]") {
 }
 
 TEST_CASE("then/level 0 in gives every child nothing", "[rules][then]") {
-  auto out = child_activations(node_kind::then_node, nothing(), node_status::active, {active_here(), inactive()});
+  auto out =
+      child_activations(node_kind::then_node, nothing(), node_status::active, {active_here(), inactive()});
   CHECK(out == std::vector<activation>{nothing(), nothing()});
 }
 

@@ -8,9 +8,8 @@
 //                           | oldest claim is younger than the window (window 0: never)
 //   exclusive_goal_yields   | holding no claim: yields to any claim; holding one: to a lower index
 
-#include <catch2/catch.hpp>
-
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <numeric>
 #include <vector>
 
@@ -140,7 +139,8 @@ SCENARIO("verdict/the winner does not depend on the order claims arrive in", "[r
   }
 }
 
-TEST_CASE("verdict/the same claims in any order give the same strongest, oldest and contest", "[rules][verdict]") {
+TEST_CASE("verdict/the same claims in any order give the same strongest, oldest and contest",
+          "[rules][verdict]") {
   std::vector<peer_report> reports{claim_of(2, 0.5, 0.010), claim_of(4, 0.9, 0.030), claim_of(1, 0.9, 0.020),
                                    claim_of(3, 0.2, 0.015)};
   std::vector<size_t> order(reports.size());
@@ -166,10 +166,14 @@ SCENARIO("verdict/a better-placed robot may contest a young claim", "[rules][ver
   GIVEN("robot 1 claimed the job 10 ms ago with score 0.5, the window is 50 ms") {
     auto sum = one_claim(1, 0.5, 1.000);
     WHEN("robot 2 with score 0.8 decides") {
-      THEN("it may still start the job") { CHECK(may_contest(sum, rank{0.8, 2}, 1.010, 0.050)); }
+      THEN("it may still start the job") {
+        CHECK(may_contest(sum, rank{0.8, 2}, 1.010, 0.050));
+      }
     }
     WHEN("robot 2 with score 0.4 decides") {
-      THEN("it may not") { CHECK_FALSE(may_contest(sum, rank{0.4, 2}, 1.010, 0.050)); }
+      THEN("it may not") {
+        CHECK_FALSE(may_contest(sum, rank{0.4, 2}, 1.010, 0.050));
+      }
     }
   }
 }
@@ -185,7 +189,8 @@ TEST_CASE("verdict/a claim older than the window is firm", "[rules][verdict]") {
   CHECK_FALSE(may_contest(sum, rank{0.9, 0}, 1.060, 0.050));
 }
 
-TEST_CASE("verdict/a claim exactly as old as the window is no longer younger than it", "[rules][verdict][bug]") {
+TEST_CASE("verdict/a claim exactly as old as the window is no longer younger than it",
+          "[rules][verdict][bug]") {
   auto sum = one_claim(1, 0.5, 0.0);
   CHECK_FALSE(may_contest(sum, rank{0.9, 0}, 0.5, 0.5));
   CHECK(may_contest(sum, rank{0.9, 0}, 0.25, 0.5));
@@ -221,7 +226,8 @@ TEST_CASE("verdict/an exclusive goal holding no claim yields to any claim", "[ru
   CHECK(exclusive_goal_yields(claims_from({claim_of(0, 0)}), false, 1));
 }
 
-TEST_CASE("verdict/an exclusive goal holding a claim yields only to a lower robot index", "[rules][verdict]") {
+TEST_CASE("verdict/an exclusive goal holding a claim yields only to a lower robot index",
+          "[rules][verdict]") {
   CHECK(exclusive_goal_yields(claims_from({claim_of(0, 0)}), true, 1));
   CHECK_FALSE(exclusive_goal_yields(claims_from({claim_of(3, 0)}), true, 1));
   CHECK(exclusive_goal_yields(claims_from({claim_of(3, 0), claim_of(0, 0)}), true, 1));

@@ -4,7 +4,6 @@
 // their stub action nodes.
 
 #include <catch2/catch.hpp>
-
 #include <sstream>
 #include <string>
 #include <vector>
@@ -20,7 +19,9 @@ using task::node_status;
 // --- child views -------------------------------------------------------------------------
 
 /// DONE here or at a peer: nothing left to do.
-inline child_view done() { return child_view{node_status::done, false, false, false, 0}; }
+inline child_view done() {
+  return child_view{node_status::done, false, false, false, 0};
+}
 
 /// FAILED (its behavior failed more than max_retries times, on some robot).
 inline child_view failed(double remaining = 1) {
@@ -58,19 +59,29 @@ inline child_view held_elsewhere(double remaining = 1) {
 }
 
 /// A maintenance child being restored here: running, its condition not (or no longer) held.
-inline child_view maintaining_not_held(double remaining = 1) { return active_here(remaining); }
+inline child_view maintaining_not_held(double remaining = 1) {
+  return active_here(remaining);
+}
 
 // --- activations -------------------------------------------------------------------------
 
 /// (a, enabled): may run now.
-inline activation enabled(double level) { return activation{level, true}; }
+inline activation enabled(double level) {
+  return activation{level, true};
+}
 /// (a, not enabled): sees the task coming, may not run yet.
-inline activation waiting(double level) { return activation{level, false}; }
+inline activation waiting(double level) {
+  return activation{level, false};
+}
 /// (0, not enabled): nothing.
-inline activation nothing() { return activation{0, false}; }
+inline activation nothing() {
+  return activation{0, false};
+}
 
 /// A goal's input at full level, enabled, as a root receives it.
-inline activation full() { return enabled(1.0); }
+inline activation full() {
+  return enabled(1.0);
+}
 
 }  // namespace teamtree::rules_test
 

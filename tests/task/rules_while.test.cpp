@@ -15,7 +15,8 @@ using namespace teamtree::rules_test;
 
 namespace {
 
-std::vector<activation> while_of(activation in, const child_view& x, const child_view& c, const rule_params& p = {}) {
+std::vector<activation> while_of(activation in, const child_view& x, const child_view& c,
+                                 const rule_params& p = {}) {
   return child_activations(node_kind::while_node, in, node_status::active, {x, c}, p);
 }
 
@@ -96,8 +97,10 @@ TEST_CASE("while/the decay parameter sets x's waiting level", "[rules][while]") 
 }
 
 TEST_CASE("while/levels scale with the input level", "[rules][while]") {
-  CHECK(while_of(enabled(0.5), inactive(), inactive()) == std::vector<activation>{waiting(0.25), enabled(0.5)});
-  CHECK(while_of(enabled(0.5), inactive(), held_here()) == std::vector<activation>{enabled(0.5), enabled(0.5)});
+  CHECK(while_of(enabled(0.5), inactive(), inactive()) ==
+        std::vector<activation>{waiting(0.25), enabled(0.5)});
+  CHECK(while_of(enabled(0.5), inactive(), held_here()) ==
+        std::vector<activation>{enabled(0.5), enabled(0.5)});
 }
 
 TEST_CASE("while/a WHILE that may not run yet enables neither child", "[rules][while]") {

@@ -19,7 +19,8 @@ struct observed {
 
 observed observe(const tt::scenario_spec& s, int threads, int robots = 0) {
   auto r = run(s, options(virtual_clock, robots, threads));
-  return {r.jsonl(), comparable_json(r.report, false).dump(2), r.report.messages_local, r.report.messages_remote};
+  return {r.jsonl(), comparable_json(r.report, false).dump(2), r.report.messages_local,
+          r.report.messages_remote};
 }
 
 /// Runs `s` with 1 thread first, then `repeats` times with each of 1, 2 and 4 threads, and
@@ -42,18 +43,24 @@ void check_reproducible(const tt::scenario_spec& s, int repeats, int robots = 0)
 
 SCENARIO("virtual-clock team runs of the example scenarios are identical across repeats and thread counts",
          "[team][determinism]") {
-  for (const char* file : {"tea_and_sandwich_2robots.yaml", "carry_and_pour_4robots.yaml", "warehouse_mixed_team.yaml"}) {
+  for (const char* file :
+       {"tea_and_sandwich_2robots.yaml", "carry_and_pour_4robots.yaml", "warehouse_mixed_team.yaml"}) {
     GIVEN(file) {
       auto s = load_file(config(file));
-      THEN("runs with 1, 2 and 4 threads, repeated, give the same trace and report") { check_reproducible(s, 3); }
+      THEN("runs with 1, 2 and 4 threads, repeated, give the same trace and report") {
+        check_reproducible(s, 3);
+      }
     }
   }
 }
 
-SCENARIO("50 robots on a generated 60-behavior task give the same trace and report across repeats and threads",
-         "[team][determinism][large]") {
+SCENARIO(
+    "50 robots on a generated 60-behavior task give the same trace and report across repeats and threads",
+    "[team][determinism][large]") {
   temp_dir dir;
-  GIVEN("a generated THEN of AND/OR groups with random failures, a joint behavior and a world event, 50 robots") {
+  GIVEN(
+      "a generated THEN of AND/OR groups with random failures, a joint behavior and a world event, 50 "
+      "robots") {
     auto s = scenario_from(dir, generated_team_scenario(11));
     auto tree = tt::task_tree::build(s.task);
     size_t leaves = 0;
@@ -79,17 +86,22 @@ SCENARIO("50 robots on a generated 60-behavior task give the same trace and repo
         CHECK(check_then_order_team(r) > 0);
       }
     }
-    THEN("runs with 1, 2 and 4 threads, repeated, give the same trace and report") { check_reproducible(s, 2, 50); }
+    THEN("runs with 1, 2 and 4 threads, repeated, give the same trace and report") {
+      check_reproducible(s, 2, 50);
+    }
   }
   GIVEN("the generated task with another seed") {
     auto s = scenario_from(dir, generated_team_scenario(11));
     auto a = run(s, options(virtual_clock, 50, 2, 3));
     auto b = run(s, options(virtual_clock, 50, 2, 4));
-    THEN("the trace differs (the seed is what the run depends on)") { CHECK(a.jsonl() != b.jsonl()); }
+    THEN("the trace differs (the seed is what the run depends on)") {
+      CHECK(a.jsonl() != b.jsonl());
+    }
   }
 }
 
-SCENARIO("virtual-clock message counts are the same across repeats and thread counts", "[team][determinism][messages][!mayfail]") {
+SCENARIO("virtual-clock message counts are the same across repeats and thread counts",
+         "[team][determinism][messages][!mayfail]") {
   // Observed: traces and reports agree, but the local message count of carry_and_pour_4robots
   // is now and then 223 instead of 232 with 2 or 4 threads (about 1 run in 40 with 4 threads;
   // tea_and_sandwich_2robots and warehouse_mixed_team never differed in 120 runs each). §5a
@@ -104,8 +116,8 @@ SCENARIO("virtual-clock message counts are the same across repeats and thread co
         for (int i = 0; i < 15; ++i) {
           auto again = observe(s, threads);
           if (again.local != base.local || again.remote != base.remote)
-            ++seen["threads " + std::to_string(threads) + ": local " + std::to_string(again.local) + " remote " +
-                   std::to_string(again.remote)];
+            ++seen["threads " + std::to_string(threads) + ": local " + std::to_string(again.local) +
+                   " remote " + std::to_string(again.remote)];
         }
       std::string diffs;
       for (const auto& [what, n] : seen) diffs += what + " in " + std::to_string(n) + " of 15 runs\n";

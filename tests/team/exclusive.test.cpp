@@ -33,7 +33,8 @@ std::string and10_yaml(bool late) {
 std::string or2_yaml(bool late) {
   std::ostringstream y;
   y << "scenario: or2\ntask:\n  task: or2\n  tree: \"a OR b\"\n  behaviors:\n";
-  for (const char* b : {"a", "b"}) y << "    " << b << ": {duration: 1" << (late ? ", preconditions: [go]" : "") << "}\n";
+  for (const char* b : {"a", "b"})
+    y << "    " << b << ": {duration: 1" << (late ? ", preconditions: [go]" : "") << "}\n";
   y << "robots: [{id: r1}]\n";
   if (late) y << "world: {predicates: {go: false}}\nevents: [{at: 2, set: {go: true}}]\n";
   return y.str();
@@ -86,8 +87,8 @@ void check_conflicts_resolved(const run_result& r) {
     CHECK(winner < lr.robot);
     bool winner_running = false;
     for (const auto& w : runs)
-      winner_running = winner_running ||
-                       (w.robot == winner && w.node == lr.node && w.from <= lr.to && (w.closed_by.empty() || w.to >= lr.to));
+      winner_running = winner_running || (w.robot == winner && w.node == lr.node && w.from <= lr.to &&
+                                          (w.closed_by.empty() || w.to >= lr.to));
     CHECK(winner_running);
   }
 }
@@ -98,7 +99,8 @@ SCENARIO("with the virtual clock an exclusive behavior is started and completed 
          "[team][exclusive][virtual]") {
   temp_dir dir;
   for (bool late : {false, true}) {
-    GIVEN(std::string("an AND of ten exclusive behaviors, all eligible ") + (late ? "at t=2 (a world event)" : "at t=0")) {
+    GIVEN(std::string("an AND of ten exclusive behaviors, all eligible ") +
+          (late ? "at t=2 (a world event)" : "at t=0")) {
       auto spec = scenario_from(dir, and10_yaml(late));
       for (int robots : {2, 10, 100})
         for (std::uint64_t seed : {1, 2, 3})
@@ -111,7 +113,8 @@ SCENARIO("with the virtual clock an exclusive behavior is started and completed 
                 CHECK(aborts_with(r, "") == 0);
                 // Starts are race-free: nobody starts what a teammate runs.
                 for (const auto& lr : leaf_runs(r)) {
-                  INFO(r.tree.at(lr.node).label() << " on robot #" << lr.robot << " closed by " << lr.closed_by);
+                  INFO(r.tree.at(lr.node).label()
+                       << " on robot #" << lr.robot << " closed by " << lr.closed_by);
                   CHECK((lr.closed_by == "end" || lr.closed_by == "fail"));
                 }
                 if (robots >= 10) CHECK(r.report.robots.size() == static_cast<size_t>(robots));
@@ -137,8 +140,10 @@ SCENARIO("with the virtual clock an exclusive behavior is started and completed 
   }
 }
 
-SCENARIO("with the real clock robots that become eligible together mid-run resolve their conflicts: one completion each",
-         "[team][exclusive][real]") {
+SCENARIO(
+    "with the real clock robots that become eligible together mid-run resolve their conflicts: one "
+    "completion each",
+    "[team][exclusive][real]") {
   temp_dir dir;
   GIVEN("an AND of ten exclusive behaviors that a world event makes eligible at t=2 for every robot") {
     auto spec = scenario_from(dir, and10_yaml(true));
@@ -168,8 +173,9 @@ SCENARIO("with the real clock robots that become eligible together mid-run resol
   }
 }
 
-SCENARIO("with the real clock robots that are eligible from the first instant complete an exclusive behavior once",
-         "[team][exclusive][real][bug]") {
+SCENARIO(
+    "with the real clock robots that are eligible from the first instant complete an exclusive behavior once",
+    "[team][exclusive][real][bug]") {
   // The same check at t=0, when every robot decides in the first instant of the run. Observed:
   // all robots start the same leaf (b9), none learns of the others' claims (conflicts 0, no
   // abort), and the leaf is completed by 2–4 robots (duplicates 1–3, "BUG: duplicate

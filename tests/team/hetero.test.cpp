@@ -23,11 +23,19 @@ std::string nearer_yaml(bool swap_ids, bool gated = false) {
          "  task: nearer\n"
          "  tree: \"x AND y\"\n"
          "  behaviors:\n"
-         "    x: {duration: 2, object: right_shelf" + pre + "}\n"
-         "    y: {duration: 2, object: left_shelf" + pre + "}\n"
+         "    x: {duration: 2, object: right_shelf" +
+         pre +
+         "}\n"
+         "    y: {duration: 2, object: left_shelf" +
+         pre +
+         "}\n"
          "robots:\n"
-         "  - {id: " + near_left + ", position: [0, 0]}\n"
-         "  - {id: " + near_right + ", position: [10, 0]}\n"
+         "  - {id: " +
+         near_left +
+         ", position: [0, 0]}\n"
+         "  - {id: " +
+         near_right +
+         ", position: [10, 0]}\n"
          "world:\n"
          "  objects: {left_shelf: [1, 0], right_shelf: [9, 0]}\n" +
          (gated ? "  predicates: {open: false}\nevents: [{at: 1, set: {open: true}}]\n" : "");
@@ -55,7 +63,8 @@ events: [{at: 1, set: {lights_on: true}}]
 
 }  // namespace
 
-SCENARIO("peers that lack a capability never run the behavior (warehouse_mixed_team)", "[team][hetero][capabilities]") {
+SCENARIO("peers that lack a capability never run the behavior (warehouse_mixed_team)",
+         "[team][hetero][capabilities]") {
   GIVEN("the warehouse: a drone with a camera, two arms, a forklift") {
     auto spec = load_file(config("warehouse_mixed_team.yaml"));
     for (auto clock : {virtual_clock, real_clock}) {

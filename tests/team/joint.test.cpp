@@ -39,7 +39,8 @@ events: [{at: 1, set: {go: true}}]
 
 }  // namespace
 
-SCENARIO("a joint behavior with min_agents 2 makes progress only while two robots are engaged", "[team][joint]") {
+SCENARIO("a joint behavior with min_agents 2 makes progress only while two robots are engaged",
+         "[team][joint]") {
   temp_dir dir;
   GIVEN("a AND carry(joint, 2..2, 4 s), r1 free for carry at t=0, r2 busy with a (3 s) until t=3") {
     auto spec = scenario_from(dir, late_join_yaml);
@@ -82,7 +83,8 @@ SCENARIO("a joint behavior with min_agents 2 makes progress only while two robot
   }
 }
 
-SCENARIO("a team with fewer able robots than min_agents stalls and names the joint behavior", "[team][joint][stall]") {
+SCENARIO("a team with fewer able robots than min_agents stalls and names the joint behavior",
+         "[team][joint][stall]") {
   temp_dir dir;
   GIVEN("carry_and_pour_4robots run with one robot (carry_table needs 2)") {
     auto spec = load_file(config("carry_and_pour_4robots.yaml"));
@@ -124,7 +126,8 @@ robots:
   }
 }
 
-SCENARIO("no more than max_agents robots are ever engaged in a joint behavior (virtual clock)", "[team][joint][max]") {
+SCENARIO("no more than max_agents robots are ever engaged in a joint behavior (virtual clock)",
+         "[team][joint][max]") {
   temp_dir dir;
   GIVEN("carry_and_pour (carry_table joint 2..3)") {
     auto spec = load_file(config("carry_and_pour_4robots.yaml"));
@@ -211,7 +214,9 @@ SCENARIO("four robots complete carry_and_pour: the joint carry, then the cups, t
   GIVEN("configs/carry_and_pour_4robots.yaml (virtual clock)") {
     auto r = run_file(config("carry_and_pour_4robots.yaml"));
     INFO(dump_brief(r));
-    THEN("it is done in 12 s; carry_table by 2–3 robots from t=0; place_cups after it; pour while hold_cup held") {
+    THEN(
+        "it is done in 12 s; carry_table by 2–3 robots from t=0; place_cups after it; pour while hold_cup "
+        "held") {
       REQUIRE(r.report.result == ts::outcome::done);
       CHECK(r.report.makespan == Approx(12.0));
       CHECK(r.report.duplicates == 0);

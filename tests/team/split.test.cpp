@@ -17,7 +17,8 @@ bool robots_overlap(const run_result& r) {
   auto runs = leaf_runs(r);
   for (size_t i = 0; i < runs.size(); ++i)
     for (size_t j = i + 1; j < runs.size(); ++j)
-      if (runs[i].robot != runs[j].robot && runs[i].from < runs[j].to && runs[j].from < runs[i].to) return true;
+      if (runs[i].robot != runs[j].robot && runs[i].from < runs[j].to && runs[j].from < runs[i].to)
+        return true;
   return false;
 }
 
@@ -136,7 +137,8 @@ SCENARIO("nobody in the team starts a later THEN step before the earlier step is
     }
   }
   GIVEN("the tea-and-sandwich team and the warehouse team") {
-    for (const char* file : {"tea_and_sandwich_2robots.yaml", "warehouse_mixed_team.yaml", "carry_and_pour_4robots.yaml"}) {
+    for (const char* file :
+         {"tea_and_sandwich_2robots.yaml", "warehouse_mixed_team.yaml", "carry_and_pour_4robots.yaml"}) {
       WHEN(file << " runs") {
         auto r = run_file(config(file));
         THEN("no robot starts a THEN step early") {
@@ -201,7 +203,8 @@ events: [{at: 1, set: {go: true}}]
   }
 }
 
-SCENARIO("race_ten_robots with the real clock completes one alternative, once", "[team][split][or][real][bug]") {
+SCENARIO("race_ten_robots with the real clock completes one alternative, once",
+         "[team][split][or][real][bug]") {
   // configs/race_ten_robots.yaml says "exactly one alternative runs to completion, once (no
   // duplicates), whatever the clock". Observed with the real clock (speed 100), 16 runs: with
   // 1 thread 7 of 8 runs complete the chosen alternative on 3–9 robots (duplicates 2–8,
@@ -238,7 +241,8 @@ SCENARIO("several roots (the tree a YAML list) are all done and the robots sprea
     REQUIRE(tree.roots().size() == 3);
     WHEN("it runs with the virtual clock") {
       auto r = run(spec);
-      THEN("every root is done, every behavior ended once, all three robots start at t=0 on different roots") {
+      THEN(
+          "every root is done, every behavior ended once, all three robots start at t=0 on different roots") {
         INFO(dump_brief(r));
         CHECK(r.report.result == ts::outcome::done);
         for (auto root : tree.roots()) {
@@ -271,7 +275,8 @@ SCENARIO("several roots (the tree a YAML list) are all done and the robots sprea
   }
 }
 
-SCENARIO("the makespan of a task with several roots is when the last root is done", "[team][split][roots][bug]") {
+SCENARIO("the makespan of a task with several roots is when the last root is done",
+         "[team][split][roots][bug]") {
   // §8: makespan is the run's length. With several roots, the report took the first root
   // event "done" in the trace — here the adoption of the one-leaf root f at t=1 — so the
   // makespan said 1 s for a run that ended at 6 s, and the efficiency (lower bound 6 s /

@@ -68,8 +68,10 @@ inline int peak_engaged(const run_result& r, const std::string& name) {
   int peak = 0;
   for (const auto& e : r.report.trace) {
     if (e.node < 0 || e.robot < 0 || r.tree.at(e.node).label() != name) continue;
-    if (e.event == "start") running.insert(e.robot);
-    else if (closes_run(e.event)) running.erase(e.robot);
+    if (e.event == "start")
+      running.insert(e.robot);
+    else if (closes_run(e.event))
+      running.erase(e.robot);
     peak = std::max(peak, static_cast<int>(running.size()));
   }
   return peak;
@@ -87,7 +89,8 @@ inline std::set<int> engaged_at_completion(const run_result& r, const std::strin
 /// Robot ids that ran (started) leaf `name`.
 inline std::set<std::string> starters(const run_result& r, const std::string& name) {
   std::set<std::string> out;
-  for (const auto& e : r.events(name, "start")) out.insert(r.report.robots.at(static_cast<size_t>(e.robot)).id);
+  for (const auto& e : r.events(name, "start"))
+    out.insert(r.report.robots.at(static_cast<size_t>(e.robot)).id);
   return out;
 }
 /// Robot ids that completed leaf `name` (an `end` event).
@@ -117,7 +120,8 @@ inline size_t check_then_order_team(const run_result& r) {
   for (size_t k = 0; k < r.report.trace.size(); ++k) {
     const auto& e = r.report.trace[k];
     if (e.node < 0 || e.event != "start") continue;
-    for (tt::node_index child = e.node, a = r.tree.at(e.node).parent; a >= 0; child = a, a = r.tree.at(a).parent) {
+    for (tt::node_index child = e.node, a = r.tree.at(e.node).parent; a >= 0;
+         child = a, a = r.tree.at(a).parent) {
       if (r.tree.at(a).kind != tt::node_kind::then_node) continue;
       for (auto prev : r.tree.at(a).children) {
         if (prev == child) break;
@@ -158,8 +162,8 @@ inline size_t aborts_with(const run_result& r, const std::string& prefix) {
   return n;
 }
 
-inline ts::run_options options(task::clock_kind clock, int robots = 0, int threads = 2, std::uint64_t seed = 1,
-                               double speed = 20) {
+inline ts::run_options options(task::clock_kind clock, int robots = 0, int threads = 2,
+                               std::uint64_t seed = 1, double speed = 20) {
   ts::run_options o;
   o.clock = clock;
   o.robots = robots;
@@ -173,7 +177,9 @@ inline ts::run_options options(task::clock_kind clock, int robots = 0, int threa
 }
 constexpr auto virtual_clock = task::clock_kind::virtual_clock;
 constexpr auto real_clock = task::clock_kind::real_clock;
-inline const char* clock_name(task::clock_kind k) { return k == virtual_clock ? "virtual" : "real"; }
+inline const char* clock_name(task::clock_kind k) {
+  return k == virtual_clock ? "virtual" : "real";
+}
 
 /// A task for a big team: a THEN of AND/OR groups over `min_behaviors` exclusive behaviors
 /// (random durations, some that fail at random and are retried), a joint behavior for three,
@@ -226,13 +232,15 @@ inline std::string generated_team_scenario(std::uint32_t seed, int min_behaviors
 
 inline std::string dump_brief(const run_result& r) {
   std::ostringstream s;
-  s << "outcome " << ts::to_string(r.report.result) << " (" << r.report.reason << ") makespan " << r.report.makespan
-    << " conflicts " << r.report.conflicts << " duplicates " << r.report.duplicates << "\n";
+  s << "outcome " << ts::to_string(r.report.result) << " (" << r.report.reason << ") makespan "
+    << r.report.makespan << " conflicts " << r.report.conflicts << " duplicates " << r.report.duplicates
+    << "\n";
   for (const auto& e : r.report.trace) {
     if (e.node < 0 || !r.tree.at(e.node).is_leaf()) continue;
     if (e.event == "done") continue;  // adoptions: one per robot and leaf, noise here
     s << "t=" << e.t << " " << r.report.robots.at(static_cast<size_t>(e.robot)).id << " "
-      << r.tree.at(e.node).label() << " " << e.event << (e.detail.empty() ? "" : " (" + e.detail + ")") << "\n";
+      << r.tree.at(e.node).label() << " " << e.event << (e.detail.empty() ? "" : " (" + e.detail + ")")
+      << "\n";
   }
   return s.str();
 }

@@ -7,10 +7,14 @@ namespace teamtree::task {
 
 std::string to_string(node_status s) {
   switch (s) {
-    case node_status::inactive: return "inactive";
-    case node_status::active: return "active";
-    case node_status::done: return "done";
-    case node_status::failed: return "failed";
+    case node_status::inactive:
+      return "inactive";
+    case node_status::active:
+      return "active";
+    case node_status::done:
+      return "done";
+    case node_status::failed:
+      return "failed";
   }
   return "?";
 }
@@ -21,11 +25,16 @@ std::vector<activation> child_activations(node_kind k, activation in, node_statu
   if (self == node_status::done || self == node_status::failed || in.level <= 0)
     return std::vector<activation>(children.size());
   switch (k) {
-    case node_kind::then_node: return rules::then_rule(in, children, p);
-    case node_kind::or_node: return rules::or_rule(in, children, p);
-    case node_kind::and_node: return rules::and_rule(in, children, p);
-    case node_kind::while_node: return rules::while_rule(in, children, p);
-    case node_kind::behavior: break;
+    case node_kind::then_node:
+      return rules::then_rule(in, children, p);
+    case node_kind::or_node:
+      return rules::or_rule(in, children, p);
+    case node_kind::and_node:
+      return rules::and_rule(in, children, p);
+    case node_kind::while_node:
+      return rules::while_rule(in, children, p);
+    case node_kind::behavior:
+      break;
   }
   return {};
 }
@@ -53,7 +62,8 @@ node_status goal_status(node_kind k, const std::vector<child_view>& children) {
       if (failed) return node_status::failed;
       if (children.size() == 2 && children[0].status == node_status::done) return node_status::done;
       break;
-    case node_kind::behavior: break;
+    case node_kind::behavior:
+      break;
   }
   return active ? node_status::active : node_status::inactive;
 }

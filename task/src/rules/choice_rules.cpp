@@ -51,13 +51,20 @@ team_places place_in_team(const team_availability& t, const behavior_spec& b) {
 
 std::string to_string(block_kind k) {
   switch (k) {
-    case block_kind::precondition: return "precondition";
-    case block_kind::capability: return "capability";
-    case block_kind::resources: return "resources";
-    case block_kind::team_too_small: return "team_too_small";
-    case block_kind::short_engaged: return "short_engaged";
-    case block_kind::not_enabled: return "not_enabled";
-    case block_kind::stuck: return "stuck";
+    case block_kind::precondition:
+      return "precondition";
+    case block_kind::capability:
+      return "capability";
+    case block_kind::resources:
+      return "resources";
+    case block_kind::team_too_small:
+      return "team_too_small";
+    case block_kind::short_engaged:
+      return "short_engaged";
+    case block_kind::not_enabled:
+      return "not_enabled";
+    case block_kind::stuck:
+      return "stuck";
   }
   return "?";
 }
@@ -100,7 +107,8 @@ std::vector<node_index> choose(const std::vector<candidate>& leaves, std::set<st
       return c->score() != best.front()->score() || c->urgency != best.front()->urgency;
     });
     std::vector<const candidate*> tied(best.begin(), tied_end);
-    std::sort(tied.begin(), tied.end(), [](const candidate* a, const candidate* b) { return a->node < b->node; });
+    std::sort(tied.begin(), tied.end(),
+              [](const candidate* a, const candidate* b) { return a->node < b->node; });
     std::vector<const candidate*> spread;
     for (const candidate* c : tied)
       if (!alternative_of_any(c, spread)) spread.push_back(c);
@@ -109,8 +117,10 @@ std::vector<node_index> choose(const std::vector<candidate>& leaves, std::set<st
     size_t first_place = 0;
     for (const candidate* c : spread) {
       size_t n = static_cast<size_t>(std::max(1, c->slots));
-      if (places.ahead >= first_place && places.ahead < first_place + n) mine = c;
-      else if (first_place < places.able) theirs.insert(c->node);
+      if (places.ahead >= first_place && places.ahead < first_place + n)
+        mine = c;
+      else if (first_place < places.able)
+        theirs.insert(c->node);
       first_place += n;
     }
     if (!mine) return {};
@@ -135,7 +145,8 @@ std::vector<node_index> choose(const std::vector<candidate>& leaves, std::set<st
 std::vector<leaf_block> blocks_of(const std::vector<candidate>& leaves, int robot,
                                   const std::vector<std::vector<std::string>>& false_pre,
                                   const std::vector<std::vector<std::string>>& missing_caps,
-                                  const std::vector<std::string>& joint_short, const std::vector<std::string>& busy_with,
+                                  const std::vector<std::string>& joint_short,
+                                  const std::vector<std::string>& busy_with,
                                   const std::vector<std::string>& stuck) {
   std::vector<leaf_block> out;
   for (size_t i = 0; i < leaves.size(); ++i) {
@@ -165,7 +176,9 @@ std::vector<leaf_block> blocks_of(const std::vector<candidate>& leaves, int robo
 
 namespace {
 
-std::string who(const task_tree& tree, node_index n) { return tree.at(n).label() + " (" + tree.at(n).id + ")"; }
+std::string who(const task_tree& tree, node_index n) {
+  return tree.at(n).label() + " (" + tree.at(n).id + ")";
+}
 
 // A leaf that no robot may run yet: the WHILE whose condition it waits for, if that is why.
 // A THEN step whose earlier step still has something blocked waits for that step, which is
@@ -203,7 +216,8 @@ std::vector<std::string> stall_reasons(const std::vector<leaf_block>& blocks, co
   std::map<node_index, std::vector<const leaf_block*>> by_node;
   for (const auto& b : blocks) by_node[b.node].push_back(&b);
   auto robot_name = [&](int r) {
-    return r >= 0 && static_cast<size_t>(r) < robot_ids.size() ? robot_ids[static_cast<size_t>(r)] : "#" + std::to_string(r);
+    return r >= 0 && static_cast<size_t>(r) < robot_ids.size() ? robot_ids[static_cast<size_t>(r)]
+                                                               : "#" + std::to_string(r);
   };
   // Nodes with something blocked in their subtree (a not-enabled leaf counts too: it waits).
   std::set<node_index> blocked;
@@ -236,22 +250,31 @@ std::vector<std::string> stall_reasons(const std::vector<leaf_block>& blocks, co
       for (int r : rs) names.push_back(robot_name(r));
       std::string on = all && enabled_robots > 1 ? "every robot" : join(names, ", ");
       switch (kind) {
-        case block_kind::precondition: parts.push_back("waits for precondition '" + detail + "'"); break;
+        case block_kind::precondition:
+          parts.push_back("waits for precondition '" + detail + "'");
+          break;
         case block_kind::capability:
           parts.push_back(all ? "needs capability '" + detail + "' that " +
                                     (enabled_robots > 1 ? "no robot has" : "robot " + on + " lacks")
-                              : "needs capability '" + detail + "' that " + on + " lack" + (rs.size() == 1 ? "s" : ""));
+                              : "needs capability '" + detail + "' that " + on + " lack" +
+                                    (rs.size() == 1 ? "s" : ""));
           break;
         case block_kind::resources:
-          parts.push_back(std::string("waits for resources busy on ") + (rs.size() == 1 ? "robot " : "robots ") + join(names, ", ") +
+          parts.push_back(std::string("waits for resources busy on ") +
+                          (rs.size() == 1 ? "robot " : "robots ") + join(names, ", ") +
                           (detail.empty() ? "" : " (" + detail + ")"));
           break;
-        case block_kind::team_too_small: parts.push_back("is a joint behavior short of agents: " + detail); break;
+        case block_kind::team_too_small:
+          parts.push_back("is a joint behavior short of agents: " + detail);
+          break;
         case block_kind::short_engaged:
           parts.push_back("is a joint behavior short of agents: " + detail + " (engaged: " + on + ")");
           break;
-        case block_kind::stuck: parts.push_back("runs on " + on + " and waits for " + detail); break;
-        case block_kind::not_enabled: break;
+        case block_kind::stuck:
+          parts.push_back("runs on " + on + " and waits for " + detail);
+          break;
+        case block_kind::not_enabled:
+          break;
       }
     }
     // A precondition is the world's, the same for all: say it once.

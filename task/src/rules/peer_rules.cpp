@@ -30,7 +30,8 @@ bool peer_state::apply(const peer_report& m) {
       if (std::find(gone_.begin(), gone_.end(), m.robot) != gone_.end()) return false;
       claim c{m.robot, m.level, m.score, m.since, m.achieved};
       if (present) {
-        if (it->level == c.level && it->score == c.score && it->since == c.since && it->achieved == c.achieved)
+        if (it->level == c.level && it->score == c.score && it->since == c.since &&
+            it->achieved == c.achieved)
           return false;
         *it = c;
         return true;
@@ -46,11 +47,14 @@ bool peer_state::apply(const peer_report& m) {
   return false;
 }
 
-void peer_state::revive(int robot) { gone_.erase(std::remove(gone_.begin(), gone_.end(), robot), gone_.end()); }
+void peer_state::revive(int robot) {
+  gone_.erase(std::remove(gone_.begin(), gone_.end(), robot), gone_.end());
+}
 
 bool peer_state::drop_robot(int robot) {
   if (std::find(gone_.begin(), gone_.end(), robot) == gone_.end()) gone_.push_back(robot);
-  auto it = std::find_if(claims_.begin(), claims_.end(), [robot](const claim& c) { return c.robot == robot; });
+  auto it =
+      std::find_if(claims_.begin(), claims_.end(), [robot](const claim& c) { return c.robot == robot; });
   if (it == claims_.end()) return false;
   claims_.erase(it);
   return true;
@@ -84,14 +88,18 @@ claims_summary peer_state::summary() const {
   return s;
 }
 
-int peer_state::first_claimant() const { return claims_.empty() ? INT_MAX : claims_.front().robot; }
+int peer_state::first_claimant() const {
+  return claims_.empty() ? INT_MAX : claims_.front().robot;
+}
 
 bool peer_news::news(node_status s, double level, bool achieved) {
   bool out = false;
-  if (s == node_status::done || s == node_status::failed) out = status_ != s;
+  if (s == node_status::done || s == node_status::failed)
+    out = status_ != s;
   else if (s == node_status::active)
     out = status_ != node_status::active || level != level_ || achieved != achieved_;
-  else out = status_ == node_status::active;  // leaving ACTIVE: once
+  else
+    out = status_ == node_status::active;  // leaving ACTIVE: once
   if (out) {
     status_ = s;
     level_ = level;

@@ -50,13 +50,13 @@ struct activation_msg {
 
 /// Child → parent (and root → robot), on change: the child's team view.
 struct status_msg {
-  std::int32_t slot = 0;     // the child's place among its parent's children
+  std::int32_t slot = 0;  // the child's place among its parent's children
   task::node_status status = task::node_status::inactive;
   bool active_here = false;
   bool active_elsewhere = false;
   bool achieved = false;
   double remaining = 0;
-  std::string fail_path;     // FAILED only: the failing nodes, outermost first
+  std::string fail_path;  // FAILED only: the failing nodes, outermost first
 };
 
 /// Leaf → robot, on change: what the arbiter needs to know of the leaf.
@@ -66,14 +66,14 @@ struct leaf_msg {
   bool enabled = false;
   task::node_status status = task::node_status::inactive;
   leaf_phase phase = leaf_phase::idle;
-  std::uint64_t order = 0;  // the last start order the leaf has handled (start_msg::order)
-  bool full = false;        // joint: max_agents peers are engaged
-  std::int32_t engaged = 0; // joint: peers engaged in it
+  std::uint64_t order = 0;   // the last start order the leaf has handled (start_msg::order)
+  bool full = false;         // joint: max_agents peers are engaged
+  std::int32_t engaged = 0;  // joint: peers engaged in it
   // Exclusive: the peers' claims, so that the robot can tell whether it may contest them.
   bool claims = false;
-  double claim_score = 0;     // of the strongest claim
+  double claim_score = 0;  // of the strongest claim
   std::int32_t claim_robot = 0;
-  double claim_since = 0;     // of the oldest claim
+  double claim_since = 0;  // of the oldest claim
 };
 
 /// Node copy → its peer copies on the other robots (docs/semantics.md §4), on change:

@@ -24,7 +24,7 @@ using settled_atom = caf::atom_constant<caf::atom("tt_settle")>;
 using frozen_atom = caf::atom_constant<caf::atom("tt_frozen")>;
 
 class run_env {
-public:
+ public:
   /// What the run counts of the messages in flight (the virtual clock advances only when
   /// nothing is; a real-clock robot decides once its wave has settled):
   ///   whole_run     one process holds the whole run: every message between its actors;
@@ -49,7 +49,9 @@ public:
     if (epoch_ns_ != 0) {
       // A team across processes shares the world's epoch (system clock of one machine or NTP).
       auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
-                    std::chrono::system_clock::now().time_since_epoch()).count() - epoch_ns_;
+                    std::chrono::system_clock::now().time_since_epoch())
+                    .count() -
+                epoch_ns_;
       return static_cast<double>(ns) * 1e-9 * speed_;
     }
     std::chrono::duration<double> d = std::chrono::steady_clock::now() - wall_start_;
@@ -139,7 +141,9 @@ public:
   /// Blocking jobs running now (the virtual clock does not move time on while one runs).
   std::int64_t jobs() const { return jobs_.load(std::memory_order_acquire); }
   /// Nothing but pending timers and jobs in flight: every consequence so far has been handled.
-  bool settled() const { return in_flight_.load(std::memory_order_acquire) <= pending_.load(std::memory_order_acquire); }
+  bool settled() const {
+    return in_flight_.load(std::memory_order_acquire) <= pending_.load(std::memory_order_acquire);
+  }
   /// Called when a counted message has been handled; when the run settles, the virtual clock
   /// hears that it is quiet and the actors waiting for it (notify_when_settled) are told.
   void handled() {
@@ -174,8 +178,10 @@ public:
   /// A write to the world: counted when the world is in this run's count.
   template <class Self, class... Ts>
   void send_world(Self* self, const world_api& world, Ts&&... xs) {
-    if (whole_run_) send(self, world, std::forward<Ts>(xs)...);
-    else self->send(world, std::forward<Ts>(xs)...);
+    if (whole_run_)
+      send(self, world, std::forward<Ts>(xs)...);
+    else
+      self->send(world, std::forward<Ts>(xs)...);
   }
 
   std::uint64_t messages_local() const { return messages_local_.load(); }
@@ -225,7 +231,7 @@ public:
   /// World time of the last trace event (progress), for the real clock's watchdog.
   std::atomic<double> last_progress{0};
 
-private:
+ private:
   void notify_settled() {
     std::vector<caf::actor> who;
     {

@@ -17,11 +17,11 @@ struct trace_event {
   int node = -1;            // node index, -1 for robot- or world-level events
   std::string event;        // start, end, fail, abort, suspend, resume, achieved, lost, done, ...
   std::string detail;
-  std::uint64_t seq = 0;    // arrival order, the last tie-breaker
+  std::uint64_t seq = 0;  // arrival order, the last tie-breaker
 };
 
 class trace_log {
-public:
+ public:
   /// Called with every event as it is recorded (under the log's lock): live output.
   void observe(std::function<void(const trace_event&)> fn) { observer_ = std::move(fn); }
   void record(trace_event e);
@@ -37,7 +37,7 @@ public:
   int duplicates() const;
   double wasted() const;
 
-private:
+ private:
   mutable std::mutex mutex_;
   std::vector<trace_event> events_;
   std::function<void(const trace_event&)> observer_;

@@ -17,7 +17,7 @@ namespace teamtree::behaviors {
 
 /// Read access to the world's predicates, as this robot knows them.
 class world_view {
-public:
+ public:
   virtual ~world_view() = default;
   virtual bool holds(const std::string& predicate) const = 0;
 };
@@ -26,7 +26,7 @@ using timer_id = std::uint64_t;
 
 /// What a running behavior may do. Implemented by the behavior node actor.
 class behavior_context : public world_view {
-public:
+ public:
   /// World seconds since the run began.
   virtual double now() const = 0;
   /// Calls fn after `world_seconds` of world time (on the run's clock, virtual or real).
@@ -52,7 +52,7 @@ public:
 };
 
 class behavior {
-public:
+ public:
   virtual ~behavior() = default;
   /// May it start now? By default: every precondition of the spec holds.
   virtual bool preconditions_hold(const task::behavior_spec& spec, const world_view& w) const;

@@ -19,7 +19,7 @@ using behavior_factory = std::function<std::unique_ptr<behavior>(const task::beh
 using blocking_job = std::function<std::optional<std::string>(const task::behavior_spec&)>;
 
 class registry {
-public:
+ public:
   /// A registry with the built-in behaviors.
   static registry with_builtins();
 
@@ -35,7 +35,7 @@ public:
   /// task::task_error naming each unknown one, where it is described, and the registered kinds.
   void check_kinds(const task::task_spec& task) const;
 
-private:
+ private:
   std::map<std::string, behavior_factory> factories_;
 };
 

@@ -22,7 +22,9 @@ struct cert_identity {
   std::string role;  // "robot", "world" or "ca"
   std::string id;    // the robot's id; "world" for the world
 
-  static cert_identity robot(std::string team, std::string id) { return {std::move(team), "robot", std::move(id)}; }
+  static cert_identity robot(std::string team, std::string id) {
+    return {std::move(team), "robot", std::move(id)};
+  }
   static cert_identity world(std::string team) { return {std::move(team), "world", "world"}; }
   /// "robot 'r1' of team 'tea'", "the world of team 'tea'".
   std::string describe() const;
@@ -67,7 +69,8 @@ certs_made make_team_certs(const std::filesystem::path& dir, const std::string& 
 /// What is wrong with the files a process would hand to TLS, naming the file, or "" when they
 /// are fine: each exists and is readable PEM; the certificate is signed by the CA, valid now,
 /// for `who`; the key is the certificate's.
-std::string check_cert_files(const std::filesystem::path& ca, const cert_files& files, const cert_identity& who);
+std::string check_cert_files(const std::filesystem::path& ca, const cert_files& files,
+                             const cert_identity& who);
 
 /// The identity a PEM certificate carries (subject and SAN agreeing), if it is one of ours.
 std::optional<cert_identity> read_identity(const std::string& pem);

@@ -26,8 +26,9 @@ struct link_config {
 
 /// What a link says to a teammate's link (published on the robot's port, with this interface,
 /// which a dialing link checks).
-using link_api = caf::typed_actor<caf::replies_to<hello_msg>::with<hello_reply>, caf::reacts_to<hello_done_msg>,
-                                  caf::reacts_to<resync_msg>, caf::reacts_to<bye_msg>>;
+using link_api =
+    caf::typed_actor<caf::replies_to<hello_msg>::with<hello_reply>, caf::reacts_to<hello_done_msg>,
+                     caf::reacts_to<resync_msg>, caf::reacts_to<bye_msg>>;
 /// The link as its process sees it: also told to say bye (leave_atom) and, after a freeze, to
 /// exchange the whole state with every teammate again (resync_atom).
 using link_actor_type = link_api::extend<caf::reacts_to<leave_atom>, caf::reacts_to<resync_atom>>;

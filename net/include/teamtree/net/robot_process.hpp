@@ -24,13 +24,15 @@ struct robot_process_config {
   std::vector<task::robot_spec> robots;  // the team, by rank (sim::team_of)
   int me = 0;                            // this robot's rank
   const behaviors::registry* registry = nullptr;
-  double join_timeout_s = 3;   // wait this long for every teammate before starting
-  double stall_timeout_s = 5;  // wall seconds without progress anywhere before "stalled"
-  double loss_timeout_s = 1;   // a teammate silent this long is lost; half of it frozen is a freeze
-  double world_timeout_s = 30; // keep trying to reach the world this long
+  double join_timeout_s = 3;    // wait this long for every teammate before starting
+  double stall_timeout_s = 5;   // wall seconds without progress anywhere before "stalled"
+  double loss_timeout_s = 1;    // a teammate silent this long is lost; half of it frozen is a freeze
+  double world_timeout_s = 30;  // keep trying to reach the world this long
   /// Lines for the user as they happen, one call each; unset: silent. `info`: where it listens;
   /// `notice`: a teammate lost, a freeze; `warning`: a refusal (given or got), plain TCP.
   std::function<void(const std::string&)> info, notice, warning;
+  /// Why it cannot run, when it cannot (also in the result), said at once.
+  std::function<void(const std::string&)> error;
   /// Every trace event as it happens (the live lines).
   std::function<void(const actors::trace_event&)> on_event;
   /// Looked at every watchdog period: a signal number (not 0) stops the run; `on_stop` is then
@@ -43,13 +45,14 @@ enum class robot_process_status {
   ran,          // the run ended (see the report's outcome)
   bad_input,    // this robot cannot be of this team: not its world, its port taken, refused
   unreachable,  // the world cannot be reached or does not answer
+  not_started,  // its own node actors did not start (within spawn_deadline)
   stopped       // stopped by a signal
 };
 
 struct robot_process_result {
   robot_process_status status = robot_process_status::ran;
   bool ran = false;   // the task ran: the report is the run's
-  std::string error;  // why it did not run, when it was not told as a warning already
+  std::string error;  // why it did not run (told through `error` too), unless told as a refusal
   sim::run_report report;
   std::vector<task::leaf_block> blocks;  // a stall: what the team waits for, merged
 };

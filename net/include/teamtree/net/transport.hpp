@@ -8,10 +8,10 @@
 #include <caf/io/all.hpp>
 #include <caf/io/middleman_actor.hpp>
 #include <caf/openssl/all.hpp>
-#include <set>
 #include <chrono>
 #include <functional>
 #include <optional>
+#include <set>
 #include <string>
 
 #include "teamtree/actors/deadlines.hpp"
@@ -44,8 +44,9 @@ struct remote_actor {
 template <class Handle>
 std::string interface_mismatch(caf::actor_system& sys, const remote_actor& r) {
   if (sys.assignable<Handle>(r.interface)) return {};
-  return r.interface.empty() ? "it is an actor without a typed interface"
-                             : "its interface is another (" + std::to_string(r.interface.size()) + " message types)";
+  return r.interface.empty()
+             ? "it is an actor without a typed interface"
+             : "its interface is another (" + std::to_string(r.interface.size()) + " message types)";
 }
 
 /// One attempt to reach the actor published on host:port, within actors::connect_deadline
@@ -56,9 +57,11 @@ template <class Self>
 void connect_to(Self* self, const std::string& host, std::uint16_t port,
                 std::function<void(caf::expected<remote_actor>)> done) {
   self->request(connector(self->system()), actors::connect_deadline, caf::connect_atom::value, host, port)
-      .then([=](const caf::node_id&, caf::strong_actor_ptr& ptr,
-                std::set<std::string>& ifs) { done(remote_actor{std::move(ptr), std::move(ifs)}); },
-            [=](caf::error& e) { done(std::move(e)); });
+      .then(
+          [=](const caf::node_id&, caf::strong_actor_ptr& ptr, std::set<std::string>& ifs) {
+            done(remote_actor{std::move(ptr), std::move(ifs)});
+          },
+          [=](caf::error& e) { done(std::move(e)); });
 }
 caf::expected<remote_actor> connect_to(caf::scoped_actor& self, const std::string& host, std::uint16_t port);
 
@@ -75,10 +78,13 @@ template <class Self>
 void check_peer(Self* self, const caf::node_id& node, const cert_identity& want,
                 std::function<void(const std::string&)> done) {
   if (!uses_tls(self->system())) return done({});
-  self->request(self->system().middleman().actor_handle(), actors::connect_deadline, caf::get_atom::value, node)
+  self->request(self->system().middleman().actor_handle(), actors::connect_deadline, caf::get_atom::value,
+                node)
       .then([=](const caf::node_id&, const std::string& addr,
                 std::uint16_t port) { done(peer_verdict(addr, port, want)); },
-            [=](caf::error& e) { done("the middleman did not say where it is (" + self->system().render(e) + ")"); });
+            [=](caf::error& e) {
+              done("the middleman did not say where it is (" + self->system().render(e) + ")");
+            });
 }
 /// The same from a blocking actor.
 std::string check_peer(caf::scoped_actor& self, const caf::node_id& node, const cert_identity& want);

@@ -16,7 +16,7 @@
 namespace teamtree::net {
 
 /// A proxy for `world` (connected already), of team `team` at host:port.
-actors::world_api spawn_world_proxy(caf::actor_system& sys, std::string team, std::string host, std::uint16_t port,
-                                    sim::world_actor_type world);
+actors::world_api spawn_world_proxy(caf::actor_system& sys, std::string team, std::string host,
+                                    std::uint16_t port, sim::world_actor_type world);
 
 }  // namespace teamtree::net

@@ -26,9 +26,10 @@ namespace teamtree::sim {
 /// Robot `index` of `team` as the scenario describes it (its spec, the initial world, the
 /// objects, the seed), for actors::spawn_robot; the caller sets where it runs (env, world,
 /// driver, in_process_team).
-actors::robot_config robot_config_for(const task::scenario_spec& scenario, std::shared_ptr<const task::task_tree> tree,
-                                      const std::vector<task::robot_spec>& team, int index, std::uint64_t seed,
-                                      const behaviors::registry& registry);
+actors::robot_config robot_config_for(const task::scenario_spec& scenario,
+                                      std::shared_ptr<const task::task_tree> tree,
+                                      const std::vector<task::robot_spec>& team, int index,
+                                      std::uint64_t seed, const behaviors::registry& registry);
 
 /// World time of the scenario's last world event (0 without any): the real clock's watchdog
 /// sees no stall before it.
@@ -48,7 +49,8 @@ typename Inspector::result_type inspect(Inspector& f, stalled_msg& x) {
 /// no world event is still due, and nothing was traced for the stall timeout.
 class stall_watchdog {
  public:
-  stall_watchdog(double stall_timeout_s, double last_event_at) : timeout_s_(stall_timeout_s), last_event_at_(last_event_at) {}
+  stall_watchdog(double stall_timeout_s, double last_event_at)
+      : timeout_s_(stall_timeout_s), last_event_at_(last_event_at) {}
   /// Looked at every actors::watchdog_period.
   bool stalled(const actors::run_env& env, std::chrono::steady_clock::time_point now);
 
@@ -78,8 +80,8 @@ class run_driver {
   };
 
   run_driver(caf::blocking_actor* self, actors::run_env& env, const task::task_tree& tree,
-             const std::vector<task::robot_spec>& team, std::vector<caf::actor> robot_actors, double stall_timeout_s,
-             double last_event_at, end_wait how);
+             const std::vector<task::robot_spec>& team, std::vector<caf::actor> robot_actors,
+             double stall_timeout_s, double last_event_at, end_wait how);
 
   /// Runs until the end; `extra` handles other messages (a robot process's team news); `tick`,
   /// if set, is called every watchdog period (a stop signal). Every turn is a sign of life
@@ -88,13 +90,13 @@ class run_driver {
   run_end run(std::function<void()> tick, Extra... extra) {
     tick_ = std::move(tick);
     while (running_) {
-      self_->receive([this](const actors::task_end_msg& m) { on_task_end(m); },
-                     [this](actors::quiet_atom) { running_ = false; },
-                     [this](const stalled_msg& m) { stall(m.blocks); },
-                     [this](const actors::explanation_msg& m) { on_explanation(m); },
-                     [this](const caf::down_msg& m) { on_down(m); }, extra...,
-                     caf::after(how_ == end_wait::quiet ? actors::virtual_watchdog_period : actors::watchdog_period) >>
-                         [this] { on_tick(); });
+      self_->receive(
+          [this](const actors::task_end_msg& m) { on_task_end(m); },
+          [this](actors::quiet_atom) { running_ = false; }, [this](const stalled_msg& m) { stall(m.blocks); },
+          [this](const actors::explanation_msg& m) { on_explanation(m); },
+          [this](const caf::down_msg& m) { on_down(m); }, extra...,
+          caf::after(how_ == end_wait::quiet ? actors::virtual_watchdog_period : actors::watchdog_period) >>
+              [this] { on_tick(); });
       env_.alive();
     }
     return end_;

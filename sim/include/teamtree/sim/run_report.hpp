@@ -22,7 +22,7 @@ struct robot_report {
   std::string id;
   std::vector<std::string> behaviors;  // names of the behaviors it completed, in order
   std::vector<std::string> nodes;      // their node ids
-  double busy = 0;  // world seconds with at least one behavior running (≤ the makespan)
+  double busy = 0;                     // world seconds with at least one behavior running (≤ the makespan)
   double work = 0;  // world seconds of behaviors run, summed (parallel behaviors count twice)
 };
 
@@ -42,10 +42,10 @@ struct run_report {
   double latency_median_us = 0;
   double latency_max_us = 0;
   double wall_s = 0;
-  double run_wall_s = 0;        // from the first activation to the end (no spawning, no teardown)
+  double run_wall_s = 0;  // from the first activation to the end (no spawning, no teardown)
   long peak_rss_kib = 0;
-  long rss_before_kib = 0;      // before the team was spawned
-  long rss_spawned_kib = 0;     // once every node actor exists, before anything runs
+  long rss_before_kib = 0;                 // before the team was spawned
+  long rss_spawned_kib = 0;                // once every node actor exists, before anything runs
   std::vector<actors::trace_event> trace;  // sorted
   /// A stall: what blocked each wanted leaf, per robot (a team of processes merges them).
   std::vector<task::leaf_block> stall_blocks;
@@ -57,8 +57,8 @@ struct run_report {
 };
 
 /// The report of a run from what its env recorded (everything but the wall-time figures).
-run_report make_report(actors::run_env& env, const task::task_tree& tree, const std::vector<task::robot_spec>& robots,
-                       outcome result, std::string reason);
+run_report make_report(actors::run_env& env, const task::task_tree& tree,
+                       const std::vector<task::robot_spec>& robots, outcome result, std::string reason);
 
 /// Fills the figures that follow from the trace: behaviors and busy time per robot, duplicates.
 void summarize_trace(run_report& r, const task::task_tree& tree);

@@ -19,10 +19,11 @@ struct run_options {
   /// Real clock: wall seconds within which a claim may be contested by a better-placed robot
   /// (default actors::default_claim_window_s).
   std::optional<double> claim_window_s;
-  int threads = 2;                        // CAF scheduler threads
-  int robots = 0;                         // > 0: that many identical robots instead of the scenario's
+  int threads = 2;  // CAF scheduler threads
+  int robots = 0;   // > 0: that many identical robots instead of the scenario's
   /// Live: called for every trace event as it happens (e.g. to print start/end lines).
-  std::function<void(const actors::trace_event&, const std::string& robot_id, const task::task_tree&)> on_event;
+  std::function<void(const actors::trace_event&, const std::string& robot_id, const task::task_tree&)>
+      on_event;
 };
 
 /// The team that runs: the scenario's robots (or `count` identical ones, r01…), in robot-id

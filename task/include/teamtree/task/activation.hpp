@@ -28,16 +28,15 @@ struct activation {
 /// What a goal knows of one child: its team view, as the child reports it.
 struct child_view {
   node_status status = node_status::inactive;  // DONE if done here or at any peer
-  bool active_here = false;       // some robot-local work under it is ACTIVE
-  bool active_elsewhere = false;  // a peer reports ACTIVE on it
-  bool achieved = false;          // a maintained condition holds (WHILE's c)
-  double remaining = 0;           // work still needed along its cheapest choices
+  bool active_here = false;                    // some robot-local work under it is ACTIVE
+  bool active_elsewhere = false;               // a peer reports ACTIVE on it
+  bool achieved = false;                       // a maintained condition holds (WHILE's c)
+  double remaining = 0;                        // work still needed along its cheapest choices
 };
 
 /// The activation for each child of a goal of kind `k` that receives `in`.
 std::vector<activation> child_activations(node_kind k, activation in, node_status self,
-                                          const std::vector<child_view>& children,
-                                          const rule_params& p = {});
+                                          const std::vector<child_view>& children, const rule_params& p = {});
 
 /// The goal's own status from its children (team view), before claims are considered.
 node_status goal_status(node_kind k, const std::vector<child_view>& children);

@@ -16,8 +16,8 @@ std::string_view to_string(collaboration c);
 
 struct behavior_spec {
   std::string name;
-  std::string kind = "timed";  // timed | condition | maintain | a registered behavior's name
-  double duration = 1.0;       // world seconds at speed 1
+  std::string kind = "timed";              // timed | condition | maintain | a registered behavior's name
+  double duration = 1.0;                   // world seconds at speed 1
   std::vector<std::string> preconditions;  // predicate names; "!p" asks that p be false
   std::vector<std::string> effects;        // "p" sets p, "!p" clears it, when the behavior ends
   std::vector<std::string> capabilities;   // every one is required of the robot
@@ -28,8 +28,8 @@ struct behavior_spec {
   double suitability = 1.0;   // multiplies the activation level when robots choose
   double failure_rate = 0.0;  // probability that one run fails
   int max_retries = 2;
-  std::string object;     // world object whose distance lowers suitability
-  std::string condition;  // predicate of condition and maintain behaviors
+  std::string object;      // world object whose distance lowers suitability
+  std::string condition;   // predicate of condition and maintain behaviors
   bool described = false;  // false when the task file did not describe it (defaults only)
   source_pos pos;          // where it is described
 };

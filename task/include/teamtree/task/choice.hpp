@@ -71,13 +71,13 @@ std::vector<node_index> choose(const std::vector<candidate>& leaves, std::set<st
 
 /// Why a leaf that the task wants does not run on one robot (for a stall report).
 enum class block_kind {
-  precondition,       // detail: the literal that does not hold
-  capability,         // detail: the capability this robot lacks
-  resources,          // detail: what runs on this robot and holds them
-  team_too_small,     // joint: fewer able robots than min_agents; detail: "needs N, has M"
-  short_engaged,      // joint: engaged here, waiting for more agents; detail: "N of M"
-  not_enabled,        // it sees the task coming but may not run yet
-  stuck,              // it runs here with nothing pending: detail: what it waits for
+  precondition,    // detail: the literal that does not hold
+  capability,      // detail: the capability this robot lacks
+  resources,       // detail: what runs on this robot and holds them
+  team_too_small,  // joint: fewer able robots than min_agents; detail: "needs N, has M"
+  short_engaged,   // joint: engaged here, waiting for more agents; detail: "N of M"
+  not_enabled,     // it sees the task coming but may not run yet
+  stuck,           // it runs here with nothing pending: detail: what it waits for
 };
 
 std::string to_string(block_kind k);
@@ -96,7 +96,8 @@ struct leaf_block {
 std::vector<leaf_block> blocks_of(const std::vector<candidate>& leaves, int robot,
                                   const std::vector<std::vector<std::string>>& false_preconditions,
                                   const std::vector<std::vector<std::string>>& missing_capabilities,
-                                  const std::vector<std::string>& joint_short, const std::vector<std::string>& busy_with,
+                                  const std::vector<std::string>& joint_short,
+                                  const std::vector<std::string>& busy_with,
                                   const std::vector<std::string>& stuck = {});
 
 /// The team's reason for a stall from every robot's blocks: one sentence per blocked node, in

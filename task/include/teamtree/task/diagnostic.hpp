@@ -34,12 +34,12 @@ void add_diagnostic(std::vector<diagnostic>& list, diagnostic d);
 /// Thrown when input is invalid; carries every error found, not only the first (up to the
 /// limit, then a summary line).
 class task_error : public std::runtime_error {
-public:
+ public:
   explicit task_error(std::vector<diagnostic> diags);
   explicit task_error(diagnostic d) : task_error(std::vector<diagnostic>{std::move(d)}) {}
   const std::vector<diagnostic>& diagnostics() const { return diags_; }
 
-private:
+ private:
   struct capped_tag {};
   task_error(std::vector<diagnostic> diags, capped_tag);
   std::vector<diagnostic> diags_;

@@ -17,7 +17,9 @@ std::string_view to_string(node_kind k);
 /// The operator named by a keyword, in any case; nothing for other words.
 std::optional<node_kind> operator_from_keyword(std::string_view word);
 
-inline bool is_goal(node_kind k) { return k != node_kind::behavior; }
+inline bool is_goal(node_kind k) {
+  return k != node_kind::behavior;
+}
 
 /// 1-based line and column in the text a node came from.
 struct source_pos {

@@ -30,10 +30,10 @@ bool outranks(const rank& a, const rank& b);
 struct peer_report {
   int robot = 0;
   node_status status = node_status::inactive;
-  double level = 0;      // shared or joint: the level it adds; exclusive: 0
-  double score = 0;      // its rank's score
-  double since = 0;      // world time its claim began
-  bool achieved = false; // a maintenance leaf whose condition holds there
+  double level = 0;       // shared or joint: the level it adds; exclusive: 0
+  double score = 0;       // its rank's score
+  double since = 0;       // world time its claim began
+  bool achieved = false;  // a maintenance leaf whose condition holds there
 };
 
 struct claim {
@@ -54,7 +54,7 @@ struct claims_summary {
 
 /// What one node copy knows of its peer copies.
 class peer_state {
-public:
+ public:
   /// Takes a peer's report; false when it changes nothing.
   bool apply(const peer_report& m);
   /// Drops the claim of a robot that was lost or left; its DONE stays. Until revive(), later
@@ -76,7 +76,7 @@ public:
   /// The lowest robot index among the claims (INT_MAX when none).
   int first_claimant() const;
 
-private:
+ private:
   bool done_ = false;
   bool failed_ = false;
   std::vector<claim> claims_;  // sorted by robot
@@ -85,13 +85,13 @@ private:
 
 /// The sending side: what was last told to the peers, so that only news is sent.
 class peer_news {
-public:
+ public:
   /// True (and remembered) when (s, level, achieved) is news by §4: DONE and FAILED once,
   /// ACTIVE on entry and on a change of level or achieved, INACTIVE once on leaving ACTIVE,
   /// nothing while inactive.
   bool news(node_status s, double level, bool achieved = false);
 
-private:
+ private:
   node_status status_ = node_status::inactive;
   double level_ = 0;
   bool achieved_ = false;

@@ -16,11 +16,11 @@ struct robot_spec {
   std::string id;
   std::vector<std::string> capabilities;
   std::optional<std::array<double, 2>> position;
-  double speed = 1.0;  // work rate: a behavior of duration d takes d / speed
+  double speed = 1.0;                         // work rate: a behavior of duration d takes d / speed
   std::map<std::string, double> suitability;  // per behavior name, overrides the spec's
-  std::string kind = "robot";                  // robot or human: for people reading reports
-  std::string host = "127.0.0.1";              // a team across processes: where it listens
-  int port = 0;                                // 0: the world's port + 1 + its rank
+  std::string kind = "robot";                 // robot or human: for people reading reports
+  std::string host = "127.0.0.1";             // a team across processes: where it listens
+  int port = 0;                               // 0: the world's port + 1 + its rank
   source_pos pos;
 };
 
@@ -43,9 +43,9 @@ struct clock_spec {
 
 struct scenario_spec {
   std::string name;
-  std::string team;               // a team across processes: its name (default: the scenario's)
+  std::string team;  // a team across processes: its name (default: the scenario's)
   std::string world_host = "127.0.0.1";
-  int world_port = 47100;         // where `teamtree world` listens
+  int world_port = 47100;  // where `teamtree world` listens
   std::string file;
   task_spec task;
   std::vector<robot_spec> robots;

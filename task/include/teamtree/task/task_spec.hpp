@@ -20,12 +20,12 @@ struct goal_spec {
 
 struct task_spec {
   std::string name;
-  std::string file;             // where it was read from; empty for --expr
-  std::vector<expr> roots;      // a team task may have several roots
+  std::string file;                                // where it was read from; empty for --expr
+  std::vector<expr> roots;                         // a team task may have several roots
   std::map<std::string, goal_spec> goals;          // by node id ("0.1")
   std::map<std::string, behavior_spec> behaviors;  // by behavior name
   behavior_spec defaults;
-  rule_params rules;            // a scenario's `rules:`; the defaults for a task file alone
+  rule_params rules;  // a scenario's `rules:`; the defaults for a task file alone
   std::vector<diagnostic> warnings;
 };
 

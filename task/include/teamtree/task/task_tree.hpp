@@ -31,7 +31,7 @@ struct tree_node {
 };
 
 class task_tree {
-public:
+ public:
   /// Flattens the spec in pre-order; a node's index is its place in that order.
   static task_tree build(const task_spec& spec);
 
@@ -45,7 +45,7 @@ public:
   /// The activation rules' parameters every goal node of this tree applies.
   const rule_params& rules() const { return rules_; }
 
-private:
+ private:
   std::string name_;
   rule_params rules_;
   std::vector<tree_node> nodes_;
