@@ -1,19 +1,16 @@
-// `teamtree world --team TEAM.yaml`: the world of a team across processes. Robots read and
-// write it over the network; its events fire on the real clock, from its start.
+// `teamtree world --team TEAM.yaml`: the world of a team across processes (net::run_world_process):
+// options in, lines and the trace out.
 
 #include <fstream>
 #include <iostream>
-#include <thread>
 
 #include "commands.hpp"
 #include "live_output.hpp"
 #include "net_setup.hpp"
 #include "task_input.hpp"
-#include "teamtree/actors/messages.hpp"
-#include "teamtree/net/transport.hpp"
+#include "teamtree/net/world_process.hpp"
 #include "teamtree/sim/run_report.hpp"
 #include "teamtree/sim/team_run.hpp"
-#include "teamtree/sim/world_actor.hpp"
 
 namespace teamtree::cli {
 
@@ -32,52 +29,29 @@ int run_world(const world_options& o) {
   if (!configure_for_team(cfg, o, net::cert_identity::world(team.team), sim::team_of(team, o.robots).size(),
                           "world of team '" + team.team + "'"))
     return bad_input;
-  actors::run_env env(false, team.clock.speed, actors::run_env::counting::off);
-  env.set_epoch_ns(std::chrono::duration_cast<std::chrono::nanoseconds>(
-                       std::chrono::system_clock::now().time_since_epoch())
-                       .count());
   task::task_tree tree = task::task_tree::build(team.task);
-  env.log().observe([&](const actors::trace_event& e) {
+  net::world_process_config c;
+  c.team = team;
+  c.info = [](const std::string& line) { std::cout << line << std::endl; };
+  c.warning = [](const std::string& line) { std::cerr << line << std::endl; };
+  c.error = [](const std::string& line) { std::cerr << "error: " << line << "\n"; };
+  c.on_event = [&](const actors::trace_event& e) {
     std::string line = live_line(e, "world", tree, o.verbose);
     if (!line.empty()) std::cout << line << std::endl;
-  });
-  int rc = ok;
-  {
-    caf::actor_system sys{cfg};
-    caf::scoped_actor self{sys};
-    auto world = sim::spawn_world(sys, &env, team.predicates, team.events, true, team.team);
-    auto port = net::publish(world, static_cast<std::uint16_t>(team.world_port), team.world_host);
-    if (!port) {
-      std::cerr << "error: world of team '" << team.team << "': cannot listen on " << team.world_host << ":"
-                << team.world_port << ": " << sys.render(port.error()) << "\n";
-      self->send_exit(world, caf::exit_reason::kill);
-      return run_failed;
-    }
-    for (size_t i = 0; i < team.events.size(); ++i)
-      // Anonymous: a pending event must not keep this scoped actor alive at exit.
-      // At world time `at` from the epoch, not from now: starting up took a while.
-      caf::delayed_anon_send(world, env.wall_for(std::max(0.0, team.events[i].at - env.now())),
-                             actors::timer_msg{i});
-    std::cout << "world of team '" << team.team << "' listening on " << team.world_host << ":" << *port
-              << std::endl;
-    if (!net::uses_tls(sys))
-      std::cerr << "warning: world of team '" << team.team
-                << "': plain TCP (--insecure): anyone who can reach this port can talk to the world"
-                << std::endl;
-    install_stop_handlers();
-    wait_for_stop_signal();
-    // Nothing to save: if CAF's network thread is stuck, do not wait for it.
-    exit_within(1.0, rc, "world of team '" + team.team + "'");
-    net::unpublish(self, world.address(), *port);
-    self->send_exit(world, caf::exit_reason::kill);
-  }
+  };
+  install_stop_handlers();
+  c.wait_for_stop = [] { wait_for_stop_signal(); };
+  // Nothing to save: if CAF's network thread is stuck, do not wait for it.
+  c.on_stop = [&] { exit_within(1.0, ok, "world of team '" + team.team + "'"); };
+  auto res = net::run_world_process(cfg, c);
+  if (!res.ran) return run_failed;
   if (!o.trace.empty()) {
     // The world's own events (world changes), in the same JSON lines as a robot's trace.
     sim::run_report r;
-    r.trace = env.log().sorted();
+    r.trace = res.trace;
     std::ofstream(o.trace) << sim::trace_jsonl(r, tree);
   }
-  return rc;
+  return ok;
 }
 
 }  // namespace

@@ -4,6 +4,6 @@
 find_package(OpenSSL REQUIRED)
 teamtree_library(net
   SOURCES src/link.cpp src/protocol.cpp src/world_proxy.cpp src/certs.cpp src/tls.cpp src/tls_guard.cpp
-          src/transport.cpp src/robot_process.cpp
+          src/transport.cpp src/robot_process.cpp src/world_process.cpp
   PUBLIC teamtree::sim CAF::io CAF::openssl
   PRIVATE spdlog::spdlog OpenSSL::SSL OpenSSL::Crypto)
