@@ -443,6 +443,19 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         on_peer(self, m);
         if (m.sync && self->state.awaiting_sync.erase(m.robot)) release_held(self);
       },
+      [self](const done_before_msg&) {
+        auto g = self->state.ctx->env->remote_guard();
+        auto& st = self->state;
+        if (st.status == node_status::done) return;  // our own mark, echoed: nothing new
+        if (st.running()) {
+          guarded(self, "cancel()", [&] { st.impl->cancel(*st.run); });
+          end_run(self);
+        }
+        st.status = node_status::done;
+        st.told.news(node_status::done, 0);  // not ours to tell again: the world knows
+        st.ctx->trace(st.me, "done", "by an earlier run of this robot");
+        report(self);
+      },
       [self](const peer_link_msg& m) {
         auto g = self->state.ctx->env->guard();
         auto& st = self->state;

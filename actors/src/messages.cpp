@@ -90,6 +90,7 @@ void register_messages(caf::actor_system_config& cfg) {
   cfg.add_message_type<robot_state_msg>("teamtree.robot_state_msg");
   cfg.add_message_type<peer_link_msg>("teamtree.peer_link_msg");
   cfg.add_message_type<peer_lost_msg>("teamtree.peer_lost_msg");
+  cfg.add_message_type<done_before_msg>("teamtree.done_before_msg");
   cfg.add_message_type<team_link_msg>("teamtree.team_link_msg");
   cfg.add_message_type<std::vector<caf::actor>>("teamtree.actor_list");
   cfg.add_message_type<abort_msg>("teamtree.abort_msg");

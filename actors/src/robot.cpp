@@ -455,13 +455,19 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         auto& st = self->state;
         std::int32_t node = 0, robot = 0;
         if (parse_done_mark(m.predicate, node, robot)) {
-          // A teammate's DONE, remembered by the world: its leaf takes it as the teammate's
-          // word (uncounted, like any message from another process).
-          if (m.value && robot != st.cfg.index && static_cast<size_t>(robot) < st.cfg.team.size() &&
-              static_cast<size_t>(node) < st.ctx->nodes.size() &&
-              st.ctx->tree->at(node).kind == task::node_kind::behavior)
-            self->send(st.ctx->nodes[static_cast<size_t>(node)],
-                       peer_msg{node, robot, node_status::done, 0, 0, 0, false, false});
+          // A DONE remembered by the world: a teammate's, which its leaf takes as the
+          // teammate's word (uncounted, like any message from another process), or this
+          // robot's own from an earlier run of its process (a restart after the team had
+          // finished and left: nobody else can tell it).
+          if (!m.value || static_cast<size_t>(robot) >= st.cfg.team.size() ||
+              static_cast<size_t>(node) >= st.ctx->nodes.size() ||
+              st.ctx->tree->at(node).kind != task::node_kind::behavior)
+            return;
+          const auto& leaf = st.ctx->nodes[static_cast<size_t>(node)];
+          if (robot == st.cfg.index)
+            self->send(leaf, done_before_msg{node});
+          else
+            self->send(leaf, peer_msg{node, robot, node_status::done, 0, 0, 0, false, false});
           return;
         }
         st.world[m.predicate] = m.value;

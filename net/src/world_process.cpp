@@ -25,8 +25,8 @@ world_process_result run_world_process(caf::actor_system_config& cfg, const worl
     auto world = sim::spawn_world(sys, &env, team.predicates, team.events, true, team.team);
     auto port = publish(world, static_cast<std::uint16_t>(team.world_port), team.world_host);
     if (!port) {
-      res.error = who + ": cannot listen on " + team.world_host + ":" + std::to_string(team.world_port) + ": " +
-                  sys.render(port.error());
+      res.error = who + ": cannot listen on " + team.world_host + ":" + std::to_string(team.world_port) +
+                  ": " + sys.render(port.error());
       if (c.error) c.error(res.error);
       self->send_exit(world, caf::exit_reason::kill);
       return res;
@@ -38,7 +38,8 @@ world_process_result run_world_process(caf::actor_system_config& cfg, const worl
                              actors::timer_msg{i});
     if (c.info) c.info(who + " listening on " + team.world_host + ":" + std::to_string(*port));
     if (!uses_tls(sys) && c.warning)
-      c.warning("warning: " + who + ": plain TCP (--insecure): anyone who can reach this port can talk to the world");
+      c.warning("warning: " + who +
+                ": plain TCP (--insecure): anyone who can reach this port can talk to the world");
     res.ran = true;
     if (c.wait_for_stop) c.wait_for_stop();
     if (c.on_stop) c.on_stop();

@@ -64,10 +64,14 @@ class actor_fixture {
   template <class Make>
   std::pair<caf::actor, inbox_ptr> probe_spawning(Make make, caf::actor& spawned) {
     auto box = std::make_shared<inbox>();
-    auto p = sys_.spawn([box, make, &spawned](caf::event_based_actor* self) {
-      spawned = make(self);
-      return recording(self, box);
-    });
+    // The box goes as a spawn argument, not a capture alone: CAF 0.17 binds a reference to
+    // the null argument tuple of a lambda spawned without arguments (UBSan stops there).
+    auto p = sys_.spawn(
+        [make, &spawned](caf::event_based_actor* self, inbox_ptr b) {
+          spawned = make(self);
+          return recording(self, b);
+        },
+        box);
     run();  // the probe's init spawns the actor, whose init runs too
     return {keep(p), box};
   }

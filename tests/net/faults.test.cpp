@@ -221,6 +221,55 @@ SCENARIO("a robot killed and restarted with the same id links again and adopts w
   }
 }
 
+SCENARIO("a robot restarted after its team has finished and left does nothing again",
+         "[net][processes][faults][sigkill][restart]") {
+  // docs/semantics.md §8: the world remembers the team's DONE, this robot's own too. Nobody else
+  // can tell a robot that restarts after its teammates have left what its earlier run did.
+  GIVEN("three robot processes on long1 AND long2 AND (prep THEN x THEN finish), speed 2") {
+    net_team t;
+    t.write("claim.yaml", claim_task(4, 1, 4, 1));
+    auto team = t.write_team("team.yaml", "claim_late", "claim.yaml", trio, 2);
+    t.world(team);
+    std::vector<process*> rs;
+    for (const auto& id : trio) rs.push_back(&t.robot(team, id));
+
+    WHEN("the robot running x (prep done) is killed, the others finish and exit, and it starts again") {
+      std::string victim = wait_for_start_of_x(t, 15s);
+      {
+        INFO(t.outputs(trio));
+        REQUIRE(!victim.empty());
+      }
+      rs[index_of(victim)]->signal(SIGKILL);
+      REQUIRE(rs[index_of(victim)]->wait(5s));
+      auto victim_ev = t.events({victim});
+      for (const auto& s : others(victim)) {
+        auto code = rs[index_of(s)]->wait(30s);
+        INFO(t.outputs(trio));
+        REQUIRE(code.has_value());
+        CHECK(*code == 0);
+      }
+      std::string again = victim + "-again";
+      auto& back = t.robot(team, victim, {"--join-timeout", "0.5"}, again);
+
+      THEN("it ends done, having started nothing, and every behavior is completed once") {
+        auto code = back.wait(30s);
+        INFO(t.outputs({trio[0], trio[1], trio[2], again}));
+        REQUIRE(code.has_value());
+        CHECK(*code == 0);
+        CHECK(events_of(t.events({again}), "start").empty());
+        auto r = t.report(again);
+        REQUIRE(r.is_object());
+        CHECK(r.value("outcome", "") == "done");
+        std::vector<std::vector<std::string>> done{ended_nodes(victim_ev, victim)};
+        for (const auto& s : others(victim)) done.push_back(own_nodes(t.report(s)));
+        done.push_back(own_nodes(r));
+        check_each_once(count_nodes(done));
+      }
+      t.finish();
+    }
+  }
+}
+
 SCENARIO("a robot process hung past the loss timeout is lost, and joins again when it resumes",
          "[net][processes][faults][sigstop]") {
   GIVEN("three robot processes on long1 AND long2 AND (prep THEN x THEN finish), loss timeout 1 s, speed 2") {

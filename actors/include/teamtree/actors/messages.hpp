@@ -113,6 +113,16 @@ struct peer_link_msg {
   caf::actor node;
 };
 
+/// Robot → its behavior node: this robot completed the node in an earlier run of its process
+/// (the world remembers it: a restart after the team had finished and left). DONE, adopted.
+struct done_before_msg {
+  std::int32_t node = 0;
+};
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, done_before_msg& x) {
+  return f(caf::meta::type_name("done_before_msg"), x.node);
+}
+
 /// A robot was lost (process died, connection timed out): its claims are dropped, its DONE
 /// results stay. Link → robot → every node.
 struct peer_lost_msg {

@@ -28,8 +28,8 @@ struct world_process_config {
 };
 
 struct world_process_result {
-  bool ran = false;   // it listened until told to stop
-  std::string error;  // else why not
+  bool ran = false;                        // it listened until told to stop
+  std::string error;                       // else why not
   std::vector<actors::trace_event> trace;  // its world changes, in order
 };
 
