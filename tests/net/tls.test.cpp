@@ -18,6 +18,15 @@ using namespace std::chrono_literals;
 
 namespace {
 
+// What the attacks may add to the victim's peak memory: 16 MiB, and under AddressSanitizer
+// (whose quarantine keeps freed memory from reuse) 512 MiB — still a quarter of the 2 GB a
+// BASP header announces, which is what the bound is about.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr long peak_growth_limit_kib = 512 * 1024;
+#else
+constexpr long peak_growth_limit_kib = 16 * 1024;
+#endif
+
 const std::vector<std::string> trio{"r1", "r2", "r3"};
 
 struct trio_procs {
@@ -182,7 +191,7 @@ void check_siege(net_team& t, const std::vector<process*>& rs, process& victim, 
     AND_THEN("the victim's peak memory grew by less than 16 MiB (a 2 GB payload was never allocated)") {
       INFO("VmHWM before " << r.hwm_before << " KiB, after " << r.hwm_after << " KiB");
       CHECK(r.hwm_before > 0);
-      CHECK(r.hwm_after - r.hwm_before < 16 * 1024);
+      CHECK(r.hwm_after - r.hwm_before < peak_growth_limit_kib);
       AND_THEN("the victim logged the drops, a line for each kind, not one for each connection") {
         bool logged = wait_until(
             [&] { return count_lines(t.output(victim_tag), "tls: dropped a connection") >= 3; }, 5s);
