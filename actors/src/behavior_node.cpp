@@ -238,25 +238,26 @@ void check_conflict(leaf_ptr self) {
   abort_run(self, "conflict: " + why + ": it keeps it");
 }
 
+// The node's outcome comes from elsewhere (a teammate, or this robot's earlier run): what runs
+// here stops, and the outcome is adopted, not told again.
+void adopt(leaf_ptr self, node_status s, const char* detail) {
+  auto& st = self->state;
+  if (st.running()) {
+    guarded(self, "cancel()", [&] { st.impl->cancel(*st.run); });
+    end_run(self);
+  }
+  st.status = s;
+  st.told.news(s, 0);
+  st.ctx->trace(st.me, s == node_status::done ? "done" : "failed", detail);
+}
+
 void on_peer(leaf_ptr self, const peer_msg& m) {
   auto& st = self->state;
   if (!st.peers.apply(task::peer_report{m.robot, m.status, m.level, m.score, m.since, m.achieved})) return;
   if (st.peers.done() && st.status != node_status::done) {
-    if (st.running()) {
-      guarded(self, "cancel()", [&] { st.impl->cancel(*st.run); });
-      end_run(self);
-    }
-    st.status = node_status::done;
-    st.told.news(node_status::done, 0);  // adopted: not echoed
-    st.ctx->trace(st.me, "done", "by a teammate");
+    adopt(self, node_status::done, "by a teammate");
   } else if (st.peers.failed() && st.status != node_status::done && st.status != node_status::failed) {
-    if (st.running()) {
-      guarded(self, "cancel()", [&] { st.impl->cancel(*st.run); });
-      end_run(self);
-    }
-    st.status = node_status::failed;
-    st.told.news(node_status::failed, 0);
-    st.ctx->trace(st.me, "failed", "at a teammate");
+    adopt(self, node_status::failed, "at a teammate");
   } else {
     check_conflict(self);
     check_joint(self);
@@ -447,13 +448,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         auto g = self->state.ctx->env->remote_guard();
         auto& st = self->state;
         if (st.status == node_status::done) return;  // our own mark, echoed: nothing new
-        if (st.running()) {
-          guarded(self, "cancel()", [&] { st.impl->cancel(*st.run); });
-          end_run(self);
-        }
-        st.status = node_status::done;
-        st.told.news(node_status::done, 0);  // not ours to tell again: the world knows
-        st.ctx->trace(st.me, "done", "by an earlier run of this robot");
+        adopt(self, node_status::done, "by an earlier run of this robot");
         report(self);
       },
       [self](const peer_link_msg& m) {

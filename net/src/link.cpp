@@ -11,6 +11,7 @@
 
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/messages.hpp"
+#include "teamtree/actors/run_env.hpp"
 #include "teamtree/net/transport.hpp"
 
 namespace teamtree::net {
@@ -50,10 +51,11 @@ link_api as_link(const caf::actor& a) {
   return caf::actor_cast<link_api>(a);
 }
 
-// To our robot and our driver (dynamically typed; neither looks at the sender).
+// To our robot and our driver (dynamically typed; neither looks at the sender): anonymous,
+// as a typed actor must (run_env::tell).
 template <class... Ts>
-void tell(const caf::actor& to, Ts&&... xs) {
-  caf::anon_send(to, std::forward<Ts>(xs)...);
+void tell(link_ptr self, const caf::actor& to, Ts&&... xs) {
+  actors::run_env::tell(self, to, std::forward<Ts>(xs)...);
 }
 
 // Dials at once. Each is a TLS handshake that costs a few milliseconds of CPU on both sides; a
@@ -96,7 +98,7 @@ void accept(link_ptr self, const hello_msg& h, bool confirmed) {
   auto confirm = [&] {
     if (!confirmed || p.confirmed) return;
     p.confirmed = true;
-    tell(self->state.cfg.driver, linked_msg{h.robot});
+    tell(self, self->state.cfg.driver, linked_msg{h.robot});
   };
   if (p.alive && p.link == h.link) return confirm();
   if (p.dialed && p.dialed != h.link) self->demonitor(p.dialed);
@@ -112,7 +114,7 @@ void accept(link_ptr self, const hello_msg& h, bool confirmed) {
   release_slot(self, h.robot);
   p.backoff = actors::link_retry_min;
   p.confirmed = false;
-  tell(self->state.cfg.robot, actors::team_link_msg{h.robot, h.robot_actor, h.nodes});
+  tell(self, self->state.cfg.robot, actors::team_link_msg{h.robot, h.robot_actor, h.nodes});
   confirm();
 }
 
@@ -142,7 +144,7 @@ std::string foreign_actors(const hello_msg& h, const caf::node_id& sender) {
 
 // We refuse `h`: our driver logs it (not fatal), the other side is told why.
 hello_reply refuse(link_ptr self, const hello_msg& h, const std::string& why) {
-  tell(self->state.cfg.driver,
+  tell(self, self->state.cfg.driver,
        refused_msg{"refused a process claiming to be '" + h.robot_id + "': " + why, false});
   return hello_reply{false, why, my_hello(self)};
 }
@@ -174,7 +176,7 @@ void connect(link_ptr self, std::int32_t robot) {
         auto not_link = interface_mismatch<link_api>(self->system(), *found);
         if (!not_link.empty()) {
           tell(
-              self->state.cfg.driver,
+              self, self->state.cfg.driver,
               refused_msg{"refusing the process on the port of robot '" + spec.id + "': " + not_link, false});
           self->state.peers[robot].backoff = actors::link_retry_max;
           return retry_later(self, robot);
@@ -201,14 +203,15 @@ void connect(link_ptr self, std::int32_t robot) {
                   self->state.peers[robot].connecting = false;
                   release_slot(self, robot);
                   if (!r.accepted) {
-                    tell(self->state.cfg.driver,
+                    tell(self, self->state.cfg.driver,
                          refused_msg{"refused by robot '" + spec.id + "': " + r.reason});
                     return;
                   }
                   const auto& c2 = self->state.cfg;
                   auto why = check_hello(r.me, c2.team, c2.fingerprint, c2.robots, c2.me);
                   if (!why.empty()) {
-                    tell(self->state.cfg.driver, refused_msg{"refusing robot '" + spec.id + "': " + why});
+                    tell(self, self->state.cfg.driver,
+                         refused_msg{"refusing robot '" + spec.id + "': " + why});
                     return;
                   }
                   // Whoever listens on robot's port must be robot, speaking from its own
@@ -217,7 +220,7 @@ void connect(link_ptr self, std::int32_t robot) {
                             ? "robot '" + r.me.robot_id + "' answered on the port of robot '" + spec.id + "'"
                             : foreign_actors(r.me, peer.node());
                   auto impostor = [=](const std::string& w) {
-                    tell(self->state.cfg.driver,
+                    tell(self, self->state.cfg.driver,
                          refused_msg{"refusing the process on the port of robot '" + spec.id + "': " + w,
                                      false});
                     self->state.peers[robot].backoff = actors::link_retry_max;
@@ -279,8 +282,8 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
       p.confirmed = false;
       bool finished = !dm.reason;  // a normal exit: its task was done
       std::string why = finished ? "it finished" : self->system().render(dm.reason);
-      tell(self->state.cfg.robot, actors::peer_lost_msg{r, finished});
-      if (!finished) tell(self->state.cfg.driver, lost_msg{r, why});
+      tell(self, self->state.cfg.robot, actors::peer_lost_msg{r, finished});
+      if (!finished) tell(self, self->state.cfg.driver, lost_msg{r, why});
       // It may come back (SIGCONT, a restart with the same id): keep knocking.
       self->state.peers[r].backoff = actors::link_retry_rejoin;
       retry_later(self, r);
@@ -328,7 +331,7 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
         auto& p = it->second;
         if (p.confirmed) return;
         p.confirmed = true;
-        tell(self->state.cfg.driver, linked_msg{m.robot});
+        tell(self, self->state.cfg.driver, linked_msg{m.robot});
       },
       [=](retry_atom, std::int32_t robot) { connect(self, robot); },
       [=](leave_atom) {
@@ -343,13 +346,14 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
         for (auto& [r, p] : self->state.peers) {
           if (!p.alive) continue;
           self->send(as_link(p.link), resync_msg{self->state.cfg.me});
-          tell(self->state.cfg.robot, actors::team_link_msg{r, p.robot_actor, p.nodes});
+          tell(self, self->state.cfg.robot, actors::team_link_msg{r, p.robot_actor, p.nodes});
         }
       },
       [=](const resync_msg& m) {
         auto it = self->state.peers.find(m.robot);
         if (it == self->state.peers.end() || !it->second.alive) return;  // it will link anew
-        tell(self->state.cfg.robot, actors::team_link_msg{m.robot, it->second.robot_actor, it->second.nodes});
+        tell(self, self->state.cfg.robot,
+             actors::team_link_msg{m.robot, it->second.robot_actor, it->second.nodes});
       },
       [=](const bye_msg& m) {
         auto it = self->state.peers.find(m.robot);
@@ -358,7 +362,7 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
         it->second.confirmed = false;
         it->second.left = true;
         self->demonitor(it->second.link);
-        tell(self->state.cfg.robot, actors::peer_lost_msg{m.robot, true});
+        tell(self, self->state.cfg.robot, actors::peer_lost_msg{m.robot, true});
       },
   };
 }
