@@ -10,6 +10,7 @@
 #include "behavior_node.hpp"
 #include "goal_node.hpp"
 #include "node_context.hpp"
+#include "robot_state.hpp"
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/task/bounds.hpp"
@@ -22,64 +23,17 @@ using task::node_status;
 using decide_now_atom = caf::atom_constant<caf::atom("tt_decide")>;
 using decide_deadline_atom = caf::atom_constant<caf::atom("tt_ddline")>;
 
+// Real clock: decide after the messages already queued have been handled — siblings activated
+// together arrive as a burst, and a decision on the first alone would send a robot to the
+// farther of two jobs.
+void changed(robot_ptr self) {
+  auto& st = self->state;
+  if (st.cfg.env->virtual_clock() || st.decide_pending || st.ended) return;
+  st.decide_pending = true;
+  self->send(self, decide_now_atom::value);
+}
+
 namespace {
-
-struct robot_leaf {
-  task::node_index node = 0;
-  leaf_msg last;
-  bool capable = true;
-  std::vector<std::string> missing_capabilities;
-  double suitability = 1;
-  double urgency = 0;
-  int able_in_team = 1;  // robots of the team with the capabilities (joint: need min_agents)
-  std::unique_ptr<behaviors::behavior> probe;  // asked for preconditions_hold
-};
-
-struct robot_state {
-  static inline const char* name = "teamtree.robot";
-  robot_config cfg;
-  std::shared_ptr<node_context> ctx;
-  std::vector<robot_leaf> leaves;
-  std::map<task::node_index, size_t> leaf_of;
-  std::set<size_t> wanted;  // leaves enabled with a level, not finished, not full (by place)
-  std::map<size_t, std::chrono::steady_clock::time_point> wanted_since;
-  std::map<std::string, bool> world;
-  std::set<std::string> busy_resources;
-  // Started leaves and the resources they hold, with the start order that took them: a report
-  // of the leaf older than that order does not release them.
-  struct hold {
-    std::vector<std::string> resources;
-    std::uint64_t order = 0;
-  };
-  std::map<task::node_index, hold> held;
-  std::uint64_t orders = 0;
-  std::vector<node_status> roots;
-  std::vector<task::node_index> chosen;
-  std::optional<std::chrono::steady_clock::time_point> last_end;
-  bool decide_pending = false;  // real clock: a decision is due
-  std::uint64_t decision = 0;   // real clock: which decision a deadline belongs to
-  size_t ready_nodes = 0;
-  bool ended = false;
-  task::team_availability team;
-  caf::group team_group;  // every robot: its activity on change
-  robot_activity activity = robot_activity::idle;
-  std::vector<robot_activity> teammates;    // by index: what each last said
-  std::map<int, caf::actor> remote_robots;  // teammates in other processes, by index
-  std::set<int> left;                       // teammates that said bye (their task was done)
-  // After a freeze: the teammates that have not linked again yet (docs/semantics.md §8).
-  std::set<int> awaiting;
-  std::uint64_t freezes = 0;
-  bool freeze_window = false;  // from a freeze to its quarantine deadline
-  // In that window, a teammate whose link had ended the quarantine was lost: the link was one
-  // that died while we were frozen (the link had not heard yet). Nothing new starts until it
-  // links again or the deadline passes.
-  bool relinking = false;
-  // Across processes, after a freeze: the world has not yet sent its whole state again (the
-  // DONE of teammates that may have finished and left meanwhile).
-  bool awaiting_world = false;
-};
-
-using robot_ptr = caf::stateful_actor<robot_state>*;
 
 class view_adapter : public behaviors::world_view {
  public:
@@ -218,16 +172,6 @@ void decide(robot_ptr self) {
   act(self, task::choose(candidates(st, true), st.busy_resources, &st.team, st.ctx->tree.get()));
 }
 
-// Real clock: decide after the messages already queued have been handled — siblings activated
-// together arrive as a burst, and a decision on the first alone would send a robot to the
-// farther of two jobs.
-void changed(robot_ptr self) {
-  auto& st = self->state;
-  if (st.cfg.env->virtual_clock() || st.decide_pending || st.ended) return;
-  st.decide_pending = true;
-  self->send(self, decide_now_atom::value);
-}
-
 void on_root_status(robot_ptr self, const status_msg& m) {
   auto& st = self->state;
   if (m.slot < 0 || static_cast<size_t>(m.slot) >= st.roots.size() || st.ended) return;
@@ -278,51 +222,6 @@ std::vector<task::leaf_block> explain(robot_state& st) {
       joint[i] = "needs " + std::to_string(spec.min_agents) + " engaged at once";
   }
   return task::blocks_of(cs, st.cfg.index, pre, caps, joint, busy_with, stuck);
-}
-
-// Frozen (SIGSTOP, a debugger) long enough that teammates may have counted us lost and taken
-// our work: hold back every completion and start until each teammate has linked again and
-// sent its state, or until the deadline (those missing are then presumed gone).
-void on_frozen(robot_ptr self, double gap) {
-  auto& st = self->state;
-  st.ctx->trace(-1, "frozen", "for " + std::to_string(gap) + " s: waiting for the team's state");
-  ++st.freezes;
-  st.freeze_window = true;
-  st.relinking = false;
-  st.awaiting.clear();
-  for (int r = 0; r < static_cast<int>(st.cfg.team.size()); ++r)
-    if (r != st.cfg.index && !st.left.count(r)) st.awaiting.insert(r);
-  // The world's state too: teammates that finished while we were frozen may have exited, and
-  // only the world still knows their DONE (docs/semantics.md §8).
-  st.awaiting_world = true;
-  self->send(st.cfg.world_actor, world_subscribe_msg{caf::actor_cast<caf::actor>(self)});
-  quarantine_msg q{std::vector<std::int32_t>(st.awaiting.begin(), st.awaiting.end())};
-  for (const auto& l : st.leaves) st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], q);
-  self->send(st.cfg.driver, frozen_atom::value, gap);  // the driver has the link relink everyone
-  auto deadline = std::max<std::chrono::steady_clock::duration>(
-      quarantine_min, std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                          std::chrono::duration<double>(quarantine_factor * st.cfg.env->freeze_after_s)));
-  self->delayed_send(self, deadline, quarantine_over_msg{true}, st.freezes);
-}
-
-// `force`: the deadline. It also frees leaves still waiting for the state of a teammate whose
-// link ended the quarantine but that never sent it (that link had died while we were frozen):
-// those missing at the deadline are presumed gone.
-void end_quarantine(robot_ptr self, bool force) {
-  auto& st = self->state;
-  if (force) st.freeze_window = false;
-  if (!force && st.awaiting_world) return;
-  st.awaiting_world = false;
-  bool held = st.cfg.env->quarantined() || st.relinking;
-  if (!held && !force) return;
-  st.cfg.env->end_quarantine();
-  st.relinking = false;
-  if (held)
-    st.ctx->trace(-1, "resynced", force ? "deadline passed: going on without the teammates missing" : "");
-  st.awaiting.clear();
-  for (const auto& l : st.leaves)
-    st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], quarantine_over_msg{force});
-  changed(self);
 }
 
 void on_leaf(robot_ptr self, const leaf_msg& m) {
@@ -556,12 +455,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         if (st.awaiting.erase(m.robot) && st.awaiting.empty()) end_quarantine(self, false);
       },
       [self](frozen_atom, double gap) { on_frozen(self, gap); },
-      [self](world_synced_atom) {
-        auto& st = self->state;
-        if (!st.awaiting_world) return;
-        st.awaiting_world = false;
-        if (st.awaiting.empty()) end_quarantine(self, false);
-      },
+      [self](world_synced_atom) { on_world_synced(self); },
       [self](const quarantine_over_msg& m, std::uint64_t freeze) {
         if (freeze == self->state.freezes) end_quarantine(self, m.force);
       },

@@ -1,0 +1,61 @@
+#include <algorithm>
+#include <chrono>
+
+#include "robot_state.hpp"
+#include "teamtree/actors/deadlines.hpp"
+
+namespace teamtree::actors {
+
+// Frozen (SIGSTOP, a debugger) long enough that teammates may have counted us lost and taken
+// our work: hold back every completion and start until each teammate has linked again and
+// sent its state, or until the deadline (those missing are then presumed gone).
+void on_frozen(robot_ptr self, double gap) {
+  auto& st = self->state;
+  st.ctx->trace(-1, "frozen", "for " + std::to_string(gap) + " s: waiting for the team's state");
+  ++st.freezes;
+  st.freeze_window = true;
+  st.relinking = false;
+  st.awaiting.clear();
+  for (int r = 0; r < static_cast<int>(st.cfg.team.size()); ++r)
+    if (r != st.cfg.index && !st.left.count(r)) st.awaiting.insert(r);
+  // The world's state too: teammates that finished while we were frozen may have exited, and
+  // only the world still knows their DONE (docs/semantics.md §8).
+  st.awaiting_world = true;
+  self->send(st.cfg.world_actor, world_subscribe_msg{caf::actor_cast<caf::actor>(self)});
+  quarantine_msg q{std::vector<std::int32_t>(st.awaiting.begin(), st.awaiting.end())};
+  for (const auto& l : st.leaves) st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], q);
+  self->send(st.cfg.driver, frozen_atom::value, gap);  // the driver has the link relink everyone
+  auto deadline = std::max<std::chrono::steady_clock::duration>(
+      quarantine_min, std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>(quarantine_factor * st.cfg.env->freeze_after_s)));
+  self->delayed_send(self, deadline, quarantine_over_msg{true}, st.freezes);
+}
+
+// `force`: the deadline. It also frees leaves still waiting for the state of a teammate whose
+// link ended the quarantine but that never sent it (that link had died while we were frozen):
+// those missing at the deadline are presumed gone.
+void end_quarantine(robot_ptr self, bool force) {
+  auto& st = self->state;
+  if (force) st.freeze_window = false;
+  if (!force && st.awaiting_world) return;
+  st.awaiting_world = false;
+  bool held = st.cfg.env->quarantined() || st.relinking;
+  if (!held && !force) return;
+  st.cfg.env->end_quarantine();
+  st.relinking = false;
+  if (held)
+    st.ctx->trace(-1, "resynced", force ? "deadline passed: going on without the teammates missing" : "");
+  st.awaiting.clear();
+  for (const auto& l : st.leaves)
+    st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], quarantine_over_msg{force});
+  changed(self);
+}
+
+void on_world_synced(robot_ptr self) {
+  auto& st = self->state;
+  if (!st.awaiting_world) return;
+  st.awaiting_world = false;
+  if (st.awaiting.empty()) end_quarantine(self, false);
+}
+
+}  // namespace teamtree::actors

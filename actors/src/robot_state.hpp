@@ -1,0 +1,86 @@
+#pragma once
+// The state of the robot actor (robot.cpp), private to the actors library, and what the files
+// of the robot share: its reaction to a change, and its quarantine after a freeze
+// (robot_quarantine.cpp).
+
+#include <caf/all.hpp>
+#include <chrono>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "node_context.hpp"
+#include "teamtree/actors/messages.hpp"
+#include "teamtree/actors/robot.hpp"
+#include "teamtree/task/choice.hpp"
+
+namespace teamtree::actors {
+
+struct robot_leaf {
+  task::node_index node = 0;
+  leaf_msg last;
+  bool capable = true;
+  std::vector<std::string> missing_capabilities;
+  double suitability = 1;
+  double urgency = 0;
+  int able_in_team = 1;  // robots of the team with the capabilities (joint: need min_agents)
+  std::unique_ptr<behaviors::behavior> probe;  // asked for preconditions_hold
+};
+
+struct robot_state {
+  static inline const char* name = "teamtree.robot";
+  robot_config cfg;
+  std::shared_ptr<node_context> ctx;
+  std::vector<robot_leaf> leaves;
+  std::map<task::node_index, size_t> leaf_of;
+  std::set<size_t> wanted;  // leaves enabled with a level, not finished, not full (by place)
+  std::map<size_t, std::chrono::steady_clock::time_point> wanted_since;
+  std::map<std::string, bool> world;
+  std::set<std::string> busy_resources;
+  // Started leaves and the resources they hold, with the start order that took them: a report
+  // of the leaf older than that order does not release them.
+  struct hold {
+    std::vector<std::string> resources;
+    std::uint64_t order = 0;
+  };
+  std::map<task::node_index, hold> held;
+  std::uint64_t orders = 0;
+  std::vector<task::node_status> roots;
+  std::vector<task::node_index> chosen;
+  std::optional<std::chrono::steady_clock::time_point> last_end;
+  bool decide_pending = false;  // real clock: a decision is due
+  std::uint64_t decision = 0;   // real clock: which decision a deadline belongs to
+  size_t ready_nodes = 0;
+  bool ended = false;
+  task::team_availability team;
+  caf::group team_group;  // every robot: its activity on change
+  robot_activity activity = robot_activity::idle;
+  std::vector<robot_activity> teammates;    // by index: what each last said
+  std::map<int, caf::actor> remote_robots;  // teammates in other processes, by index
+  std::set<int> left;                       // teammates that said bye (their task was done)
+  // After a freeze: the teammates that have not linked again yet (docs/semantics.md §8).
+  std::set<int> awaiting;
+  std::uint64_t freezes = 0;
+  bool freeze_window = false;  // from a freeze to its quarantine deadline
+  // In that window, a teammate whose link had ended the quarantine was lost: the link was one
+  // that died while we were frozen (the link had not heard yet). Nothing new starts until it
+  // links again or the deadline passes.
+  bool relinking = false;
+  // Across processes, after a freeze: the world has not yet sent its whole state again (the
+  // DONE of teammates that may have finished and left meanwhile).
+  bool awaiting_world = false;
+};
+
+using robot_ptr = caf::stateful_actor<robot_state>*;
+
+/// Something changed: decide (real clock: after the messages already queued).
+void changed(robot_ptr self);
+
+/// After a freeze (docs/semantics.md §8): quarantine until the team's and the world's state is
+/// known again; `end_quarantine(force)` at the deadline; the world has sent its whole state.
+void on_frozen(robot_ptr self, double gap);
+void end_quarantine(robot_ptr self, bool force);
+void on_world_synced(robot_ptr self);
+
+}  // namespace teamtree::actors
