@@ -8,6 +8,7 @@ teamtree_library(task
   src/dot.cpp
   src/expr.cpp
   src/fingerprint.cpp
+  src/params.cpp
   src/parser.cpp
   src/printer.cpp
   src/robot_order.cpp
@@ -27,4 +28,5 @@ teamtree_library(task
   src/yaml_fields.cpp
   src/yaml_input.cpp
   src/yaml_nesting.cpp
+  PUBLIC nlohmann_json::nlohmann_json
   PRIVATE yaml-cpp)

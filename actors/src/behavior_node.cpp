@@ -282,6 +282,7 @@ void start_run(leaf_ptr self, const start_msg& m) {
   }
   st.world.clear();
   for (const auto& p : m.world_true) st.world[p] = true;
+  st.values = m.values;
   st.suitability = m.suitability;
   st.score = me.score;
   ++st.attempts;
@@ -343,12 +344,16 @@ void release_held(leaf_ptr self) {
   if (held_back(st)) return;
   auto timers = std::move(st.deferred_timers);
   auto jobs = std::move(st.deferred_jobs);
+  auto closures = std::move(st.deferred_closures);
   st.deferred_timers.clear();
   st.deferred_jobs.clear();
+  st.deferred_closures.clear();
   for (auto tok : timers)
     if (st.run) into_behavior(self, "a timer", [&] { st.run->fire(tok); });
   for (const auto& j : jobs)
     if (st.run) into_behavior(self, "a job's completion", [&] { st.run->job_ended(j); });
+  for (const auto& fn : closures)
+    if (st.run) into_behavior(self, "a message from outside", [&] { (*fn)(); });
   if (std::exchange(st.confirm_deferred, false) && st.phase == run_phase::confirming) {
     st.phase = run_phase::running;
     on_run_succeeded(self);
@@ -432,6 +437,22 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         // Also while paused: a maintenance behavior must know that its condition was lost.
         into_behavior(self, "world_changed()",
                       [&] { st.impl->world_changed(*st.run, m.predicate, m.value); });
+      },
+      [self](const world_value_msg& m) {
+        auto g = self->state.ctx->env->guard();
+        auto& st = self->state;
+        if (!st.running()) return;
+        st.values[m.name] = m.json;
+        task::value v = task::value::parse(m.json, nullptr, false);
+        if (v.is_discarded()) return;
+        into_behavior(self, "value_changed()", [&] { st.impl->value_changed(*st.run, m.name, v); });
+      },
+      [self](const closure_msg& m) {
+        // From another thread (a process's pipe, a controller): not a counted message.
+        auto& st = self->state;
+        if (!st.run || st.run->closed() || st.run->generation() != m.generation || !m.fn) return;
+        if (held_back(st)) return st.deferred_closures.push_back(m.fn);
+        into_behavior(self, "a message from outside", [&] { (*m.fn)(); });
       },
       [self](const peer_msg& m) {
         auto g = self->state.ctx->env->remote_guard();

@@ -1,5 +1,8 @@
 #include "leaf_context.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 namespace teamtree::actors {
 
 namespace {
@@ -109,7 +112,76 @@ void leaf_context::fire(std::uint64_t tok) {
   fn();
 }
 
+std::optional<task::value> leaf_context::world_value(const std::string& name) const {
+  auto it = self_->state.values.find(name);
+  if (it == self_->state.values.end()) return std::nullopt;
+  task::value v = task::value::parse(it->second, nullptr, false);
+  if (v.is_discarded()) return std::nullopt;
+  return v;
+}
+
+void leaf_context::set_value(const std::string& name, const task::value& v) {
+  std::string json = v.dump(-1, ' ', false, task::value::error_handler_t::replace);
+  self_->state.values[name] = json;
+  env().send_world(self_, self_->state.world_actor, world_value_msg{name, std::move(json)});
+}
+
+void leaf_context::progress(double fraction, const std::string& note) {
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "%.0f%%", std::clamp(fraction, 0.0, 1.0) * 100);
+  self_->state.ctx->trace(self_->state.me, "progress", note.empty() ? buf : std::string(buf) + " " + note);
+}
+
+behaviors::inbox_fn leaf_context::inbox() {
+  caf::weak_actor_ptr leaf = caf::actor_cast<caf::weak_actor_ptr>(self_->ctrl());
+  const std::uint64_t gen = generation_;
+  return [leaf, gen](std::function<void()> fn) {
+    if (auto strong = caf::actor_cast<caf::strong_actor_ptr>(leaf))
+      caf::anon_send(caf::actor_cast<caf::actor>(strong),
+                     closure_msg{gen, std::make_shared<std::function<void()>>(std::move(fn))});
+  };
+}
+
+const std::string& leaf_context::robot_id() const {
+  return self_->state.ctx->robot_id;
+}
+const std::string& leaf_context::node_id() const {
+  return self_->state.ctx->tree->at(self_->state.me).id;
+}
+
+behaviors::timer_id leaf_context::begin_outside() {
+  behaviors::timer_id id = ++next_timer_;
+  outside_[id] = std::chrono::steady_clock::now();
+  env().begin_job();
+  return id;
+}
+
+void leaf_context::end_outside(behaviors::timer_id id, std::function<void()> then) {
+  auto it = outside_.find(id);
+  if (it == outside_.end()) return;
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - it->second).count();
+  outside_.erase(it);
+  if (env().virtual_clock()) {
+    jobs_[++next_timer_] = {};  // still pending until `then` has run
+    behaviors::timer_id pending = next_timer_;
+    after(wall_s * env().speed(), [this, pending, then = std::move(then)] {
+      jobs_.erase(pending);
+      then();
+    });
+  }
+  // What begin_job counted, as a job_done_msg's handler would end it.
+  env().job_done();
+  env().handled();
+  if (!env().virtual_clock()) then();
+}
+
 void leaf_context::close() {
+  for (auto& [id, t0] : outside_) {
+    (void)id, (void)t0;
+    env().job_done();
+    env().handled();
+  }
+  outside_.clear();
   for (auto& [id, fn] : timers_) {
     (void)fn;
     if (env().virtual_clock())

@@ -31,6 +31,12 @@ class leaf_context : public behaviors::behavior_context {
   void succeed() override;
   void fail(std::string reason) override;
   void achieved(bool h) override;
+  std::optional<task::value> world_value(const std::string& name) const override;
+  void set_value(const std::string& name, const task::value& v) override;
+  void progress(double fraction, const std::string& note) override;
+  behaviors::inbox_fn inbox() override;
+  const std::string& robot_id() const override;
+  const std::string& node_id() const override;
   const task::behavior_spec& spec() const override;
   double speed() const override;
   std::mt19937_64& rng() override { return rng_; }
@@ -40,11 +46,17 @@ class leaf_context : public behaviors::behavior_context {
   /// A blocking job ended. With the virtual clock its result is delivered at the world time it
   /// really took (start + wall time × speed), through the clock; with the real clock at once.
   void job_ended(const job_done_msg& m);
+  /// Work done outside the process (a controller's): pending like a job until end_outside,
+  /// which calls `then` — at once with the real clock, with the virtual clock once the world
+  /// time it really took has passed (world time stands still meanwhile).
+  behaviors::timer_id begin_outside();
+  void end_outside(behaviors::timer_id id, std::function<void()> then);
   /// Ends the run: its timers and jobs are void from now on.
   void close();
+  std::uint64_t generation() const { return generation_; }
   bool closed() const { return closed_; }
   /// Something of this run is pending (a timer or a job): the behavior is making progress.
-  bool pending() const { return !timers_.empty() || !jobs_.empty(); }
+  bool pending() const { return !timers_.empty() || !jobs_.empty() || !outside_.empty(); }
 
  private:
   run_env& env() const;
@@ -56,6 +68,7 @@ class leaf_context : public behaviors::behavior_context {
   behaviors::timer_id next_timer_ = 0;
   std::map<behaviors::timer_id, std::function<void()>> timers_;
   std::map<behaviors::timer_id, std::function<void(std::optional<std::string>)>> jobs_;
+  std::map<behaviors::timer_id, std::chrono::steady_clock::time_point> outside_;
   std::mt19937_64 rng_;
   bool closed_ = false;
 };

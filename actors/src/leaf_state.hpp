@@ -44,8 +44,9 @@ struct leaf_state {
   std::string fail_reason;
   int attempts = 0;
   std::unique_ptr<behaviors::behavior> impl;
-  std::unique_ptr<leaf_context> run;  // the context of the current run
-  std::map<std::string, bool> world;  // the robot's view, while running
+  std::unique_ptr<leaf_context> run;          // the context of the current run
+  std::map<std::string, bool> world;          // the robot's view, while running
+  std::map<std::string, std::string> values;  // and of the world's values, as JSON
   world_api world_actor;
   // What was last reported, so that only changes are sent.
   bool reported = false;
@@ -61,6 +62,7 @@ struct leaf_state {
   std::set<int> awaiting_sync;
   std::vector<std::uint64_t> deferred_timers;
   std::vector<job_done_msg> deferred_jobs;
+  std::vector<std::shared_ptr<std::function<void()>>> deferred_closures;  // from outside (inbox)
   bool release_deferred = false;  // a release (maintenance ends done) came meanwhile
   bool confirm_deferred = false;  // an early success's claim window ended meanwhile
   ~leaf_state();

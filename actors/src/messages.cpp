@@ -98,6 +98,7 @@ void register_messages(caf::actor_system_config& cfg) {
   cfg.add_message_type<schedule_msg>("teamtree.schedule_msg");
   cfg.add_message_type<unschedule_msg>("teamtree.unschedule_msg");
   cfg.add_message_type<world_set_msg>("teamtree.world_set_msg");
+  cfg.add_message_type<world_value_msg>("teamtree.world_value_msg");
   cfg.add_message_type<world_update_msg>("teamtree.world_update_msg");
   cfg.add_message_type<world_subscribe_msg>("teamtree.world_subscribe_msg");
   cfg.add_message_type<decide_msg>("teamtree.decide_msg");

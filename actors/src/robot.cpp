@@ -151,8 +151,9 @@ void act(robot_ptr self, const std::vector<task::node_index>& chosen) {
       st.cfg.env->log().latency_us(d.count());
     }
     st.last_end.reset();
-    st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(n)],
-                          start_msg{n, st.orders, world_true, st.leaves[st.leaf_of[n]].suitability});
+    st.cfg.env->send_node(
+        self, st.ctx->nodes[static_cast<size_t>(n)],
+        start_msg{n, st.orders, world_true, st.leaves[st.leaf_of[n]].suitability, st.values});
   }
 }
 
@@ -256,6 +257,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
   auto& st = self->state;
   st.cfg = std::move(cfg);
   st.world = st.cfg.world;
+  for (const auto& [name, v] : st.cfg.values) st.values[name] = v.dump();
   auto ctx = std::make_shared<node_context>();
   ctx->env = st.cfg.env;
   ctx->tree = st.cfg.tree;
@@ -375,6 +377,15 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
           st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(n)], m);
         }
         changed(self);
+      },
+      [self](const world_value_msg& m) {
+        auto g = self->state.cfg.env->remote_guard();
+        auto& st = self->state;
+        st.values[m.name] = m.json;
+        for (const auto& [n, res] : st.held) {
+          (void)res;
+          st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(n)], m);
+        }
       },
       [self](const decide_msg&) {
         auto g = self->state.cfg.env->guard();

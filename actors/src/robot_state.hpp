@@ -37,6 +37,7 @@ struct robot_state {
   std::set<size_t> wanted;  // leaves enabled with a level, not finished, not full (by place)
   std::map<size_t, std::chrono::steady_clock::time_point> wanted_since;
   std::map<std::string, bool> world;
+  std::map<std::string, std::string> values;  // the world\'s values as JSON, as this robot knows them
   std::set<std::string> busy_resources;
   // Started leaves and the resources they hold, with the start order that took them: a report
   // of the leaf older than that order does not release them.

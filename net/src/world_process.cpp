@@ -22,7 +22,7 @@ world_process_result run_world_process(caf::actor_system_config& cfg, const worl
   {
     caf::actor_system sys{cfg};
     caf::scoped_actor self{sys};
-    auto world = sim::spawn_world(sys, &env, team.predicates, team.events, true, team.team);
+    auto world = sim::spawn_world(sys, &env, team.predicates, team.values, team.events, true, team.team);
     auto port = publish(world, static_cast<std::uint16_t>(team.world_port), team.world_host);
     if (!port) {
       res.error = who + ": cannot listen on " + team.world_host + ":" + std::to_string(team.world_port) +

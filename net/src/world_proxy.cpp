@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <deque>
+#include <variant>
 
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/net/transport.hpp"
@@ -21,7 +22,7 @@ struct proxy_state {
   std::uint16_t port = 0;
   sim::world_actor_type world;  // the remote world, when connected
   caf::actor subscriber;        // the local robot
-  std::deque<actors::world_set_msg> waiting;
+  std::deque<std::variant<actors::world_set_msg, actors::world_value_msg>> waiting;  // writes, in order
   bool connecting = false;
 };
 
@@ -51,7 +52,7 @@ void reconnect(proxy_ptr self) {
       s.world = world;
       self->monitor(s.world);
       if (s.subscriber) self->send(s.world, actors::world_subscribe_msg{s.subscriber});
-      for (auto& m : s.waiting) self->send(s.world, std::move(m));
+      for (auto& m : s.waiting) std::visit([&](auto& w) { self->send(s.world, std::move(w)); }, m);
       s.waiting.clear();
     });
   });
@@ -71,6 +72,13 @@ proxy_type::behavior_type world_proxy(proxy_ptr self, std::string team, std::str
   });
   return {
       [=](const actors::world_set_msg& m) {
+        auto& st = self->state;
+        if (st.world)
+          self->send(st.world, m);
+        else
+          st.waiting.push_back(m);
+      },
+      [=](const actors::world_value_msg& m) {
         auto& st = self->state;
         if (st.world)
           self->send(st.world, m);

@@ -13,6 +13,7 @@ actors::robot_config robot_config_for(const task::scenario_spec& scenario,
   rc.index = index;
   rc.spec = team[static_cast<size_t>(index)];
   rc.world = scenario.predicates;
+  rc.values = scenario.values;
   rc.objects = scenario.objects;
   rc.seed = seed;
   rc.registry = &registry;

@@ -90,7 +90,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
         opt.on_event(e, e.robot >= 0 ? robots[static_cast<size_t>(e.robot)].id : "world", *tree);
       });
     caf::scoped_actor driver{sys};
-    auto world = spawn_world(sys, &env, scenario.predicates, scenario.events);
+    auto world = spawn_world(sys, &env, scenario.predicates, scenario.values, scenario.events);
     std::vector<caf::actor> robot_actors;
     for (size_t i = 0; i < robots.size(); ++i) {
       auto rc = robot_config_for(scenario, tree, robots, static_cast<int>(i), seed, registry);

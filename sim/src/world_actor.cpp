@@ -14,7 +14,8 @@ struct world_state {
   static inline const char* name = "teamtree.world";
   actors::run_env* env = nullptr;
   std::map<std::string, bool> predicates;
-  std::vector<task::world_event> events;  // scheduled by index (timer token)
+  std::map<std::string, std::string> values;  // as JSON text
+  std::vector<task::world_event> events;      // scheduled by index (timer token)
   std::vector<caf::actor> subscribers;
   bool send_state = false;  // tell a new subscriber the whole world (robots that join late)
   std::string team;         // whose world it is (robots in other processes check it)
@@ -37,14 +38,26 @@ void set(world_actor_type::stateful_pointer<world_state> self, const std::string
   for (const auto& s : st.subscribers) st.env->send(self, s, world_update_msg{p, v});
 }
 
+void set_value(world_actor_type::stateful_pointer<world_state> self, const std::string& name,
+               const std::string& json) {
+  auto& st = self->state;
+  auto it = st.values.find(name);
+  if (it != st.values.end() && it->second == json) return;
+  st.values[name] = json;
+  st.env->log().record(trace_event{st.env->now(), st.env->round(), -1, -1, "world", name + "=" + json, 0});
+  for (const auto& s : st.subscribers) st.env->send(self, s, world_value_msg{name, json});
+}
+
 world_actor_type::behavior_type world_actor(world_actor_type::stateful_pointer<world_state> self,
                                             run_env* env, std::map<std::string, bool> predicates,
+                                            std::map<std::string, task::value> values,
                                             std::vector<task::world_event> events,
                                             bool send_state_on_subscribe, std::string team) {
   self->state.send_state = send_state_on_subscribe;
   self->state.team = std::move(team);
   self->state.env = env;
   self->state.predicates = std::move(predicates);
+  for (const auto& [name, v] : values) self->state.values[name] = v.dump();
   self->state.events = std::move(events);
   // A subscriber in another process whose connection dropped (its heartbeats stopped for the
   // loss timeout: a freeze, or a starved CPU) subscribes again once it has reconnected; its old
@@ -68,6 +81,7 @@ world_actor_type::behavior_type world_actor(world_actor_type::stateful_pointer<w
         // the updates sent while it was away.
         if (st.send_state) {
           for (const auto& [p, v] : st.predicates) st.env->send(self, m.subscriber, world_update_msg{p, v});
+          for (const auto& [n, v] : st.values) st.env->send(self, m.subscriber, world_value_msg{n, v});
           st.env->send(self, m.subscriber, world_synced_atom::value);
         }
       },
@@ -78,12 +92,17 @@ world_actor_type::behavior_type world_actor(world_actor_type::stateful_pointer<w
         auto g = self->state.env->guard();
         set(self, m.predicate, m.value);
       },
+      [self](const world_value_msg& m) {
+        auto g = self->state.env->guard();
+        set_value(self, m.name, m.json);
+      },
       [self](const timer_msg& m) {
         // A scheduled world event came due.
         auto g = self->state.env->guard();
         self->state.env->timer_done();
         if (m.token >= self->state.events.size()) return;
         for (const auto& [p, v] : self->state.events[m.token].set) set(self, p, v);
+        for (const auto& [n, v] : self->state.events[m.token].values) set_value(self, n, v.dump());
       },
   };
 }
@@ -91,10 +110,11 @@ world_actor_type::behavior_type world_actor(world_actor_type::stateful_pointer<w
 }  // namespace
 
 world_actor_type spawn_world(caf::actor_system& sys, actors::run_env* env,
-                             std::map<std::string, bool> predicates, std::vector<task::world_event> events,
+                             std::map<std::string, bool> predicates,
+                             std::map<std::string, task::value> values, std::vector<task::world_event> events,
                              bool send_state_on_subscribe, std::string team) {
-  return sys.spawn(world_actor, env, std::move(predicates), std::move(events), send_state_on_subscribe,
-                   std::move(team));
+  return sys.spawn(world_actor, env, std::move(predicates), std::move(values), std::move(events),
+                   send_state_on_subscribe, std::move(team));
 }
 
 }  // namespace teamtree::sim

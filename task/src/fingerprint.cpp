@@ -33,8 +33,16 @@ std::string canonical_form(const task_spec& task) {
            " res=" + list(b.resources) + " collab=" + std::string(to_string(b.collab)) +
            " agents=" + std::to_string(b.min_agents) + ".." + std::to_string(b.max_agents) +
            " suit=" + num(b.suitability) + " fail=" + num(b.failure_rate) +
-           " retries=" + std::to_string(b.max_retries) + " object=" + b.object + " cond=" + b.condition +
-           "\n";
+           " retries=" + std::to_string(b.max_retries) + " object=" + b.object + " cond=" + b.condition;
+    // Fields that came later only when set: the fingerprints of older tasks stay as they were.
+    if (!b.params.empty()) {
+      out += " params=" + b.params.dump();
+      out += " order=" + list(b.param_order);
+    }
+    if (!b.base.empty()) out += " base=" + b.base;
+    if (!b.command.empty()) out += " command=" + value(b.command).dump();
+    if (b.timeout > 0) out += " timeout=" + num(b.timeout);
+    out += "\n";
   }
   // Only rules other than the defaults: a task's fingerprint stays what it was before they
   // could be set, and a robot running other rules is refused at the handshake.

@@ -3,6 +3,7 @@
 #include <cctype>
 
 #include "teamtree/task/limits.hpp"
+#include "teamtree/task/params.hpp"
 #include "utf8.hpp"
 
 namespace teamtree::task {
@@ -27,6 +28,7 @@ enum class tok { ident, op, lparen, rparen, comma, end };
 struct token {
   tok type = tok::end;
   std::string_view text;  // into the parsed text
+  std::string call;       // a leaf written as a call: its canonical text
   node_kind op = node_kind::behavior;
   source_pos pos;
 };
@@ -121,10 +123,59 @@ class parser {
       t.op = *k;
     } else {
       t.type = tok::ident;
+      // A name followed at once by '(' is a call: `goto(table)` (no space between).
+      if (j < text_.size() && text_[j] == '(') return lex_call(t, j);
     }
     col_ += static_cast<int>(word.size());
     i_ = j;
     return t;
+  }
+
+  // The call that starts at the cursor and whose '(' is at `open`: to its matching ')'.
+  token lex_call(token t, size_t open) {
+    size_t j = open;
+    int depth = 0;
+    bool in_string = false;
+    for (; j < text_.size(); ++j) {
+      const char c = text_[j];
+      if (in_string) {
+        if (c == '\\')
+          ++j;
+        else if (c == '"')
+          in_string = false;
+      } else if (c == '"') {
+        in_string = true;
+      } else if (c == '(' || c == '[' || c == '{') {
+        ++depth;
+      } else if (c == ')' || c == ']' || c == '}') {
+        if (--depth == 0) break;
+      }
+      if (j - i_ >= limits::max_call_length)
+        fail(t.pos,
+             "call longer than " + std::to_string(limits::max_call_length) + " characters (the limit)");
+    }
+    if (j >= text_.size()) fail(t.pos, "expected ')' to close the arguments of " + quote(t.text));
+    const std::string_view text = text_.substr(i_, j + 1 - i_);
+    call_error err;
+    auto c = parse_call(text, err);
+    if (!c) fail(advance_to(i_ + err.offset), err.message + " in " + quote(text));
+    t.text = text;
+    t.call = call_text(*c);
+    advance_to(j + 1);
+    return t;
+  }
+
+  // Moves the cursor to `to`, counting lines and columns; the position it reaches.
+  source_pos advance_to(size_t to) {
+    for (; i_ < to && i_ < text_.size(); ++i_) {
+      if (text_[i_] == '\n') {
+        ++line_;
+        col_ = 1;
+      } else {
+        ++col_;
+      }
+    }
+    return at(line_, col_);
   }
 
   const token& peek(size_t ahead = 0) {
@@ -165,7 +216,7 @@ class parser {
 
   expr leaf(const token& id) {
     count_node(id.pos);
-    return expr::leaf(std::string(id.text), id.pos);
+    return expr::leaf(id.call.empty() ? std::string(id.text) : id.call, id.pos);
   }
 
   // infix := operand (OP operand)*, one operator kind per level.

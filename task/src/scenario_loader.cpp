@@ -20,8 +20,8 @@ const std::vector<std::string> scenario_keys{"scenario", "team",   "description"
                                              "seed",     "strict", "stall_timeout", "rules"};
 const std::vector<std::string> robot_keys{"id",          "kind",        "capabilities", "position", "speed",
                                           "suitability", "description", "host",         "port"};
-const std::vector<std::string> world_keys{"predicates", "objects", "host", "port"};
-const std::vector<std::string> event_keys{"at", "set"};
+const std::vector<std::string> world_keys{"predicates", "values", "objects", "host", "port"};
+const std::vector<std::string> event_keys{"at", "set", "values"};
 const std::vector<std::string> clock_keys{"kind", "speed"};
 const std::vector<std::string> rules_keys{"d", "beta", "lookahead"};
 
@@ -61,6 +61,26 @@ void read_predicates(const YAML::Node& n, yaml_fields& f, const std::string& wha
     }
     bool v = false;
     if (f.get_bool(it->second, "predicate " + quote(p) + " in " + what, v)) out[p] = v;
+  }
+}
+
+// World values (§7): names to any value; a name may not be a predicate's too.
+void read_values(const YAML::Node& n, yaml_fields& f, const std::string& what,
+                 std::map<std::string, value>& out) {
+  if (!f.is_map(n, what + " (a map from name to value)") ||
+      !f.check_length(n, limits::max_list_length, what) || !f.check_unique_keys(n, what))
+    return;
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string name = it->first.Scalar();
+    if (!f.check_name(it->first, name, "a value name in " + what)) continue;
+    value v;
+    if (!f.get_value(it->second, "value " + quote(name) + " of " + what, v)) continue;
+    if (v.dump().size() > limits::max_value_bytes) {
+      f.error(it->second, "value " + quote(name) + " of " + what + " is longer than " +
+                              std::to_string(limits::max_value_bytes) + " bytes as JSON (the limit)");
+      continue;
+    }
+    out[name] = std::move(v);
   }
 }
 
@@ -216,6 +236,7 @@ scenario_spec load_scenario_yaml(const YAML::Node& root, const std::string& text
   if (root["world"] && f.check_keys(root["world"], world_keys, "'world'")) {
     YAML::Node w = root["world"];
     if (w["predicates"]) read_predicates(w["predicates"], f, "'world.predicates'", s.predicates);
+    if (w["values"]) read_values(w["values"], f, "'world.values'", s.values);
     if (w["host"]) f.get_string(w["host"], "'world.host'", s.world_host);
     if (w["port"]) {
       f.get_int(w["port"], "'world.port'", s.world_port, 1);
@@ -248,10 +269,10 @@ scenario_spec load_scenario_yaml(const YAML::Node& root, const std::string& text
           f.error(e, "missing 'at' (world seconds) of " + what);
         else
           f.get_double(e["at"], "'at' of " + what, ev.at, 0, std::numeric_limits<double>::infinity());
-        if (!e["set"])
-          f.error(e, "missing 'set' (predicates to change) of " + what);
-        else
-          read_predicates(e["set"], f, "'set' of " + what, ev.set);
+        if (!e["set"] && !e["values"])
+          f.error(e, "missing 'set' (predicates to change) or 'values' of " + what);
+        if (e["set"]) read_predicates(e["set"], f, "'set' of " + what, ev.set);
+        if (e["values"]) read_values(e["values"], f, "'values' of " + what, ev.values);
         s.events.push_back(ev);
       }
   }

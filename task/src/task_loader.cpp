@@ -16,10 +16,10 @@ namespace teamtree::task::detail {
 namespace {
 
 const std::vector<std::string> task_keys{"task", "description", "tree", "goals", "defaults", "behaviors"};
-const std::vector<std::string> behavior_keys{"kind",         "duration",    "preconditions", "effects",
-                                             "capabilities", "resources",   "collaboration", "min_agents",
-                                             "max_agents",   "suitability", "failure_rate",  "max_retries",
-                                             "object",       "condition",   "description"};
+const std::vector<std::string> behavior_keys{
+    "kind",          "duration",   "preconditions", "effects",     "capabilities", "resources",
+    "collaboration", "min_agents", "max_agents",    "suitability", "failure_rate", "max_retries",
+    "object",        "condition",  "description",   "params",      "command",      "timeout"};
 const std::vector<std::string> goal_keys{"name", "collaboration", "description"};
 
 bool read_collaboration(const YAML::Node& n, yaml_fields& f, collaboration& out) {
@@ -39,6 +39,51 @@ bool read_collaboration(const YAML::Node& n, yaml_fields& f, collaboration& out)
     return false;
   }
   return true;
+}
+
+// `params:` on top of the defaults' (a key given again takes its new value, in its old place).
+void read_params(const YAML::Node& n, yaml_fields& f, behavior_spec& b, const std::string& what) {
+  if (!f.is_map(n, what + " (a map from name to value)")) return;
+  value all;
+  if (!f.get_value(n, what, all)) return;
+  if (all.dump().size() > limits::max_value_bytes) {
+    f.error(n, what + " is longer than " + std::to_string(limits::max_value_bytes) +
+                   " bytes as JSON (the limit)");
+    return;
+  }
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    const std::string key = it->first.Scalar();
+    if (!is_identifier(key)) {
+      f.error(it->first, quote(key) + " is not a parameter name ([A-Za-z_][A-Za-z0-9_.-]*) in " + what);
+      continue;
+    }
+    if (!b.params.contains(key)) b.param_order.push_back(key);
+    b.params[key] = all[key];
+  }
+}
+
+void read_command(const YAML::Node& n, yaml_fields& f, behavior_spec& b, const std::string& what) {
+  if (!n.IsSequence() || n.size() == 0) {
+    f.error(n, "expected a list [program, argument, …] for " + what);
+    return;
+  }
+  if (!f.check_length(n, limits::max_list_length, what)) return;
+  b.command.clear();
+  for (auto it = n.begin(); it != n.end(); ++it) {
+    std::string arg;
+    if (!it->IsScalar()) {
+      f.error(*it, "expected a string in " + what);
+      return;
+    }
+    arg = it->Scalar();
+    if (arg.size() > limits::max_call_length) {
+      f.error(*it, "an argument of " + what + " is longer than " + std::to_string(limits::max_call_length) +
+                       " characters (the limit)");
+      return;
+    }
+    b.command.push_back(arg);
+  }
+  if (b.command.front().empty()) f.error(n, "empty program name in " + what);
 }
 
 // Fills `b` from the map `n`, on top of what `b` already holds (the defaults).
@@ -81,6 +126,12 @@ void read_behavior(const YAML::Node& n, yaml_fields& f, behavior_spec& b, const 
       f.get_string(v, field, b.object);
     else if (key == "condition")
       f.get_string(v, field, b.condition);
+    else if (key == "params")
+      read_params(v, f, b, field);
+    else if (key == "command")
+      read_command(v, f, b, field);
+    else if (key == "timeout")
+      f.get_double(v, field, b.timeout, 0, inf);
   }
   // A joint behavior needs two unless told otherwise; it admits as many as it needs.
   if (b.collab == collaboration::joint) {
@@ -288,7 +339,7 @@ task_spec read_task(const YAML::Node& root, yaml_fields& f) {
       spec.behaviors[name] = b;
     }
   }
-  add_default_behaviors(spec);
+  for (auto& d : add_default_behaviors(spec)) add_diagnostic(f.errors(), d);
   return spec;
 }
 

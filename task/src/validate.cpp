@@ -96,8 +96,12 @@ struct checker {
   void check_behaviors(const task_tree& tree) {
     std::map<std::string, source_pos> used;  // behavior → first place in the tree
     for (const auto& n : tree.nodes())
-      if (n.is_leaf()) used.emplace(n.name, n.pos);
+      if (n.is_leaf()) {
+        used.emplace(n.name, n.pos);
+        if (!n.behavior.base.empty()) used.emplace(n.behavior.base, n.pos);
+      }
     for (const auto& [name, b] : task.behaviors) {
+      if (!b.base.empty()) continue;  // an instance, goto(table): checked as its base, goto
       auto u = used.find(name);
       if (u == used.end()) {
         warning(b.pos, "behavior " + quote(name) + " is described but never used in the tree");
@@ -109,6 +113,8 @@ struct checker {
                      " > max_agents " + std::to_string(b.max_agents));
       if ((b.kind == "condition" || b.kind == "maintain") && b.condition.empty())
         error(p, b.kind + " behavior " + quote(name) + " needs a 'condition' (a world predicate)");
+      if (b.kind == "command" && b.command.empty())
+        error(p, "command behavior " + quote(name) + " needs a 'command' ([program, argument, …])");
       if (scenario && scenario->strict && !b.described)
         error(u->second,
               "behavior " + quote(name) + " is used in the tree but not described (the scenario is strict)");
@@ -155,7 +161,7 @@ struct checker {
       if (b.kind == "maintain" && !b.condition.empty()) can.insert({b.condition, true});
     }
     for (const auto& [name, b] : task.behaviors)
-      for (const auto& text : b.preconditions) {
+      for (const auto& text : b.base.empty() ? b.preconditions : std::vector<std::string>{}) {
         literal l = parse_literal(text);
         bool initially = scenario && scenario->predicates.count(l.predicate)
                              ? scenario->predicates.at(l.predicate) == l.value
@@ -179,7 +185,7 @@ struct checker {
     std::set<std::string> caps;
     for (const auto& r : scenario->robots) caps.insert(r.capabilities.begin(), r.capabilities.end());
     for (const auto& [name, b] : task.behaviors)
-      for (const auto& c : b.capabilities)
+      for (const auto& c : b.base.empty() ? b.capabilities : std::vector<std::string>{})
         if (!caps.count(c))
           error(b.pos, "behavior " + quote(name) + " needs capability " + quote(c) +
                            " that no robot of scenario " + quote(scenario->name) + " has");
@@ -191,7 +197,7 @@ struct checker {
                                     ", which is no behavior of the task");
         }
     for (const auto& [name, b] : task.behaviors)
-      if (!b.object.empty() && !scenario->objects.count(b.object))
+      if (b.base.empty() && !b.object.empty() && !scenario->objects.count(b.object))
         error(b.pos, "behavior " + quote(name) + " refers to object " + quote(b.object) +
                          " that the scenario's world does not place");
   }

@@ -1,6 +1,8 @@
 #include "yaml_fields.hpp"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 #include <set>
 #include <sstream>
 
@@ -99,6 +101,62 @@ const std::vector<size_t>& yaml_fields::line_starts() {
       if (source_[i] == '\n') line_starts_.push_back(i + 1);
   }
   return line_starts_;
+}
+
+namespace {
+// A plain scalar as YAML 1.2's core schema types it; quoted scalars (tag "!") are strings.
+value scalar_value(const YAML::Node& n) {
+  const std::string& s = n.Scalar();
+  if (n.Tag() == "!") return s;
+  if (s == "true" || s == "True" || s == "TRUE") return true;
+  if (s == "false" || s == "False" || s == "FALSE") return false;
+  if (s.empty() || s == "~" || s == "null" || s == "Null" || s == "NULL") return nullptr;
+  char* end = nullptr;
+  errno = 0;
+  long long i = std::strtoll(s.c_str(), &end, 10);
+  if (end && *end == '\0' && errno == 0 && (std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-'))
+    return i;
+  double d = std::strtod(s.c_str(), &end);
+  if (end && *end == '\0' && std::isfinite(d) &&
+      (std::isdigit(static_cast<unsigned char>(s[0])) || s[0] == '-' || s[0] == '.' || s[0] == '+'))
+    return d;
+  return s;
+}
+}  // namespace
+
+bool yaml_fields::get_value(const YAML::Node& n, const std::string& what, value& out) {
+  // Depth is bounded by the pre-scan (limits::max_yaml_depth); size by the caller.
+  if (n.IsScalar() || n.IsNull()) {
+    out = n.IsNull() ? value(nullptr) : scalar_value(n);
+  } else if (n.IsSequence()) {
+    if (!check_length(n, limits::max_list_length, what)) return false;
+    out = value::array();
+    size_t i = 0;
+    for (auto it = n.begin(); it != n.end(); ++it, ++i) {
+      value v;
+      if (!get_value(*it, what + "[" + std::to_string(i) + "]", v)) return false;
+      out.push_back(std::move(v));
+    }
+  } else if (n.IsMap()) {
+    if (!check_length(n, limits::max_list_length, what) || !check_unique_keys(n, what)) return false;
+    out = value::object();
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      if (!it->first.IsScalar()) {
+        error(it->first, "expected a name as a key of " + what);
+        return false;
+      }
+      const std::string key = it->first.Scalar();
+      if (!check_name(it->first, key, "a key of " + what)) return false;
+      value v;
+      if (!get_value(it->second, what + "." + key, v)) return false;
+      out[key] = std::move(v);
+    }
+  } else {
+    error(n, "expected a value for " + what);
+    return false;
+  }
+  if (out.is_string() && !check_name(n, out.get_ref<const std::string&>(), what)) return false;
+  return true;
 }
 
 bool yaml_fields::get_double(const YAML::Node& n, const std::string& what, double& out, double min,

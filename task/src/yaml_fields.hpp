@@ -9,6 +9,7 @@
 #include "teamtree/task/diagnostic.hpp"
 #include "teamtree/task/expr.hpp"
 #include "teamtree/task/limits.hpp"
+#include "teamtree/task/params.hpp"
 
 namespace teamtree::task::detail {
 
@@ -52,6 +53,9 @@ class yaml_fields {
   bool get_double(const YAML::Node& n, const std::string& what, double& out, double min, double max);
   bool get_int(const YAML::Node& n, const std::string& what, int& out, int min);
   bool get_bool(const YAML::Node& n, const std::string& what, bool& out);
+  /// Any value (task::value): a plain scalar is read as true/false, null, an integer, a number
+  /// or else a string; a quoted one is a string; lists and maps nest (README "Limits").
+  bool get_value(const YAML::Node& n, const std::string& what, value& out);
   /// A list of identifiers, or one identifier alone.
   bool get_names(const YAML::Node& n, const std::string& what, std::vector<std::string>& out,
                  bool allow_negation);

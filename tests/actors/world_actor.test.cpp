@@ -20,7 +20,7 @@ namespace {
 struct world_fixture : actor_fixture {
   explicit world_fixture(bool send_state = false)
       : world(keep(caf::actor_cast<caf::actor>(
-            ts::spawn_world(sys(), &env, std::map<std::string, bool>{{"door_open", true}},
+            ts::spawn_world(sys(), &env, std::map<std::string, bool>{{"door_open", true}}, {},
                             std::vector<teamtree::task::world_event>{}, send_state, std::string("crew"))))) {
     run();
   }

@@ -15,3 +15,4 @@ teamtree_test(task_rules_choice_test SOURCES rules_choice.test.cpp LIBS teamtree
 teamtree_test(task_rules_stall_test SOURCES rules_stall.test.cpp LIBS teamtree::task)
 teamtree_test(task_rules_bounds_test SOURCES rules_bounds.test.cpp LIBS teamtree::task)
 teamtree_test(task_limits_test SOURCES limits.test.cpp LIBS teamtree::task)
+teamtree_test(task_params_test SOURCES params.test.cpp LIBS teamtree::task)

@@ -10,6 +10,7 @@ namespace teamtree::task {
 
 double suitability_for(const behavior_spec& b, const robot_spec& r, const object_places& objects) {
   auto o = r.suitability.find(b.name);
+  if (o == r.suitability.end() && !b.base.empty()) o = r.suitability.find(b.base);  // goto(table): goto's
   double s = o != r.suitability.end() ? o->second : b.suitability;
   if (!b.object.empty() && r.position) {
     auto it = objects.find(b.object);

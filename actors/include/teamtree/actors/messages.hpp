@@ -5,6 +5,9 @@
 
 #include <caf/all.hpp>
 #include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -147,11 +150,12 @@ struct robot_state_msg {
 /// Robot → leaf: start the behavior; or stop it (abort).
 struct start_msg {
   std::int32_t node = 0;
-  std::uint64_t order = 0;              // numbers the robot's starts: the leaf's reports say
-                                        // which it has seen, so a report older than a start
-                                        // does not release what the start holds
-  std::vector<std::string> world_true;  // the predicates that hold, as the robot knows them
-  double suitability = 1;               // this robot's, for conflicts with peers
+  std::uint64_t order = 0;                    // numbers the robot's starts: the leaf's reports say
+                                              // which it has seen, so a report older than a start
+                                              // does not release what the start holds
+  std::vector<std::string> world_true;        // the predicates that hold, as the robot knows them
+  double suitability = 1;                     // this robot's, for conflicts with peers
+  std::map<std::string, std::string> values;  // the world's values as JSON, as the robot knows them
 };
 struct abort_msg {
   std::int32_t node = 0;
@@ -188,12 +192,19 @@ struct world_update_msg {
 struct world_subscribe_msg {
   caf::actor subscriber;
 };
+/// A world value (docs/semantics.md §7), as JSON text: a write to the world and, the same
+/// message, the update the world sends its subscribers.
+struct world_value_msg {
+  std::string name;
+  std::string json;
+};
 /// World → subscriber in another process, after the whole state it sends on each subscription:
 /// a robot back from a freeze knows then what the world remembers (the team's DONE).
 using world_synced_atom = caf::atom_constant<caf::atom("tt_wsync")>;
 /// What robots say to the world: the world actor itself (sim::world_actor) or, in a robot
 /// process, its proxy for the world in another process (net::world_proxy).
-using world_api = caf::typed_actor<caf::reacts_to<world_subscribe_msg>, caf::reacts_to<world_set_msg>>;
+using world_api = caf::typed_actor<caf::reacts_to<world_subscribe_msg>, caf::reacts_to<world_set_msg>,
+                                   caf::reacts_to<world_value_msg>>;
 
 /// Virtual clock → robots: decide (compute choices at a quiescent point), then act on them.
 struct decide_msg {
@@ -221,6 +232,13 @@ struct task_end_msg {
   std::int32_t robot = 0;
   task_outcome outcome = task_outcome::done;
   std::string reason;
+};
+
+/// Any thread → leaf: run `fn` inside the leaf, in the run `generation` if it is still on
+/// (behavior_context::inbox). Never leaves the process.
+struct closure_msg {
+  std::uint64_t generation = 0;
+  std::shared_ptr<std::function<void()>> fn;
 };
 
 /// A blocking job's result, worker → leaf; wall_s is how long it took.
@@ -276,7 +294,7 @@ typename Inspector::result_type inspect(Inspector& f, robot_state_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, start_msg& x) {
-  return f(caf::meta::type_name("start_msg"), x.node, x.order, x.world_true, x.suitability);
+  return f(caf::meta::type_name("start_msg"), x.node, x.order, x.world_true, x.suitability, x.values);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, abort_msg& x) {
@@ -293,6 +311,10 @@ typename Inspector::result_type inspect(Inspector& f, schedule_msg& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, unschedule_msg& x) {
   return f(caf::meta::type_name("unschedule_msg"), x.target, x.token);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, world_value_msg& x) {
+  return f(caf::meta::type_name("world_value_msg"), x.name, x.json);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, world_set_msg& x) {
@@ -358,3 +380,6 @@ using clock_api = caf::typed_actor<caf::reacts_to<quiescent_atom>, caf::reacts_t
                                    caf::reacts_to<explanation_msg>>;
 
 }  // namespace teamtree::actors
+
+// Local only: a closure cannot be serialized, and never has to be.
+CAF_ALLOW_UNSAFE_MESSAGE_TYPE(teamtree::actors::closure_msg)

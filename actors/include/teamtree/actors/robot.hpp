@@ -30,6 +30,7 @@ struct robot_config {
   int index = 0;
   task::robot_spec spec;
   std::map<std::string, bool> world;                     // the initial world
+  std::map<std::string, task::value> values;             // and its values
   std::map<std::string, std::array<double, 2>> objects;  // for suitability by distance
   std::uint64_t seed = 1;
   const behaviors::registry* registry = nullptr;

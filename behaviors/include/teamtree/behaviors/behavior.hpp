@@ -9,7 +9,9 @@
 #include <memory>
 #include <optional>
 #include <random>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 
 #include "teamtree/task/behavior_spec.hpp"
 
@@ -23,6 +25,15 @@ class world_view {
 };
 
 using timer_id = std::uint64_t;
+
+/// A param missing or of the wrong type: the run fails with this message.
+class param_error : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Runs a closure inside the behavior's node, from any thread (behavior_context::inbox).
+using inbox_fn = std::function<void(std::function<void()>)>;
 
 /// What a running behavior may do. Implemented by the behavior node actor.
 class behavior_context : public world_view {
@@ -44,7 +55,31 @@ class behavior_context : public world_view {
   /// Maintenance behaviors: the condition holds (true) or was lost (false).
   virtual void achieved(bool holds) = 0;
 
+  /// A world value (§7) as this robot knows it; nothing when the world has none of that name.
+  virtual std::optional<task::value> world_value(const std::string& name) const = 0;
+  /// Writes a world value.
+  virtual void set_value(const std::string& name, const task::value& v) = 0;
+  /// How far the run is (0 to 1) and what it is doing: traced, and shown to people.
+  virtual void progress(double fraction, const std::string& note) = 0;
+  /// A function that any thread may call to run a closure here, inside the node, as long as
+  /// this run lasts (afterwards, and after the node is gone, it does nothing). Completions
+  /// that come through it are held back like a timer's while the robot is in quarantine.
+  virtual inbox_fn inbox() = 0;
+  /// Where the run is: the robot's id and the node's id in the tree ("0.1.2").
+  virtual const std::string& robot_id() const = 0;
+  virtual const std::string& node_id() const = 0;
+
   virtual const task::behavior_spec& spec() const = 0;
+
+  /// The param `key` of the spec as a T (double, int, bool, std::string, std::vector<…>,
+  /// task::value for any); throws param_error naming the behavior, the param and the type.
+  template <class T>
+  T param(const std::string& key) const;
+  /// The same, or `fallback` when the spec has no such param.
+  template <class T>
+  T param_or(const std::string& key, T fallback) const {
+    return spec().params.contains(key) && !spec().params[key].is_null() ? param<T>(key) : fallback;
+  }
   /// The robot's work rate: a behavior of duration d takes d / speed.
   virtual double speed() const = 0;
   /// Seeded per robot, node and attempt: runs are reproducible.
@@ -66,9 +101,51 @@ class behavior {
   virtual void world_changed(behavior_context& ctx, const std::string& predicate, bool value) {
     (void)ctx, (void)predicate, (void)value;
   }
+  /// A world value changed while the behavior ran (also while it is paused).
+  virtual void value_changed(behavior_context& ctx, const std::string& name, const task::value& v) {
+    (void)ctx, (void)name, (void)v;
+  }
   /// Maintenance behaviors: the WHILE no longer needs the condition. By default: done.
   virtual void release(behavior_context& ctx) { ctx.succeed(); }
 };
+
+template <class T>
+T behavior_context::param(const std::string& key) const {
+  const auto& b = spec();
+  auto it = b.params.find(key);
+  if (it == b.params.end() || it->is_null()) {
+    std::string msg = "behavior '" + b.name + "': param '" + key + "' is missing";
+    if (!b.param_order.empty()) {
+      msg += " (its params:";
+      for (const auto& k : b.param_order) msg += " " + k;
+      msg += ")";
+    }
+    throw param_error(msg);
+  }
+  auto mistyped = [&](const char* wanted) {
+    return param_error("behavior '" + b.name + "': param '" + key + "' is " +
+                       std::string(task::value_type_name(*it)) + " (" + task::value_text(*it) +
+                       "), expected " + wanted);
+  };
+  if constexpr (std::is_same_v<T, task::value>) {
+    return *it;
+  } else {
+    if constexpr (std::is_same_v<T, bool>) {
+      if (!it->is_boolean()) throw mistyped("a boolean");
+    } else if constexpr (std::is_integral_v<T>) {
+      if (!it->is_number_integer()) throw mistyped("an integer");
+    } else if constexpr (std::is_floating_point_v<T>) {
+      if (!it->is_number()) throw mistyped("a number");
+    } else if constexpr (std::is_same_v<T, std::string>) {
+      if (!it->is_string()) throw mistyped("a string");
+    }
+    try {
+      return it->template get<T>();
+    } catch (const nlohmann::json::exception&) {
+      throw mistyped("another type");
+    }
+  }
+}
 
 /// True when every literal ("p" or "!p") of `literals` holds in `w`.
 bool all_hold(const std::vector<std::string>& literals, const world_view& w);

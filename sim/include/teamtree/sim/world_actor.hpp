@@ -28,7 +28,8 @@ using world_actor_type =
 /// Spawns the world: `send_state_on_subscribe` across processes (a subscriber gets the whole
 /// world, then world_synced_atom, on every subscription), where `team` names whose world it is.
 world_actor_type spawn_world(caf::actor_system& sys, actors::run_env* env,
-                             std::map<std::string, bool> predicates, std::vector<task::world_event> events,
+                             std::map<std::string, bool> predicates,
+                             std::map<std::string, task::value> values, std::vector<task::world_event> events,
                              bool send_state_on_subscribe = false, std::string team = {});
 
 }  // namespace teamtree::sim

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "teamtree/task/expr.hpp"
+#include "teamtree/task/params.hpp"
 
 namespace teamtree::task {
 
@@ -28,10 +29,15 @@ struct behavior_spec {
   double suitability = 1.0;   // multiplies the activation level when robots choose
   double failure_rate = 0.0;  // probability that one run fails
   int max_retries = 2;
-  std::string object;      // world object whose distance lowers suitability
-  std::string condition;   // predicate of condition and maintain behaviors
-  bool described = false;  // false when the task file did not describe it (defaults only)
-  source_pos pos;          // where it is described
+  std::string object;                    // world object whose distance lowers suitability
+  std::string condition;                 // predicate of condition and maintain behaviors
+  value params = value::object();        // declared params with their defaults; null: required
+  std::vector<std::string> param_order;  // as declared: positional arguments bind in this order
+  std::string base;                      // a call `goto(table)` instantiates `goto`; else empty
+  std::vector<std::string> command;      // kind command: the program and its arguments
+  double timeout = 0;                    // seconds an attempt may take (0: no limit)
+  bool described = false;                // false when the task file did not describe it (defaults only)
+  source_pos pos;                        // where it is described
 };
 
 /// Effect or precondition text split into predicate and wanted value ("!p" → p, false).

@@ -39,6 +39,11 @@ inline constexpr std::size_t max_expanded_yaml = 2 * max_file_bytes;
 /// object or kind, and any other string field.
 inline constexpr std::size_t max_name_length = 256;
 
+/// Characters of a leaf written as a call, `goto(to=table, speed=0.5)`, from its name to its
+/// closing ')'; and bytes of a behavior's `params:` or a world value as JSON text.
+inline constexpr std::size_t max_call_length = 1024;
+inline constexpr std::size_t max_value_bytes = 64 * 1024;
+
 /// Names the runtime keeps for itself: across processes the world remembers the team's DONE
 /// as predicates "teamtree.done/NODE/ROBOT" (docs/semantics.md §8), so no name may start so.
 inline constexpr const char* reserved_name_prefix = "teamtree.done/";

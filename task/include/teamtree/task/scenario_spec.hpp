@@ -31,6 +31,7 @@ bool robot_id_less(const std::string& a, const std::string& b);
 struct world_event {
   double at = 0;
   std::map<std::string, bool> set;
+  std::map<std::string, value> values;
   source_pos pos;
 };
 
@@ -50,6 +51,7 @@ struct scenario_spec {
   task_spec task;
   std::vector<robot_spec> robots;
   std::map<std::string, bool> predicates;
+  std::map<std::string, value> values;  // world values beside the predicates (numbers, strings, …)
   std::map<std::string, std::array<double, 2>> objects;
   std::vector<world_event> events;
   clock_spec clock;

@@ -32,7 +32,9 @@ struct task_spec {
 /// A task from an expression alone: every behavior gets the defaults.
 task_spec task_from_expression(const std::string& text, const std::string& name = "expr");
 
-/// Gives every behavior of the tree that has no spec the defaults (described = false).
-void add_default_behaviors(task_spec& spec);
+/// Gives every behavior of the tree that has no spec the defaults (described = false), and
+/// every leaf written as a call (`goto(table)`) a spec of its own: its base behavior's with
+/// the arguments bound. The errors of the calls (an unknown param, a required one missing).
+std::vector<diagnostic> add_default_behaviors(task_spec& spec);
 
 }  // namespace teamtree::task
