@@ -34,6 +34,7 @@ registry registry::with_builtins() {
   r.add("timed", make_timed);
   r.add("condition", make_condition);
   r.add("maintain", make_maintain);
+  r.add("command", make_command);
   return r;
 }
 

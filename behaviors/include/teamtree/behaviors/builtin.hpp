@@ -6,7 +6,10 @@
 //   maintain  for WHILE's second slot: takes its duration to make its condition true, reports
 //             "achieved", restores the condition (taking its duration again) whenever the world
 //             loses it; released, it ends and is done.
+//   command   runs a program for each attempt (docs/controller-protocol.md "Commands"): exit 0
+//             succeeds, anything else fails; cancel, abort and suspension stop it.
 
+#include <chrono>
 #include <memory>
 
 #include "teamtree/behaviors/behavior.hpp"
@@ -16,5 +19,9 @@ namespace teamtree::behaviors {
 std::unique_ptr<behavior> make_timed(const task::behavior_spec& spec);
 std::unique_ptr<behavior> make_condition(const task::behavior_spec& spec);
 std::unique_ptr<behavior> make_maintain(const task::behavior_spec& spec);
+std::unique_ptr<behavior> make_command(const task::behavior_spec& spec);
+
+/// A command asked to stop gets SIGTERM, and SIGKILL this long after.
+inline constexpr std::chrono::milliseconds command_grace{2000};
 
 }  // namespace teamtree::behaviors
