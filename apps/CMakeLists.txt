@@ -3,6 +3,7 @@ add_executable(teamtree
   check_command.cpp
   dot_command.cpp
   run_command.cpp
+  serve_setup.cpp
   live_output.cpp
   net_setup.cpp
   world_command.cpp

@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "live_output.hpp"
+#include "serve_setup.hpp"
 #include "task_input.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/sim/team_run.hpp"
@@ -32,6 +33,8 @@ struct run_cli_options {
   std::string trace;
   bool verbose = false;
   bool quiet = false;
+  std::string serve;
+  int wait_controllers = 0;
 };
 
 int run_run(const run_cli_options& o) {
@@ -73,7 +76,14 @@ int run_run(const run_cli_options& o) {
 
   auto registry = behaviors::registry::with_builtins();
   sim::run_report report;
+  behaviors::controller_hub hub;
   try {
+    auto team = sim::team_of(scenario, o.robots);
+    std::vector<std::string> ids;
+    for (const auto& r : team) ids.push_back(r.id);
+    auto endpoint = start_endpoint(hub, o.serve, scenario, team, ids, o.quiet);
+    if (endpoint) opt.hub = &hub;
+    opt.wait_controllers = o.wait_controllers;
     report = sim::run_scenario(scenario, opt, registry);
   } catch (const std::exception& e) {
     print_errors(e);
@@ -123,6 +133,12 @@ command add_run_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--json", o->json, "Write the report as JSON to this file");
   sub->add_option("--trace", o->trace, "Write the trace as JSON lines to this file");
+  sub->add_option("--serve", o->serve,
+                  "[ADDR:]PORT: serve controllers and people's pages there (loopback by default; "
+                  "docs/controller-protocol.md)");
+  sub->add_option("--wait-controllers", o->wait_controllers,
+                  "With --serve: start once N controllers (or pages) are connected (30 s at most)")
+      ->check(CLI::Range(0, 64));
   sub->add_flag("--verbose,-v", o->verbose, "Also print world changes and debug logs");
   sub->add_flag("--quiet,-q", o->quiet, "Print nothing; only the exit code (and --json/--trace files)");
   return [o] { return run_run(*o); };

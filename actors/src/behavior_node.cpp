@@ -9,6 +9,7 @@
 #include "leaf_context.hpp"
 #include "leaf_state.hpp"
 #include "teamtree/actors/messages.hpp"
+#include "teamtree/behaviors/builtin.hpp"
 
 namespace teamtree::actors {
 
@@ -287,7 +288,8 @@ void start_run(leaf_ptr self, const start_msg& m) {
   st.score = me.score;
   ++st.attempts;
   try {
-    st.impl = ctx.registry->create(spec);
+    st.impl = ctx.hub && !ctx.outside_kind(st.me).empty() ? behaviors::make_external(ctx.hub)
+                                                          : ctx.registry->create(spec);
   } catch (const std::exception& e) {
     st.failures = spec.max_retries + 1;
     st.status = node_status::failed;

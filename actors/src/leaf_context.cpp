@@ -142,11 +142,22 @@ behaviors::inbox_fn leaf_context::inbox() {
   };
 }
 
-const std::string& leaf_context::robot_id() const {
-  return self_->state.ctx->robot_id;
-}
-const std::string& leaf_context::node_id() const {
-  return self_->state.ctx->tree->at(self_->state.me).id;
+behaviors::run_place leaf_context::place() const {
+  const auto& tree = *self_->state.ctx->tree;
+  const auto& me = tree.at(self_->state.me);
+  behaviors::run_place p{self_->state.ctx->robot_id, me.id, {}, false};
+  if (me.parent >= 0) {
+    const auto& parent = tree.at(me.parent);
+    p.maintains = parent.kind == task::node_kind::while_node && parent.children.size() == 2 &&
+                  parent.children[1] == self_->state.me;
+    p.goal = parent.label();
+    for (task::node_index n = me.parent; n >= 0; n = tree.at(n).parent)
+      if (!tree.at(n).name.empty()) {
+        p.goal = tree.at(n).name;
+        break;
+      }
+  }
+  return p;
 }
 
 behaviors::timer_id leaf_context::begin_outside() {

@@ -35,8 +35,9 @@ class leaf_context : public behaviors::behavior_context {
   void set_value(const std::string& name, const task::value& v) override;
   void progress(double fraction, const std::string& note) override;
   behaviors::inbox_fn inbox() override;
-  const std::string& robot_id() const override;
-  const std::string& node_id() const override;
+  behaviors::run_place place() const override;
+  behaviors::timer_id begin_outside() override;
+  void end_outside(behaviors::timer_id id, std::function<void()> then) override;
   const task::behavior_spec& spec() const override;
   double speed() const override;
   std::mt19937_64& rng() override { return rng_; }
@@ -49,8 +50,6 @@ class leaf_context : public behaviors::behavior_context {
   /// Work done outside the process (a controller's): pending like a job until end_outside,
   /// which calls `then` — at once with the real clock, with the virtual clock once the world
   /// time it really took has passed (world time stands still meanwhile).
-  behaviors::timer_id begin_outside();
-  void end_outside(behaviors::timer_id id, std::function<void()> then);
   /// Ends the run: its timers and jobs are void from now on.
   void close();
   std::uint64_t generation() const { return generation_; }

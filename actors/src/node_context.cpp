@@ -42,4 +42,10 @@ bool node_context::takes(task::node_index me, const peer_msg& m) const {
   return false;
 }
 
+std::string node_context::outside_kind(task::node_index i) const {
+  const auto& b = tree->at(i).behavior;
+  if (b.kind != "external" && !(person && hub)) return "";
+  return b.base.empty() ? b.name : b.base;
+}
+
 }  // namespace teamtree::actors

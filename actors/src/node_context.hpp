@@ -9,6 +9,7 @@
 #include "peer_links.hpp"
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/run_env.hpp"
+#include "teamtree/behaviors/controller_hub.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/task/task_tree.hpp"
 
@@ -22,6 +23,8 @@ struct node_context {
   double speed = 1.0;
   std::uint64_t seed = 1;
   const behaviors::registry* registry = nullptr;
+  behaviors::controller_hub* hub = nullptr;  // the run's endpoint, if it has one
+  bool person = false;                       // a person (kind human): served by their page
   caf::actor robot_actor;
   std::vector<caf::actor> nodes;  // by node index
   int team_size = 1;
@@ -42,6 +45,10 @@ struct node_context {
   bool remaining_matters(task::node_index i) const;
 
   void trace(task::node_index node, std::string event, std::string detail = {}) const;
+  /// The kind a controller must serve for leaf `i` to run here, or "" when it runs in the
+  /// process: kind external (its base name), or any behavior of a person when the run has an
+  /// endpoint.
+  std::string outside_kind(task::node_index i) const;
 
   /// A robot's id for people ("#3" for an index outside the team).
   std::string robot_name(int index) const;

@@ -81,7 +81,7 @@ std::vector<task::candidate> candidates(robot_state& st, bool wanted_only) {
       c.slots = std::max(1, spec.min_agents - l.last.engaged);
     }
     c.running = l.last.phase != leaf_phase::idle || st.held.count(l.node);
-    c.capable = l.capable;
+    c.capable = l.capable && l.served;
     c.preconditions = !c.enabled || c.level <= 0 || c.finished || l.probe->preconditions_hold(spec, view);
     c.resources = &spec.resources;
     c.urgency = l.urgency;
@@ -192,7 +192,7 @@ void on_root_status(robot_ptr self, const status_msg& m) {
 std::vector<task::leaf_block> explain(robot_state& st) {
   auto cs = candidates(st, false);
   std::vector<std::vector<std::string>> pre(cs.size()), caps(cs.size());
-  std::vector<std::string> joint(cs.size()), busy_with(cs.size()), stuck(cs.size());
+  std::vector<std::string> joint(cs.size()), busy_with(cs.size()), stuck(cs.size()), unserved(cs.size());
   view_adapter view(st.world);
   for (size_t i = 0; i < cs.size(); ++i) {
     const auto& spec = st.ctx->tree->at(cs[i].node).behavior;
@@ -201,6 +201,7 @@ std::vector<task::leaf_block> explain(robot_state& st) {
       if (view.holds(l.predicate) != l.value) pre[i].push_back(p);
     }
     caps[i] = st.leaves[i].missing_capabilities;
+    if (!st.leaves[i].served) unserved[i] = st.leaves[i].outside_kind;
     // Running with nothing pending: a condition that never comes, a behavior that makes no
     // progress. (A maintenance behavior holding its condition does its job.)
     if (st.leaves[i].last.phase == leaf_phase::holding && spec.kind != "maintain")
@@ -222,7 +223,7 @@ std::vector<task::leaf_block> explain(robot_state& st) {
     else if (st.leaves[i].last.phase == leaf_phase::paused || cs[i].claimed)
       joint[i] = "needs " + std::to_string(spec.min_agents) + " engaged at once";
   }
-  return task::blocks_of(cs, st.cfg.index, pre, caps, joint, busy_with, stuck);
+  return task::blocks_of(cs, st.cfg.index, pre, caps, joint, busy_with, stuck, unserved);
 }
 
 void on_leaf(robot_ptr self, const leaf_msg& m) {
@@ -266,6 +267,8 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
   ctx->speed = st.cfg.spec.speed;
   ctx->seed = st.cfg.seed;
   ctx->registry = st.cfg.registry;
+  ctx->hub = st.cfg.hub;
+  ctx->person = st.cfg.spec.kind == "human";
   ctx->robot_actor = caf::actor_cast<caf::actor>(self);
   const auto& tree = *st.cfg.tree;
   auto measures = task::measure_all(tree);
@@ -325,6 +328,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
     st.leaves.push_back(std::move(l));
   }
   st.roots.assign(tree.roots().size(), node_status::inactive);
+  attach_outside(self);
   // One robot a process: it hears of its process's freezes.
   if (st.cfg.env->freeze_after_s > 0) st.cfg.env->set_freeze_listener(caf::actor_cast<caf::actor>(self));
 
@@ -332,7 +336,10 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
       [self](const leaf_msg& m) {
         auto g = self->state.cfg.env->guard();
         on_leaf(self, m);
+        publish_person_state(self);
       },
+      [self](controllers_atom) { refresh_served(self); },
+      [self](person_claim_atom, const std::string& node) { on_person_claim(self, node); },
       [self](ready_atom) {
         auto& st = self->state;
         if (++st.ready_nodes == st.ctx->nodes.size()) self->send(st.cfg.driver, ready_atom::value);

@@ -26,6 +26,9 @@ struct robot_leaf {
   double urgency = 0;
   int able_in_team = 1;  // robots of the team with the capabilities (joint: need min_agents)
   std::unique_ptr<behaviors::behavior> probe;  // asked for preconditions_hold
+  std::string outside_kind;                    // carried out by a controller serving this kind ("": here)
+  bool served = true;                          // …and one is connected
+  bool person_claimed = false;                 // a person said "I'll do this one"
 };
 
 struct robot_state {
@@ -71,12 +74,24 @@ struct robot_state {
   // Across processes, after a freeze: the world has not yet sent its whole state again (the
   // DONE of teammates that may have finished and left meanwhile).
   bool awaiting_world = false;
+  std::string person_state;  // a person's: the last `state` sent to their page
 };
 
 using robot_ptr = caf::stateful_actor<robot_state>*;
 
 /// Something changed: decide (real clock: after the messages already queued).
 void changed(robot_ptr self);
+
+// Controllers and people (robot_outside.cpp, docs/controller-protocol.md).
+/// At spawn: which leaves go outside, whether they are served; hears the hub's news.
+void attach_outside(robot_ptr self);
+/// The hub's controllers changed: what is served now.
+void refresh_served(robot_ptr self);
+/// A person claims the leaf `node` (an id).
+void on_person_claim(robot_ptr self, const std::string& node);
+/// A person's robot: tells their page what is asked of them, what they could take, what the
+/// team does (when it changed).
+void publish_person_state(robot_ptr self);
 
 /// After a freeze (docs/semantics.md §8): quarantine until the team's and the world's state is
 /// known again; `end_quarantine(force)` at the deadline; the world has sent its whole state.

@@ -209,16 +209,14 @@ class command : public behavior {
         apply_report(ctx, *r);
       });
     };
-    ctx.run_blocking(
-        [argv, input = spec.params.dump() + "\n", timeout = spec.timeout, ctl = ctl_, line]() {
-          return run_program(argv, input, timeout, ctl, line);
-        },
-        [this, &ctx](std::optional<std::string> failure) {
-          ctl_.reset();
-          if (failure) return ctx.fail(*failure);
-          apply_effects(ctx.spec(), ctx);
-          ctx.succeed();
-        });
+    ctx.run_blocking([argv, input = spec.params.dump() + "\n", timeout = spec.timeout, ctl = ctl_,
+                      line]() { return run_program(argv, input, timeout, ctl, line); },
+                     [this, &ctx](std::optional<std::string> failure) {
+                       ctl_.reset();
+                       if (failure) return ctx.fail(*failure);
+                       apply_effects(ctx.spec(), ctx);
+                       ctx.succeed();
+                     });
   }
   void cancel(behavior_context&) override { stop(); }
   void release(behavior_context& ctx) override {

@@ -35,6 +35,8 @@ registry registry::with_builtins() {
   r.add("condition", make_condition);
   r.add("maintain", make_maintain);
   r.add("command", make_command);
+  // Without an endpoint nothing serves it; a run with one gives its nodes the hub instead.
+  r.add("external", [](const task::behavior_spec&) { return make_external(nullptr); });
   return r;
 }
 

@@ -30,7 +30,8 @@ std::string_view to_string(report_kind k) {
 
 namespace {
 
-bool string_field(const task::value& m, const char* key, std::string& out, std::string& error, bool required) {
+bool string_field(const task::value& m, const char* key, std::string& out, std::string& error,
+                  bool required) {
   auto it = m.find(key);
   if (it == m.end()) {
     if (required) error = std::string("missing \"") + key + "\"";
@@ -62,9 +63,9 @@ std::optional<report> parse_report(std::string_view line, std::string& error, bo
   }
   std::string type;
   if (!string_field(m, "type", type, error, true)) return std::nullopt;
-  static const report_kind kinds[] = {report_kind::hello,    report_kind::progress, report_kind::succeeded,
-                                      report_kind::failed,   report_kind::achieved, report_kind::lost,
-                                      report_kind::value,    report_kind::set,      report_kind::claim,
+  static const report_kind kinds[] = {report_kind::hello,  report_kind::progress, report_kind::succeeded,
+                                      report_kind::failed, report_kind::achieved, report_kind::lost,
+                                      report_kind::value,  report_kind::set,      report_kind::claim,
                                       report_kind::ping};
   report r;
   bool known = false;

@@ -49,7 +49,7 @@ void close_from(int first) {
   // (Nothing here may allocate or take a lock: another thread of the robot may hold it.)
   prctl(PR_SET_PDEATHSIG, SIGTERM);
   if (getppid() != robot) _exit(128 + SIGTERM);  // the robot died before the line above
-  signal(SIGINT, SIG_IGN);  // a ^C reaches the robot, which then stops us
+  signal(SIGINT, SIG_IGN);                       // a ^C reaches the robot, which then stops us
   // Its own stdio become the program's pipes; every other descriptor of the robot goes (it
   // does not exec, so close-on-exec would not close them: our ends of the pipes among them).
   dup2(in, 0);
@@ -114,8 +114,8 @@ std::optional<supervised_process> start_supervised(const std::vector<std::string
   }
   const std::string path = find_program(argv[0]);
   if (path.empty()) {
-    error = "program '" + argv[0] + "' not found" + (argv[0].find('/') == std::string::npos ? " in PATH" : "") +
-            " or not executable";
+    error = "program '" + argv[0] + "' not found" +
+            (argv[0].find('/') == std::string::npos ? " in PATH" : "") + " or not executable";
     return std::nullopt;
   }
   // Everything the children need is made before fork: they may not allocate.

@@ -96,6 +96,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
       auto rc = robot_config_for(scenario, tree, robots, static_cast<int>(i), seed, registry);
       rc.env = &env;
       rc.world_actor = world;
+      rc.hub = opt.hub;
       rc.driver = caf::actor_cast<caf::actor>(driver);
       robot_actors.push_back(spawn_robot(sys, std::move(rc)));
       driver->monitor(robot_actors.back());
@@ -114,6 +115,26 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
           [&](const caf::down_msg& dm) {
             throw std::runtime_error("a robot actor ended while starting: " + sys.render(dm.reason));
           });
+    if (opt.hub) {
+      // Counted like any message of the run: the world's handler ends it.
+      opt.hub->on_world_write([world, &env](const behaviors::report& r) {
+        env.begin_work();
+        write_world(world, r);
+      });
+      if (opt.wait_controllers > 0 &&
+          !opt.hub->wait_for_controllers(static_cast<size_t>(opt.wait_controllers),
+                                         std::chrono::steady_clock::now() +
+                                             std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                 std::chrono::duration<double>(opt.controllers_timeout_s)))) {
+        opt.hub->end_run();
+        for (const auto& r : robot_actors) driver->send_exit(r, caf::exit_reason::kill);
+        driver->send_exit(world, caf::exit_reason::kill);
+        if (clock) driver->send_exit(clock, caf::exit_reason::kill);
+        throw std::runtime_error("only " + std::to_string(opt.hub->controllers()) + " of " +
+                                 std::to_string(opt.wait_controllers) + " controllers connected within " +
+                                 std::to_string(opt.controllers_timeout_s) + " s");
+      }
+    }
     env.start_wall_clock();
     auto run_start = std::chrono::steady_clock::now();
     // Hold the run busy while it is set up, so the clock cannot see a quiet moment midway.
@@ -144,6 +165,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     report.rss_before_kib = rss_before_run;
     report.rss_spawned_kib = rss_spawned;
     report.run_wall_s = run_wall;
+    if (opt.hub) opt.hub->end_run();
     for (const auto& r : robot_actors) driver->send_exit(r, caf::exit_reason::kill);
     driver->send_exit(world, caf::exit_reason::kill);
     if (clock) driver->send_exit(clock, caf::exit_reason::kill);

@@ -117,4 +117,12 @@ world_actor_type spawn_world(caf::actor_system& sys, actors::run_env* env,
                    send_state_on_subscribe, std::move(team));
 }
 
+void write_world(const actors::world_api& world, const behaviors::report& r) {
+  if (r.kind == behaviors::report_kind::value)
+    caf::anon_send(
+        world, world_value_msg{r.text, r.val.dump(-1, ' ', false, task::value::error_handler_t::replace)});
+  else if (r.kind == behaviors::report_kind::set)
+    caf::anon_send(world, world_set_msg{r.text, r.val.get<bool>()});
+}
+
 }  // namespace teamtree::sim

@@ -66,6 +66,8 @@ std::string to_string(block_kind k) {
       return "not_enabled";
     case block_kind::stuck:
       return "stuck";
+    case block_kind::no_controller:
+      return "no_controller";
   }
   return "?";
 }
@@ -148,7 +150,8 @@ std::vector<leaf_block> blocks_of(const std::vector<candidate>& leaves, int robo
                                   const std::vector<std::vector<std::string>>& missing_caps,
                                   const std::vector<std::string>& joint_short,
                                   const std::vector<std::string>& busy_with,
-                                  const std::vector<std::string>& stuck) {
+                                  const std::vector<std::string>& stuck,
+                                  const std::vector<std::string>& unserved) {
   std::vector<leaf_block> out;
   for (size_t i = 0; i < leaves.size(); ++i) {
     const candidate& c = leaves[i];
@@ -169,7 +172,9 @@ std::vector<leaf_block> blocks_of(const std::vector<candidate>& leaves, int robo
     for (const auto& p : false_pre[i]) out.push_back({c.node, robot, block_kind::precondition, p});
     for (const auto& cap : missing_caps[i]) out.push_back({c.node, robot, block_kind::capability, cap});
     if (!joint_short[i].empty()) out.push_back({c.node, robot, block_kind::team_too_small, joint_short[i]});
-    if (false_pre[i].empty() && missing_caps[i].empty() && joint_short[i].empty())
+    const bool no_controller = i < unserved.size() && !unserved[i].empty();
+    if (no_controller) out.push_back({c.node, robot, block_kind::no_controller, unserved[i]});
+    if (false_pre[i].empty() && missing_caps[i].empty() && joint_short[i].empty() && !no_controller)
       out.push_back({c.node, robot, block_kind::resources, busy_with[i]});
   }
   return out;
@@ -273,6 +278,10 @@ std::vector<std::string> stall_reasons(const std::vector<leaf_block>& blocks, co
           break;
         case block_kind::stuck:
           parts.push_back("runs on " + on + " and waits for " + detail);
+          break;
+        case block_kind::no_controller:
+          parts.push_back("waits for a controller that serves '" + detail + "' on " + on +
+                          " (none is connected to the endpoint: docs/controller-protocol.md)");
           break;
         case block_kind::not_enabled:
           break;

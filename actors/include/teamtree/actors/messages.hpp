@@ -201,6 +201,10 @@ struct world_value_msg {
 /// World → subscriber in another process, after the whole state it sends on each subscription:
 /// a robot back from a freeze knows then what the world remembers (the team's DONE).
 using world_synced_atom = caf::atom_constant<caf::atom("tt_wsync")>;
+/// Hub → robot (docs/controller-protocol.md): its controllers changed; a person claims a leaf
+/// (its node id follows).
+using controllers_atom = caf::atom_constant<caf::atom("tt_ctrls")>;
+using person_claim_atom = caf::atom_constant<caf::atom("tt_pclaim")>;
 /// What robots say to the world: the world actor itself (sim::world_actor) or, in a robot
 /// process, its proxy for the world in another process (net::world_proxy).
 using world_api = caf::typed_actor<caf::reacts_to<world_subscribe_msg>, caf::reacts_to<world_set_msg>,

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "teamtree/actors/run_env.hpp"
+#include "teamtree/behaviors/controller_hub.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/task/scenario_spec.hpp"
 #include "teamtree/task/task_tree.hpp"
@@ -34,6 +35,8 @@ struct robot_config {
   std::map<std::string, std::array<double, 2>> objects;  // for suitability by distance
   std::uint64_t seed = 1;
   const behaviors::registry* registry = nullptr;
+  /// The run's endpoint for controllers and people (docs/controller-protocol.md), if it has one.
+  behaviors::controller_hub* hub = nullptr;
   world_api world_actor;
   caf::actor driver;                   // told when the task ends
   std::vector<task::robot_spec> team;  // every robot of the team, by index (this one included)

@@ -32,6 +32,14 @@ class param_error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Where a run is, for messages to the outside.
+struct run_place {
+  std::string robot;       // the robot's id
+  std::string node;        // the node's id in the tree ("0.1.2")
+  std::string goal;        // the nearest named goal above it, else its parent's label
+  bool maintains = false;  // it is a WHILE's condition (achieved / lost until released)
+};
+
 /// Runs a closure inside the behavior's node, from any thread (behavior_context::inbox).
 using inbox_fn = std::function<void(std::function<void()>)>;
 
@@ -65,9 +73,13 @@ class behavior_context : public world_view {
   /// this run lasts (afterwards, and after the node is gone, it does nothing). Completions
   /// that come through it are held back like a timer's while the robot is in quarantine.
   virtual inbox_fn inbox() = 0;
-  /// Where the run is: the robot's id and the node's id in the tree ("0.1.2").
-  virtual const std::string& robot_id() const = 0;
-  virtual const std::string& node_id() const = 0;
+  /// Where the run is: robot, node, the goal it serves.
+  virtual run_place place() const = 0;
+  /// Work done outside the process (a controller's): pending like a blocking job until
+  /// end_outside, which calls `then` — at once with the real clock; with the virtual clock
+  /// once the world time it really took has passed (world time stands still meanwhile).
+  virtual timer_id begin_outside() = 0;
+  virtual void end_outside(timer_id id, std::function<void()> then) = 0;
 
   virtual const task::behavior_spec& spec() const = 0;
 

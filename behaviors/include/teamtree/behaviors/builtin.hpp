@@ -21,6 +21,11 @@ std::unique_ptr<behavior> make_condition(const task::behavior_spec& spec);
 std::unique_ptr<behavior> make_maintain(const task::behavior_spec& spec);
 std::unique_ptr<behavior> make_command(const task::behavior_spec& spec);
 
+class controller_hub;
+/// kind: external, and a person's behaviors: carried out by a controller through `hub`
+/// (null: the run has no endpoint, and every attempt fails saying so).
+std::unique_ptr<behavior> make_external(controller_hub* hub);
+
 /// A command asked to stop gets SIGTERM, and SIGKILL this long after.
 inline constexpr std::chrono::milliseconds command_grace{2000};
 

@@ -23,13 +23,13 @@ std::string_view to_string(report_kind k);
 
 struct report {
   report_kind kind = report_kind::ping;
-  std::string run;         // progress, succeeded, failed, achieved, lost
-  double fraction = -1;    // progress: 0..1, or -1 when not given
-  std::string text;        // progress: note; failed: reason; set: predicate; value: name;
-                           // claim: node; hello: robot
-  task::value val;         // value: the value; set: true/false; hello: kinds
-  int protocol = 0;        // hello
-  std::string name;        // hello: the controller's name, for logs
+  std::string run;           // progress, succeeded, failed, achieved, lost
+  double fraction = -1;      // progress: 0..1, or -1 when not given
+  std::string text;          // progress: note; failed: reason; set: predicate; value: name;
+                             // claim: node; hello: robot
+  task::value val;           // value: the value; set: true/false; hello: kinds
+  int protocol = 0;          // hello
+  std::string name;          // hello: the controller's name, for logs
   bool wants_state = false;  // hello: send `state` messages
 };
 

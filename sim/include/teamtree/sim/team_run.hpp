@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 
+#include "teamtree/behaviors/controller_hub.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/sim/run_report.hpp"
 #include "teamtree/task/scenario_spec.hpp"
@@ -21,6 +22,11 @@ struct run_options {
   std::optional<double> claim_window_s;
   int threads = 2;  // CAF scheduler threads
   int robots = 0;   // > 0: that many identical robots instead of the scenario's
+  /// The endpoint's hub (docs/controller-protocol.md), if the run serves one; the run starts
+  /// once `wait_controllers` controllers are attached (or fails after controllers_timeout_s).
+  behaviors::controller_hub* hub = nullptr;
+  int wait_controllers = 0;
+  double controllers_timeout_s = 30;
   /// Live: called for every trace event as it happens (e.g. to print start/end lines).
   std::function<void(const actors::trace_event&, const std::string& robot_id, const task::task_tree&)>
       on_event;

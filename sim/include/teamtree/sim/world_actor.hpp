@@ -9,6 +9,7 @@
 
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/run_env.hpp"
+#include "teamtree/behaviors/reports.hpp"
 #include "teamtree/task/scenario_spec.hpp"
 
 namespace teamtree::sim {
@@ -31,5 +32,8 @@ world_actor_type spawn_world(caf::actor_system& sys, actors::run_env* env,
                              std::map<std::string, bool> predicates,
                              std::map<std::string, task::value> values, std::vector<task::world_event> events,
                              bool send_state_on_subscribe = false, std::string team = {});
+
+/// A controller's world write (docs/controller-protocol.md: value, set) to the world.
+void write_world(const actors::world_api& world, const behaviors::report& r);
 
 }  // namespace teamtree::sim

@@ -78,6 +78,7 @@ enum class block_kind {
   short_engaged,   // joint: engaged here, waiting for more agents; detail: "N of M"
   not_enabled,     // it sees the task coming but may not run yet
   stuck,           // it runs here with nothing pending: detail: what it waits for
+  no_controller,   // carried out outside, and no controller serves it here: detail: its kind
 };
 
 std::string to_string(block_kind k);
@@ -98,7 +99,8 @@ std::vector<leaf_block> blocks_of(const std::vector<candidate>& leaves, int robo
                                   const std::vector<std::vector<std::string>>& missing_capabilities,
                                   const std::vector<std::string>& joint_short,
                                   const std::vector<std::string>& busy_with,
-                                  const std::vector<std::string>& stuck = {});
+                                  const std::vector<std::string>& stuck = {},
+                                  const std::vector<std::string>& unserved = {});
 
 /// The team's reason for a stall from every robot's blocks: one sentence per blocked node, in
 /// node order, saying what it waits for across the team ("pour (0.1.0) is not enabled

@@ -1,0 +1,22 @@
+#pragma once
+// --serve [ADDR:]PORT for `teamtree run` and `teamtree robot`: the endpoint for controllers
+// and people (docs/controller-protocol.md).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "teamtree/behaviors/controller_hub.hpp"
+#include "teamtree/net/endpoint.hpp"
+#include "teamtree/task/scenario_spec.hpp"
+
+namespace teamtree::cli {
+
+/// Starts the endpoint for `robots` (ids) of `team` on `serve` and says where; nothing when
+/// `serve` is empty. Throws std::invalid_argument / std::runtime_error with what is wrong.
+std::unique_ptr<net::endpoint> start_endpoint(behaviors::controller_hub& hub, const std::string& serve,
+                                              const task::scenario_spec& scenario,
+                                              const std::vector<task::robot_spec>& team,
+                                              const std::vector<std::string>& robots, bool quiet);
+
+}  // namespace teamtree::cli
