@@ -1,12 +1,13 @@
 // Behavior params and world values (docs/semantics.md §1.3, §7): the call notation of the tree
 // (goto(table)), `params:` in task files, binding, errors with file:line:col, fingerprints.
 
+#include "teamtree/task/params.hpp"
+
 #include <catch2/catch.hpp>
 #include <string>
 
 #include "teamtree/task/fingerprint.hpp"
 #include "teamtree/task/loader.hpp"
-#include "teamtree/task/params.hpp"
 #include "teamtree/task/parser.hpp"
 #include "teamtree/task/printer.hpp"
 #include "teamtree/task/task_tree.hpp"
@@ -137,9 +138,11 @@ behaviors:
 TEST_CASE("params/errors: a missing required param, an unknown one, too many positional") {
   CHECK_THAT(load_error("task: t\ntree: \"goto THEN b\"\nbehaviors:\n  goto: {params: {to: null}}\n"),
              Catch::Contains("p.yaml:2:8: error: 'goto' does not give param 'to'"));
-  CHECK_THAT(load_error("task: t\ntree: \"b THEN goto(speeed=2)\"\nbehaviors:\n  goto: {params: {to: x, speed: 1}}\n"),
-             Catch::Contains("p.yaml:2:15: error: goto(speeed=2): behavior 'goto' has no param 'speeed': did you "
-                             "mean 'speed'?"));
+  CHECK_THAT(
+      load_error(
+          "task: t\ntree: \"b THEN goto(speeed=2)\"\nbehaviors:\n  goto: {params: {to: x, speed: 1}}\n"),
+      Catch::Contains("p.yaml:2:15: error: goto(speeed=2): behavior 'goto' has no param 'speeed': did you "
+                      "mean 'speed'?"));
   CHECK_THAT(load_error("task: t\ntree: \"goto(a, b)\"\nbehaviors:\n  goto: {params: {to: x}}\n"),
              Catch::Contains("declares 1 params, so the others must be named"));
   CHECK_THAT(load_error("task: t\ntree: \"goto(a)\"\n"), Catch::Contains("declares no params"));
