@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "live_output.hpp"
 #include "net_setup.hpp"
+#include "serve_setup.hpp"
 #include "task_input.hpp"
 #include "team_report.hpp"
 #include "teamtree/behaviors/registry.hpp"
@@ -30,6 +31,8 @@ void say(std::ostream& out, const std::string& line) {
 struct robot_options : team_options {
   std::string id;
   std::string json;
+  std::string serve;
+  int wait_controllers = 0;
   std::string trace;
   double join_timeout = 3.0;  // wait this long for teammates before starting
   double stall_timeout = -1;
@@ -71,6 +74,16 @@ int run_robot(const robot_options& o) {
   c.robots = robots;
   c.me = me;
   c.registry = &registry;
+  behaviors::controller_hub hub;
+  std::unique_ptr<net::endpoint> endpoint;
+  try {
+    endpoint = start_endpoint(hub, o.serve, team, robots, {my_id}, o.quiet);
+  } catch (const std::exception& e) {
+    say(std::cerr, std::string("error: --serve: ") + e.what());
+    return bad_input;
+  }
+  if (endpoint) c.hub = &hub;
+  c.wait_controllers = o.wait_controllers;
   c.join_timeout_s = o.join_timeout;
   c.stall_timeout_s = o.stall_timeout >= 0 ? o.stall_timeout : team.stall_timeout_s;
   c.loss_timeout_s = o.loss_timeout;
@@ -129,6 +142,12 @@ command add_robot_command(CLI::App& app) {
       ->check(CLI::Range(1, 10000));
   sub->add_option("--speed", o->speed, "World seconds per wall second (default: the file's clock speed)")
       ->check(CLI::PositiveNumber);
+  sub->add_option("--serve", o->serve,
+                  "[ADDR:]PORT: serve this robot's controllers (and a person's page) there (loopback by "
+                  "default; docs/controller-protocol.md)");
+  sub->add_option("--wait-controllers", o->wait_controllers,
+                  "With --serve: start working once N controllers are connected (30 s at most)")
+      ->check(CLI::Range(0, 64));
   sub->add_option("--json", o->json, "Write this robot's report as JSON to this file");
   sub->add_option("--trace", o->trace, "Write this robot's trace as JSON lines to this file");
   sub->add_option("--scheduler", o->scheduler,

@@ -22,7 +22,8 @@ std::unique_ptr<net::endpoint> start_endpoint(behaviors::controller_hub& hub, co
   if (!quiet) {
     const std::string host = address.find(':') != std::string::npos ? "[" + address + "]" : address;
     std::cout << "serving controllers on " << host << ":" << ep->port() << " (JSON lines, WebSocket /ws)";
-    for (const auto& p : info.people) std::cout << "; " << p << ": http://" << host << ":" << ep->port() << "/people/" << p;
+    for (const auto& p : info.people)
+      std::cout << "; " << p << ": http://" << host << ":" << ep->port() << "/people/" << p;
     std::cout << std::endl;
   }
   return ep;

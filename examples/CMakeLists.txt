@@ -12,3 +12,9 @@ add_test(NAME example_03_team_of_processes
 set_tests_properties(example_01_first_task PROPERTIES TIMEOUT 60)
 set_tests_properties(example_02_custom_behavior PROPERTIES TIMEOUT 300)
 set_tests_properties(example_03_team_of_processes PROPERTIES TIMEOUT 120)
+# Controllers outside the process (Python, C++ on Asio) and a command, against real runs.
+add_subdirectory(04-outside-world)
+add_test(NAME example_04_outside_world
+  COMMAND bash ${ex}/04-outside-world/test.sh $<TARGET_FILE:teamtree> $<TARGET_FILE:asio_controller>
+          ${PROJECT_SOURCE_DIR})
+set_tests_properties(example_04_outside_world PROPERTIES TIMEOUT 120)

@@ -10,16 +10,15 @@
 // its hello is refused.
 //
 //   g++ -std=c++17 -Wall -Wextra -O1 asio_controller.cpp -o asio_controller -pthread
-#include <boost/asio.hpp>
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
+#include <boost/asio.hpp>
 #include <chrono>
 #include <cstdlib>
 #include <deque>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -50,8 +49,7 @@ struct Run {
 
 class Controller {
  public:
-  Controller(asio::io_context& io, Options opts)
-      : io_(io), opts_(std::move(opts)), socket_(io), retry_(io) {}
+  Controller(asio::io_context& io, Options opts) : io_(io), opts_(std::move(opts)), socket_(io), retry_(io) {}
 
   void start() {
     deadline_ = clock_type::now() + std::chrono::seconds(10);
@@ -67,8 +65,11 @@ class Controller {
     socket_.async_connect(to, [this](const boost::system::error_code& ec) {
       if (!ec) {
         socket_.set_option(tcp::no_delay(true));
-        json hello = {{"type", "hello"},   {"protocol", 1},       {"robot", opts_.robot},
-                      {"kinds", opts_.kinds}, {"name", "asio_controller"}};
+        json hello = {{"type", "hello"},
+                      {"protocol", 1},
+                      {"robot", opts_.robot},
+                      {"kinds", opts_.kinds},
+                      {"name", "asio_controller"}};
         send(hello);
         std::cout << "hello " << opts_.robot << " to " << opts_.host << ':' << opts_.port << std::endl;
         read();
@@ -183,20 +184,22 @@ class Controller {
     runs_[run_id] = run;
     std::cout << "start " << run_id << ' ' << run->behavior << ' ' << params.dump() << std::endl;
     send({{"type", "progress"}, {"run", run_id}, {"fraction", 0.5}, {"note", "on my way"}});
-    arm(run_id, run, std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(seconds)));
+    arm(run_id, run,
+        std::chrono::duration_cast<clock_type::duration>(std::chrono::duration<double>(seconds)));
   }
 
   void arm(const std::string& run_id, const std::shared_ptr<Run>& run, clock_type::duration left) {
     run->timer.expires_after(left);
-    run->timer.async_wait([this, run_id, weak = std::weak_ptr<Run>(run)](const boost::system::error_code& ec) {
-      auto self = weak.lock();
-      if (ec || !self || self->paused) return;  // cancelled, released or paused
-      auto it = runs_.find(run_id);
-      if (it == runs_.end() || it->second != self) return;
-      runs_.erase(it);
-      send({{"type", "succeeded"}, {"run", run_id}});
-      std::cout << "succeeded " << run_id << ' ' << self->behavior << std::endl;
-    });
+    run->timer.async_wait(
+        [this, run_id, weak = std::weak_ptr<Run>(run)](const boost::system::error_code& ec) {
+          auto self = weak.lock();
+          if (ec || !self || self->paused) return;  // cancelled, released or paused
+          auto it = runs_.find(run_id);
+          if (it == runs_.end() || it->second != self) return;
+          runs_.erase(it);
+          send({{"type", "succeeded"}, {"run", run_id}});
+          std::cout << "succeeded " << run_id << ' ' << self->behavior << std::endl;
+        });
   }
 
   // Writing: one async_write at a time, the rest queued.
@@ -207,14 +210,15 @@ class Controller {
   }
 
   void write() {
-    asio::async_write(socket_, asio::buffer(out_.front()), [this](const boost::system::error_code& ec, std::size_t) {
-      if (ec) {
-        out_.clear();
-        return;  // the read side sees the end of the connection
-      }
-      out_.pop_front();
-      if (!out_.empty()) write();
-    });
+    asio::async_write(socket_, asio::buffer(out_.front()),
+                      [this](const boost::system::error_code& ec, std::size_t) {
+                        if (ec) {
+                          out_.clear();
+                          return;  // the read side sees the end of the connection
+                        }
+                        out_.pop_front();
+                        if (!out_.empty()) write();
+                      });
   }
 
   void shut_down() {

@@ -112,7 +112,8 @@ class session : public std::enable_shared_from_this<session> {
 
   void enqueue(std::string text) {
     if (closed_) return;
-    if (queue_.size() >= max_queue) return close("its queue is full (" + std::to_string(max_queue) + " messages unread)");
+    if (queue_.size() >= max_queue)
+      return close("its queue is full (" + std::to_string(max_queue) + " messages unread)");
     queue_.push_back(std::move(text));
     if (!writing_) write_next();
   }
@@ -168,7 +169,8 @@ class session : public std::enable_shared_from_this<session> {
     if (!closed_) read_line();
   }
   void read_failed(beast::error_code ec) {
-    if (ec == asio::error::not_found || ec == http::error::buffer_overflow || ec == websocket::error::message_too_big)
+    if (ec == asio::error::not_found || ec == http::error::buffer_overflow ||
+        ec == websocket::error::message_too_big)
       send_error("message longer than " + std::to_string(behaviors::max_report_bytes) + " bytes", "");
     close(ec == asio::error::eof || ec == websocket::error::closed ? "" : ec.message());
   }
@@ -221,9 +223,8 @@ class session : public std::enable_shared_from_this<session> {
       res->body() = "not found: try /people/ID\n";
     }
     res->prepare_payload();
-    http::async_write(sock_, *res, [self = shared_from_this(), res](beast::error_code, std::size_t) {
-      self->close("");
-    });
+    http::async_write(sock_, *res,
+                      [self = shared_from_this(), res](beast::error_code, std::size_t) { self->close(""); });
   }
   void read_frame() {
     ws_->async_read(buf_, [self = shared_from_this()](beast::error_code ec, std::size_t) {
@@ -332,9 +333,10 @@ class session : public std::enable_shared_from_this<session> {
 };
 
 void session_port::send(const task::value& message) {
-  asio::post(io_, [s = s_, text = message.dump(-1, ' ', false, task::value::error_handler_t::replace)]() mutable {
-    if (auto strong = s.lock()) strong->enqueue(std::move(text));
-  });
+  asio::post(io_,
+             [s = s_, text = message.dump(-1, ' ', false, task::value::error_handler_t::replace)]() mutable {
+               if (auto strong = s.lock()) strong->enqueue(std::move(text));
+             });
 }
 
 void endpoint::impl::accept() {
@@ -363,7 +365,8 @@ std::pair<std::string, std::uint16_t> parse_serve_address(const std::string& tex
   std::string host = "127.0.0.1", port = text;
   if (!text.empty() && text[0] == '[') {
     auto close = text.find("]:");
-    if (close == std::string::npos) throw std::invalid_argument("expected [ADDRESS]:PORT, got '" + text + "'");
+    if (close == std::string::npos)
+      throw std::invalid_argument("expected [ADDRESS]:PORT, got '" + text + "'");
     host = text.substr(1, close - 1);
     port = text.substr(close + 2);
   } else if (auto colon = text.rfind(':'); colon != std::string::npos) {

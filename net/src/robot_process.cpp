@@ -121,11 +121,14 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
     auto rc = sim::robot_config_for(team, tree, robots, c.me, team.seed, *c.registry);
     rc.env = &env;
     rc.world_actor = proxy;
+    rc.hub = c.hub;
     rc.driver = caf::actor_cast<caf::actor>(self);
     rc.in_process_team = false;
     auto robot = spawn_robot(sys, std::move(rc));
     self->monitor(robot);
+    if (c.hub) c.hub->on_world_write([proxy](const behaviors::report& r) { sim::write_world(proxy, r); });
     auto shutdown_actors = [&] {
+      if (c.hub) c.hub->end_run();
       self->send_exit(robot, caf::exit_reason::kill);
       self->send_exit(proxy, caf::exit_reason::kill);
     };
@@ -201,6 +204,19 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
     if (refused) {
       shutdown();
       return fail(robot_process_status::bad_input, "");  // the refusal was told
+    }
+    if (c.hub && c.wait_controllers > 0) {
+      // Its controllers connect on the endpoint's thread; the link's news waits meanwhile.
+      auto until =
+          std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                 std::chrono::duration<double>(c.controllers_timeout_s));
+      if (!c.hub->wait_for_controllers(static_cast<size_t>(c.wait_controllers), until)) {
+        shutdown();
+        return fail(robot_process_status::not_started,
+                    who + ": only " + std::to_string(c.hub->controllers()) + " of " +
+                        std::to_string(c.wait_controllers) + " controllers connected within " +
+                        std::to_string(c.controllers_timeout_s) + " s");
+      }
     }
     spdlog::info("robot '{}' starts with {} of {} teammates", my_id, live.size(), robots.size() - 1);
     env.send(self.ptr(), robot, go_atom::value);

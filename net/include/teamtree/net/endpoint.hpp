@@ -15,10 +15,10 @@
 namespace teamtree::net {
 
 struct endpoint_info {
-  std::string task;                // for `welcome`
-  std::vector<std::string> team;   // robot ids, for `welcome`
-  std::vector<std::string> robots; // the robots this process holds: a hello for another is refused
-  std::vector<std::string> people; // of those, the people: the index page links to their pages
+  std::string task;                 // for `welcome`
+  std::vector<std::string> team;    // robot ids, for `welcome`
+  std::vector<std::string> robots;  // the robots this process holds: a hello for another is refused
+  std::vector<std::string> people;  // of those, the people: the index page links to their pages
 };
 
 /// "PORT", "ADDR:PORT" or "[V6ADDR]:PORT" → address (loopback by default) and port; throws
@@ -29,7 +29,8 @@ class endpoint {
  public:
   /// Listens on address:port (port 0: any free one) and serves on a thread of its own; throws
   /// std::runtime_error when it cannot listen.
-  endpoint(behaviors::controller_hub& hub, const std::string& address, std::uint16_t port, endpoint_info info);
+  endpoint(behaviors::controller_hub& hub, const std::string& address, std::uint16_t port,
+           endpoint_info info);
   ~endpoint();  // closes every connection (their controllers are detached) and stops
   endpoint(const endpoint&) = delete;
   endpoint& operator=(const endpoint&) = delete;

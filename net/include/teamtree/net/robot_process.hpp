@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "teamtree/actors/trace_log.hpp"
+#include "teamtree/behaviors/controller_hub.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/sim/run_report.hpp"
 #include "teamtree/sim/world_actor.hpp"
@@ -24,6 +25,11 @@ struct robot_process_config {
   std::vector<task::robot_spec> robots;  // the team, by rank (sim::team_of)
   int me = 0;                            // this robot's rank
   const behaviors::registry* registry = nullptr;
+  /// The endpoint's hub (docs/controller-protocol.md), if the robot serves one; it starts work
+  /// once `wait_controllers` controllers are attached (or fails after controllers_timeout_s).
+  behaviors::controller_hub* hub = nullptr;
+  int wait_controllers = 0;
+  double controllers_timeout_s = 30;
   double join_timeout_s = 3;    // wait this long for every teammate before starting
   double stall_timeout_s = 5;   // wall seconds without progress anywhere before "stalled"
   double loss_timeout_s = 1;    // a teammate silent this long is lost; half of it frozen is a freeze
