@@ -20,3 +20,6 @@ add_dependencies(contest teamtree)
 
 add_executable(bench_tables bench_tables.cpp)
 target_link_libraries(bench_tables PRIVATE nlohmann_json::nlohmann_json teamtree_warnings)
+
+add_executable(controller_latency controller_latency.cpp)
+target_link_libraries(controller_latency PRIVATE teamtree::sim teamtree::net spdlog::spdlog nlohmann_json::nlohmann_json teamtree_warnings)

@@ -1,8 +1,8 @@
 // Turns the JSON that bench/run_all collected into the README's performance tables, so that
 // no figure in the README is copied by hand:
 //   bench_tables DIR
-// DIR holds decision_latency.json, claim_latency.json, team_stress.json, team_table.json,
-// contest.json and machine.json (any of them may be missing: its table is left out).
+// DIR holds decision_latency.json, claim_latency.json, controller_latency.json, team_stress.json,
+// team_table.json, contest.json and machine.json (any of them may be missing: its table is left out).
 
 #include <cmath>
 #include <cstdio>
@@ -140,6 +140,20 @@ void contest(const json& d) {
   std::cout << "\n";
 }
 
+void controller_latency(const json& d) {
+  std::cout << "**Through a controller** (`bench/controller_latency`, " << count(d, "steps")
+            << " steps of a THEN chain on " << count(d, "robots")
+            << " robots, each robot's controller on the endpoint over loopback TCP, JSON lines): from a "
+               "controller's `succeeded` to the next `start` any controller receives, against the same "
+               "chain of simulated behaviors in the same run (end → next start).\n\n"
+            << "| | median µs | p90 µs |\n|---|---|---|\n"
+            << "| through the controllers | " << num(d, "controller_median_us") << " | "
+            << num(d, "controller_p90_us") << " |\n"
+            << "| in the process | " << num(d, "in_process_median_us") << " | " << num(d, "in_process_p90_us")
+            << " |\n"
+            << "| ratio (median) | " << num(d, "ratio") << "× | |\n\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -155,6 +169,7 @@ int main(int argc, char** argv) {
               << ". Do not edit by hand: run `bench/run_all --readme README.md`.\n\n";
   if (auto d = load(dir, "decision_latency.json")) decision_latency(*d);
   if (auto d = load(dir, "claim_latency.json")) claim_latency(*d);
+  if (auto d = load(dir, "controller_latency.json")) controller_latency(*d);
   if (auto d = load(dir, "team_stress.json")) team_stress(*d);
   if (auto d = load(dir, "team_table.json")) team_table(*d);
   if (auto d = load(dir, "contest.json")) contest(*d);

@@ -11,10 +11,9 @@ bool serves_kind(const std::vector<std::string>& kinds, const std::string& kind)
 }  // namespace
 
 task::value start_message(const outside_run& run) {
-  return {{"type", "start"},      {"run", run.id},       {"robot", run.robot},
-          {"node", run.node},     {"behavior", run.behavior}, {"kind", run.kind},
-          {"goal", run.goal},     {"params", run.params}, {"maintain", run.maintain},
-          {"attempt", run.attempt}};
+  return {{"type", "start"},          {"run", run.id},         {"robot", run.robot}, {"node", run.node},
+          {"behavior", run.behavior}, {"kind", run.kind},      {"goal", run.goal},   {"params", run.params},
+          {"maintain", run.maintain}, {"attempt", run.attempt}};
 }
 
 int controller_hub::attach(const std::string& robot, std::vector<std::string> kinds, std::string name,
@@ -87,7 +86,8 @@ bool controller_hub::deliver(int id, const report& r, std::string& error) {
     } else {
       auto it = runs_.find(r.run);
       if (it == runs_.end() || it->second.controller != id) {
-        error = "run '" + r.run.substr(0, 64) + "' is not running on this controller (it may just have ended)";
+        error =
+            "run '" + r.run.substr(0, 64) + "' is not running on this controller (it may just have ended)";
         return false;
       }
       if (r.kind == report_kind::progress && r.fraction >= 0) it->second.progress = r.fraction;
@@ -188,7 +188,8 @@ task::value controller_hub::runs_of(const std::string& robot) const {
   return out;
 }
 
-bool controller_hub::wait_for_controllers(std::size_t n, std::chrono::steady_clock::time_point deadline) const {
+bool controller_hub::wait_for_controllers(std::size_t n,
+                                          std::chrono::steady_clock::time_point deadline) const {
   std::unique_lock<std::mutex> lock(m_);
   return attached_.wait_until(lock, deadline, [&] { return controllers_.size() >= n; });
 }

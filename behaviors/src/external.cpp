@@ -30,7 +30,8 @@ class external : public behavior {
     run.maintain = where.maintains;
     run.attempt = ++attempts_;
     auto inbox = ctx.inbox();
-    if (!hub_->start(run, [this, inbox, &ctx](const report& r) { inbox([this, &ctx, r] { on_report(ctx, r); }); }))
+    if (!hub_->start(run,
+                     [this, inbox, &ctx](const report& r) { inbox([this, &ctx, r] { on_report(ctx, r); }); }))
       return ctx.fail("no controller serves '" + run.kind + "' on " + run.robot);
     id_ = run.id;
     hold(ctx);
@@ -76,7 +77,8 @@ class external : public behavior {
       return;
     }
     holding_ = false;
-    ctx.end_outside(outside_, then ? std::move(then) : [] {});
+    ctx.end_outside(
+        outside_, then ? std::move(then) : [] {});
   }
   void stop(const std::string& why) {
     if (hub_ && !id_.empty()) hub_->tell(std::exchange(id_, {}), "cancel", why);
