@@ -19,7 +19,7 @@ task_spec task_from_expression(const std::string& text, const std::string& name)
 
 namespace {
 
-// The spec of a leaf written as a call: its base's, with the arguments bound (§1.3).
+// The spec of a leaf written as a call: its base's, with the arguments bound (docs/semantics.md §1 "Params").
 std::optional<behavior_spec> instantiate(const task_spec& spec, const expr& leaf, const call& c,
                                          std::vector<diagnostic>& errors) {
   auto error = [&](std::string msg) {

@@ -192,7 +192,7 @@ struct world_update_msg {
 struct world_subscribe_msg {
   caf::actor subscriber;
 };
-/// A world value (docs/semantics.md §7), as JSON text: a write to the world and, the same
+/// A world value (docs/semantics.md §6 "World values"), as JSON text: a write to the world and, the same
 /// message, the update the world sends its subscribers.
 struct world_value_msg {
   std::string name;

@@ -63,7 +63,8 @@ class behavior_context : public world_view {
   /// Maintenance behaviors: the condition holds (true) or was lost (false).
   virtual void achieved(bool holds) = 0;
 
-  /// A world value (§7) as this robot knows it; nothing when the world has none of that name.
+  /// A world value (docs/semantics.md §6) as this robot knows it; nothing when the world has none of that
+  /// name.
   virtual std::optional<task::value> world_value(const std::string& name) const = 0;
   /// Writes a world value.
   virtual void set_value(const std::string& name, const task::value& v) = 0;

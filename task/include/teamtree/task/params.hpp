@@ -1,5 +1,5 @@
 #pragma once
-// Behavior parameters (docs/semantics.md §1.3): the values a behavior spec declares under
+// Behavior parameters (docs/semantics.md §1 "Params"): the values a behavior spec declares under
 // `params:` and the arguments a leaf of the tree gives them, as in `goto(table)` or
 // `goto(to=sink, speed=0.5)`. A leaf with arguments is an instance of its behavior: a spec of
 // its own, named by the call's canonical text, with those params bound.
