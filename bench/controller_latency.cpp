@@ -10,6 +10,7 @@
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <netinet/tcp.h>
+#include <spdlog/spdlog.h>
 #include <sys/socket.h>
 #include <unistd.h>
 
@@ -21,8 +22,6 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
-
-#include <spdlog/spdlog.h>
 
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/net/endpoint.hpp"
@@ -38,7 +37,8 @@ namespace {
 task::scenario_spec chain(int steps, const std::string& kind) {
   std::string tree;
   for (int i = 0; i < steps; ++i) tree += (i ? " THEN s" : "s") + std::to_string(i);
-  std::string yaml = "scenario: chain\ntask:\n  task: chain\n  tree: \"" + tree + "\"\n  defaults: {kind: " + kind +
+  std::string yaml = "scenario: chain\ntask:\n  task: chain\n  tree: \"" + tree +
+                     "\"\n  defaults: {kind: " + kind +
                      ", duration: 0}\nrobots: [{id: r1}, {id: r2}]\nclock: {kind: real}\n";
   return task::load_scenario_text(yaml, "chain.yaml");
 }
@@ -75,7 +75,8 @@ std::vector<double> inside(int steps) {
 
 struct timeline {
   std::mutex m;
-  std::vector<std::pair<clk::time_point, bool>> events;  // (when, true: start received; false: succeeded sent)
+  std::vector<std::pair<clk::time_point, bool>>
+      events;  // (when, true: start received; false: succeeded sent)
 };
 
 // A controller: works 20 ms on each start (longer than the claim window, within which an early

@@ -1,5 +1,5 @@
-// Behavior params and world values (docs/semantics.md §1.3, §7): the call notation of the tree
-// (goto(table)), `params:` in task files, binding, errors with file:line:col, fingerprints.
+// Behavior params and world values (docs/semantics.md §1 "Params", §6 "World values"): the call notation of
+// the tree (goto(table)), `params:` in task files, binding, errors with file:line:col, fingerprints.
 
 #include "teamtree/task/params.hpp"
 
