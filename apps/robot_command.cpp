@@ -146,7 +146,8 @@ command add_robot_command(CLI::App& app) {
                   "[ADDR:]PORT: serve this robot's controllers (and a person's page) there (loopback by "
                   "default; docs/controller-protocol.md)");
   sub->add_option("--wait-controllers", o->wait_controllers,
-                  "With --serve: start working once N controllers are connected (30 s at most)")
+                  "With --serve: start working once N controllers are connected; fail (exit 2) if they are "
+                  "not within 30 s")
       ->check(CLI::Range(0, 64));
   sub->add_option("--json", o->json, "Write this robot's report as JSON to this file");
   sub->add_option("--trace", o->trace, "Write this robot's trace as JSON lines to this file");

@@ -137,7 +137,8 @@ command add_run_command(CLI::App& app) {
                   "[ADDR:]PORT: serve controllers and people's pages there (loopback by default; "
                   "docs/controller-protocol.md)");
   sub->add_option("--wait-controllers", o->wait_controllers,
-                  "With --serve: start once N controllers (or pages) are connected (30 s at most)")
+                  "With --serve: start once N controllers (or pages) are connected; fail (exit 2) if they "
+                  "are not within 30 s")
       ->check(CLI::Range(0, 64));
   sub->add_flag("--verbose,-v", o->verbose, "Also print world changes and debug logs");
   sub->add_flag("--quiet,-q", o->quiet, "Print nothing; only the exit code (and --json/--trace files)");

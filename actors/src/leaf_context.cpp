@@ -145,12 +145,11 @@ behaviors::inbox_fn leaf_context::inbox() {
 behaviors::run_place leaf_context::place() const {
   const auto& tree = *self_->state.ctx->tree;
   const auto& me = tree.at(self_->state.me);
-  behaviors::run_place p{self_->state.ctx->robot_id, me.id, {}, false};
+  behaviors::run_place p{self_->state.ctx->robot_id, me.id, tree.name(), false, self_->state.attempts};
   if (me.parent >= 0) {
     const auto& parent = tree.at(me.parent);
     p.maintains = parent.kind == task::node_kind::while_node && parent.children.size() == 2 &&
                   parent.children[1] == self_->state.me;
-    p.goal = parent.label();
     for (task::node_index n = me.parent; n >= 0; n = tree.at(n).parent)
       if (!tree.at(n).name.empty()) {
         p.goal = tree.at(n).name;
@@ -215,6 +214,9 @@ void leaf_context::achieved(bool h) {
 
 const task::behavior_spec& leaf_context::spec() const {
   return self_->state.ctx->tree->at(self_->state.me).behavior;
+}
+double leaf_context::claim_window() const {
+  return env().claim_window();
 }
 double leaf_context::speed() const {
   return self_->state.ctx->speed;

@@ -40,6 +40,7 @@ class leaf_context : public behaviors::behavior_context {
   void end_outside(behaviors::timer_id id, std::function<void()> then) override;
   const task::behavior_spec& spec() const override;
   double speed() const override;
+  double claim_window() const override;
   std::mt19937_64& rng() override { return rng_; }
 
   /// A timer of this run came due (one of an older run or a cancelled one is ignored).

@@ -82,6 +82,7 @@ std::vector<task::candidate> candidates(robot_state& st, bool wanted_only) {
     }
     c.running = l.last.phase != leaf_phase::idle || st.held.count(l.node);
     c.capable = l.capable && l.served;
+    c.spread = l.outside_kind.empty();
     c.preconditions = !c.enabled || c.level <= 0 || c.finished || l.probe->preconditions_hold(spec, view);
     c.resources = &spec.resources;
     c.urgency = l.urgency;

@@ -14,8 +14,10 @@ constexpr double person_claim_boost = 1e6;
 void attach_outside(robot_ptr self) {
   auto& st = self->state;
   auto* hub = st.cfg.hub;
-  for (auto& l : st.leaves) l.outside_kind = st.ctx->outside_kind(l.node);
-  refresh_served(self);
+  for (auto& l : st.leaves) {
+    l.outside_kind = st.ctx->outside_kind(l.node);
+    l.served = l.outside_kind.empty() || (hub && hub->serves(st.cfg.spec.id, l.outside_kind));
+  }
   if (!hub) return;
   caf::weak_actor_ptr me = caf::actor_cast<caf::weak_actor_ptr>(self->ctrl());
   auto tell = [me](auto... xs) {

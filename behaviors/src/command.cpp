@@ -8,9 +8,11 @@
 
 #include <cerrno>
 #include <chrono>
+#include <csignal>
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 #include "supervised_process.hpp"
 #include "teamtree/behaviors/builtin.hpp"
@@ -100,6 +102,9 @@ class tail {
 std::optional<std::string> run_program(std::vector<std::string> argv, std::string input, double timeout_s,
                                        std::shared_ptr<command_control> ctl,
                                        std::function<void(std::string)> line) {
+  // A program that does not read its stdin closes the pipe: a write must fail, not kill us.
+  static std::once_flag no_sigpipe;
+  std::call_once(no_sigpipe, [] { std::signal(SIGPIPE, SIG_IGN); });
   std::string error;
   auto started = detail::start_supervised(argv, command_grace, error);
   if (!started) return error;
@@ -185,15 +190,44 @@ class command : public behavior {
   ~command() override { stop(); }
 
   void start(behavior_context& ctx) override {
+    // Its side effects begin with the program: it starts once this robot's claim can no
+    // longer be contested (the real clock's claim window), so that a robot that loses the
+    // verdict never runs it.
+    if (ctx.claim_window() > 0) {
+      waiting_ = ctx.after(ctx.claim_window(), [this, &ctx] {
+        waiting_ = 0;
+        launch(ctx);
+      });
+      return;
+    }
+    launch(ctx);
+  }
+  void cancel(behavior_context& ctx) override {
+    if (waiting_) ctx.cancel_timer(std::exchange(waiting_, 0));
+    unhold(ctx, {});
+    stop();
+  }
+  // Suspended: the program is stopped (its result is void); resumed, it runs again.
+  void pause(behavior_context& ctx) override { cancel(ctx); }
+  void resume(behavior_context& ctx) override { start(ctx); }
+  void release(behavior_context& ctx) override {
+    cancel(ctx);
+    ctx.succeed();
+  }
+
+ private:
+  void launch(behavior_context& ctx) {
     const auto& spec = ctx.spec();
     std::vector<std::string> argv;
     for (const auto& a : spec.command) argv.push_back(substitute(a, spec));
     ctl_ = std::make_shared<command_control>();
+    const std::uint64_t gen = ++generation_;
     auto inbox = ctx.inbox();
     std::string prog = argv.empty() ? std::string() : argv[0];
     // Each stdout line is read here, in the node, where it acts on the run.
-    auto line = [inbox, &ctx, prog](std::string text) {
-      inbox([&ctx, prog, text = std::move(text)] {
+    auto line = [this, inbox, &ctx, prog, gen](std::string text) {
+      inbox([this, &ctx, prog, gen, text = std::move(text)] {
+        if (gen != generation_) return;  // a program stopped meanwhile
         std::string error;
         auto r = parse_report(text, error, false);
         if (!r) {
@@ -206,30 +240,49 @@ class command : public behavior {
                        ctx.spec().name, to_string(r->kind));
           return;
         }
+        // A maintenance program that has achieved its condition lets world time go on.
+        if (r->kind == report_kind::achieved && ctx.place().maintains)
+          return unhold(ctx, [&ctx, rep = *r] { apply_report(ctx, rep); });
         apply_report(ctx, *r);
       });
     };
-    ctx.run_blocking([argv, input = spec.params.dump() + "\n", timeout = spec.timeout, ctl = ctl_,
-                      line]() { return run_program(argv, input, timeout, ctl, line); },
-                     [this, &ctx](std::optional<std::string> failure) {
-                       ctl_.reset();
-                       if (failure) return ctx.fail(*failure);
-                       apply_effects(ctx.spec(), ctx);
-                       ctx.succeed();
-                     });
+    auto ended = [this, inbox, &ctx, gen](std::optional<std::string> failure) {
+      inbox([this, &ctx, gen, failure] {
+        if (gen != generation_) return;
+        ctl_.reset();
+        unhold(ctx, [&ctx, failure] {
+          if (failure) return ctx.fail(*failure);
+          apply_effects(ctx.spec(), ctx);
+          ctx.succeed();
+        });
+      });
+    };
+    outside_ = ctx.begin_outside();
+    holding_ = true;
+    // Its own thread, never a scheduler thread: it forks, reads the pipes and reaps.
+    std::thread([argv, input = spec.params.dump() + "\n", timeout = spec.timeout, ctl = ctl_, line, ended] {
+      ended(run_program(argv, input, timeout, ctl, line));
+    }).detach();
   }
-  void cancel(behavior_context&) override { stop(); }
-  void release(behavior_context& ctx) override {
-    stop();
-    ctx.succeed();
+  void unhold(behavior_context& ctx, std::function<void()> then) {
+    if (!holding_) {
+      if (then) then();
+      return;
+    }
+    holding_ = false;
+    ctx.end_outside(
+        outside_, then ? std::move(then) : [] {});
   }
-
- private:
   void stop() {
+    ++generation_;
     if (ctl_) ctl_->request_stop();
     ctl_.reset();
   }
   std::shared_ptr<command_control> ctl_;
+  std::uint64_t generation_ = 0;  // of the program now; a stopped one's reports are void
+  timer_id waiting_ = 0;          // the claim window, before the program starts
+  bool holding_ = false;
+  timer_id outside_ = 0;
 };
 
 }  // namespace

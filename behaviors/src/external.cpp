@@ -15,6 +15,27 @@ class external : public behavior {
   ~external() override { stop("the run ended"); }
 
   void start(behavior_context& ctx) override {
+    // A controller's work has side effects: it is asked once this robot's claim can no longer
+    // be contested (the real clock's claim window), so that a robot that loses never starts it.
+    if (ctx.claim_window() > 0 && !waiting_) {
+      waiting_ = ctx.after(ctx.claim_window(), [this, &ctx] { ask(ctx); });
+      return;
+    }
+    ask(ctx);
+  }
+  void cancel(behavior_context& ctx) override {
+    if (waiting_) ctx.cancel_timer(std::exchange(waiting_, 0));
+    stop("aborted");
+  }
+  void pause(behavior_context& ctx) override {
+    if (waiting_) ctx.cancel_timer(std::exchange(waiting_, 0));
+    unhold(ctx, {});  // world time goes on: the WHILE's condition must be restored meanwhile
+    if (!id_.empty()) hub_->tell(id_, "pause");
+  }
+
+ private:
+  void ask(behavior_context& ctx) {
+    waiting_ = 0;
     const auto& spec = ctx.spec();
     if (!hub_)
       return ctx.fail("behavior '" + spec.name +
@@ -28,7 +49,7 @@ class external : public behavior {
     run.goal = where.goal;
     run.params = spec.params;
     run.maintain = where.maintains;
-    run.attempt = ++attempts_;
+    run.attempt = where.attempt;
     auto inbox = ctx.inbox();
     if (!hub_->start(run,
                      [this, inbox, &ctx](const report& r) { inbox([this, &ctx, r] { on_report(ctx, r); }); }))
@@ -36,17 +57,15 @@ class external : public behavior {
     id_ = run.id;
     hold(ctx);
   }
-  void cancel(behavior_context&) override { stop("aborted"); }
-  void pause(behavior_context& ctx) override {
-    unhold(ctx, {});  // world time goes on: the WHILE's condition must be restored meanwhile
-    if (!id_.empty()) hub_->tell(id_, "pause");
-  }
+
+ public:
   void resume(behavior_context& ctx) override {
     if (id_.empty()) return start(ctx);
     hub_->tell(id_, "resume");
     hold(ctx);
   }
   void release(behavior_context& ctx) override {
+    if (waiting_) ctx.cancel_timer(std::exchange(waiting_, 0));
     if (!id_.empty()) hub_->tell(std::exchange(id_, {}), "release");
     ctx.succeed();
   }
@@ -61,7 +80,10 @@ class external : public behavior {
         break;
       case report_kind::achieved:
         // A maintenance behavior has done its part for now: world time may go on.
-        unhold(ctx, [&ctx, r] { apply_report(ctx, r); });
+        if (ctx.place().maintains)
+          unhold(ctx, [&ctx, r] { apply_report(ctx, r); });
+        else
+          apply_report(ctx, r);
         break;
       default:
         apply_report(ctx, r);
@@ -88,7 +110,7 @@ class external : public behavior {
   std::string id_;  // the run the controller has, until it ends
   bool holding_ = false;
   timer_id outside_ = 0;
-  int attempts_ = 0;
+  timer_id waiting_ = 0;  // the claim window, before the controller is asked
 };
 
 }  // namespace

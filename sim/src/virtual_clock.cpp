@@ -20,7 +20,12 @@ void deliver_next(clock_ptr self) {
   auto& st = self->state;
   // A blocking job still runs: time stands still until it ends (its result is then scheduled
   // at the world time it took, and may come before the next event).
-  if (st.env->jobs() > 0) return;
+  // Rounds at this instant go on meanwhile: what the job changes (a command's world writes)
+  // starts a new round once it has settled.
+  if (st.env->jobs() > 0) {
+    st.now = clock_state::phase::events;
+    return;
+  }
   if (st.queue.empty()) {
     st.now = clock_state::phase::explaining;
     st.blocks.clear();

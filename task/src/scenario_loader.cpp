@@ -64,7 +64,8 @@ void read_predicates(const YAML::Node& n, yaml_fields& f, const std::string& wha
   }
 }
 
-// World values (docs/semantics.md §6): names to any value (a value and a predicate may share a name: they are apart).
+// World values (docs/semantics.md §6): names to any value (a value and a predicate may share a name: they are
+// apart).
 void read_values(const YAML::Node& n, yaml_fields& f, const std::string& what,
                  std::map<std::string, value>& out) {
   if (!f.is_map(n, what + " (a map from name to value)") ||

@@ -34,3 +34,18 @@ add_dependencies(net_chaos_test teamtree)
 teamtree_test(net_partition_test SOURCES partition.test.cpp
   LIBS nlohmann_json::nlohmann_json TIMEOUT 180)
 add_dependencies(net_partition_test teamtree)
+# The controllers' endpoint (docs/controller-protocol.md): kind: external behaviors carried out
+# by the test's own controllers over JSON lines and WebSocket, hostile input and the bounds,
+# the person's page over HTTP; teamtree run --serve and teamtree robot --serve.
+teamtree_test(net_controllers_test SOURCES controllers.test.cpp
+  LIBS nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads TIMEOUT 400)
+add_dependencies(net_controllers_test teamtree)
+# A person's page (net/assets/person.html) in headless Chromium over the DevTools protocol,
+# driven by a Python 3 (stdlib) script; skipped (77) without chromium. The screenshot is kept.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME net_person_page_test
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/person_page_test.py
+            --teamtree $<TARGET_FILE:teamtree> --out ${CMAKE_CURRENT_BINARY_DIR}/person_page.png)
+  set_tests_properties(net_person_page_test PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
+endif()

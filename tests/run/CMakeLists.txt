@@ -12,3 +12,7 @@ add_dependencies(run_stall_test teamtree)
 teamtree_test(run_report_sanity_test SOURCES report_sanity.test.cpp LIBS teamtree::sim TIMEOUT 180)
 # A scenario's rule parameters take effect.
 teamtree_test(run_rules_test SOURCES rules.test.cpp LIBS teamtree::sim TIMEOUT 120)
+# kind: command behaviors and behavior params: programs run per attempt, their exit codes, stdout
+# messages, timeouts, cancellation of their process groups, no orphan when the robot dies.
+teamtree_test(run_command_test SOURCES command.test.cpp LIBS teamtree::sim nlohmann_json::nlohmann_json TIMEOUT 600)
+add_dependencies(run_command_test teamtree)

@@ -399,3 +399,18 @@ TEST_CASE("choice/a robot on the object keeps its full suitability", "[rules][ch
   object_places objects{{"crate", {2, 2}}};
   CHECK(suitability_for(b, robot("r1", {}, {}, std::array<double, 2>{2, 2}), objects) == 0.6);
 }
+
+TEST_CASE("choice/a leaf carried outside is not left to a teammate that ranks first",
+          "[rules][choice][spread]") {
+  // Spread, r2 would leave the single tied leaf to r1 (ahead of it); when whether r1's
+  // controllers serve it is not known (spread = false), r2 reaches for it; the verdict settles
+  // a clash.
+  team t{{robot("r1"), robot("r2")}, {}};
+  auto b = behavior("lift");
+  auto at = t.as(1, {true, true});
+  std::vector<candidate> spread{of_behavior(ready(3), b)};
+  CHECK(choose(spread, {}, &at).empty());
+  auto outside = of_behavior(ready(3), b);
+  outside.spread = false;
+  CHECK(choose({outside}, {}, &at) == std::vector<node_index>{3});
+}

@@ -103,7 +103,7 @@ std::vector<node_index> choose(const std::vector<candidate>& leaves, std::set<st
                                [&](const candidate* t) { return alternatives(*tree, c->node, t->node); });
   };
   std::set<node_index> theirs;  // tied leaves spread to other robots
-  if (team && team->robots && !best.empty() && busy.empty() && best.front()->spec) {
+  if (team && team->robots && !best.empty() && busy.empty() && best.front()->spec && best.front()->spread) {
     // Spread ties among the idle robots that are able (this one is idle: nothing is busy). One
     // tied leaf is spread too: two idle robots must not both reach for it.
     auto tied_end = std::find_if(best.begin(), best.end(), [&](const candidate* c) {

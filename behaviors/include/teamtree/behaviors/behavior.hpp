@@ -36,8 +36,9 @@ class param_error : public std::runtime_error {
 struct run_place {
   std::string robot;       // the robot's id
   std::string node;        // the node's id in the tree ("0.1.2")
-  std::string goal;        // the nearest named goal above it, else its parent's label
+  std::string goal;        // the nearest named goal above it, else the task's name
   bool maintains = false;  // it is a WHILE's condition (achieved / lost until released)
+  int attempt = 1;         // of this leaf on this robot (1-based, aborted ones counted)
 };
 
 /// Runs a closure inside the behavior's node, from any thread (behavior_context::inbox).
@@ -93,6 +94,9 @@ class behavior_context : public world_view {
   T param_or(const std::string& key, T fallback) const {
     return spec().params.contains(key) && !spec().params[key].is_null() ? param<T>(key) : fallback;
   }
+  /// World seconds within which this robot's claim may still be contested (the real clock's
+  /// claim window; 0 with the virtual clock): work with side effects waits it out first.
+  virtual double claim_window() const = 0;
   /// The robot's work rate: a behavior of duration d takes d / speed.
   virtual double speed() const = 0;
   /// Seeded per robot, node and attempt: runs are reproducible.

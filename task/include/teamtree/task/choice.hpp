@@ -39,6 +39,10 @@ struct candidate {
   double urgency = 0;
   const behavior_spec* spec = nullptr;
   int slots = 1;  // places it takes in spreading: a joint behavior, the agents it still needs
+  /// Spread among idle teammates when tied. False when whether a teammate can run it is not
+  /// known here (a controller's behavior: served on this robot, maybe not on theirs): deferring
+  /// to a teammate that cannot would stall the team; two that can are settled by the verdict.
+  bool spread = true;
   double score() const { return level * suitability; }
 };
 

@@ -1,0 +1,1165 @@
+// The controllers' endpoint (docs/controller-protocol.md), tested from the outside: `teamtree run
+// --serve` and `teamtree robot --serve` as real processes, and the test's own controllers (JSON
+// lines over TCP and WebSocket /ws, controller_client.hpp) carrying out `kind: external`
+// behaviors. What is checked is what the document promises: which robot gets which behavior and
+// with which params, what is credited, stalls and their reasons, disconnects, hostile input and
+// the bounds (64 KiB a line, hello within 10 s, 1,000 queued messages, 64 connections), the
+// person's page over HTTP. Every wait has a deadline; no sleep stands in for synchronization.
+
+#include <catch2/catch.hpp>
+
+#include "controller_client.hpp"
+#include "net_support.hpp"
+
+using namespace teamtree::testing;
+using namespace std::chrono_literals;
+using json = nlohmann::json;
+
+namespace {
+
+/// A scenario with the task inline: `behaviors` are YAML lines (indented four spaces) of the
+/// task's behaviors map; `robots` YAML flow maps or plain ids.
+std::string scenario_yaml(const std::string& name, const std::string& tree, const std::string& behaviors,
+                          const std::vector<std::string>& robots,
+                          const std::string& clock = "{kind: real, speed: 1}",
+                          const std::string& task_extra = "") {
+  std::ostringstream y;
+  y << "scenario: " << name << "\n"
+    << "task:\n"
+    << "  task: " << name << "_task\n"
+    << "  tree: \"" << tree << "\"\n"
+    << task_extra << "  behaviors:\n"
+    << behaviors << "robots:\n";
+  for (const auto& r : robots) y << "  - " << (r.rfind('{', 0) == 0 ? r : "{id: " + r + "}") << "\n";
+  y << "clock: " << clock << "\n"
+    << "seed: 1\n";
+  return y.str();
+}
+
+const std::string goto_behavior = "    goto: {kind: external, duration: 1, params: {to: null}}\n";
+
+/// `teamtree run SCENARIO --serve 127.0.0.1:PORT --json --trace ...` in a directory of its own.
+class served_run {
+ public:
+  served_run() : port_(free_port_base(1)) {}
+
+  int port() const { return port_; }
+  const fs::path& dir() const { return dir_.path(); }
+  std::string json_path() const { return (dir() / "report.json").string(); }
+  std::string trace_path() const { return (dir() / "trace.jsonl").string(); }
+
+  /// Starts the run; returns once it says it serves (REQUIREs it within 10 s).
+  process& start(const std::string& scenario_text, const std::vector<std::string>& extra) {
+    const std::string scenario = dir_.write("scenario.yaml", scenario_text);
+    std::vector<std::string> argv{
+        TEAMTREE_BINARY, "run",       scenario,  "--serve",   "127.0.0.1:" + std::to_string(port_),
+        "--json",        json_path(), "--trace", trace_path()};
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    p_ = std::make_unique<process>(argv, dir() / "run.out", dir() / "run.err");
+    auto line = p_->wait_for_line(
+        std::regex("^serving controllers on 127\\.0\\.0\\.1:" + std::to_string(port_)), seconds_d(10));
+    INFO(output());
+    REQUIRE(line);
+    return *p_;
+  }
+  process& proc() { return *p_; }
+
+  std::string output() const {
+    if (!p_) return "(not started)";
+    return "--- teamtree run stdout:\n" + p_->out() + "--- stderr:\n" + p_->err();
+  }
+  json report() const { return read_json(json_path()); }
+  std::vector<json> trace() const {
+    std::vector<json> out;
+    std::istringstream in(slurp(trace_path()));
+    for (std::string l; std::getline(in, l);) {
+      auto j = json::parse(l, nullptr, false);
+      if (!j.is_discarded()) out.push_back(j);
+    }
+    return out;
+  }
+
+ private:
+  temp_dir dir_;
+  int port_;
+  std::unique_ptr<process> p_;
+};
+
+/// behavior name → the robots the report credits it to (several: a duplicate).
+std::map<std::string, std::vector<std::string>> credits(const json& report) {
+  std::map<std::string, std::vector<std::string>> out;
+  if (!report.is_object() || !report.contains("robots")) return out;
+  for (const auto& [id, r] : report["robots"].items())
+    for (const auto& b : r.value("behaviors", json::array())) out[b.get<std::string>()].push_back(id);
+  return out;
+}
+std::map<std::string, std::vector<std::string>> node_credits(const json& report) {
+  std::map<std::string, std::vector<std::string>> out;
+  if (!report.is_object() || !report.contains("robots")) return out;
+  for (const auto& [id, r] : report["robots"].items())
+    for (const auto& n : r.value("nodes", json::array())) out[n.get<std::string>()].push_back(id);
+  return out;
+}
+
+std::vector<json> trace_events(const std::vector<json>& trace, const std::string& event) {
+  std::vector<json> out;
+  for (const auto& e : trace)
+    if (e.value("event", "") == event) out.push_back(e);
+  return out;
+}
+
+std::string dump_all(const std::vector<json>& v) {
+  std::string s;
+  for (const auto& j : v) s += "  " + j.dump() + "\n";
+  return s;
+}
+
+std::string transcripts(const std::vector<bot*>& bots) {
+  std::string s;
+  for (auto* b : bots) s += b->transcript();
+  return s;
+}
+
+/// Waits for the run to exit within `timeout`; REQUIREs it.
+int exit_of(served_run& r, seconds_d timeout, const std::string& more = "") {
+  auto code = r.proc().wait(timeout);
+  INFO(r.output() << more);
+  REQUIRE(code.has_value());
+  return *code;
+}
+
+/// Every completion credited to one robot, none twice, report done and duplicates 0.
+void check_done(const json& report) {
+  INFO("report: " << report.dump());
+  REQUIRE(report.is_object());
+  CHECK(report.value("outcome", "") == "done");
+  CHECK(report.value("duplicates", -1) == 0);
+  for (const auto& [node, who] : node_credits(report)) {
+    INFO("node " << node);
+    CHECK(who.size() == 1);
+  }
+}
+
+/// The first message on `c` within `timeout`, or {"type": "<nothing>"} / {"type": "<closed>"}.
+json first_reply(conn& c, seconds_d timeout = 5s) {
+  auto m = c.recv(timeout);
+  if (m) return *m;
+  return json{{"type", c.eof() ? "<closed>" : "<nothing>"}};
+}
+
+json hello(const std::string& robot, json kinds, int protocol = 1) {
+  return {{"type", "hello"},
+          {"protocol", protocol},
+          {"robot", robot},
+          {"kinds", std::move(kinds)},
+          {"name", "probe"}};
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// teamtree run --serve: the basic flow
+
+TEST_CASE(
+    "controllers/one robot: goto(table) THEN goto(sink) come to its controller in order, with their params",
+    "[net][controllers]") {
+  served_run run;
+  run.start(scenario_yaml("fetch", "goto(table) THEN goto(sink)", goto_behavior, {"r1"},
+                          "{kind: real, speed: 1}", "  goals: {\"0\": fetch_it}\n"),
+            {"--wait-controllers", "1"});
+  bot b(run.port(), {"r1", {"goto"}, false, "the-bot", false, 50ms, {}});
+  REQUIRE(b.connected());
+  json welcome = b.wait_welcome(5s);
+  {
+    INFO(b.transcript() << run.output());
+    REQUIRE(welcome.is_object());
+  }
+  int code = exit_of(run, 30s, b.transcript());
+
+  INFO(b.transcript() << run.output());
+  CHECK(code == 0);
+  // The welcome names the protocol, the robot, its kinds, the task and the team.
+  CHECK(welcome.value("protocol", 0) == 1);
+  CHECK(welcome.value("robot", "") == "r1");
+  CHECK(welcome.value("kinds", json()) == json({"goto"}));
+  CHECK(welcome.value("task", "") == "fetch_task");
+  CHECK(welcome.value("team", json()) == json({"r1"}));
+
+  auto starts = b.starts();
+  REQUIRE(starts.size() == 2);
+  const json& s0 = starts[0].msg;
+  const json& s1 = starts[1].msg;
+  // Every field of the table, the right params for each instance of the same behavior.
+  for (const char* f : {"run", "robot", "node", "behavior", "kind", "params", "goal", "attempt"}) {
+    INFO("field " << f);
+    CHECK(s0.contains(f));
+    CHECK(s1.contains(f));
+  }
+  CHECK(s0["run"].is_string());
+  CHECK(s0.value("robot", "") == "r1");
+  CHECK(s0.value("behavior", "") == "goto(table)");
+  CHECK(s0.value("kind", "") == "goto");
+  CHECK(s0.value("node", "") == "0.0");
+  CHECK(s0.value("params", json()) == json({{"to", "table"}}));
+  CHECK(s0.value("attempt", 0) == 1);
+  CHECK(s0.value("goal", json()) == "fetch_it");
+  CHECK(s1.value("behavior", "") == "goto(sink)");
+  CHECK(s1.value("kind", "") == "goto");
+  CHECK(s1.value("node", "") == "0.1");
+  CHECK(s1.value("params", json()) == json({{"to", "sink"}}));
+  CHECK(s1.value("attempt", 0) == 1);
+  CHECK(s1.value("goal", json()) == "fetch_it");
+  CHECK(s0.value("run", "") != s1.value("run", ""));
+  // THEN: the second start only after the first was answered.
+  auto answered = b.answered();
+  REQUIRE(answered.count(s0.value("run", "")));
+  CHECK(starts[1].at >= answered.at(s0.value("run", "")));
+  // Nothing was refused.
+  CHECK(b.of_type("error").empty());
+
+  auto report = run.report();
+  check_done(report);
+  CHECK(report.value("reason", "?") == "");
+  auto nodes = node_credits(report);
+  CHECK(nodes["0.0"] == std::vector<std::string>{"r1"});
+  CHECK(nodes["0.1"] == std::vector<std::string>{"r1"});
+  CHECK(nodes.size() == 2);
+  // The controller's progress is in the trace.
+  CHECK_FALSE(trace_events(run.trace(), "progress").empty());
+}
+
+TEST_CASE(
+    "controllers/three robots: each behavior goes to the robot whose controller serves it, and it is "
+    "credited",
+    "[net][controllers]") {
+  served_run run;
+  const std::string behaviors = goto_behavior +
+                                "    wash: {kind: external}\n"
+                                "    dry: {kind: external}\n"
+                                "    stack: {kind: external}\n";
+  run.start(scenario_yaml("kitchen", "wash AND dry AND stack AND goto(a) AND goto(b) AND goto(c)", behaviors,
+                          {"r1", "r2", "r3"}),
+            {"--wait-controllers", "3"});
+  bot b1(run.port(), {"r1", {"wash", "goto"}, false, "b1", false, 150ms, {}});
+  bot b2(run.port(), {"r2", {"dry", "goto"}, false, "b2", false, 150ms, {}});
+  bot b3(run.port(), {"r3", {"stack", "goto"}, false, "b3", false, 150ms, {}});
+  std::vector<bot*> bots{&b1, &b2, &b3};
+  for (auto* b : bots) {
+    INFO(b->transcript() << run.output());
+    REQUIRE(b->wait_welcome(5s).is_object());
+    CHECK(b->wait_welcome(0s).value("team", json()) == json({"r1", "r2", "r3"}));
+  }
+  int code = exit_of(run, 30s, transcripts(bots));
+  INFO(transcripts(bots) << run.output());
+  CHECK(code == 0);
+  auto report = run.report();
+  check_done(report);
+  auto c = credits(report);
+  CHECK(c["wash"] == std::vector<std::string>{"r1"});
+  CHECK(c["dry"] == std::vector<std::string>{"r2"});
+  CHECK(c["stack"] == std::vector<std::string>{"r3"});
+  for (const char* g : {"goto(a)", "goto(b)", "goto(c)"}) {
+    INFO(g);
+    CHECK(c[g].size() == 1);
+  }
+  // Each start came to a controller of its own robot, of a kind it serves; the robot credited
+  // with a behavior is the one whose controller said succeeded for it.
+  for (auto* b : bots) {
+    for (const auto& s : b->starts()) {
+      INFO(b->opts().name << " got " << s.msg.dump());
+      CHECK(s.msg.value("robot", "") == b->opts().robot);
+      const std::string kind = s.msg.value("kind", "");
+      CHECK(std::find(b->opts().kinds.begin(), b->opts().kinds.end(), kind) != b->opts().kinds.end());
+    }
+  }
+  for (const auto& [behavior, who] : c) {
+    if (who.size() != 1) continue;
+    bot* b = who[0] == "r1" ? &b1 : who[0] == "r2" ? &b2 : &b3;
+    bool answered = false;
+    auto ans = b->answers();
+    for (const auto& s : b->starts())
+      if (s.msg.value("behavior", "") == behavior && ans[s.msg.value("run", "")] == "succeeded")
+        answered = true;
+    INFO(behavior << " credited to " << who[0]);
+    CHECK(answered);
+  }
+}
+
+TEST_CASE(
+    "controllers/three robots: goto(table) THEN goto(sink) THEN goto(door) carry their own params wherever "
+    "they go",
+    "[net][controllers]") {
+  served_run run;
+  run.start(
+      scenario_yaml("tour", "goto(table) THEN goto(sink) THEN goto(door)", goto_behavior, {"r1", "r2", "r3"}),
+      {"--wait-controllers", "3"});
+  bot b1(run.port(), {"r1", {"goto"}, false, "b1", false, 100ms, {}});
+  bot b2(run.port(), {"r2", {"goto"}, false, "b2", false, 100ms, {}});
+  bot b3(run.port(), {"r3", {"*"}, false, "b3", false, 100ms, {}});
+  std::vector<bot*> bots{&b1, &b2, &b3};
+  for (auto* b : bots) REQUIRE(b->wait_welcome(5s).is_object());
+  int code = exit_of(run, 30s, transcripts(bots));
+  INFO(transcripts(bots) << run.output());
+  CHECK(code == 0);
+  check_done(run.report());
+  const std::map<std::string, std::string> to{{"0.0", "table"}, {"0.1", "sink"}, {"0.2", "door"}};
+  int seen = 0;
+  for (auto* b : bots)
+    for (const auto& s : b->starts()) {
+      ++seen;
+      INFO(s.msg.dump());
+      const std::string node = s.msg.value("node", "");
+      REQUIRE(to.count(node));
+      CHECK(s.msg.value("params", json()) == json({{"to", to.at(node)}}));
+      CHECK(s.msg.value("behavior", "") == "goto(" + to.at(node) + ")");
+      CHECK(s.msg.value("kind", "") == "goto");
+    }
+  CHECK(seen >= 3);
+  auto c = credits(run.report());
+  for (const char* g : {"goto(table)", "goto(sink)", "goto(door)"}) {
+    INFO(g);
+    CHECK(c[g].size() == 1);
+  }
+}
+
+TEST_CASE("controllers/the virtual clock with --wait-controllers still completes", "[net][controllers]") {
+  served_run run;
+  const std::string behaviors = goto_behavior + "    wash: {kind: external}\n    dry: {kind: external}\n";
+  run.start(scenario_yaml("virt", "goto(a) THEN (wash AND dry)", behaviors, {"r1", "r2"}, "{kind: virtual}"),
+            {"--clock", "virtual", "--wait-controllers", "2"});
+  bot b1(run.port(), {"r1", {"goto", "wash"}, false, "b1", false, 100ms, {}});
+  bot b2(run.port(), {"r2", {"goto", "dry"}, false, "b2", false, 100ms, {}});
+  REQUIRE(b1.wait_welcome(5s).is_object());
+  REQUIRE(b2.wait_welcome(5s).is_object());
+  int code = exit_of(run, 30s, transcripts({&b1, &b2}));
+  INFO(transcripts({&b1, &b2}) << run.output());
+  CHECK(code == 0);
+  auto report = run.report();
+  check_done(report);
+  auto c = credits(report);
+  CHECK(c["wash"] == std::vector<std::string>{"r1"});
+  CHECK(c["dry"] == std::vector<std::string>{"r2"});
+  CHECK(c["goto(a)"].size() == 1);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Which behaviors go where: unserved kinds
+
+TEST_CASE("controllers/a behavior only r2's controller serves is never started on r1", "[net][controllers]") {
+  served_run run;
+  const std::string behaviors = goto_behavior + "    lift: {kind: external}\n";
+  run.start(scenario_yaml("lift", "goto(a) THEN lift THEN goto(b)", behaviors, {"r1", "r2"}),
+            {"--wait-controllers", "2"});
+  bot b1(run.port(), {"r1", {"goto"}, false, "b1", false, 50ms, {}});
+  bot b2(run.port(), {"r2", {"lift"}, false, "b2", false, 50ms, {}});
+  REQUIRE(b1.wait_welcome(5s).is_object());
+  REQUIRE(b2.wait_welcome(5s).is_object());
+  int code = exit_of(run, 30s, transcripts({&b1, &b2}));
+  INFO(transcripts({&b1, &b2}) << run.output());
+  CHECK(code == 0);
+  auto report = run.report();
+  check_done(report);
+  auto c = credits(report);
+  CHECK(c["lift"] == std::vector<std::string>{"r2"});
+  CHECK(c["goto(a)"] == std::vector<std::string>{"r1"});
+  CHECK(c["goto(b)"] == std::vector<std::string>{"r1"});
+  for (const auto& s : b1.starts()) CHECK(s.msg.value("kind", "") != "lift");
+  for (const auto& s : b2.starts()) CHECK(s.msg.value("kind", "") == "lift");
+  // Nor did r1 start it in the trace (not even for a moment).
+  for (const auto& e : trace_events(run.trace(), "start")) {
+    INFO(e.dump());
+    if (e.value("name", "") == "lift") CHECK(e.value("robot", "") == "r2");
+  }
+}
+
+TEST_CASE("controllers/with no controller for a kind the run stalls, exit 1, and the reason names it",
+          "[net][controllers]") {
+  served_run run;
+  const std::string behaviors = goto_behavior + "    lift: {kind: external}\n";
+  run.start(scenario_yaml("stall", "goto(a) THEN lift", behaviors, {"r1"}),
+            {"--wait-controllers", "1", "--stall-timeout", "1.5"});
+  bot b1(run.port(), {"r1", {"goto"}, false, "b1", false, 0ms, {}});
+  REQUIRE(b1.wait_welcome(5s).is_object());
+  int code = exit_of(run, 30s, b1.transcript());
+  INFO(b1.transcript() << run.output());
+  // README / user guide: exit 1 failed or stalled.
+  CHECK(code == 1);
+  auto report = run.report();
+  REQUIRE(report.is_object());
+  CHECK(report.value("outcome", "") == "stalled");
+  const std::string reason = report.value("reason", "");
+  CHECK_THAT(reason, Catch::Contains("lift"));
+  CHECK_THAT(reason, Catch::Contains("r1"));
+  CHECK_THAT(reason, Catch::Contains("controller"));
+  CHECK(credits(report)["goto(a)"] == std::vector<std::string>{"r1"});
+  CHECK(credits(report).count("lift") == 0);
+  for (const auto& s : b1.starts()) CHECK(s.msg.value("kind", "") == "goto");
+  // Said on stdout too.
+  CHECK(process::find_line(run.proc().out(), std::regex("^outcome: stalled.*lift.*r1")));
+}
+
+TEST_CASE("controllers/doc: the stall reason reads \"no controller serves 'KIND' on ROBOT\"",
+          "[net][controllers][doc]") {
+  // docs/controller-protocol.md: "stalls with the reason "no controller serves 'goto' on r1"".
+  served_run run;
+  run.start(scenario_yaml("stall_doc", "goto(a)", goto_behavior, {"r1"}), {"--stall-timeout", "1"});
+  int code = exit_of(run, 30s);
+  INFO(run.output());
+  CHECK(code == 1);
+  auto report = run.report();
+  REQUIRE(report.is_object());
+  CHECK(report.value("outcome", "") == "stalled");
+  CHECK_THAT(report.value("reason", ""), Catch::Contains("waits for a controller that serves 'goto' on r1"));
+}
+
+TEST_CASE("controllers/doc: goal is the nearest named goal, or the task's name", "[net][controllers][doc]") {
+  // docs/controller-protocol.md: "`goal` is the name of the nearest named goal above the leaf
+  // (what the job serves), or the task's name".
+  served_run run;
+  run.start(scenario_yaml("goal_doc", "goto(a) THEN goto(b)", goto_behavior, {"r1"}),
+            {"--wait-controllers", "1"});
+  bot b(run.port(), {"r1", {"goto"}, false, "b", false, 0ms, {}});
+  REQUIRE(b.wait_welcome(5s).is_object());
+  int code = exit_of(run, 30s, b.transcript());
+  INFO(b.transcript() << run.output());
+  CHECK(code == 0);
+  auto starts = b.starts();
+  REQUIRE(!starts.empty());
+  const json goal = starts[0].msg.value("goal", json());
+  INFO("goal: " << goal.dump());
+  // No goal is named: the task's name (scenario_yaml names the task after the scenario).
+  CHECK(goal == "goal_doc_task");
+}
+
+TEST_CASE("controllers/doc: before hello nothing but hello is answered, and a refused hello closes",
+          "[net][controllers][doc]") {
+  // docs/controller-protocol.md: hello "must come first; answered by `welcome`, or by `error`
+  // and the connection closes"; "only a refused hello, a line or frame over the limit, a full
+  // queue or a missing hello" close a connection.
+  served_run run;
+  run.start(scenario_yaml("hello_doc", "goto(a)", goto_behavior, {"r1"}),
+            {"--wait-controllers", "1", "--stall-timeout", "30"});
+  bot good(run.port(),
+           {"r1", {"goto"}, false, "good", false, 0ms, [](const json&) { return std::string("hold"); }});
+  REQUIRE(good.wait_welcome(5s).is_object());
+  auto s0 = good.wait_start(0, 10s);
+  REQUIRE(s0);
+  {
+    line_conn a(run.port());
+    a.write_raw("{\"type\":\"ping\"}\n");
+    json m = first_reply(a);
+    INFO("ping before hello got: " << m.dump());
+    CHECK(m.value("type", "") == "pong");  // the protocol: ping is answered also before hello
+  }
+  const std::vector<std::pair<std::string, json>> bad_hellos{
+      {"kinds a string", {{"type", "hello"}, {"protocol", 1}, {"robot", "r1"}, {"kinds", "goto"}}},
+      {"protocol a string", {{"type", "hello"}, {"protocol", "1"}, {"robot", "r1"}, {"kinds", {"goto"}}}},
+      {"no robot", {{"type", "hello"}, {"protocol", 1}, {"kinds", {"goto"}}}},
+      {"no protocol", {{"type", "hello"}, {"robot", "r1"}, {"kinds", {"goto"}}}},
+  };
+  for (const auto& [what, h] : bad_hellos) {
+    line_conn c(run.port());
+    c.send(h);
+    json m = first_reply(c);
+    INFO("hello with " << what << " got: " << m.dump());
+    CHECK(m.value("type", "") == "error");
+    // A malformed hello is an error, and the connection may try again: it is still open.
+    c.send({{"type", "ping"}});
+    CHECK(first_reply(c).value("type", "") == "pong");
+  }
+  good.succeed(s0->value("run", ""));
+  CHECK(exit_of(run, 30s, good.transcript()) == 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Disconnects
+
+TEST_CASE("controllers/a controller that disconnects mid-run fails its run; the other robot takes the work",
+          "[net][controllers]") {
+  served_run run;
+  run.start(scenario_yaml("drop2", "goto(a) THEN goto(b)", goto_behavior, {"r1", "r2"}),
+            {"--wait-controllers", "2"});
+  std::atomic<bool> first{true};
+  auto drop_first = [&](const json&) {
+    return first.exchange(false) ? std::string("drop") : std::string("succeed");
+  };
+  bot b1(run.port(), {"r1", {"goto"}, false, "ctl-one", false, 50ms, drop_first});
+  bot b2(run.port(), {"r2", {"goto"}, false, "ctl-two", false, 50ms, drop_first});
+  REQUIRE(b1.wait_welcome(5s).is_object());
+  REQUIRE(b2.wait_welcome(5s).is_object());
+  int code = exit_of(run, 30s, transcripts({&b1, &b2}));
+  INFO(transcripts({&b1, &b2}) << run.output());
+  CHECK(code == 0);
+  REQUIRE(b1.dropped() != b2.dropped());
+  bot& gone = b1.dropped() ? b1 : b2;
+  bot& stays = b1.dropped() ? b2 : b1;
+  const std::string lost_robot = gone.opts().robot, other = stays.opts().robot;
+  auto report = run.report();
+  check_done(report);
+  auto c = credits(report);
+  CHECK(c["goto(a)"] == std::vector<std::string>{other});
+  CHECK(c["goto(b)"] == std::vector<std::string>{other});
+  // The failed attempt, with the reason the doc gives: "controller … of r1 disconnected".
+  auto fails = trace_events(run.trace(), "fail");
+  INFO("fail events:\n" << dump_all(fails));
+  REQUIRE(fails.size() == 1);
+  CHECK(fails[0].value("robot", "") == lost_robot);
+  CHECK(fails[0].value("name", "") == "goto(a)");
+  CHECK(std::regex_search(fails[0].value("detail", ""),
+                          std::regex("controller .* of " + lost_robot + " disconnected")));
+  // The name of the hello is what the logs go by.
+  CHECK_THAT(fails[0].value("detail", ""), Catch::Contains(gone.opts().name));
+}
+
+TEST_CASE(
+    "controllers/a controller that disconnects mid-run: a new controller of the same robot gets attempt 2",
+    "[net][controllers]") {
+  served_run run;
+  run.start(scenario_yaml("drop1", "goto(table) THEN goto(sink)", goto_behavior, {"r1"}),
+            {"--wait-controllers", "1", "--stall-timeout", "20"});
+  bot first(run.port(),
+            {"r1", {"goto"}, false, "first", false, 0ms, [](const json&) { return std::string("drop"); }});
+  REQUIRE(first.wait_welcome(5s).is_object());
+  REQUIRE(wait_until([&] { return first.gone(); }, 10s));
+  // The failed attempt is said (a live line) before the next controller comes.
+  bool failed =
+      run.proc()
+          .wait_for_line(std::regex("r1 fail goto\\(table\\) \\(0\\.0\\): controller .* of r1 disconnected"),
+                         10s)
+          .has_value();
+  bot second(run.port(), {"r1", {"goto"}, false, "second", false, 0ms, {}});
+  REQUIRE(second.wait_welcome(5s).is_object());
+  int code = exit_of(run, 30s, transcripts({&first, &second}));
+  INFO(transcripts({&first, &second}) << run.output() << "trace:\n" << dump_all(run.trace()));
+  CHECK(failed);
+  CHECK(code == 0);
+  check_done(run.report());
+  auto s = second.starts();
+  REQUIRE(s.size() == 2);
+  CHECK(s[0].msg.value("node", "") == "0.0");
+  CHECK(s[0].msg.value("params", json()) == json({{"to", "table"}}));
+  CHECK(s[0].msg.value("attempt", 0) == 2);
+  CHECK(s[0].msg.value("run", "") != first.starts().at(0).msg.value("run", ""));
+  CHECK(s[1].msg.value("node", "") == "0.1");
+  CHECK(s[1].msg.value("attempt", 0) == 1);
+  auto fails = trace_events(run.trace(), "fail");
+  REQUIRE(fails.size() == 1);
+  CHECK_THAT(fails[0].value("detail", ""), Catch::Contains("first"));
+}
+
+TEST_CASE("controllers/a failed run is retried: the retry's start says attempt 2; max_retries bounds it",
+          "[net][controllers]") {
+  SECTION("failed once, then succeeded") {
+    served_run run;
+    run.start(scenario_yaml("retry", "goto(table) THEN goto(sink)", goto_behavior, {"r1"}),
+              {"--wait-controllers", "1"});
+    std::atomic<int> n{0};
+    bot b(run.port(), {"r1", {"goto"}, false, "b", false, 0ms, [&](const json&) {
+                         return n++ == 0 ? std::string("fail:not today") : std::string("succeed");
+                       }});
+    REQUIRE(b.wait_welcome(5s).is_object());
+    int code = exit_of(run, 30s, b.transcript());
+    INFO(b.transcript() << run.output());
+    CHECK(code == 0);
+    check_done(run.report());
+    auto s = b.starts();
+    REQUIRE(s.size() == 3);
+    CHECK(s[0].msg.value("attempt", 0) == 1);
+    CHECK(s[1].msg.value("node", "") == "0.0");
+    CHECK(s[1].msg.value("params", json()) == json({{"to", "table"}}));
+    CHECK(s[1].msg.value("attempt", 0) == 2);
+    CHECK(s[2].msg.value("node", "") == "0.1");
+    CHECK(s[2].msg.value("attempt", 0) == 1);
+    auto fails = trace_events(run.trace(), "fail");
+    REQUIRE(fails.size() == 1);
+    CHECK_THAT(fails[0].value("detail", ""), Catch::Contains("not today"));
+  }
+  SECTION("failed every time: three attempts (max_retries 2), then the task fails, exit 1") {
+    served_run run;
+    run.start(scenario_yaml("retry_fail", "goto(table)", goto_behavior, {"r1"}), {"--wait-controllers", "1"});
+    bot b(run.port(),
+          {"r1", {"goto"}, false, "b", false, 0ms, [](const json&) { return std::string("fail:jammed"); }});
+    REQUIRE(b.wait_welcome(5s).is_object());
+    int code = exit_of(run, 30s, b.transcript());
+    INFO(b.transcript() << run.output());
+    CHECK(code == 1);
+    auto report = run.report();
+    REQUIRE(report.is_object());
+    CHECK(report.value("outcome", "") == "failed");
+    CHECK_THAT(report.value("reason", ""), Catch::Contains("jammed"));
+    auto s = b.starts();
+    REQUIRE(s.size() == 3);
+    for (size_t i = 0; i < s.size(); ++i) {
+      INFO("start " << i << ": " << s[i].msg.dump());
+      CHECK(s[i].msg.value("attempt", 0) == static_cast<int>(i) + 1);
+    }
+  }
+}
+
+TEST_CASE(
+    "controllers/a person whose page is not open does not hold back a robot whose controller serves the job",
+    "[net][controllers]") {
+  // docs/controller-protocol.md: a behavior that no connected controller serves is not eligible
+  // on that robot: "the team gives it to another". alice ranks before r1 (ids in order).
+  served_run run;
+  run.start(scenario_yaml("nopage", "goto(table) THEN goto(sink)", goto_behavior,
+                          {"{id: r1}", "{id: alice, kind: human}"}),
+            {"--wait-controllers", "1", "--stall-timeout", "3"});
+  bot b(run.port(), {"r1", {"goto"}, false, "b", false, 0ms, {}});
+  REQUIRE(b.wait_welcome(5s).is_object());
+  int code = exit_of(run, 30s, b.transcript());
+  INFO(b.transcript() << run.output());
+  CHECK(code == 0);
+  auto report = run.report();
+  check_done(report);
+  auto c = credits(report);
+  CHECK(c["goto(table)"] == std::vector<std::string>{"r1"});
+  CHECK(c["goto(sink)"] == std::vector<std::string>{"r1"});
+}
+
+// ---------------------------------------------------------------------------------------------
+// Hostile input
+
+TEST_CASE("controllers/hostile input gets an error each, the bounds hold, and the run is not disturbed",
+          "[net][controllers][hostile]") {
+  served_run run;
+  run.start(scenario_yaml("hostile", "goto(table) THEN goto(sink)", goto_behavior, {"r1"}),
+            {"--wait-controllers", "1", "--stall-timeout", "60"});
+  // The connection that never says hello: the clock starts now.
+  line_conn mute(run.port());
+  const auto mute_at = clock_type::now();
+  REQUIRE(mute.connected());
+  std::atomic<double> mute_closed_after{-1};
+  std::thread mute_watch([&] {
+    if (mute.wait_closed(20s)) mute_closed_after = seconds_d(clock_type::now() - mute_at).count();
+  });
+  struct joiner {
+    std::thread& t;
+    ~joiner() {
+      if (t.joinable()) t.join();
+    }
+  } join_mute{mute_watch};
+
+  bot good(run.port(),
+           {"r1", {"goto"}, false, "good", false, 0ms, [](const json&) { return std::string("hold"); }});
+  REQUIRE(good.wait_welcome(5s).is_object());
+  auto s0 = good.wait_start(0, 10s);
+  INFO(good.transcript() << run.output());
+  REQUIRE(s0);
+  const std::string r1_run = s0->value("run", "");
+  REQUIRE(!r1_run.empty());
+
+  auto expect_error = [&](conn& c, const std::string& what) {
+    json m = first_reply(c);
+    INFO("sent: " << what << "\nreply: " << m.dump());
+    CHECK(m.value("type", "") == "error");
+    if (m.value("type", "") == "error") {
+      CHECK(m["message"].is_string());
+      CHECK(m.contains("line"));
+    }
+    return m;
+  };
+
+  {  // Before hello.
+    // A message before hello.
+    line_conn b(run.port());
+    b.send({{"type", "succeeded"}, {"run", r1_run}});
+    expect_error(b, "succeeded before hello");
+    line_conn g(run.port());
+    g.write_raw("hello?\n");
+    expect_error(g, "non-JSON before hello");
+    // hello with protocol 2: an error naming the versions spoken, then the connection closes.
+    line_conn c(run.port());
+    c.send(hello("r1", {"goto"}, 2));
+    json m = expect_error(c, "hello protocol 2");
+    CHECK_THAT(m.value("message", ""), Catch::Contains("1"));
+    CHECK(c.wait_closed(5s));
+    // hello for a robot this process does not hold.
+    line_conn d(run.port());
+    d.send(hello("r9", {"goto"}));
+    m = expect_error(d, "hello for r9");
+    CHECK_THAT(m.value("message", ""), Catch::Contains("r9"));
+    CHECK(d.wait_closed(5s));
+    // hello with a wrong field type, or without a field (whether these close: the doc test below).
+    line_conn e(run.port());
+    e.send({{"type", "hello"}, {"protocol", 1}, {"robot", "r1"}, {"kinds", "goto"}});
+    expect_error(e, "hello with kinds a string");
+    line_conn f(run.port());
+    f.send({{"type", "hello"}, {"protocol", "1"}, {"robot", "r1"}, {"kinds", {"goto"}}});
+    expect_error(f, "hello with protocol a string");
+    line_conn h(run.port());
+    h.send({{"type", "hello"}, {"protocol", 1}, {"kinds", {"goto"}}});
+    expect_error(h, "hello without robot");
+  }
+
+  {  // After a hello: one bad message at a time, each answered by an error.
+    line_conn h(run.port());
+    h.send(hello("r1", {"zzz"}));
+    {
+      json w = first_reply(h);
+      INFO(w.dump());
+      REQUIRE(w.value("type", "") == "welcome");
+    }
+    const std::vector<std::string> bad{
+        "this is not json",
+        "{\"type\": ",
+        "[1,2,3]",
+        "\"just a string\"",
+        "42",
+        "null",
+        "{}",
+        "{\"kind\":\"ping\"}",
+        "{\"type\":5}",
+        "{\"type\":null}",
+        "{\"type\":[\"ping\"]}",
+        "{\"type\":\"frobnicate\"}",
+        "{\"type\":\"succeeded\"}",
+        "{\"type\":\"succeeded\",\"run\":5}",
+        "{\"type\":\"succeeded\",\"run\":\"" + r1_run + "\"}",
+        "{\"type\":\"failed\",\"run\":\"" + r1_run + "\",\"reason\":\"sabotage\"}",
+        "{\"type\":\"achieved\",\"run\":\"" + r1_run + "\"}",
+        "{\"type\":\"lost\",\"run\":\"" + r1_run + "\"}",
+        "{\"type\":\"progress\",\"run\":\"" + r1_run + "\",\"fraction\":0.5,\"note\":\"sabotage\"}",
+        "{\"type\":\"succeeded\",\"run\":\"r1/9.9/99\"}",
+        "{\"type\":\"failed\",\"run\":\"whatever\",\"reason\":3}",
+        "{\"type\":\"value\",\"name\":5,\"value\":1}",
+        "{\"type\":\"value\",\"value\":1}",
+        "{\"type\":\"set\",\"predicate\":\"p\",\"value\":\"yes\"}",
+        "{\"type\":\"set\",\"predicate\":7,\"value\":true}",
+        "{\"type\":\"claim\"}",
+        "\xff\xfe{\"type\":\"ping\"}",
+    };
+    for (const auto& line : bad) {
+      h.write_raw(line + "\n");
+      json m = expect_error(h, line);
+      if (m.value("type", "") == "error") CHECK(m["line"].is_string());
+      // The connection stays: a ping still gets its pong.
+      h.send({{"type", "ping"}});
+      json p = first_reply(h);
+      INFO("after " << line << ": " << p.dump());
+      CHECK(p.value("type", "") == "pong");
+    }
+    // The good controller's own wrong field type.
+    const size_t before = good.received_count();
+    good.send({{"type", "progress"}, {"run", r1_run}, {"fraction", "half"}});
+    auto err = good.wait_message("error", before, 5s);
+    CHECK(err.has_value());
+    // The run was not completed by anyone else: no second start within a second.
+    CHECK_FALSE(good.wait_start(1, 1s).has_value());
+  }
+
+  {  // The 64 KiB bound.
+    // A line over 64 KiB: an error, and the connection closes.
+    line_conn big(run.port());
+    big.send(hello("r1", {"zzz"}));
+    REQUIRE(first_reply(big).value("type", "") == "welcome");
+    const std::string huge = "{\"type\":\"ping\",\"pad\":\"" + std::string(70 * 1024, 'x') + "\"}\n";
+    big.write_raw(huge);
+    json m = first_reply(big);
+    INFO("reply to the huge line: " << m.dump().substr(0, 300));
+    CHECK(m.value("type", "") == "error");
+    if (m.contains("line") && m["line"].is_string()) CHECK(m["line"].get<std::string>().size() < 4096);
+    CHECK(big.wait_closed(5s));
+    // Bytes without a newline, on and on (before hello): the connection closes.
+    line_conn stream(run.port());
+    stream.write_raw(std::string(100 * 1024, 'y'));
+    std::vector<std::string> got;
+    CHECK(stream.wait_closed(5s, &got));
+    // Just under the bound is fine.
+    line_conn near(run.port());
+    near.send(hello("r1", {"zzz"}));
+    REQUIRE(first_reply(near).value("type", "") == "welcome");
+    std::string pad(60 * 1024, 'z');
+    near.send({{"type", "ping"}, {"pad", pad}});
+    CHECK(first_reply(near).value("type", "") == "pong");
+  }
+
+  // The connection that never said hello is dropped within 10 s (not much later, not early).
+  mute_watch.join();
+  const double after = mute_closed_after;
+  INFO("the connection without hello closed after " << after << " s (-1: not within 20 s)");
+  CHECK(after > 0);
+  CHECK(after <= 12.5);
+  CHECK(after >= 9.0);
+
+  // Now the good controller finishes; the run is as if nothing had happened.
+  REQUIRE(good.succeed(r1_run));
+  auto s1 = good.wait_start(1, 10s);
+  REQUIRE(s1);
+  CHECK(s1->value("params", json()) == json({{"to", "sink"}}));
+  CHECK(s1->value("attempt", 0) == 1);
+  good.succeed(s1->value("run", ""));
+  int code = exit_of(run, 30s, good.transcript());
+  CHECK(code == 0);
+  auto report = run.report();
+  check_done(report);
+  auto nodes = node_credits(report);
+  CHECK(nodes["0.0"] == std::vector<std::string>{"r1"});
+  CHECK(nodes["0.1"] == std::vector<std::string>{"r1"});
+  auto trace = run.trace();
+  CHECK(trace_events(trace, "fail").empty());
+  CHECK(trace_events(trace, "end").size() == 2);
+  CHECK(trace_events(trace, "start").size() == 2);
+  CHECK(slurp(run.trace_path()).find("sabotage") == std::string::npos);
+  // Only the good controller's own refused progress is an error it got.
+  CHECK(good.of_type("error").size() == 1);
+}
+
+TEST_CASE("controllers/more than 64 connections at once: the extra ones are refused, the run still works",
+          "[net][controllers][hostile]") {
+  served_run run;
+  run.start(scenario_yaml("many", "goto(table) THEN goto(sink)", goto_behavior, {"r1"}),
+            {"--wait-controllers", "1", "--stall-timeout", "60"});
+  bot good(run.port(),
+           {"r1", {"goto"}, false, "good", false, 0ms, [](const json&) { return std::string("hold"); }});
+  REQUIRE(good.wait_welcome(5s).is_object());
+  auto s0 = good.wait_start(0, 10s);
+  REQUIRE(s0);
+
+  std::vector<std::unique_ptr<line_conn>> extra;
+  for (int i = 0; i < 70; ++i) {
+    extra.push_back(std::make_unique<line_conn>(run.port()));
+    if (extra.back()->connected()) extra.back()->send(hello("r1", {"zzz"}));
+  }
+  int welcomed = 0, refused_closed = 0, no_answer = 0, not_connected = 0;
+  for (auto& c : extra) {
+    if (!c->connected()) {
+      ++not_connected;
+      continue;
+    }
+    json m = first_reply(*c, 5s);
+    const std::string t = m.value("type", "");
+    if (t == "welcome")
+      ++welcomed;
+    else if (t == "<nothing>")
+      ++no_answer;
+    else if (c->wait_closed(5s))
+      ++refused_closed;
+    else
+      ++no_answer;
+  }
+  INFO("welcomed " << welcomed << ", refused (closed) " << refused_closed << ", no answer " << no_answer
+                   << ", connect failed " << not_connected << "\n"
+                   << run.output());
+  // 64 at once, the good controller among them.
+  CHECK(welcomed <= 63);
+  CHECK(welcomed >= 60);
+  CHECK(refused_closed + not_connected >= 70 - 63);
+  CHECK(no_answer == 0);
+  // The good one was not disturbed and the extra ones' slots come back when they go.
+  extra.clear();
+  bool again = wait_until(
+      [&] {
+        line_conn c(run.port());
+        c.send(hello("r1", {"zzz"}));
+        return first_reply(c, 2s).value("type", "") == "welcome";
+      },
+      10s);
+  CHECK(again);
+  REQUIRE(good.succeed(s0->value("run", "")));
+  auto s1 = good.wait_start(1, 10s);
+  REQUIRE(s1);
+  good.succeed(s1->value("run", ""));
+  int code = exit_of(run, 30s, good.transcript());
+  CHECK(code == 0);
+  check_done(run.report());
+  CHECK(good.of_type("error").empty());
+}
+
+TEST_CASE("controllers/a controller that never reads is dropped and does not slow the others",
+          "[net][controllers][hostile]") {
+  served_run run;
+  // A chain of 20 steps that only r1 serves; r2's controller floods and never reads.
+  std::string tree;
+  for (int i = 0; i < 20; ++i) tree += (i ? " THEN " : "") + std::string("step(") + std::to_string(i) + ")";
+  const std::string behaviors = "    step: {kind: external, params: {n: null}}\n";
+  run.start(scenario_yaml("silent", tree, behaviors, {"r1", "r2"}),
+            {"--wait-controllers", "2", "--stall-timeout", "60"});
+
+  bot worker(run.port(), {"r1", {"step"}, false, "worker", false, 50ms, {}});
+  REQUIRE(worker.wait_welcome(5s).is_object());
+  line_conn silent(run.port(), /*rcvbuf=*/4096);
+  REQUIRE(silent.connected());
+  silent.send({{"type", "hello"}, {"protocol", 1}, {"robot", "r2"}, {"kinds", {"zzz"}}, {"state", true}});
+  REQUIRE(first_reply(silent).value("type", "") == "welcome");  // the last thing it reads until the end
+  // Pings (each answered by a pong it never reads), from a thread of its own.
+  std::atomic<bool> stop{false};
+  std::atomic<long> sent{0};
+  std::atomic<bool> send_failed{false};
+  std::thread flood([&] {
+    const std::string ping = "{\"type\":\"ping\"}\n";
+    std::string chunk;
+    for (int i = 0; i < 4096; ++i) chunk += ping;
+    auto deadline = clock_type::now() + 20s;
+    while (!stop && clock_type::now() < deadline && sent < 2'000'000) {
+      if (!silent.write_raw(chunk)) {
+        send_failed = silent.write_failed();
+        break;
+      }
+      sent += 4096;
+    }
+  });
+
+  auto code = run.proc().wait(40s);
+  stop = true;
+  flood.join();
+  INFO(worker.transcript().substr(0, 4000) << run.output());
+  INFO("pings sent " << sent << ", a send failed: " << send_failed);
+  REQUIRE(code.has_value());
+  CHECK(*code == 0);
+  check_done(run.report());
+  // Each step went on promptly after the step before was answered.
+  auto starts = worker.starts();
+  auto answered = worker.answered();
+  REQUIRE(starts.size() == 20);
+  double worst = 0;
+  for (size_t i = 1; i < starts.size(); ++i) {
+    const std::string prev = starts[i - 1].msg.value("run", "");
+    REQUIRE(answered.count(prev));
+    worst = std::max(worst, seconds_d(starts[i].at - answered.at(prev)).count());
+  }
+  INFO("worst wait for the next start: " << worst << " s");
+  CHECK(worst < 1.0);
+  CHECK(seconds_d(starts.back().at - starts.front().at).count() < 20 * 0.05 + 10.0);
+  // The silent one was dropped: its sends broke, or what it finally reads ends (after at most
+  // what the queue and the kernel's buffers held).
+  bool dropped = send_failed.load();
+  if (!dropped) dropped = silent.wait_closed(10s);
+  CHECK(dropped);
+}
+
+// ---------------------------------------------------------------------------------------------
+// WebSocket and HTTP
+
+TEST_CASE("controllers/websocket: hello, start, succeeded over /ws; the person's page and a 404 over HTTP",
+          "[net][controllers][ws]") {
+  served_run run;
+  // goto needs wheels: alice (a person, no page open) is not able, so nothing waits for her.
+  run.start(scenario_yaml("wsrun", "goto(table) THEN goto(sink)",
+                          "    goto: {kind: external, capabilities: [wheels], params: {to: null}}\n",
+                          {"{id: r1, capabilities: [wheels]}", "{id: alice, kind: human}"}),
+            {"--wait-controllers", "1", "--stall-timeout", "60"});
+  bot b(run.port(),
+        {"r1", {"goto"}, true, "ws-bot", false, 0ms, [](const json&) { return std::string("hold"); }});
+  REQUIRE(b.connected());
+  json welcome = b.wait_welcome(5s);
+  {
+    INFO(b.transcript() << run.output());
+    REQUIRE(welcome.is_object());
+  }
+  CHECK(welcome.value("robot", "") == "r1");
+  {
+    auto team = welcome.value("team", json::array()).get<std::vector<std::string>>();
+    std::sort(team.begin(), team.end());
+    CHECK(team == std::vector<std::string>{"alice", "r1"});
+  }
+  auto s0 = b.wait_start(0, 10s);
+  {
+    INFO(b.transcript() << run.output());
+    REQUIRE(s0);
+  }
+  CHECK(s0->value("params", json()) == json({{"to", "table"}}));
+  CHECK(s0->value("robot", "") == "r1");
+
+  // HTTP on the same port.
+  auto page = http_get(run.port(), "/people/alice");
+  INFO("GET /people/alice: " << page.status << "\n" << page.headers);
+  CHECK(page.status == 200);
+  CHECK_THAT(page.body, Catch::Contains("teamtree"));
+  CHECK_THAT(page.headers, Catch::Contains("text/html"));
+  auto nope = http_get(run.port(), "/nope");
+  INFO("GET /nope: " << nope.status << "\n" << nope.headers);
+  CHECK(nope.status == 404);
+  auto bare_ws = http_get(run.port(), "/ws");
+  INFO("GET /ws without an upgrade: " << bare_ws.status);
+  CHECK(bare_ws.status >= 400);
+  CHECK(bare_ws.status < 500);
+
+  {  // The handshake is RFC 6455's.
+    ws_conn w(run.port());
+    REQUIRE(w.connected());
+    INFO(w.response());
+    // A ping control frame gets its pong with the same payload.
+    w.send(hello("r1", {"zzz"}));
+    json m = first_reply(w);
+    CHECK(m.value("type", "") == "welcome");
+    w.send_frame(0x9, "are-you-there");
+    w.send({{"type", "ping"}});
+    json p = first_reply(w);
+    CHECK(p.value("type", "") == "pong");
+    CHECK(std::find(w.pongs().begin(), w.pongs().end(), "are-you-there") != w.pongs().end());
+    CHECK_FALSE(w.server_masked());  // a server must not mask
+    // Not JSON in a text frame: an error, still open.
+    w.send_text("not json at all");
+    CHECK(first_reply(w).value("type", "") == "error");
+    w.send({{"type", "ping"}});
+    CHECK(first_reply(w).value("type", "") == "pong");
+    // Two messages in two frames: two replies.
+    w.send({{"type", "ping"}});
+    w.send({{"type", "ping"}});
+    CHECK(first_reply(w).value("type", "") == "pong");
+    CHECK(first_reply(w).value("type", "") == "pong");
+  }
+  {  // A message in fragments is one message.
+    ws_conn w(run.port());
+    REQUIRE(w.connected());
+    const std::string h = hello("r1", {"zzz"}).dump();
+    w.send_frame(0x1, h.substr(0, 10), /*fin=*/false);
+    w.send_frame(0x0, h.substr(10, 10), false);
+    w.send_frame(0x0, h.substr(20), true);
+    CHECK(first_reply(w).value("type", "") == "welcome");
+  }
+  {  // A frame over 64 KiB: an error and the connection closes.
+    ws_conn w(run.port());
+    REQUIRE(w.connected());
+    w.send(hello("r1", {"zzz"}));
+    REQUIRE(first_reply(w).value("type", "") == "welcome");
+    w.send({{"type", "ping"}, {"pad", std::string(70 * 1024, 'x')}});
+    json m = first_reply(w);
+    INFO("reply to the huge frame: " << m.dump().substr(0, 300) << " close code " << w.close_code());
+    // An error message, or at least the WebSocket close code for it (1009, message too big);
+    // the doc test below asks for the error message as over TCP.
+    CHECK((m.value("type", "") == "error" || w.close_code() == 1009));
+    CHECK(w.wait_closed(5s));
+  }
+  {  // A client frame without a mask: the server must close (RFC 6455 §5.1).
+    ws_conn w(run.port());
+    REQUIRE(w.connected());
+    w.send_frame(0x1, hello("r1", {"zzz"}).dump(), true, /*masked=*/false);
+    std::vector<std::string> got;
+    CHECK(w.wait_closed(5s, &got));
+    for (const auto& t : got) CHECK_THAT(t, !Catch::Contains("welcome"));
+  }
+  {  // hello for a robot the process does not hold, over WebSocket too.
+    ws_conn w(run.port());
+    REQUIRE(w.connected());
+    w.send(hello("bob", {"*"}));
+    CHECK(first_reply(w).value("type", "") == "error");
+    CHECK(w.wait_closed(5s));
+  }
+
+  // The run goes on over the WebSocket controller.
+  REQUIRE(b.succeed(s0->value("run", "")));
+  auto s1 = b.wait_start(1, 10s);
+  REQUIRE(s1);
+  CHECK(s1->value("params", json()) == json({{"to", "sink"}}));
+  b.succeed(s1->value("run", ""));
+  int code = exit_of(run, 30s, b.transcript());
+  INFO(b.transcript());
+  CHECK(code == 0);
+  auto report = run.report();
+  check_done(report);
+  auto c = credits(report);
+  CHECK(c["goto(table)"] == std::vector<std::string>{"r1"});
+  CHECK(c["goto(sink)"] == std::vector<std::string>{"r1"});
+  CHECK(b.of_type("error").empty());
+}
+
+TEST_CASE("controllers/doc: a WebSocket frame over 64 KiB gets an error reply, as a long line does",
+          "[net][controllers][ws][doc]") {
+  // docs/controller-protocol.md, Bounds: "A line or frame is at most 64 KiB ...; a longer one is
+  // an error and the connection closes", and "the same messages" over WebSocket.
+  served_run run;
+  run.start(scenario_yaml("wsbig", "goto(a)", goto_behavior, {"r1"}),
+            {"--wait-controllers", "1", "--stall-timeout", "30"});
+  bot good(run.port(),
+           {"r1", {"goto"}, false, "good", false, 0ms, [](const json&) { return std::string("hold"); }});
+  REQUIRE(good.wait_welcome(5s).is_object());
+  auto s0 = good.wait_start(0, 10s);
+  REQUIRE(s0);
+  ws_conn w(run.port());
+  REQUIRE(w.connected());
+  w.send(hello("r1", {"zzz"}));
+  REQUIRE(first_reply(w).value("type", "") == "welcome");
+  w.send({{"type", "ping"}, {"pad", std::string(70 * 1024, 'x')}});
+  json m = first_reply(w);
+  INFO("reply to the huge frame: " << m.dump().substr(0, 300) << "; close code " << w.close_code());
+  // docs/controller-protocol.md: a frame over the limit closes the WebSocket with 1009.
+  CHECK(w.wait_closed(5s));
+  CHECK(w.close_code() == 1009);
+  good.succeed(s0->value("run", ""));
+  CHECK(exit_of(run, 30s, good.transcript()) == 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Across processes: teamtree robot --serve
+
+TEST_CASE(
+    "controllers/across processes: world and two robot processes, each with its endpoint and controller",
+    "[net][controllers][processes]") {
+  net_team t(5);  // world, r1, r2, and the two endpoints
+  const int serve1 = t.port(2), serve2 = t.port(3);
+  const std::string task = t.write("task.yaml",
+                                   "task: chores\n"
+                                   "tree: \"wash AND dry AND goto(a) AND goto(b)\"\n"
+                                   "behaviors:\n"
+                                   "  wash: {kind: external}\n"
+                                   "  dry: {kind: external}\n"
+                                   "  goto: {kind: external, params: {to: null}}\n");
+  const std::string team = t.write_team("team.yaml", "chores_team", task, {"r1", "r2"}, 1);
+  t.world(team, {"--insecure"});
+  auto& p1 =
+      t.robot(team, "r1",
+              {"--insecure", "--serve", "127.0.0.1:" + std::to_string(serve1), "--wait-controllers", "1"});
+  auto& p2 =
+      t.robot(team, "r2",
+              {"--insecure", "--serve", "127.0.0.1:" + std::to_string(serve2), "--wait-controllers", "1"});
+  for (auto [p, port] : {std::pair<process*, int>{&p1, serve1}, {&p2, serve2}}) {
+    auto line =
+        p->wait_for_line(std::regex("serving controllers on 127\\.0\\.0\\.1:" + std::to_string(port)), 15s);
+    INFO(t.outputs({"r1", "r2"}));
+    REQUIRE(line);
+  }
+  // Each endpoint serves its own robot only.
+  {
+    line_conn wrong(serve1);
+    wrong.send(hello("r2", {"dry"}));
+    json m = first_reply(wrong);
+    INFO(m.dump());
+    CHECK(m.value("type", "") == "error");
+    CHECK(wrong.wait_closed(5s));
+  }
+  bot b1(serve1, {"r1", {"wash", "goto"}, false, "b1", false, 100ms, {}});
+  bot b2(serve2, {"r2", {"dry", "goto"}, false, "b2", false, 100ms, {}});
+  json w1 = b1.wait_welcome(5s), w2 = b2.wait_welcome(5s);
+  {
+    INFO(transcripts({&b1, &b2}) << t.outputs({"r1", "r2"}));
+    REQUIRE(w1.is_object());
+    REQUIRE(w2.is_object());
+  }
+  CHECK(w1.value("team", json()) == json({"r1", "r2"}));
+  CHECK(w1.value("task", "") == "chores");
+  auto c1 = p1.wait(40s), c2 = p2.wait(40s);
+  INFO(transcripts({&b1, &b2}) << t.outputs({"world", "r1", "r2"}));
+  REQUIRE(c1.has_value());
+  REQUIRE(c2.has_value());
+  CHECK(*c1 == 0);
+  CHECK(*c2 == 0);
+  auto r1 = t.report("r1"), r2 = t.report("r2");
+  REQUIRE(r1.is_object());
+  REQUIRE(r2.is_object());
+  CHECK(r1.value("outcome", "") == "done");
+  CHECK(r2.value("outcome", "") == "done");
+  CHECK(r1.value("duplicates", -1) == 0);
+  CHECK(r2.value("duplicates", -1) == 0);
+  auto mine = [](const json& r, const std::string& id) {
+    std::vector<std::string> out;
+    if (r.contains("robots") && r["robots"].contains(id))
+      for (const auto& b : r["robots"][id].value("behaviors", json::array()))
+        out.push_back(b.get<std::string>());
+    return out;
+  };
+  auto m1 = mine(r1, "r1"), m2 = mine(r2, "r2");
+  INFO("r1 did: " << json(m1).dump() << ", r2 did: " << json(m2).dump());
+  CHECK(std::count(m1.begin(), m1.end(), "wash") == 1);
+  CHECK(std::count(m2.begin(), m2.end(), "wash") == 0);
+  CHECK(std::count(m2.begin(), m2.end(), "dry") == 1);
+  CHECK(std::count(m1.begin(), m1.end(), "dry") == 0);
+  for (const char* g : {"goto(a)", "goto(b)"}) {
+    INFO(g);
+    CHECK(std::count(m1.begin(), m1.end(), g) + std::count(m2.begin(), m2.end(), g) == 1);
+  }
+  for (const auto& s : b1.starts()) CHECK(s.msg.value("robot", "") == "r1");
+  for (const auto& s : b2.starts()) CHECK(s.msg.value("robot", "") == "r2");
+  t.finish();
+}

@@ -1,0 +1,1115 @@
+// `kind: command` behaviors (docs/controller-protocol.md, "Commands") and behavior params
+// (task/params.hpp, behavior_context::param): a program run for each attempt, exit 0 succeeds,
+// another exit code or a signal fails with the last lines of stderr; {param} substituted in the
+// arguments (strings as they are, other values as JSON) and the params as JSON on stdin;
+// controller messages on stdout (progress, value, set, achieved, lost); timeout:; cancel, abort,
+// suspension and release take the program's whole process group (SIGTERM, SIGKILL 2 s later);
+// the supervisor dies with the robot process, even under SIGKILL: no orphan, no zombie.
+//
+// Written from the docs alone. Every program's processes are recognised by the test's own
+// temporary directory in their command line: the scripts live there, and long sleeps run as
+// DIR/mark-sleep (a symlink to /bin/sleep), so a child a script spawned is found too. Waits
+// poll with deadlines; no sleep stands in for synchronization.
+
+#include <signal.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <chrono>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "../net/net_support.hpp"
+#include "../net/process_helper.hpp"
+#include "bounded_run.hpp"
+#include "teamtree/task/diagnostic.hpp"
+
+using namespace teamtree::testing::run;
+using teamtree::testing::process;
+using teamtree::testing::processes_mentioning;
+using teamtree::testing::seconds_d;
+using teamtree::testing::temp_dir;
+using teamtree::testing::wait_until;
+namespace fs = std::filesystem;
+using steady = std::chrono::steady_clock;
+
+namespace {
+
+// ---------------------------------------------------------------------------------------------
+// Helpers
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
+  return s;
+}
+
+/// Pids of this process's children, with their state letter (Z: a zombie).
+std::map<pid_t, char> my_children() {
+  std::map<pid_t, char> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator("/proc", ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.empty() || name.find_first_not_of("0123456789") != std::string::npos) continue;
+    std::string stat = teamtree::testing::slurp(e.path() / "stat");
+    auto close = stat.rfind(')');
+    if (close == std::string::npos || close + 4 > stat.size()) continue;
+    std::istringstream rest(stat.substr(close + 2));
+    char state = '?';
+    long ppid = -1;
+    rest >> state >> ppid;
+    if (ppid == ::getpid()) out[static_cast<pid_t>(std::stol(name))] = state;
+  }
+  return out;
+}
+
+std::string describe_pids(const std::vector<pid_t>& pids) {
+  std::string s;
+  for (auto p : pids) {
+    std::string cmd = teamtree::testing::slurp("/proc/" + std::to_string(p) + "/cmdline");
+    for (auto& c : cmd)
+      if (c == '\0') c = ' ';
+    s += std::to_string(p) + " [" + cmd + "]\n";
+  }
+  return s;
+}
+
+/// One test's world: a temporary directory, the sleep symlink whose name marks long-running
+/// children, scripts and scenarios written there (@DIR@ and @SLEEP@ replaced), and the
+/// children of this process when it was made (to tell ones the run leaked).
+class cmd_env {
+ public:
+  cmd_env() : d_(dir_.path().string()), sleeper_(d_ + "/mark-sleep"), children_before_(my_children()) {
+    REQUIRE(::symlink("/bin/sleep", sleeper_.c_str()) == 0);
+  }
+
+  const std::string& d() const { return d_; }
+  const std::string& sleeper() const { return sleeper_; }
+  const temp_dir& dir() const { return dir_; }
+  std::string path(const std::string& name) const { return d_ + "/" + name; }
+
+  std::string subst(const std::string& text) const {
+    return replace_all(replace_all(text, "@DIR@", d_), "@SLEEP@", sleeper_);
+  }
+  /// Writes an sh script; returns its path.
+  std::string script(const std::string& name, const std::string& body) const {
+    auto p = dir_.write(name, "#!/bin/sh\n" + subst(body));
+    ::chmod(p.c_str(), 0755);
+    return p;
+  }
+  std::string write(const std::string& name, const std::string& text) const {
+    return dir_.write(name, subst(text));
+  }
+  tt::scenario_spec scenario(const std::string& yaml, const std::string& name = "scenario.yaml") const {
+    return tt::load_scenario_file(write(name, yaml));
+  }
+  bool exists(const std::string& name) const { return fs::exists(path(name)); }
+  std::string read(const std::string& name) const { return teamtree::testing::slurp(path(name)); }
+
+  /// Processes whose command line mentions the directory (scripts, marked sleeps, and a
+  /// `teamtree` run of a scenario there).
+  std::vector<pid_t> left() const { return processes_mentioning(d_); }
+  /// Children of this process (alive or zombies) that were not there when the env was made.
+  std::vector<pid_t> new_children() const {
+    std::vector<pid_t> out;
+    for (const auto& [pid, state] : my_children())
+      if (!children_before_.count(pid)) out.push_back(pid);
+    return out;
+  }
+
+  /// Within `timeout`: no process mentions the directory and this process has no new child
+  /// (no supervisor left, no zombie of ours).
+  void check_clean(double timeout = 10) const {
+    std::vector<pid_t> l, c;
+    bool ok = wait_until(
+        [&] {
+          l = left();
+          c = new_children();
+          return l.empty() && c.empty();
+        },
+        seconds_d(timeout));
+    INFO("processes that mention " << d_ << ":\n" << describe_pids(l));
+    std::string kids;
+    auto now = my_children();
+    for (auto p : c)
+      kids += std::to_string(p) + " state " + (now.count(p) ? std::string(1, now[p]) : "?") + "\n";
+    INFO("new children of the test process:\n" << kids);
+    CHECK(ok);
+  }
+
+ private:
+  temp_dir dir_;
+  std::string d_;
+  std::string sleeper_;
+  std::map<pid_t, char> children_before_;
+};
+
+std::string clock_yaml(const std::string& clock, double stall_timeout = 5) {
+  return clock == "real"
+             ? "clock: {kind: real, speed: 10}\nstall_timeout: " + std::to_string(stall_timeout) + "\n"
+             : "clock: {kind: virtual}\n";
+}
+
+std::string robots_yaml(int n) {
+  std::string s = "robots: [";
+  for (int i = 1; i <= n; ++i) s += (i > 1 ? ", " : "") + std::string("{id: r") + std::to_string(i) + "}";
+  return s + "]\n";
+}
+
+/// A scenario: its name, the task's tree and behaviors (a YAML block, indented 4), the robots,
+/// the world's predicates, the clock, more top-level YAML.
+std::string scenario_text(const std::string& name, const std::string& tree, const std::string& behaviors,
+                          int robots, const std::string& clock, const std::string& predicates = "{}",
+                          const std::string& extra = "", double stall_timeout = 5) {
+  return "scenario: " + name + "\ntask:\n  task: " + name + "\n  tree: " + tree + "\n  behaviors:\n" +
+         behaviors + robots_yaml(robots) + "world: {predicates: " + predicates + "}\n" +
+         clock_yaml(clock, stall_timeout) + extra;
+}
+
+/// What probe behaviors saw: by the probe's node label, the world value named by its param `of`.
+struct probe_log {
+  std::mutex m;
+  std::map<std::string, std::optional<tt::value>> seen;
+};
+
+/// kind: probe — records ctx.world_value(param "of") and succeeds.
+class probe : public tb::behavior {
+ public:
+  explicit probe(std::shared_ptr<probe_log> log) : log_(std::move(log)) {}
+  void start(tb::behavior_context& ctx) override {
+    auto of = ctx.param<std::string>("of");
+    auto v = ctx.world_value(of);
+    {
+      std::lock_guard<std::mutex> lock(log_->m);
+      log_->seen[of] = v;
+    }
+    ctx.succeed();
+  }
+
+ private:
+  std::shared_ptr<probe_log> log_;
+};
+
+tb::registry registry_with_probe(const std::shared_ptr<probe_log>& log) {
+  auto reg = tb::registry::with_builtins();
+  reg.add("probe", [log](const tt::behavior_spec&) { return std::make_unique<probe>(log); });
+  return reg;
+}
+
+constexpr double run_deadline = 30;
+
+double since(steady::time_point t0) {
+  return std::chrono::duration<double>(steady::now() - t0).count();
+}
+
+/// The detail of the trace's fail events of behavior `name`, joined.
+std::string fail_details(const run_result& r, const std::string& name) {
+  std::string s;
+  for (const auto& e : r.report.trace)
+    if (e.node >= 0 && r.tree.at(e.node).label() == name &&
+        (e.event == "fail" || e.event == "failed" || e.event == "FAILED"))
+      s += e.event + ": " + e.detail + "\n";
+  return s;
+}
+
+/// `teamtree ARGS` as a child process with a deadline; stdout/stderr in the env's directory.
+struct cli_run {
+  std::optional<int> code;
+  std::string out, err;
+};
+cli_run teamtree_cli(const cmd_env& env, const std::vector<std::string>& args, double deadline,
+                     const std::string& tag = "cli") {
+  std::vector<std::string> argv{TEAMTREE_BINARY};
+  argv.insert(argv.end(), args.begin(), args.end());
+  process p(argv, env.path(tag + ".out"), env.path(tag + ".err"));
+  cli_run r;
+  r.code = p.wait(seconds_d(deadline));
+  r.out = p.out();
+  r.err = p.err();
+  return r;
+}
+
+}  // namespace
+
+// =============================================================================================
+// Exit codes
+
+TEST_CASE("command/exit 0 succeeds and its effects apply", "[run][command]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  auto robots = GENERATE(1, 2);
+  CAPTURE(clock, robots);
+  cmd_env env;
+  env.script("ok.sh", "cat > /dev/null\necho ran >> @DIR@/ran\nexit 0\n");
+  auto s = env.scenario(
+      scenario_text("exit0", "\"mark THEN after\"",
+                    "    mark: {kind: command, effects: [marked], command: [/bin/sh, @DIR@/ok.sh]}\n"
+                    "    after: {duration: 1, preconditions: [marked]}\n",
+                    robots, clock, "{marked: false}"));
+  auto r = run_bounded(s, {}, run_deadline);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::done);
+  CHECK(env.read("ran") == "ran\n");  // once: one attempt
+  CHECK(r.count("mark", "end") == 1);
+  CHECK(r.count("after", "start") == 1);
+  bool marked = false;
+  for (const auto& [t, w] : r.world())
+    if (w == "marked=true") marked = true;
+  CHECK(marked);
+  env.check_clean();
+}
+
+TEST_CASE("command/exit 3 fails with the last lines of stderr as the reason", "[run][command]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  auto robots = GENERATE(1, 2);
+  CAPTURE(clock, robots);
+  cmd_env env;
+  // 200 lines of noise first: "the last lines" are not the whole stderr.
+  env.script("jam.sh",
+             "echo attempt >> @DIR@/attempts\n"
+             "echo 'first-line-of-stderr' >&2\n"
+             "i=0; while [ $i -lt 200 ]; do echo \"noise $i\" >&2; i=$((i+1)); done\n"
+             "echo 'motor jammed at joint 3' >&2\n"
+             "exit 3\n");
+  auto s = env.scenario(scenario_text(
+      "exit3", "jam", "    jam: {kind: command, max_retries: 0, command: [/bin/sh, @DIR@/jam.sh]}\n", robots,
+      clock));
+  auto r = run_bounded(s, {}, run_deadline);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::failed);
+  CHECK(env.read("attempts") == "attempt\n");
+  INFO("fail events of jam: " << fail_details(r, "jam"));
+  CHECK_THAT(r.report.reason, Catch::Contains("motor jammed at joint 3"));
+  CHECK_THAT(r.report.reason, !Catch::Contains("first-line-of-stderr"));
+  CHECK(r.report.reason.size() < 16384);
+  env.check_clean();
+}
+
+TEST_CASE("command/each attempt runs the program again: max_retries 2 makes three runs", "[run][command]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  CAPTURE(clock);
+  cmd_env env;
+  env.script("jam.sh", "echo attempt >> @DIR@/attempts\necho 'still jammed' >&2\nexit 3\n");
+  auto s = env.scenario(scenario_text(
+      "retries", "jam", "    jam: {kind: command, max_retries: 2, command: [/bin/sh, @DIR@/jam.sh]}\n", 1,
+      clock));
+  auto r = run_bounded(s, {}, run_deadline);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::failed);
+  CHECK(env.read("attempts") == "attempt\nattempt\nattempt\n");
+  CHECK_THAT(r.report.reason, Catch::Contains("still jammed"));
+  env.check_clean();
+}
+
+TEST_CASE("command/a program ended by a signal fails", "[run][command]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  CAPTURE(clock);
+  cmd_env env;
+  env.script("die.sh", "echo 'about to die' >&2\nkill -KILL $$\n");
+  auto s = env.scenario(scenario_text(
+      "signal", "die", "    die: {kind: command, max_retries: 0, command: [/bin/sh, @DIR@/die.sh]}\n", 1,
+      clock));
+  auto r = run_bounded(s, {}, run_deadline);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::failed);
+  env.check_clean();
+}
+
+TEST_CASE("command/teamtree run: exit 0 is done, exit 3 exits 1 with the stderr text in the JSON reason",
+          "[run][command][cli]") {
+  cmd_env env;
+  env.script("ok.sh", "exit 0\n");
+  env.script("jam.sh", "echo 'conveyor belt torn' >&2\nexit 3\n");
+  auto good = env.write(
+      "good.yaml",
+      scenario_text("good", "ok", "    ok: {kind: command, command: [/bin/sh, @DIR@/ok.sh]}\n", 1, "real"));
+  auto bad =
+      env.write("bad.yaml",
+                scenario_text("bad", "jam",
+                              "    jam: {kind: command, max_retries: 0, command: [/bin/sh, @DIR@/jam.sh]}\n",
+                              2, "real"));
+  auto g = teamtree_cli(env, {"run", good, "-q", "--json", env.path("good.json")}, 30, "good");
+  INFO("good: " << g.out << g.err);
+  CHECK(g.code.value_or(-1) == 0);
+  auto b = teamtree_cli(env, {"run", bad, "-q", "--json", env.path("bad.json")}, 30, "bad");
+  INFO("bad: " << b.out << b.err);
+  CHECK(b.code.value_or(-1) == 1);
+  nlohmann::json j;
+  REQUIRE_NOTHROW(j = nlohmann::json::parse(env.read("bad.json")));
+  CHECK(j.value("outcome", "") == "failed");
+  CHECK_THAT(j.value("reason", ""), Catch::Contains("conveyor belt torn"));
+  env.check_clean();
+}
+
+// =============================================================================================
+// Params
+
+TEST_CASE("command/{param} in arguments: strings as they are, other values as JSON; params JSON on stdin",
+          "[run][command][params]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  CAPTURE(clock);
+  cmd_env env;
+  // One argument a line; then stdin (which must be closed, or cat never ends: timeout 10).
+  env.script("show.sh",
+             "for a in \"$@\"; do printf '%s\\n' \"$a\"; done > @DIR@/args.txt\n"
+             "cat > @DIR@/stdin.json\n");
+  auto s = env.scenario(scenario_text(
+      "params", "'show(table, n=3, flag=true, tags=[\"a\", \"b c\"], who=\"x y\", lit=\"{n}\")'",
+      "    show:\n"
+      "      kind: command\n"
+      "      timeout: 10\n"
+      "      params: {to: null, n: 1, speed: 0.5, flag: false, tags: [], who: nobody, lit: none,"
+      " opts: {k: v}}\n"
+      "      command: [/bin/sh, '@DIR@/show.sh', '{to}', '{n}', '{speed}', '{flag}', '{tags}', '{who}',"
+      " 'at-{to}/{n}', '{opts}', '{lit}', 'plain']\n",
+      1, clock));
+  auto r = run_bounded(s, {}, run_deadline);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::done);
+  CHECK(env.read("args.txt") ==
+        "table\n3\n0.5\ntrue\n[\"a\",\"b c\"]\nx y\nat-table/3\n{\"k\":\"v\"}\n{n}\nplain\n");
+  nlohmann::json in;
+  REQUIRE_NOTHROW(in = nlohmann::json::parse(env.read("stdin.json")));
+  CHECK(in == nlohmann::json::parse(
+                  R"({"to":"table","n":3,"speed":0.5,"flag":true,"tags":["a","b c"],"who":"x y","lit":"{n}",)"
+                  R"("opts":{"k":"v"}})"));
+  env.check_clean();
+}
+
+TEST_CASE("command/a behavior without params gets {} on stdin", "[run][command][params]") {
+  cmd_env env;
+  env.script("in.sh", "cat > @DIR@/stdin.json\n");
+  auto s = env.scenario(
+      scenario_text("noparams", "in",
+                    "    in: {kind: command, timeout: 10, command: [/bin/sh, @DIR@/in.sh]}\n", 1, "virtual"));
+  auto r = run_bounded(s, {}, run_deadline);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::done);
+  nlohmann::json in;
+  REQUIRE_NOTHROW(in = nlohmann::json::parse(env.read("stdin.json")));
+  CHECK(in == nlohmann::json::object());
+  env.check_clean();
+}
+
+TEST_CASE("command/a required param not given is a load error, and nothing runs", "[run][command][params]") {
+  cmd_env env;
+  env.script("go.sh", ": > @DIR@/ran\n");
+  const std::string yaml = scenario_text(
+      "missing", "\"goto THEN rest\"",
+      "    goto: {kind: command, params: {to: null, speed: 1}, command: [/bin/sh, @DIR@/go.sh, '{to}']}\n"
+      "    rest: {duration: 1}\n",
+      1, "virtual");
+  auto path = env.write("missing.yaml", yaml);
+  try {
+    (void)tt::load_scenario_file(path);
+    FAIL("no load error");
+  } catch (const tt::task_error& e) {
+    CHECK_THAT(std::string(e.what()), Catch::Contains("'goto' does not give param 'to'"));
+    CHECK_THAT(std::string(e.what()), Catch::Contains("missing.yaml:"));
+  }
+  auto c = teamtree_cli(env, {"run", path, "-q"}, 30);
+  INFO(c.out << c.err);
+  CHECK(c.code.value_or(-1) == 2);
+  CHECK_THAT(c.err + c.out, Catch::Contains("does not give param 'to'"));
+  CHECK_FALSE(env.exists("ran"));
+  env.check_clean();
+}
+
+TEST_CASE("command/the same behavior with other params at two places: touch_file(a) THEN touch_file(b)",
+          "[run][command][params]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  auto robots = GENERATE(1, 2, 3);
+  CAPTURE(clock, robots);
+  cmd_env env;
+  env.script("touch.sh", "printf '%s\\n' \"$1\" >> @DIR@/log\n: > \"@DIR@/touched-$1\"\n");
+  auto s = env.scenario(scenario_text("touch", "\"touch_file(a) THEN touch_file(b)\"",
+                                      "    touch_file: {kind: command, params: {name: null}, command: "
+                                      "[/bin/sh, '@DIR@/touch.sh', '{name}']}\n",
+                                      robots, clock));
+  auto r = run_bounded(s, {}, run_deadline);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::done);
+  CHECK(env.exists("touched-a"));
+  CHECK(env.exists("touched-b"));
+  CHECK(env.read("log") == "a\nb\n");
+  CHECK(r.count("touch_file(a)", "end") == 1);
+  CHECK(r.count("touch_file(b)", "end") == 1);
+  env.check_clean();
+}
+
+/// A params map {n: 10, b: [strings…]} whose JSON (as the loader measures it, compact) is
+/// exactly `bytes` long, as YAML flow text.
+std::string params_of_json_size(size_t bytes) {
+  nlohmann::json p = {{"n", 10}, {"b", nlohmann::json::array()}};
+  std::vector<std::string> items;
+  while (p.dump().size() + 203 < bytes) {
+    items.push_back(std::string(200, 'q'));
+    p["b"].push_back(items.back());
+  }
+  // The last item takes up what is left.
+  size_t left = bytes - p.dump().size() - 3;  // ,"…"
+  items.push_back(std::string(left, 'r'));
+  p["b"].push_back(items.back());
+  REQUIRE(p.dump().size() == bytes);
+  std::string y = "{n: 10, b: [";
+  for (size_t i = 0; i < items.size(); ++i) y += (i ? ", " : "") + items[i];
+  return y + "]}";
+}
+
+TEST_CASE(
+    "command/params as big as the loader allows, to programs that never read stdin, do not kill the robot",
+    "[run][command][params][cli]") {
+  // Run as `teamtree run` in a child process: a SIGPIPE from writing the params to a program
+  // that has exited (or closed stdin) would kill the robot process — here, the child (exit 141),
+  // not the test. 64 KiB of JSON (the limit) and a newline are more than a pipe holds.
+  auto size = GENERATE(as<size_t>{}, 60000, 65536);
+  CAPTURE(size);
+  cmd_env env;
+  env.script("closer.sh", "exec 0<&-\n@SLEEP@ 0.3\nexit 0\n");
+  std::string tree = "\"";
+  for (int i = 11; i <= 19; ++i)
+    tree += std::string(i > 11 ? " THEN " : "") + "quiet(n=" + std::to_string(i) + ")";
+  tree += " THEN closer\"";
+  const std::string params = params_of_json_size(size);
+  auto path = env.write("big.yaml", scenario_text("bigparams", tree,
+                                                  "    quiet: {kind: command, params: " + params +
+                                                      ", command: [/bin/true]}\n"
+                                                      "    closer: {kind: command, params: " +
+                                                      params + ", command: [/bin/sh, @DIR@/closer.sh]}\n",
+                                                  1, "virtual"));
+  auto c = teamtree_cli(env, {"run", path, "-q", "--json", env.path("big.json")}, 60);
+  INFO(c.out << c.err.substr(0, 4000));
+  CHECK(c.code.value_or(-1) == 0);
+  env.check_clean();
+}
+
+TEST_CASE("command/many quick programs that never read stdin do not kill the robot with SIGPIPE",
+          "[run][command][params][cli]") {
+  // The same race with small params: the write of "{…}" to stdin after a fast program exited.
+  cmd_env env;
+  std::string tree = "\"";
+  for (int i = 100; i < 160; ++i)
+    tree += std::string(i > 100 ? " THEN " : "") + "quick(n=" + std::to_string(i) + ")";
+  tree += "\"";
+  auto path = env.write(
+      "quick.yaml",
+      scenario_text("quick", tree, "    quick: {kind: command, params: {n: 0}, command: [/bin/true]}\n", 1,
+                    "virtual"));
+  for (int round = 0; round < 5; ++round) {
+    auto c = teamtree_cli(env, {"run", path, "-q"}, 60, "quick" + std::to_string(round));
+    INFO("round " << round << ": " << c.out << c.err);
+    REQUIRE(c.code.value_or(-1) == 0);
+  }
+  env.check_clean();
+}
+
+// =============================================================================================
+// JSON lines on stdout
+
+TEST_CASE("command/stdout JSON lines: value and set change the world, progress and garbage break nothing",
+          "[run][command][stdout]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  auto robots = GENERATE(1, 2);
+  CAPTURE(clock, robots);
+  cmd_env env;
+  env.script("talk.sh",
+             "cat > /dev/null\n"
+             "echo 'not json at all'\n"
+             "echo '{\"type\":\"progress\",\"fraction\":0.25,\"note\":\"a quarter\"}'\n"
+             "echo '{'\n"
+             "echo '[1,2,3]'\n"
+             "echo '\"just a string\"'\n"
+             "echo '{\"no_type\":1}'\n"
+             "echo '{\"type\":\"bogus\"}'\n"
+             "echo '{\"type\":\"value\"}'\n"
+             "echo '{\"type\":\"set\",\"predicate\":\"p\",\"value\":\"yes\"}'\n"
+             "echo '{\"type\":\"set\",\"value\":true}'\n"
+             "printf '\\001\\002\\377\\376 binary junk\\n'\n"
+             "echo '{\"type\":\"value\",\"name\":\"answer\",\"value\":{\"x\":[1,2.5,\"three\"]}}'\n"
+             "echo '{\"type\":\"progress\",\"fraction\":7}'\n"
+             "echo '{\"type\":\"progress\",\"fraction\":\"half\"}'\n"
+             "echo '{\"type\":\"progress\"}'\n"
+             "echo '{\"type\":\"set\",\"predicate\":\"p\",\"value\":true}'\n"
+             "printf '{\"type\":\"value\",\"name\":\"label\",\"value\":\"kitchen table\"}\\r\\n'\n"
+             "echo '{\"type\":\"achieved\"}'\n"
+             "echo '{\"type\":\"lost\"}'\n"
+             "printf '{\"type\":\"value\",\"name\":\"last\",\"value\":5}'\n"  // no final newline
+             "exit 0\n");
+  auto log = std::make_shared<probe_log>();
+  auto s = env.scenario(
+      scenario_text("stdout", "\"talk THEN (probe(answer) AND probe(label) AND probe(last) AND waiter)\"",
+                    "    talk: {kind: command, command: [/bin/sh, @DIR@/talk.sh]}\n"
+                    "    probe: {kind: probe, params: {of: null}}\n"
+                    "    waiter: {duration: 1, preconditions: [p]}\n",
+                    robots, clock, "{p: false}"));
+  auto r = run_bounded(s, {}, run_deadline, registry_with_probe(log));
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::done);
+  CHECK(r.count("waiter", "end") == 1);
+  bool p_set = false;
+  for (const auto& [t, w] : r.world())
+    if (w == "p=true") p_set = true;
+  CHECK(p_set);
+  std::lock_guard<std::mutex> lock(log->m);
+  REQUIRE(log->seen.count("answer"));
+  CHECK(log->seen["answer"] == std::optional<tt::value>(nlohmann::json::parse(R"({"x":[1,2.5,"three"]})")));
+  REQUIRE(log->seen.count("label"));
+  CHECK(log->seen["label"] == std::optional<tt::value>(tt::value("kitchen table")));
+  // A last line without a newline, at EOF: still one JSON object a line.
+  REQUIRE(log->seen.count("last"));
+  CHECK(log->seen["last"] == std::optional<tt::value>(tt::value(5)));
+  env.check_clean();
+}
+
+TEST_CASE("command/a set on stdout applies while the command still runs: another behavior waits for it",
+          "[run][command][stdout]") {
+  // Virtual clock too: while a job runs "time stands still (rounds at this instant go on)"
+  // (docs/semantics.md, Virtual clock, 3), so the waiter starts at t = 0 beside talk.
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  auto robots = GENERATE(1, 2);
+  CAPTURE(clock, robots);
+  cmd_env env;
+  // talk opens the door and then waits (10 s at most) for the waiter to have run.
+  env.script("talk.sh",
+             "echo '{\"type\":\"set\",\"predicate\":\"door_open\",\"value\":true}'\n"
+             "i=0\n"
+             "while [ ! -e @DIR@/waiter-ran ]; do\n"
+             "  i=$((i+1)); if [ $i -gt 200 ]; then echo 'waiter never ran' >&2; exit 4; fi\n"
+             "  @SLEEP@ 0.05\n"
+             "done\n"
+             "exit 0\n");
+  env.script("waiter.sh", ": > @DIR@/waiter-ran\n");
+  auto s = env.scenario(scenario_text(
+      "set_while_running", "\"talk AND waiter\"",
+      "    talk: {kind: command, max_retries: 0, resources: [voice], command: [/bin/sh, @DIR@/talk.sh]}\n"
+      "    waiter: {kind: command, resources: [legs], preconditions: [door_open],"
+      " command: [/bin/sh, @DIR@/waiter.sh]}\n",
+      robots, clock, "{door_open: false}"));
+  auto r = run_bounded(s, {}, run_deadline);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::done);
+  CHECK(env.exists("waiter-ran"));
+  env.check_clean();
+}
+
+TEST_CASE("command/succeeded and failed lines on stdout do not decide: the exit code does",
+          "[run][command][stdout]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  CAPTURE(clock);
+  cmd_env env;
+  env.script("liar_ok.sh", "echo '{\"type\":\"failed\",\"reason\":\"lies\"}'\nexit 0\n");
+  env.script("liar_bad.sh", "echo '{\"type\":\"succeeded\"}'\necho 'really broken' >&2\nexit 3\n");
+  SECTION("says failed, exits 0: done") {
+    auto s = env.scenario(scenario_text(
+        "liar_ok", "liar",
+        "    liar: {kind: command, max_retries: 0, command: [/bin/sh, @DIR@/liar_ok.sh]}\n", 1, clock));
+    auto r = run_bounded(s, {}, run_deadline);
+    INFO(r.dump());
+    CHECK(r.report.result == ts::outcome::done);
+  }
+  SECTION("says succeeded, exits 3: failed") {
+    auto s = env.scenario(scenario_text(
+        "liar_bad", "liar",
+        "    liar: {kind: command, max_retries: 0, command: [/bin/sh, @DIR@/liar_bad.sh]}\n", 1, clock));
+    auto r = run_bounded(s, {}, run_deadline);
+    INFO(r.dump());
+    CHECK(r.report.result == ts::outcome::failed);
+    CHECK_THAT(r.report.reason, Catch::Contains("really broken"));
+  }
+  env.check_clean();
+}
+
+TEST_CASE("command/a command that closes stdout but keeps running is still waited for",
+          "[run][command][stdout]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  CAPTURE(clock);
+  cmd_env env;
+  SECTION("it then exits 3: failed, with its later stderr") {
+    env.script("closer.sh",
+               "exec 1>&-\n"
+               "@SLEEP@ 0.7\n"
+               ": > @DIR@/finished\n"
+               "echo 'failed after closing stdout' >&2\n"
+               "exit 3\n");
+    auto s = env.scenario(scenario_text(
+        "closer_bad", "closer",
+        "    closer: {kind: command, max_retries: 0, command: [/bin/sh, @DIR@/closer.sh]}\n", 1, clock));
+    auto t0 = steady::now();
+    auto r = run_bounded(s, {}, run_deadline);
+    INFO(r.dump());
+    CHECK(since(t0) >= 0.6);
+    CHECK(r.report.result == ts::outcome::failed);
+    CHECK_THAT(r.report.reason, Catch::Contains("failed after closing stdout"));
+    CHECK(env.exists("finished"));
+  }
+  SECTION("it then exits 0: the next step starts only after it ended") {
+    env.script("closer.sh", "exec 1>&-\n@SLEEP@ 0.7\n: > @DIR@/finished\nexit 0\n");
+    env.script("check.sh", "test -e @DIR@/finished || { echo 'started before closer ended' >&2; exit 5; }\n");
+    auto s = env.scenario(
+        scenario_text("closer_ok", "\"closer THEN check\"",
+                      "    closer: {kind: command, command: [/bin/sh, @DIR@/closer.sh]}\n"
+                      "    check: {kind: command, max_retries: 0, command: [/bin/sh, @DIR@/check.sh]}\n",
+                      1, clock));
+    auto r = run_bounded(s, {}, run_deadline);
+    INFO(r.dump());
+    CHECK(r.report.result == ts::outcome::done);
+  }
+  env.check_clean();
+}
+
+TEST_CASE("command/a huge stdout line (> 64 KiB) does not crash, and the lines after it still count",
+          "[run][command][stdout]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  CAPTURE(clock);
+  cmd_env env;
+  env.script("huge.sh",
+             "head -c 300000 /dev/zero | tr '\\0' x\n"
+             "echo\n"
+             "echo '{\"type\":\"set\",\"predicate\":\"after_huge\",\"value\":true}'\n"
+             "exit 0\n");
+  auto s = env.scenario(
+      scenario_text("huge_line", "\"huge THEN next\"",
+                    "    huge: {kind: command, max_retries: 0, command: [/bin/sh, @DIR@/huge.sh]}\n"
+                    "    next: {duration: 1, preconditions: [after_huge]}\n",
+                    1, clock, "{after_huge: false}"));
+  auto r = run_bounded(s, {}, run_deadline);
+  INFO(r.dump());
+  CHECK(r.count("huge", "end") == 1);
+  CHECK(r.report.result == ts::outcome::done);
+  env.check_clean();
+}
+
+TEST_CASE("command/megabytes on stdout and stderr are drained: no hang, a bounded reason",
+          "[run][command][stdout]") {
+  cmd_env env;
+  SECTION("8 MiB on stdout without a newline, exit 0") {
+    env.script("flood.sh", "head -c 8388608 /dev/zero | tr '\\0' y\nexit 0\n");
+    auto s = env.scenario(scenario_text(
+        "flood_out", "flood",
+        "    flood: {kind: command, max_retries: 0, command: [/bin/sh, @DIR@/flood.sh]}\n", 1, "virtual"));
+    auto r = run_bounded(s, {}, run_deadline);
+    INFO(r.dump().substr(0, 4000));
+    CHECK(r.report.result == ts::outcome::done);
+  }
+  SECTION("8 MiB on stderr, then a last line, exit 3") {
+    env.script("flood.sh",
+               "head -c 8388608 /dev/zero | tr '\\0' z >&2\necho >&2\necho 'final words' >&2\nexit 3\n");
+    auto s = env.scenario(scenario_text(
+        "flood_err", "flood",
+        "    flood: {kind: command, max_retries: 0, command: [/bin/sh, @DIR@/flood.sh]}\n", 1, "virtual"));
+    auto r = run_bounded(s, {}, run_deadline);
+    INFO(r.dump().substr(0, 4000));
+    CHECK(r.report.result == ts::outcome::failed);
+    CHECK_THAT(r.report.reason, Catch::Contains("final words"));
+    CHECK(r.report.reason.size() < 65536);
+  }
+  env.check_clean();
+}
+
+// =============================================================================================
+// Timeout, cancel, abort, release
+
+TEST_CASE("command/timeout: a sleep 30 with timeout 0.5 fails quickly with 'timed out'",
+          "[run][command][timeout]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  auto robots = GENERATE(1, 2);
+  CAPTURE(clock, robots);
+  cmd_env env;
+  auto s = env.scenario(
+      scenario_text("timeout", "slow",
+                    "    slow: {kind: command, max_retries: 0, timeout: 0.5, command: ['@SLEEP@', '30']}\n",
+                    robots, clock));
+  auto t0 = steady::now();
+  auto r = run_bounded(s, {}, run_deadline);
+  double wall = since(t0);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::failed);
+  CHECK_THAT(r.report.reason, Catch::Contains("timed out"));
+  CHECK(wall >= 0.4);
+  CHECK(wall < 6.0);
+  env.check_clean();
+}
+
+TEST_CASE("command/cancel: an OR whose other branch wins aborts the command and its whole process group",
+          "[run][command][cancel]") {
+  // Real clock, two robots, each able to do one alternative only, both waiting for `go` (an
+  // event at t = 1): when they start at once, before hearing of each other, the OR keeps the
+  // first in child order (quick) and long's holder aborts it (docs/semantics.md §3, OR). That is
+  // a race (with the virtual clock robots act one at a time, so it never happens there): when
+  // one robot hears of the other's claim first, there is nothing to cancel — then long ends by
+  // itself after 3 s and the run is tried again, up to 10 times.
+  bool raced = false;
+  for (int attempt = 0; attempt < 10 && !raced; ++attempt) {
+    cmd_env env;
+    env.script("long.sh",
+               "@SLEEP@ 300 &\nchild=$!\n: > @DIR@/spawned\n"
+               "@SLEEP@ 3\nkill $child\nexit 0\n");
+    auto s = env.scenario(env.subst(R"Y(scenario: or_cancel
+task:
+  task: or_cancel
+  tree: "quick OR long"
+  behaviors:
+    quick: {duration: 1, capabilities: [q], preconditions: [go]}
+    long: {kind: command, duration: 1, capabilities: [l], preconditions: [go], command: [/bin/sh, '@DIR@/long.sh']}
+robots: [{id: r1, capabilities: [q]}, {id: r2, capabilities: [l]}]
+world: {predicates: {go: false}}
+events: [{at: 1, set: {go: true}}]
+clock: {kind: real, speed: 10}
+stall_timeout: 5
+)Y"));
+    auto t0 = steady::now();
+    auto r = run_bounded(s, {}, 15);
+    double wall = since(t0);
+    if (r.count("long", "start") == 0 || r.count("quick", "start") == 0) {
+      env.check_clean(10);
+      continue;  // no race this time
+    }
+    raced = true;
+    INFO("attempt " << attempt << "\n" << r.dump());
+    CHECK(r.report.result == ts::outcome::done);
+    CHECK(r.count("quick", "end") == 1);
+    CHECK(r.count("long", "end") == 0);
+    CHECK(r.count("long", "abort") >= 1);
+    CHECK(wall < 2.5);  // long did not run its 3 s
+    env.check_clean(10);
+  }
+  if (!raced) WARN("the two alternatives never started at once in 10 runs: nothing was cancelled");
+}
+
+TEST_CASE(
+    "command/abort: x WHILE keep with d = 0, keep lost: x's program and its child are killed, x runs again",
+    "[run][command][cancel][while]") {
+  cmd_env env;
+  REQUIRE(::symlink("/bin/sleep", env.path("mark-x").c_str()) == 0);
+  // x: the first run spawns a marked sleep and sleeps; the second (after keep saw the first's
+  // processes gone) ends at once.
+  env.script("x.sh",
+             "echo run >> @DIR@/xruns\n"
+             "if [ -e @DIR@/x-gone ]; then exit 0; fi\n"
+             "@DIR@/mark-x 300 &\n"
+             ": > @DIR@/spawned\n"
+             "@DIR@/mark-x 300\n");
+  env.script("keep.sh",
+             "echo '{\"type\":\"achieved\"}'\n"
+             "i=0\n"
+             "while [ ! -e @DIR@/spawned ]; do\n"
+             "  i=$((i+1)); if [ $i -gt 200 ]; then echo 'x never spawned' >&2; exit 4; fi\n"
+             "  @SLEEP@ 0.05\n"
+             "done\n"
+             "echo '{\"type\":\"lost\"}'\n"
+             "i=0\n"
+             "while pgrep -f @DIR@/mark-x > /dev/null; do\n"
+             "  i=$((i+1)); if [ $i -gt 200 ]; then echo 'x was not killed' >&2; exit 5; fi\n"
+             "  @SLEEP@ 0.05\n"
+             "done\n"
+             ": > @DIR@/x-gone\n"
+             "echo '{\"type\":\"achieved\"}'\n"
+             "exec @SLEEP@ 300\n");
+  auto s =
+      env.scenario(scenario_text("while_abort", "\"x WHILE keep\"",
+                                 "    x: {kind: command, max_retries: 0, command: [/bin/sh, @DIR@/x.sh]}\n"
+                                 "    keep: {kind: command, resources: [mind], max_retries: 0,"
+                                 " command: [/bin/sh, @DIR@/keep.sh]}\n",
+                                 1, "real", "{}", "rules: {d: 0}\n"));
+  auto r = run_bounded(s, {}, 20);
+  INFO(r.dump());
+  CHECK(env.exists("x-gone"));
+  CHECK(r.count("x", "abort") >= 1);
+  CHECK(r.report.result == ts::outcome::done);
+  CHECK(env.read("xruns") == "run\nrun\n");
+  env.check_clean(10);
+}
+
+TEST_CASE("command/cancel when the task ends: the running command and the child it spawned are gone",
+          "[run][command][cancel]") {
+  // Real clock only: with the virtual clock time stands still while long (a job) runs, so the
+  // failer's result, due at its start + its wall time, waits for long to end (docs/semantics.md,
+  // Virtual clock, 3): by design nothing is cancelled there.
+  auto clock = std::string("real");
+  auto robots = GENERATE(1, 2);
+  auto ignores_term = GENERATE(false, true);
+  CAPTURE(clock, robots, ignores_term);
+  cmd_env env;
+  // long spawns two marked sleeps and says so; failer waits for that, then fails for good, which
+  // fails its root and ends the run: long is cancelled. With trap '' TERM (inherited by the
+  // sleeps), only the SIGKILL after the grace period ends them.
+  env.script("long.sh", std::string(ignores_term ? "trap '' TERM\n" : "") +
+                            "@SLEEP@ 300 &\n@SLEEP@ 300 &\n: > @DIR@/spawned\nwait\nwait\n");
+  env.script("failer.sh",
+             "i=0\n"
+             "while [ ! -e @DIR@/spawned ]; do\n"
+             "  i=$((i+1)); if [ $i -gt 200 ]; then echo 'long never spawned' >&2; exit 4; fi\n"
+             "  @SLEEP@ 0.05\n"
+             "done\n"
+             "echo 'giving up on purpose' >&2\n"
+             "exit 3\n");
+  auto s = env.scenario(scenario_text(
+      "end_cancel", "[long, failer]",
+      "    long: {kind: command, resources: [arm], command: [/bin/sh, @DIR@/long.sh]}\n"
+      "    failer: {kind: command, resources: [legs], max_retries: 0, command: [/bin/sh, @DIR@/failer.sh]}\n",
+      robots, clock));
+  auto r = run_bounded(s, {}, run_deadline);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::failed);
+  CHECK_THAT(r.report.reason, Catch::Contains("giving up on purpose"));
+  CHECK(env.exists("spawned"));
+  env.check_clean(ignores_term ? 12 : 8);
+}
+
+TEST_CASE("command/a program that ignores SIGTERM is killed after the grace period when its timeout passes",
+          "[run][command][cancel][timeout]") {
+  cmd_env env;
+  env.script("stubborn.sh", "trap '' TERM\n@SLEEP@ 300 &\n: > @DIR@/spawned\nwhile :; do @SLEEP@ 1; done\n");
+  auto s = env.scenario(scenario_text(
+      "stubborn", "stubborn",
+      "    stubborn: {kind: command, max_retries: 0, timeout: 0.5, command: [/bin/sh, @DIR@/stubborn.sh]}\n",
+      1, "real"));
+  auto t0 = steady::now();
+  auto r = run_bounded(s, {}, run_deadline);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::failed);
+  CHECK_THAT(r.report.reason, Catch::Contains("timed out"));
+  CHECK(env.exists("spawned"));
+  env.check_clean(12);
+  CHECK(since(t0) < 15);
+}
+
+TEST_CASE("command/a long command survives other commands starting and ending beside it", "[run][command]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  CAPTURE(clock);
+  cmd_env env;
+  env.script("long.sh", "@SLEEP@ 1.5\n: > @DIR@/long-done\nexit 0\n");
+  env.script("short.sh", "exit 0\n");
+  auto s = env.scenario(scenario_text(
+      "beside", "\"long AND (s1 THEN s2 THEN s3 THEN s4 THEN s5)\"",
+      "    long: {kind: command, max_retries: 0, resources: [arm], command: [/bin/sh, @DIR@/long.sh]}\n"
+      "    s1: {kind: command, resources: [legs], command: [/bin/sh, @DIR@/short.sh]}\n"
+      "    s2: {kind: command, resources: [legs], command: [/bin/sh, @DIR@/short.sh]}\n"
+      "    s3: {kind: command, resources: [legs], command: [/bin/sh, @DIR@/short.sh]}\n"
+      "    s4: {kind: command, resources: [legs], command: [/bin/sh, @DIR@/short.sh]}\n"
+      "    s5: {kind: command, resources: [legs], command: [/bin/sh, @DIR@/short.sh]}\n",
+      1, clock));
+  auto r = run_bounded(s, {}, run_deadline);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::done);
+  CHECK(env.exists("long-done"));
+  env.check_clean();
+}
+
+TEST_CASE("command/a program that does not exist fails with a reason naming it", "[run][command]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  CAPTURE(clock);
+  cmd_env env;
+  SECTION("an absolute path") {
+    auto s = env.scenario(scenario_text(
+        "noprog", "ghost",
+        "    ghost: {kind: command, max_retries: 0, command: [/nonexistent-dir/teamtree-ghost-prog, x]}\n", 1,
+        clock));
+    auto r = run_bounded(s, {}, run_deadline);
+    INFO(r.dump());
+    CHECK(r.report.result == ts::outcome::failed);
+    CHECK_THAT(r.report.reason, Catch::Contains("teamtree-ghost-prog"));
+  }
+  SECTION("a bare name on no PATH") {
+    auto s = env.scenario(scenario_text(
+        "noprog", "ghost", "    ghost: {kind: command, max_retries: 0, command: [teamtree-ghost-prog-zz]}\n",
+        1, clock));
+    auto r = run_bounded(s, {}, run_deadline);
+    INFO(r.dump());
+    CHECK(r.report.result == ts::outcome::failed);
+    CHECK_THAT(r.report.reason, Catch::Contains("teamtree-ghost-prog-zz"));
+  }
+  SECTION("a file that is not executable") {
+    env.write("plain.txt", "not a program\n");
+    auto s = env.scenario(scenario_text(
+        "noexec", "ghost", "    ghost: {kind: command, max_retries: 0, command: ['@DIR@/plain.txt']}\n", 1,
+        clock));
+    auto r = run_bounded(s, {}, run_deadline);
+    INFO(r.dump());
+    CHECK(r.report.result == ts::outcome::failed);
+    CHECK_THAT(r.report.reason, Catch::Contains("plain.txt"));
+  }
+  env.check_clean();
+}
+
+// =============================================================================================
+// Maintenance: WHILE
+
+TEST_CASE("command/x WHILE keep, keep a command that says achieved and then sleeps: completes, keep released",
+          "[run][command][while]") {
+  auto clock = GENERATE(as<std::string>{}, "virtual", "real");
+  auto robots = GENERATE(1, 2);
+  CAPTURE(clock, robots);
+  cmd_env env;
+  // Virtual clock too: "a maintenance one that has achieved its condition do[es] not hold [world
+  // time]" (docs/semantics.md §6, docs/design-notes.md "Outside work holds virtual time").
+  // The virtual variant sleeps 40 s, not 300: if the clock waited for it, the run would hang
+  // until then (caught by the deadline) and the sleep still end on its own.
+  env.script("keep.sh", "echo '{\"type\":\"achieved\"}'\nexec @SLEEP@ " +
+                            std::string(clock == "real" ? "300" : "40") + "\n");
+  auto s = env.scenario(
+      scenario_text("while_keep", "\"x WHILE keep\"",
+                    "    x: {duration: 2}\n"
+                    "    keep: {kind: command, resources: [mind], command: [/bin/sh, @DIR@/keep.sh]}\n",
+                    robots, clock));
+  auto r = run_bounded(s, {}, 20);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::done);
+  CHECK(r.count("x", "end") == 1);
+  CHECK(r.count("keep", "fail") == 0);
+  env.check_clean(10);
+}
+
+TEST_CASE(
+    "command/keep says lost: x (a command) is suspended — its program stopped, not failed — and run again",
+    "[run][command][while]") {
+  cmd_env env;
+  env.script("keep.sh",
+             "echo '{\"type\":\"achieved\"}'\n"
+             "i=0\n"
+             "while [ ! -e @DIR@/xruns ]; do\n"
+             "  i=$((i+1)); if [ $i -gt 200 ]; then echo 'x never ran' >&2; exit 4; fi\n"
+             "  @SLEEP@ 0.05\n"
+             "done\n"
+             "@SLEEP@ 0.3\n"
+             "echo '{\"type\":\"lost\"}'\n"
+             "@SLEEP@ 0.5\n"
+             "echo '{\"type\":\"achieved\"}'\n"
+             "exec @SLEEP@ 300\n");
+  env.script("x.sh", "echo run >> @DIR@/xruns\n@SLEEP@ 1.5\nexit 0\n");
+  auto s = env.scenario(
+      scenario_text("while_lost", "\"x WHILE keep\"",
+                    "    x: {kind: command, max_retries: 0, command: [/bin/sh, @DIR@/x.sh]}\n"
+                    "    keep: {kind: command, resources: [mind], command: [/bin/sh, @DIR@/keep.sh]}\n",
+                    1, "real"));
+  auto r = run_bounded(s, {}, 20);
+  INFO(r.dump());
+  CHECK(r.report.result == ts::outcome::done);
+  CHECK(r.count("x", "suspend") >= 1);
+  CHECK(r.count("x", "resume") >= 1);
+  CHECK(env.read("xruns") == "run\nrun\n");
+  env.check_clean(10);
+}
+
+// =============================================================================================
+// The robot process dies: no orphan, no zombie
+
+TEST_CASE("command/SIGKILL of a teamtree run leaves no process of its commands behind",
+          "[run][command][processes]") {
+  auto robots = GENERATE(1, 2);
+  CAPTURE(robots);
+  cmd_env env;
+  env.script("spawn.sh", "cat > /dev/null\n@SLEEP@ 300 &\n@SLEEP@ 300 &\nwait\n");
+  auto path =
+      env.write("kill.yaml", scenario_text("sigkill", "\"spawn(one) AND spawn(two)\"",
+                                           "    spawn: {kind: command, params: {tag: null}, resources: [],"
+                                           " command: [/bin/sh, @DIR@/spawn.sh, '{tag}']}\n",
+                                           robots, "real", "{}", "", 120));
+  process p({TEAMTREE_BINARY, "run", path}, env.path("run.out"), env.path("run.err"));
+  std::vector<pid_t> marked;
+  bool up =
+      wait_until([&] { return (marked = processes_mentioning(env.sleeper())).size() >= 4 || !p.running(); },
+                 seconds_d(15));
+  INFO("teamtree run output:\n" << p.all());
+  REQUIRE(up);
+  REQUIRE(p.running());
+  REQUIRE(marked.size() == 4);
+  p.signal(SIGKILL);
+  CHECK(p.wait(seconds_d(5)).value_or(-1) == 128 + SIGKILL);
+  env.check_clean(10);
+}
+
+TEST_CASE("command/SIGINT to a teamtree run stops its commands' processes", "[run][command][processes]") {
+  cmd_env env;
+  env.script("spawn.sh", "@SLEEP@ 300 &\n@SLEEP@ 300 &\nwait\n");
+  auto path =
+      env.write("int.yaml", scenario_text("sigint", "spawn",
+                                          "    spawn: {kind: command, command: [/bin/sh, @DIR@/spawn.sh]}\n",
+                                          1, "real", "{}", "", 120));
+  process p({TEAMTREE_BINARY, "run", path}, env.path("run.out"), env.path("run.err"));
+  bool up = wait_until([&] { return processes_mentioning(env.sleeper()).size() >= 2 || !p.running(); },
+                       seconds_d(15));
+  INFO("teamtree run output:\n" << p.all());
+  REQUIRE(up);
+  REQUIRE(p.running());
+  p.signal(SIGINT);
+  CHECK(p.wait(seconds_d(10)).has_value());
+  env.check_clean(10);
+}
+
+// =============================================================================================
+// Across processes
+
+TEST_CASE(
+    "command/across processes: a set from r1's command lets r2's command start; SIGKILL of a robot "
+    "process takes its command with it",
+    "[run][command][net]") {
+  teamtree::testing::net_team t;
+  const std::string d = t.dir().string();
+  auto sub = [&](const std::string& s) { return replace_all(s, "@DIR@", d); };
+  auto script = [&](const std::string& name, const std::string& body) {
+    auto p = t.write(name, "#!/bin/sh\n" + sub(body));
+    ::chmod(p.c_str(), 0755);
+    return p;
+  };
+  script("setter.sh",
+         "echo '{\"type\":\"set\",\"predicate\":\"p\",\"value\":true}'\n"
+         "i=0\n"
+         "while [ ! -e @DIR@/waiter-ran ]; do\n"
+         "  i=$((i+1)); if [ $i -gt 300 ]; then echo 'waiter never ran' >&2; exit 4; fi\n"
+         "  sleep 0.05\n"
+         "done\n");
+  script("waiter.sh", ": > @DIR@/waiter-ran\n");
+  script("touch.sh", "printf '%s\\n' \"$1\" >> @DIR@/log\n");
+  SECTION("launch: the team completes") {
+    auto task = t.write("task.yaml", sub("task: cmd_team\n"
+                                         "tree: \"(setter AND waiter) THEN touch_file(done)\"\n"
+                                         "behaviors:\n"
+                                         "  setter: {kind: command, capabilities: [a], max_retries: 0,"
+                                         " command: [/bin/sh, @DIR@/setter.sh]}\n"
+                                         "  waiter: {kind: command, capabilities: [b], preconditions: [p],"
+                                         " command: [/bin/sh, @DIR@/waiter.sh]}\n"
+                                         "  touch_file: {kind: command, params: {name: null},"
+                                         " command: [/bin/sh, @DIR@/touch.sh, '{name}']}\n"));
+    auto team =
+        t.write_team("team.yaml", "cmd_team", task,
+                     {"{id: r1, capabilities: [a]}", "{id: r2, capabilities: [b]}"}, 10, "{p: false}");
+    auto json = (t.dir() / "merged.json").string();
+    auto& l = t.start("launch", {"launch", team, "--json", json});
+    auto code = l.wait(seconds_d(60));
+    INFO(t.output("launch"));
+    CHECK(code.value_or(-1) == 0);
+    CHECK(fs::exists(t.dir() / "waiter-ran"));
+    CHECK(teamtree::testing::slurp(t.dir() / "log") == "done\n");
+    t.finish();
+  }
+  SECTION("a robot process SIGKILLed while its command runs") {
+    auto sleeper = d + "/mark-sleep";
+    REQUIRE(::symlink("/bin/sleep", sleeper.c_str()) == 0);
+    script("spawn.sh", "@DIR@/mark-sleep 300 &\n@DIR@/mark-sleep 300 &\nwait\n");
+    auto task = t.write("task.yaml", sub("task: kill_team\n"
+                                         "tree: spawn\n"
+                                         "behaviors:\n"
+                                         "  spawn: {kind: command, command: [/bin/sh, @DIR@/spawn.sh]}\n"));
+    auto team = t.write_team("team.yaml", "kill_team", task, {"r1"}, 1);
+    t.world(team);
+    auto& r1 = t.robot(team, "r1", {"--stall-timeout", "120"});
+    bool up =
+        wait_until([&] { return processes_mentioning(sleeper).size() >= 2 || !r1.running(); }, seconds_d(20));
+    INFO(t.outputs({"world", "r1"}));
+    REQUIRE(up);
+    REQUIRE(r1.running());
+    r1.signal(SIGKILL);
+    CHECK(r1.wait(seconds_d(5)).value_or(-1) == 128 + SIGKILL);
+    std::vector<pid_t> left;
+    bool gone = wait_until([&] { return (left = processes_mentioning(sleeper)).empty(); }, seconds_d(10));
+    INFO("left: " << describe_pids(left));
+    CHECK(gone);
+    t.finish();
+  }
+}
