@@ -6,9 +6,10 @@ cd "$(dirname "$0")/.."
 
 # libssl-dev: the team's certificates and TLS between processes (OpenSSL 3)
 # clang, libclang-rt-14-dev: the libFuzzer targets of tests/fuzz; clang-format: ctest format_check
+# python3: example 04's controller and the person-page test; chromium: that test's browser
 packages=(g++ cmake ninja-build libcaf-dev libssl-dev libboost-dev libspdlog-dev libfmt-dev catch2
           libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libbenchmark-dev graphviz
-          clang libclang-rt-14-dev clang-format)
+          clang libclang-rt-14-dev clang-format python3 chromium)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
