@@ -147,11 +147,16 @@ void controller_latency(const json& d) {
                "controller's `succeeded` to the next `start` any controller receives, against the same "
                "chain of simulated behaviors in the same run (end → next start).\n\n"
             << "| | median µs | p90 µs |\n|---|---|---|\n"
-            << "| through the controllers | " << num(d, "controller_median_us") << " | "
-            << num(d, "controller_p90_us") << " |\n"
+            << "| through the controllers (asked once the claim window of " << num(d, "claim_window_ms")
+            << " ms has passed) | " << num(d, "controller_median_us") << " | " << num(d, "controller_p90_us")
+            << " |\n"
+            << "| through the controllers, claim window 0 (`--claim-window 0`) | "
+            << num(d, "controller_no_window_median_us") << " | " << num(d, "controller_no_window_p90_us")
+            << " |\n"
             << "| in the process | " << num(d, "in_process_median_us") << " | " << num(d, "in_process_p90_us")
             << " |\n"
-            << "| ratio (median) | " << num(d, "ratio") << "× | |\n\n";
+            << "| ratio (median), with the window and without | " << num(d, "ratio") << "×, "
+            << num(d, "no_window_ratio") << "× | |\n\n";
 }
 
 }  // namespace

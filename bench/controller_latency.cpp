@@ -23,6 +23,7 @@
 #include <optional>
 #include <thread>
 
+#include "teamtree/actors/deadlines.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/net/endpoint.hpp"
 #include "teamtree/sim/team_run.hpp"
@@ -121,7 +122,7 @@ void controller(std::uint16_t port, const std::string& robot, timeline& tl) {
   close(fd);
 }
 
-std::pair<std::vector<double>, std::string> outside(int steps) {
+std::pair<std::vector<double>, std::string> outside(int steps, double claim_window_s) {
   auto registry = behaviors::registry::with_builtins();
   auto scenario = chain(steps, "external");
   behaviors::controller_hub hub;
@@ -134,6 +135,7 @@ std::pair<std::vector<double>, std::string> outside(int steps) {
     sim::run_options opt;
     opt.hub = &hub;
     opt.wait_controllers = 2;
+    opt.claim_window_s = claim_window_s;
     auto report = sim::run_scenario(scenario, opt, registry);
     outcome = std::string(sim::to_string(report.result));
     // Closing the endpoint ends the controllers.
@@ -165,7 +167,10 @@ int main(int argc, char** argv) {
   for (int i = 1; i + 1 < argc; ++i)
     if (std::strcmp(argv[i], "--steps") == 0) steps = std::max(2, std::atoi(argv[i + 1]));
   auto in = inside(steps);
-  auto [out, outcome] = outside(steps);
+  // A controller is asked once the claim window has passed (no robot that loses the verdict
+  // starts work with side effects): with the default window, and without one.
+  auto [out, outcome] = outside(steps, actors::default_claim_window_s);
+  auto [raw, raw_outcome] = outside(steps, 0);
   const double in_med = median(in), out_med = median(out);
   nlohmann::json j{{"steps", steps},
                    {"robots", 2},
@@ -173,9 +178,13 @@ int main(int argc, char** argv) {
                    {"samples", out.size()},
                    {"controller_median_us", out_med},
                    {"controller_p90_us", p90(out)},
+                   {"claim_window_ms", actors::default_claim_window_s * 1000},
+                   {"controller_no_window_median_us", median(raw)},
+                   {"controller_no_window_p90_us", p90(raw)},
+                   {"no_window_ratio", in_med > 0 ? median(raw) / in_med : 0},
                    {"in_process_median_us", in_med},
                    {"in_process_p90_us", p90(in)},
                    {"ratio", in_med > 0 ? out_med / in_med : 0}};
   std::cout << j.dump(2) << std::endl;
-  return outcome == "done" ? 0 : 1;
+  return outcome == "done" && raw_outcome == "done" ? 0 : 1;
 }
