@@ -216,7 +216,8 @@ const task::behavior_spec& leaf_context::spec() const {
   return self_->state.ctx->tree->at(self_->state.me).behavior;
 }
 double leaf_context::claim_window() const {
-  return env().claim_window();
+  // Alone, nobody can contest the claim.
+  return self_->state.ctx->team_size > 1 ? env().claim_window() : 0;
 }
 double leaf_context::speed() const {
   return self_->state.ctx->speed;
