@@ -14,6 +14,7 @@
 #include <mutex>
 #include <thread>
 
+#include "outside_hold.hpp"
 #include "supervised_process.hpp"
 #include "teamtree/behaviors/builtin.hpp"
 #include "teamtree/behaviors/reports.hpp"
@@ -257,22 +258,13 @@ class command : public behavior {
         });
       });
     };
-    outside_ = ctx.begin_outside();
-    holding_ = true;
+    hold_.hold(ctx);
     // Its own thread, never a scheduler thread: it forks, reads the pipes and reaps.
     std::thread([argv, input = spec.params.dump() + "\n", timeout = spec.timeout, ctl = ctl_, line, ended] {
       ended(run_program(argv, input, timeout, ctl, line));
     }).detach();
   }
-  void unhold(behavior_context& ctx, std::function<void()> then) {
-    if (!holding_) {
-      if (then) then();
-      return;
-    }
-    holding_ = false;
-    ctx.end_outside(
-        outside_, then ? std::move(then) : [] {});
-  }
+  void unhold(behavior_context& ctx, std::function<void()> then) { hold_.release(ctx, std::move(then)); }
   void stop() {
     ++generation_;
     if (ctl_) ctl_->request_stop();
@@ -281,8 +273,7 @@ class command : public behavior {
   std::shared_ptr<command_control> ctl_;
   std::uint64_t generation_ = 0;  // of the program now; a stopped one's reports are void
   timer_id waiting_ = 0;          // the claim window, before the program starts
-  bool holding_ = false;
-  timer_id outside_ = 0;
+  detail::outside_hold hold_;
 };
 
 }  // namespace

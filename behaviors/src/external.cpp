@@ -2,6 +2,7 @@
 // given to a controller through the hub; its reports come back through the context's inbox.
 // While the controller works, virtual world time stands still (like a blocking job's).
 
+#include "outside_hold.hpp"
 #include "teamtree/behaviors/builtin.hpp"
 #include "teamtree/behaviors/controller_hub.hpp"
 
@@ -89,27 +90,15 @@ class external : public behavior {
         apply_report(ctx, r);
     }
   }
-  void hold(behavior_context& ctx) {
-    if (!holding_) outside_ = ctx.begin_outside();
-    holding_ = true;
-  }
-  void unhold(behavior_context& ctx, std::function<void()> then) {
-    if (!holding_) {
-      if (then) then();
-      return;
-    }
-    holding_ = false;
-    ctx.end_outside(
-        outside_, then ? std::move(then) : [] {});
-  }
+  void hold(behavior_context& ctx) { hold_.hold(ctx); }
+  void unhold(behavior_context& ctx, std::function<void()> then) { hold_.release(ctx, std::move(then)); }
   void stop(const std::string& why) {
     if (hub_ && !id_.empty()) hub_->tell(std::exchange(id_, {}), "cancel", why);
   }
 
   controller_hub* hub_;
   std::string id_;  // the run the controller has, until it ends
-  bool holding_ = false;
-  timer_id outside_ = 0;
+  detail::outside_hold hold_;
   timer_id waiting_ = 0;  // the claim window, before the controller is asked
 };
 
