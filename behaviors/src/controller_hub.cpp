@@ -50,13 +50,15 @@ void controller_hub::detach(int id) {
     }
     controllers_.erase(it);
   }
+  // The robot hears first that the kinds are gone, then the runs fail: the retry a failure
+  // brings must not be offered to this controller again.
+  for (auto& w : watchers_of(robot)) w();
   for (auto& [listener, why] : failed) {
     report r;
     r.kind = report_kind::failed;
     r.text = why;
     listener(r);
   }
-  for (auto& w : watchers_of(robot)) w();
 }
 
 bool controller_hub::deliver(int id, const report& r, std::string& error) {

@@ -22,7 +22,8 @@ class outside_hold {
       return;
     }
     held_ = false;
-    ctx.end_outside(id_, then ? std::move(then) : [] {});
+    ctx.end_outside(
+        id_, then ? std::move(then) : [] {});
   }
 
  private:
