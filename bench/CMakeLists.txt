@@ -1,5 +1,5 @@
 # Benchmarks: commands that print JSON, each measuring raw CAF in the same run.
-add_library(teamtree_bench_support STATIC raw_caf.cpp tree_gen.cpp)
+add_library(teamtree_bench_support STATIC raw_caf.cpp trace_gaps.cpp tree_gen.cpp)
 target_link_libraries(teamtree_bench_support PUBLIC teamtree::sim CAF::core PRIVATE teamtree_warnings)
 
 add_executable(decision_latency decision_latency.cpp)
@@ -22,4 +22,4 @@ add_executable(bench_tables bench_tables.cpp)
 target_link_libraries(bench_tables PRIVATE nlohmann_json::nlohmann_json teamtree_warnings)
 
 add_executable(controller_latency controller_latency.cpp)
-target_link_libraries(controller_latency PRIVATE teamtree::sim teamtree::net spdlog::spdlog nlohmann_json::nlohmann_json teamtree_warnings)
+target_link_libraries(controller_latency PRIVATE teamtree_bench_support teamtree::net spdlog::spdlog nlohmann_json::nlohmann_json teamtree_warnings)

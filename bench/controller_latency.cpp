@@ -27,21 +27,20 @@
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/net/endpoint.hpp"
 #include "teamtree/sim/team_run.hpp"
-#include "teamtree/task/loader.hpp"
 #include "teamtree/task/task_tree.hpp"
+#include "trace_gaps.hpp"
+#include "tree_gen.hpp"
 
 using namespace teamtree;
 using clk = std::chrono::steady_clock;
 
 namespace {
 
+// s0 THEN s1 THEN … on robots r1 and r2, every behavior of `kind`.
 task::scenario_spec chain(int steps, const std::string& kind) {
-  std::string tree;
-  for (int i = 0; i < steps; ++i) tree += (i ? " THEN s" : "s") + std::to_string(i);
-  std::string yaml = "scenario: chain\ntask:\n  task: chain\n  tree: \"" + tree +
-                     "\"\n  defaults: {kind: " + kind +
-                     ", duration: 0}\nrobots: [{id: r1}, {id: r2}]\nclock: {kind: real}\n";
-  return task::load_scenario_text(yaml, "chain.yaml");
+  auto s = bench::scenario_for(bench::then_chain(steps), 0.0, 2, task::clock_kind::real_clock);
+  for (auto& [name, b] : s.task.behaviors) b.kind = kind;
+  return s;
 }
 
 double median(std::vector<double> v) {
@@ -60,18 +59,7 @@ std::vector<double> inside(int steps) {
   auto registry = behaviors::registry::with_builtins();
   auto scenario = chain(steps, "timed");
   auto tree = task::task_tree::build(scenario.task);
-  auto report = sim::run_scenario(scenario, {}, registry);
-  std::vector<double> gaps;
-  double last_end = -1;
-  for (const auto& e : report.trace) {
-    if (e.node < 0 || !tree.at(e.node).is_leaf()) continue;
-    if (e.event == "end") last_end = e.t;
-    if (e.event == "start" && last_end >= 0) {
-      gaps.push_back((e.t - last_end) * 1e6);
-      last_end = -1;
-    }
-  }
-  return gaps;
+  return bench::end_to_start_gaps_us(sim::run_scenario(scenario, {}, registry), tree);
 }
 
 struct timeline {

@@ -21,6 +21,7 @@
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/sim/team_run.hpp"
 #include "teamtree/task/task_tree.hpp"
+#include "trace_gaps.hpp"
 #include "tree_gen.hpp"
 
 using namespace teamtree;
@@ -52,17 +53,7 @@ nlohmann::json measure(const std::string& name, const std::string& expr, int thr
   auto tree = task::task_tree::build(scenario.task);
   auto report = sim::run_scenario(scenario, opt, registry);
   double hops = mean_hops(tree);
-  // end → next start, from the trace.
-  std::vector<double> gaps;
-  double last_end = -1;
-  for (const auto& e : report.trace) {
-    if (e.node < 0 || !tree.at(e.node).is_leaf()) continue;
-    if (e.event == "end") last_end = e.t;
-    if (e.event == "start" && last_end >= 0) {
-      gaps.push_back((e.t - last_end) * 1e6);
-      last_end = -1;
-    }
-  }
+  auto gaps = bench::end_to_start_gaps_us(report, tree);
   std::sort(gaps.begin(), gaps.end());
   double median = gaps.empty() ? 0 : gaps[gaps.size() / 2];
   double max = gaps.empty() ? 0 : gaps.back();
