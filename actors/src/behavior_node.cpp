@@ -59,6 +59,15 @@ leaf_phase phase_of(const leaf_state& st) {
   return st.run && st.run->pending() ? leaf_phase::working : leaf_phase::holding;
 }
 
+// Why this leaf failed, as a teammate's report will say it (bounded: a peer refuses longer).
+std::string peer_reason(const leaf_state& st) {
+  std::string r = !st.fail_reason.empty() ? st.fail_reason
+                  : st.failures > 0       ? "failed " + std::to_string(st.failures) + " times"
+                                          : std::string{};
+  if (r.size() > max_peer_reason) r.resize(max_peer_reason);
+  return r;
+}
+
 void report(leaf_ptr self) {
   auto& st = self->state;
   const auto& ctx = *st.ctx;
@@ -68,8 +77,11 @@ void report(leaf_ptr self) {
                                 : (st.status == node_status::active ? node_status::inactive : st.status);
   double pl = ps == node_status::active && !is_exclusive(st) ? st.input.level : 0;
   bool pa = ps == node_status::active && st.achieved;
-  if (st.told.news(ps, pl, pa))
-    ctx.tell_peers(self, peer_msg{st.me, ctx.robot, ps, pl, st.score, st.started_at, pa}, st.links);
+  if (st.told.news(ps, pl, pa)) {
+    peer_msg pm{st.me, ctx.robot, ps, pl, st.score, st.started_at, pa};
+    if (ps == node_status::failed) pm.reason = peer_reason(st);
+    ctx.tell_peers(self, std::move(pm), st.links);
+  }
 
   task::child_view v;
   v.status = st.status;
@@ -258,6 +270,9 @@ void on_peer(leaf_ptr self, const peer_msg& m) {
   if (st.peers.done() && st.status != node_status::done) {
     adopt(self, node_status::done, "by a teammate");
   } else if (st.peers.failed() && st.status != node_status::done && st.status != node_status::failed) {
+    // The why travels with the failure, so the report says it whichever robot writes it.
+    if (m.status == node_status::failed && !m.reason.empty())
+      st.fail_reason = "at " + st.ctx->robot_name(m.robot) + ": " + m.reason;
     adopt(self, node_status::failed, "at a teammate");
   } else {
     check_conflict(self);
@@ -485,9 +500,11 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         if (s != node_status::done && s != node_status::failed && s != node_status::active)
           s = node_status::inactive;
         double lvl = s == node_status::active && !is_exclusive(st) ? st.input.level : 0;
-        st.ctx->env->send_remote(self, m.node,
-                                 peer_msg{st.me, st.ctx->robot, s, lvl, st.score, st.started_at,
-                                          s == node_status::active && st.achieved, true});
+        peer_msg pm{
+            st.me, st.ctx->robot, s, lvl, st.score, st.started_at, s == node_status::active && st.achieved,
+            true};
+        if (s == node_status::failed) pm.reason = peer_reason(st);
+        st.ctx->env->send_remote(self, m.node, std::move(pm));
       },
       [self](const peer_lost_msg& m) {
         auto g = self->state.ctx->env->guard();

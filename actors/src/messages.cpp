@@ -52,7 +52,8 @@ std::string to_string(robot_activity a) {
 
 bool well_formed(const peer_msg& m, std::int32_t me, std::int32_t team_size) {
   return m.node == me && m.robot >= 0 && m.robot < team_size && m.status <= task::node_status::failed &&
-         std::isfinite(m.level) && std::isfinite(m.score) && std::isfinite(m.since) && m.level >= 0;
+         std::isfinite(m.level) && std::isfinite(m.score) && std::isfinite(m.since) && m.level >= 0 &&
+         m.reason.size() <= max_peer_reason;
 }
 
 bool well_formed(const robot_state_msg& m, std::int32_t team_size) {

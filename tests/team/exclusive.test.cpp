@@ -5,6 +5,7 @@
 // counted, never a duplicate completion).
 
 #include <catch2/catch.hpp>
+#include <cstdio>
 
 #include "team_support.hpp"
 
@@ -63,8 +64,8 @@ void check_or_once(const run_result& r) {
 }
 
 /// Real clock: simultaneous starts are resolved, not completed twice. Every conflict counted
-/// is an abort in the trace; every conflict abort names a higher-ranked robot (a lower index,
-/// the robots being identical) that was running the same leaf at that moment; every run that
+/// is an abort in the trace; every conflict abort names a higher-ranked robot (a higher score,
+/// or the same score and a lower index) that was running the same leaf at that moment; every run that
 /// did not end was aborted, failed or ended by the teammate's completion.
 void check_conflicts_resolved(const run_result& r) {
   INFO(dump_brief(r));
@@ -84,7 +85,18 @@ void check_conflicts_resolved(const run_result& r) {
     for (size_t i = 0; i < r.report.robots.size(); ++i)
       if (r.report.robots[i].id == winner_id) winner = static_cast<int>(i);
     REQUIRE(winner >= 0);
-    CHECK(winner < lr.robot);
+    // Identical robots may still see a leaf at different levels for a moment (what each knows
+    // of its siblings differs): the better placed wins (§5), and only a tie goes by robot order.
+    auto placed = lr.detail.find(" is better placed (score ");
+    if (placed != std::string::npos) {
+      double w = 0, l = 0;
+      REQUIRE(std::sscanf(lr.detail.c_str() + placed, " is better placed (score %lf against %lf", &w, &l) ==
+              2);
+      CHECK(w >= l);  // printed to 3 digits
+    } else {
+      CHECK(lr.detail.find("comes first in robot order") != std::string::npos);
+      CHECK(winner < lr.robot);
+    }
     bool winner_running = false;
     for (const auto& w : runs)
       winner_running = winner_running || (w.robot == winner && w.node == lr.node && w.from <= lr.to &&

@@ -88,11 +88,15 @@ struct peer_msg {
   std::int32_t robot = 0;
   task::node_status status = task::node_status::inactive;
   double level = 0;
-  double score = 0;       // the claimant's level × suitability, for the §5 verdict
-  double since = 0;       // world time the claim began
-  bool achieved = false;  // maintenance: the condition holds there
-  bool sync = false;      // the whole state, sent on (re)linking; INACTIVE when nothing to tell
+  double score = 0;         // the claimant's level × suitability, for the §5 verdict
+  double since = 0;         // world time the claim began
+  bool achieved = false;    // maintenance: the condition holds there
+  bool sync = false;        // the whole state, sent on (re)linking; INACTIVE when nothing to tell
+  std::string reason = {};  // FAILED: why, so every robot's report can say it (≤ max_peer_reason)
 };
+
+/// A peer's failure reason is cut to this many bytes when sent, and refused when longer.
+inline constexpr std::size_t max_peer_reason = 1024;
 
 /// A peer message that may be taken in by node `me` of a team of `team_size`: its node, a
 /// teammate's index, a status in range and finite numbers. Anything else is bad input.
@@ -270,7 +274,7 @@ typename Inspector::result_type inspect(Inspector& f, leaf_msg& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_msg& x) {
   return f(caf::meta::type_name("peer_msg"), x.node, x.robot, x.status, x.level, x.score, x.since, x.achieved,
-           x.sync);
+           x.sync, x.reason);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, quarantine_msg& x) {
