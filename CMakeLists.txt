@@ -35,6 +35,7 @@ add_subdirectory(task)
 add_subdirectory(behaviors)
 add_subdirectory(actors)
 add_subdirectory(sim)
+add_subdirectory(view)
 add_subdirectory(net)
 add_subdirectory(apps)
 

@@ -25,5 +25,7 @@ command add_robot_command(CLI::App& app);
 command add_launch_command(CLI::App& app);
 command add_certs_command(CLI::App& app);
 command add_chaos_command(CLI::App& app);
+command add_gantt_command(CLI::App& app);
+command add_replay_command(CLI::App& app);
 
 }  // namespace teamtree::cli

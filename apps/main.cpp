@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
   command launch = add_launch_command(app);
   command certs = add_certs_command(app);
   command chaos = add_chaos_command(app);
+  command gantt = add_gantt_command(app);
+  command replay = add_replay_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -43,5 +45,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("launch")) return launch();
   if (app.got_subcommand("certs")) return certs();
   if (app.got_subcommand("chaos")) return chaos();
+  if (app.got_subcommand("gantt")) return gantt();
+  if (app.got_subcommand("replay")) return replay();
   return bad_input;
 }

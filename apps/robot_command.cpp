@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "live_output.hpp"
 #include "net_setup.hpp"
+#include "run_metrics.hpp"
 #include "serve_setup.hpp"
 #include "task_input.hpp"
 #include "team_report.hpp"
@@ -38,6 +39,7 @@ struct robot_options : team_options {
   double stall_timeout = -1;
   bool verbose = false;
   bool quiet = false;
+  double linger = 0;
 };
 
 int run_robot(const robot_options& o) {
@@ -75,9 +77,13 @@ int run_robot(const robot_options& o) {
   c.me = me;
   c.registry = &registry;
   behaviors::controller_hub hub;
-  std::unique_ptr<net::endpoint> endpoint;
+  std::vector<std::string> ids;
+  for (const auto& r : robots) ids.push_back(r.id);
+  run_metrics metrics(*tree, ids, {me});
+  c.on_env = [&metrics](actors::run_env* env) { metrics.watch(env); };
+  std::unique_ptr<net::endpoint> endpoint;  // after metrics: it reads them until it stops
   try {
-    endpoint = start_endpoint(hub, o.serve, team, robots, {my_id}, o.quiet);
+    endpoint = start_endpoint(hub, o.serve, team, robots, {my_id}, o.quiet, [&metrics] { return metrics.text(); });
   } catch (const std::exception& e) {
     say(std::cerr, std::string("error: --serve: ") + e.what());
     return bad_input;
@@ -124,6 +130,7 @@ int run_robot(const robot_options& o) {
     f << j.dump(2) << "\n";
   }
   if (!o.trace.empty()) std::ofstream(o.trace) << sim::trace_jsonl(report, *tree);
+  if (endpoint) linger_serving(o.linger, o.quiet);
   if (res.status == net::robot_process_status::stopped) return 130;
   if (res.status == net::robot_process_status::bad_input) return bad_input;
   return run_exit_code(report.result == sim::outcome::done, report.duplicates);
@@ -149,6 +156,10 @@ command add_robot_command(CLI::App& app) {
                   "With --serve: start working once N controllers are connected; fail (exit 2) if they are "
                   "not within 30 s")
       ->check(CLI::Range(0, 64));
+  sub->add_option("--linger", o->linger,
+                  "With --serve: go on serving SECONDS after the run ended (a last scrape of /metrics); "
+                  "Ctrl-C ends it sooner")
+      ->check(CLI::Range(0.0, 86400.0));
   sub->add_option("--json", o->json, "Write this robot's report as JSON to this file");
   sub->add_option("--trace", o->trace, "Write this robot's trace as JSON lines to this file");
   sub->add_option("--scheduler", o->scheduler,

@@ -9,10 +9,14 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "gantt_command.hpp"
 #include "live_output.hpp"
+#include "progress_line.hpp"
+#include "run_metrics.hpp"
 #include "serve_setup.hpp"
 #include "task_input.hpp"
 #include "teamtree/behaviors/registry.hpp"
+#include "teamtree/net/run_view.hpp"
 #include "teamtree/sim/team_run.hpp"
 #include "teamtree/task/loader.hpp"
 
@@ -31,10 +35,12 @@ struct run_cli_options {
   double claim_window = -1;
   std::string json;
   std::string trace;
+  std::string gantt;
   bool verbose = false;
   bool quiet = false;
   std::string serve;
   int wait_controllers = 0;
+  double linger = 0;
 };
 
 int run_run(const run_cli_options& o) {
@@ -66,26 +72,54 @@ int run_run(const run_cli_options& o) {
   opt.threads = o.threads;
   opt.robots = o.robots;
   std::mutex out_mutex;
+  std::unique_ptr<progress_line> progress;  // a terminal's (progress_line.hpp)
   if (!o.quiet)
     opt.on_event = [&](const actors::trace_event& e, const std::string& robot, const task::task_tree& tree) {
+      if (progress) progress->on_event(e);
       std::string line = live_line(e, robot, tree, o.verbose);
       if (line.empty()) return;
       std::lock_guard<std::mutex> lock(out_mutex);
-      std::cout << line << "\n";
+      if (progress)
+        progress->print_above(std::cout, line);
+      else
+        std::cout << line << "\n";
     };
 
   auto registry = behaviors::registry::with_builtins();
   sim::run_report report;
   behaviors::controller_hub hub;
+  const auto tree = task::task_tree::build(scenario.task);
+  std::unique_ptr<run_metrics> metrics;
+  std::unique_ptr<net::run_view> view;  // --serve: the live view
+  std::unique_ptr<net::endpoint> endpoint;  // after metrics: it reads them until it stops
   try {
     auto team = sim::team_of(scenario, o.robots);
     std::vector<std::string> ids;
-    for (const auto& r : team) ids.push_back(r.id);
-    auto endpoint = start_endpoint(hub, o.serve, scenario, team, ids, o.quiet);
+    std::vector<int> ranks;
+    for (const auto& r : team) {
+      ranks.push_back(static_cast<int>(ids.size()));
+      ids.push_back(r.id);
+    }
+    metrics = std::make_unique<run_metrics>(tree, ids, ranks);
+    if (!o.serve.empty()) view = std::make_unique<net::run_view>(tree, ids);
+    opt.on_env = [m = metrics.get(), v = view.get()](actors::run_env* env) {
+      m->watch(env);
+      if (v) v->watch(env);
+    };
+    endpoint = start_endpoint(hub, o.serve, scenario, team, ids, o.quiet, [m = metrics.get()] { return m->text(); },
+                              view ? view->feed() : nullptr);
     if (endpoint) opt.hub = &hub;
     opt.wait_controllers = o.wait_controllers;
+    if (progress_wanted(o.quiet)) {
+      progress = std::make_unique<progress_line>(tree, static_cast<int>(team.size()),
+                                                 [m = metrics.get()] { return m->time_and_conflicts(); },
+                                                 out_mutex);
+      progress->start();
+    }
     report = sim::run_scenario(scenario, opt, registry);
+    if (progress) progress->stop();  // before the summary
   } catch (const std::exception& e) {
+    if (progress) progress->stop();
     print_errors(e);
     return bad_input;
   }
@@ -104,8 +138,20 @@ int run_run(const run_cli_options& o) {
       std::cerr << "error: cannot write " << o.trace << "\n";
       return bad_input;
     }
-    f << sim::trace_jsonl(report, task::task_tree::build(scenario.task));
+    f << sim::trace_jsonl(report, tree);
   }
+  if (!o.gantt.empty()) {
+    // Drawn from the trace read back, as `teamtree gantt` would: one way to a chart.
+    std::istringstream text(sim::trace_jsonl(report, tree));
+    try {
+      if (int code = write_gantt(view::read_trace(text, "the run's trace"), o.gantt); code != ok) return code;
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return run_failed;
+    }
+  }
+  if (view) view->set_report(sim::to_json(report));
+  if (endpoint) linger_serving(o.linger, o.quiet);
   return run_exit_code(report.result == sim::outcome::done, report.duplicates);
 }
 
@@ -133,6 +179,7 @@ command add_run_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--json", o->json, "Write the report as JSON to this file");
   sub->add_option("--trace", o->trace, "Write the trace as JSON lines to this file");
+  sub->add_option("--gantt", o->gantt, "Write the run's Gantt chart to this file (.svg, or .png with rsvg-convert)");
   sub->add_option("--serve", o->serve,
                   "[ADDR:]PORT: serve controllers and people's pages there (loopback by default; "
                   "docs/controller-protocol.md)");
@@ -140,6 +187,10 @@ command add_run_command(CLI::App& app) {
                   "With --serve: start once N controllers (or pages) are connected; fail (exit 2) if they "
                   "are not within 30 s")
       ->check(CLI::Range(0, 64));
+  sub->add_option("--linger", o->linger,
+                  "With --serve: go on serving SECONDS after the run ended (a last scrape of /metrics); "
+                  "Ctrl-C ends it sooner")
+      ->check(CLI::Range(0.0, 86400.0));
   sub->add_flag("--verbose,-v", o->verbose, "Also print world changes and debug logs");
   sub->add_flag("--quiet,-q", o->quiet, "Print nothing; only the exit code (and --json/--trace files)");
   return [o] { return run_run(*o); };

@@ -1,13 +1,19 @@
 #include "serve_setup.hpp"
 
+#include <chrono>
 #include <iostream>
+#include <thread>
+
+#include "live_output.hpp"
 
 namespace teamtree::cli {
 
 std::unique_ptr<net::endpoint> start_endpoint(behaviors::controller_hub& hub, const std::string& serve,
                                               const task::scenario_spec& scenario,
                                               const std::vector<task::robot_spec>& team,
-                                              const std::vector<std::string>& robots, bool quiet) {
+                                              const std::vector<std::string>& robots, bool quiet,
+                                              std::function<std::string()> metrics,
+                                              std::shared_ptr<view::view_feed> view) {
   if (serve.empty()) return nullptr;
   auto [address, port] = net::parse_serve_address(serve);
   net::endpoint_info info;
@@ -18,15 +24,29 @@ std::unique_ptr<net::endpoint> start_endpoint(behaviors::controller_hub& hub, co
     if (mine) info.robots.push_back(r.id);
     if (mine && r.kind == "human") info.people.push_back(r.id);
   }
+  info.metrics = std::move(metrics);
+  info.view = std::move(view);
   auto ep = std::make_unique<net::endpoint>(hub, address, port, info);
   if (!quiet) {
     const std::string host = address.find(':') != std::string::npos ? "[" + address + "]" : address;
     std::cout << "serving controllers on " << host << ":" << ep->port() << " (JSON lines, WebSocket /ws)";
+    if (info.view) std::cout << "; live view: http://" << host << ":" << ep->port() << "/view";
     for (const auto& p : info.people)
       std::cout << "; " << p << ": http://" << host << ":" << ep->port() << "/people/" << p;
     std::cout << std::endl;
   }
   return ep;
+}
+
+void linger_serving(double seconds, bool quiet) {
+  if (seconds <= 0 || stop_signal.load() != 0) return;
+  install_stop_handlers();
+  if (!quiet)
+    std::cout << "the run has ended; still serving for " << seconds << " s (Ctrl-C to stop)" << std::endl;
+  auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  // The endpoint serves on its own thread: this one only waits (a signal sets the flag).
+  while (stop_signal.load() == 0 && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
 }
 
 }  // namespace teamtree::cli

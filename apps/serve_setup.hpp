@@ -2,6 +2,7 @@
 // --serve [ADDR:]PORT for `teamtree run` and `teamtree robot`: the endpoint for controllers
 // and people (docs/controller-protocol.md).
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,10 +14,17 @@
 namespace teamtree::cli {
 
 /// Starts the endpoint for `robots` (ids) of `team` on `serve` and says where; nothing when
-/// `serve` is empty. Throws std::invalid_argument / std::runtime_error with what is wrong.
+/// `serve` is empty. `metrics` makes GET /metrics (run_metrics::text); `view` is the live view (/view). Throws
+/// std::invalid_argument / std::runtime_error with what is wrong.
 std::unique_ptr<net::endpoint> start_endpoint(behaviors::controller_hub& hub, const std::string& serve,
                                               const task::scenario_spec& scenario,
                                               const std::vector<task::robot_spec>& team,
-                                              const std::vector<std::string>& robots, bool quiet);
+                                              const std::vector<std::string>& robots, bool quiet,
+                                              std::function<std::string()> metrics = {},
+                                              std::shared_ptr<view::view_feed> view = {});
+
+/// --linger: after the run, keeps the caller's endpoint up for `seconds` or until SIGINT or
+/// SIGTERM (a last scrape of /metrics, a last look at the view), saying so unless `quiet`.
+void linger_serving(double seconds, bool quiet);
 
 }  // namespace teamtree::cli

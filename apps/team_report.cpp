@@ -119,12 +119,17 @@ bool write_merged_trace(const std::string& path, const std::filesystem::path& di
   std::vector<line> lines;
   std::vector<std::string> files{"world"};
   files.insert(files.end(), tags.begin(), tags.end());
+  std::string header;  // every process's trace opens with the task: the team's says it once
   for (const auto& who : files) {
     std::ifstream f(dir / (who + ".trace.jsonl"));
     std::string text;
     while (std::getline(f, text)) {
       nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
       if (j.is_discarded() || !j.is_object()) continue;
+      if (j.contains("trace")) {
+        if (header.empty()) header = text;
+        continue;
+      }
       auto r = rank.find(j.value("robot", "world"));
       int node = j.contains("node") ? tree.find(j.value("node", "")) : -1;
       lines.push_back({j.value("t", 0.0), r == rank.end() ? -1 : r->second, node, lines.size(), text});
@@ -134,6 +139,7 @@ bool write_merged_trace(const std::string& path, const std::filesystem::path& di
     return std::tie(a.t, a.robot, a.node) < std::tie(b.t, b.robot, b.node);
   });
   std::ofstream out(path);
+  if (!header.empty()) out << header << "\n";
   for (const auto& l : lines) out << l.text << "\n";
   return static_cast<bool>(out);
 }

@@ -389,6 +389,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard();
         self->state.input = task::activation{m.level, m.enabled};
+        self->state.ctx->env->show_level(self->state.ctx->robot, self->state.me, m.level);
         on_activation(self);
       },
       [self](const start_msg& m) {

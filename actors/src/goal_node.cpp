@@ -139,6 +139,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard();
         self->state.input = task::activation{m.level, m.enabled};
+        self->state.ctx->env->show_level(self->state.ctx->robot, self->state.me, m.level);
         recompute(self);
       },
       [self](const status_msg& m) {

@@ -19,6 +19,8 @@
 
 #include "person_page.hpp"
 #include "teamtree/behaviors/reports.hpp"
+#include "view_page.hpp"
+#include "view_server.hpp"
 
 namespace teamtree::net {
 
@@ -76,6 +78,7 @@ struct endpoint::impl {
   std::thread thread;
   std::atomic<std::size_t> open{0};
   std::map<session*, std::weak_ptr<session>> sessions;  // the I/O thread's
+  std::shared_ptr<detail::view_server> views;           // when the live view is served
   void accept();
 };
 
@@ -116,6 +119,14 @@ class session : public std::enable_shared_from_this<session> {
       return close("its queue is full (" + std::to_string(max_queue) + " messages unread)");
     queue_.push_back(std::move(text));
     if (!writing_) write_next();
+  }
+
+  // Its socket was moved to the live view: nothing to shut down here.
+  void handed_over() {
+    closed_ = true;
+    hello_timer_.cancel();
+    ep_.sessions.erase(this);
+    --ep_.open;
   }
 
   void close(const std::string& why) {
@@ -189,6 +200,14 @@ class session : public std::enable_shared_from_this<session> {
   void on_request() {
     const auto& req = req_->get();
     std::string target(req.target());
+    if (websocket::is_upgrade(req) && ep_.views &&
+        (target == "/ws/view" || target.rfind("/ws/view?", 0) == 0)) {
+      // The browser's socket is the view's from now on: this session ends, the socket lives on.
+      auto& views = *ep_.views;
+      handed_over();
+      views.accept(std::move(sock_), std::move(req_->release()));
+      return;
+    }
     if (websocket::is_upgrade(req) && (target == "/ws" || target.rfind("/ws?", 0) == 0)) {
       ws_.emplace(std::move(sock_));
       ws_->read_message_max(behaviors::max_report_bytes);
@@ -210,17 +229,33 @@ class session : public std::enable_shared_from_this<session> {
     } else if (target.rfind("/people/", 0) == 0 && target.size() > 8) {
       res->set(http::field::content_type, "text/html; charset=utf-8");
       res->body() = detail::person_page_html;
+    } else if (ep_.views && (target == "/view" || target.rfind("/view?", 0) == 0)) {
+      res->set(http::field::content_type, "text/html; charset=utf-8");
+      res->body() = detail::view_page_html;
+    } else if (ep_.views && target == "/state") {
+      res->set(http::field::content_type, "application/json");
+      res->body() = ep_.views->state_json();
+    } else if (target == "/metrics" || target.rfind("/metrics?", 0) == 0) {
+      if (ep_.info.metrics) {
+        res->set(http::field::content_type, "text/plain; version=0.0.4; charset=utf-8");
+        res->body() = ep_.info.metrics();
+      } else {
+        res->result(http::status::not_found);
+        res->set(http::field::content_type, "text/plain");
+        res->body() = "no metrics on this endpoint\n";
+      }
     } else if (target == "/" || target == "/people" || target == "/people/") {
       res->set(http::field::content_type, "text/html; charset=utf-8");
       std::string body = "<!doctype html><meta charset=utf-8><title>teamtree</title><h1>teamtree: " +
                          html_escape(ep_.info.task) + "</h1><ul>";
+      if (ep_.views) body += "<li><a href=\"/view\">the live view</a></li>";
       for (const auto& p : ep_.info.people)
         body += "<li><a href=\"/people/" + html_escape(p) + "\">" + html_escape(p) + "</a></li>";
       res->body() = body + "</ul>";
     } else {
       res->result(http::status::not_found);
       res->set(http::field::content_type, "text/plain");
-      res->body() = "not found: try /people/ID\n";
+      res->body() = ep_.views ? "not found: try /view or /people/ID\n" : "not found: try /people/ID\n";
     }
     res->prepare_payload();
     http::async_write(sock_, *res,
@@ -386,6 +421,7 @@ std::pair<std::string, std::uint16_t> parse_serve_address(const std::string& tex
 endpoint::endpoint(behaviors::controller_hub& hub, const std::string& address, std::uint16_t port,
                    endpoint_info info)
     : impl_(std::make_shared<impl>(hub, std::move(info))) {
+  if (impl_->info.view) impl_->views = std::make_shared<detail::view_server>(impl_->io, impl_->info.view);
   beast::error_code ec;
   tcp::endpoint at(asio::ip::make_address(address, ec), port);
   if (ec) throw std::runtime_error("endpoint: '" + address + "' is not an IP address");
@@ -408,6 +444,7 @@ endpoint::~endpoint() {
     auto sessions = i->sessions;
     for (auto& [p, w] : sessions)
       if (auto s = w.lock()) s->close("");
+    if (i->views) i->views->close_all();
   });
   impl_->thread.join();
 }
@@ -418,6 +455,10 @@ std::uint16_t endpoint::port() const {
 
 std::size_t endpoint::connections() const {
   return impl_->open.load();
+}
+
+std::size_t endpoint::viewers() const {
+  return impl_->views ? impl_->views->viewers() : 0;
 }
 
 }  // namespace teamtree::net

@@ -3,6 +3,7 @@
 #include <sys/resource.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <iomanip>
 #include <set>
@@ -181,8 +182,40 @@ nlohmann::json to_json(const run_report& r) {
   return j;
 }
 
+namespace {
+std::string lowercase(std::string_view s) {
+  std::string out(s);
+  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
+}  // namespace
+
+nlohmann::json trace_header(const run_report& r, const task::task_tree& tree) {
+  nlohmann::json nodes = nlohmann::json::array();
+  for (const auto& n : tree.nodes()) {
+    nlohmann::json j{{"id", n.id},
+                     {"label", n.label()},
+                     {"kind", lowercase(task::to_string(n.kind))},
+                     {"collab", std::string(task::to_string(n.collab))},
+                     {"parent", n.parent}};
+    if (n.is_leaf()) j["duration"] = n.behavior.duration;
+    nodes.push_back(std::move(j));
+  }
+  nlohmann::json robots = nlohmann::json::array();
+  for (const auto& rb : r.robots) robots.push_back(rb.id);
+  return {
+      {"t", 0},
+      {"robot", "world"},
+      {"event", "task"},
+      {"detail", tree.name()},
+      {"trace", trace_format_version},
+      {"nodes", std::move(nodes)},
+      {"robots", std::move(robots)},
+      {"lower_bound", std::isinf(r.lower_bound) ? nlohmann::json(nullptr) : nlohmann::json(r.lower_bound)}};
+}
+
 std::string trace_jsonl(const run_report& r, const task::task_tree& tree) {
-  std::string out;
+  std::string out = trace_header(r, tree).dump() + "\n";
   for (const auto& e : r.trace) {
     nlohmann::json j;
     j["t"] = e.t;

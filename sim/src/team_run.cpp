@@ -83,6 +83,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
   {
     // The env outlives the actor system: ~actor_system waits for actors still writing into it.
     run_env env(virt, speed);
+    env_watch watched(opt.on_env, env);  // between the env and the system: see env_watch.hpp
     if (!virt) env.set_claim_window(opt.claim_window_s.value_or(default_claim_window_s) * speed);
     caf::actor_system sys{cfg};
     if (opt.on_event)

@@ -9,6 +9,7 @@
 #include <mutex>
 #include <vector>
 
+#include "teamtree/actors/level_board.hpp"
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/trace_log.hpp"
 
@@ -189,6 +190,14 @@ class run_env {
 
   trace_log& log() { return log_; }
 
+  /// The live view's board (set before the team is spawned, when a view is served): nodes
+  /// show their activation level there; without one, show_level costs a branch.
+  void attach_levels(std::shared_ptr<level_board> b) { levels_ = std::move(b); }
+  const std::shared_ptr<level_board>& levels() const { return levels_; }
+  void show_level(int robot, int node, double level) const {
+    if (levels_) levels_->set(robot, node, level);
+  }
+
   /// World seconds within which a claim may still be contested by a better-placed robot
   /// (docs/semantics.md §5); 0 (the virtual clock): claims are firm at once.
   double claim_window() const { return claim_window_; }
@@ -263,6 +272,7 @@ class run_env {
   std::atomic<std::uint64_t> messages_local_{0};
   std::atomic<std::uint64_t> messages_remote_{0};
   clock_api clock_;
+  std::shared_ptr<level_board> levels_;
   trace_log log_;
 };
 

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <mutex>
 #include <string>
 #include <vector>
@@ -20,6 +21,14 @@ struct trace_event {
   std::uint64_t seq = 0;  // arrival order, the last tie-breaker
 };
 
+/// What the log counts as it records, so that metrics need not walk the trace: events by name,
+/// per robot index (robot-level events, node -1, under "robot:" + name; the world's are not
+/// counted), and each node's `end` events (a second one of an exclusive leaf is a duplicate).
+struct trace_counts {
+  std::map<std::string, std::vector<std::uint64_t>> events;
+  std::vector<std::uint32_t> ends;
+};
+
 class trace_log {
  public:
   /// Called with every event as it is recorded (under the log's lock): live output.
@@ -32,10 +41,16 @@ class trace_log {
 
   /// Events in world-time order; events of one instant in canonical order (round, robot, node).
   std::vector<trace_event> sorted() const;
+  /// Events in arrival order from index `from`, at most `max`: what the live view has not seen.
+  std::vector<trace_event> since(std::size_t from, std::size_t max) const;
   std::vector<double> latencies() const;
   int conflicts() const;
   int duplicates() const;
   double wasted() const;
+  trace_counts counts() const;
+  /// The latencies recorded after the first `from` (a reader that keeps its own histogram
+  /// takes only what is new).
+  std::vector<double> latencies_from(std::size_t from) const;
 
  private:
   mutable std::mutex mutex_;
@@ -45,6 +60,7 @@ class trace_log {
   int conflicts_ = 0;
   int duplicates_ = 0;
   double wasted_ = 0;
+  trace_counts counts_;
 };
 
 }  // namespace teamtree::actors

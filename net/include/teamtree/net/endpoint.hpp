@@ -6,11 +6,13 @@
 // time to say hello.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "teamtree/behaviors/controller_hub.hpp"
+#include "teamtree/view/view_feed.hpp"
 
 namespace teamtree::net {
 
@@ -19,6 +21,12 @@ struct endpoint_info {
   std::vector<std::string> team;    // robot ids, for `welcome`
   std::vector<std::string> robots;  // the robots this process holds: a hello for another is refused
   std::vector<std::string> people;  // of those, the people: the index page links to their pages
+  /// The live view (docs/live-view.md): GET /view, /state and the WebSocket /ws/view; none
+  /// when null.
+  std::shared_ptr<view::view_feed> view;
+  /// GET /metrics: the Prometheus text (docs/user-guide.md#metrics), made on the endpoint's
+  /// I/O thread at each scrape; 404 when empty.
+  std::function<std::string()> metrics;
 };
 
 /// "PORT", "ADDR:PORT" or "[V6ADDR]:PORT" → address (loopback by default) and port; throws
@@ -36,8 +44,10 @@ class endpoint {
   endpoint& operator=(const endpoint&) = delete;
 
   std::uint16_t port() const;
-  /// Connections open now.
+  /// Connections open now (controllers and pages; browsers of the live view not counted).
   std::size_t connections() const;
+  /// Browsers watching the live view now.
+  std::size_t viewers() const;
 
   struct impl;
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "teamtree/actors/env_watch.hpp"
 #include "teamtree/actors/trace_log.hpp"
 #include "teamtree/behaviors/controller_hub.hpp"
 #include "teamtree/behaviors/registry.hpp"
@@ -41,6 +42,8 @@ struct robot_process_config {
   std::function<void(const std::string&)> error;
   /// Every trace event as it happens (the live lines).
   std::function<void(const actors::trace_event&)> on_event;
+  /// Told of the run's env once it exists, and with nullptr before it goes: metrics read it.
+  actors::env_watcher on_env;
   /// Looked at every watchdog period: a signal number (not 0) stops the run; `on_stop` is then
   /// called once, before the process winds down.
   std::function<int()> stop_requested;

@@ -73,7 +73,13 @@ nlohmann::json blocks_to_json(const std::vector<task::leaf_block>& blocks, const
                               const std::vector<task::robot_spec>& robots);
 std::vector<task::leaf_block> blocks_from_json(const nlohmann::json& j, const task::task_tree& tree,
                                                const std::vector<task::robot_spec>& robots);
-/// The trace as JSON lines, one event a line, in world-time and canonical order.
+/// The trace's format (docs/semantics.md §9, "The trace"): its first line says which.
+inline constexpr int trace_format_version = 1;
+/// The trace's first line: {"event":"task", "detail": task name, "trace": version, "nodes":
+/// [{id, label, kind, collab, parent, duration (leaves)}] in index order, "robots": [ids],
+/// "lower_bound"}, so that a trace alone can be drawn (gantt) and replayed.
+nlohmann::json trace_header(const run_report& r, const task::task_tree& tree);
+/// The trace as JSON lines: the header, then one event a line, in world-time and canonical order.
 std::string trace_jsonl(const run_report& r, const task::task_tree& tree);
 /// The human summary printed at the end of `teamtree run`.
 void print_summary(std::ostream& out, const run_report& r);

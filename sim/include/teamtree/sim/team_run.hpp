@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 
+#include "teamtree/actors/env_watch.hpp"
 #include "teamtree/behaviors/controller_hub.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/sim/run_report.hpp"
@@ -30,6 +31,9 @@ struct run_options {
   /// Live: called for every trace event as it happens (e.g. to print start/end lines).
   std::function<void(const actors::trace_event&, const std::string& robot_id, const task::task_tree&)>
       on_event;
+  /// Told of the run's env once it exists, and with nullptr before it goes (after every actor
+  /// has stopped): metrics and the progress line read its counters meanwhile, from their threads.
+  actors::env_watcher on_env;
 };
 
 /// The team that runs: the scenario's robots (or `count` identical ones, r01…), in robot-id

@@ -1,0 +1,80 @@
+#pragma once
+// Text for SVG: XML escaping, numbers printed one way (so that the same chart is the same bytes),
+// and cutting a label to a width. Internal to teamtree::view.
+
+#include <cstddef>
+#include <cstdio>
+#include <string>
+
+namespace teamtree::view::detail {
+
+/// Escaped for XML text and attributes; control characters, which XML 1.0 cannot hold even
+/// escaped, become U+FFFD. (The trace reader has refused ill-formed UTF-8 already.)
+inline std::string xml(const std::string& s) {
+  std::string out;
+  out.reserve(s.size());
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      case '\n':
+        out += "&#10;";
+        break;
+      case '\t':
+        out += ' ';
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F)
+          out += "\xEF\xBF\xBD";
+        else
+          out += c;
+    }
+  }
+  return out;
+}
+
+/// A coordinate: two decimals, never "-0.00".
+inline std::string num(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.2f", v);
+  std::string s = buf;
+  if (s == "-0.00") s = "0.00";
+  return s;
+}
+
+inline std::size_t code_points(const std::string& s) {
+  std::size_t n = 0;
+  for (unsigned char c : s) n += (c & 0xC0) != 0x80;
+  return n;
+}
+
+/// At most `max` characters, cut between UTF-8 sequences, with "…" when cut.
+inline std::string shorten(const std::string& s, std::size_t max) {
+  if (code_points(s) <= max) return s;
+  std::size_t seen = 0, i = 0;
+  for (; i < s.size(); ++i) {
+    if ((static_cast<unsigned char>(s[i]) & 0xC0) != 0x80 && seen++ == max - 1) break;
+  }
+  return s.substr(0, i) + "…";
+}
+
+/// Roughly how wide text is in a sans-serif font of `size` pixels (to place labels; a browser's
+/// font may differ a little).
+inline double text_width(const std::string& s, double size) {
+  return static_cast<double>(code_points(s)) * size * 0.58;
+}
+
+}  // namespace teamtree::view::detail
