@@ -22,6 +22,7 @@ add_subdirectory(actors)
 add_subdirectory(cli)
 add_subdirectory(run)
 add_subdirectory(team)
+add_subdirectory(view)
 add_subdirectory(net)
 add_subdirectory(oracle)
 

@@ -49,3 +49,8 @@ if(Python3_Interpreter_FOUND)
             --teamtree $<TARGET_FILE:teamtree> --out ${CMAKE_CURRENT_BINARY_DIR}/person_page.png)
   set_tests_properties(net_person_page_test PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
 endif()
+# Issue 12: GET /metrics on the endpoint (Prometheus text), scraped from teamtree run --serve and
+# teamtree robot --serve during and after real-clock runs, against their reports.
+teamtree_test(net_metrics_test SOURCES metrics.test.cpp
+  LIBS teamtree::net nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads TIMEOUT 300)
+add_dependencies(net_metrics_test teamtree)
