@@ -106,14 +106,15 @@ int run_run(const run_cli_options& o) {
       m->watch(env);
       if (v) v->watch(env);
     };
-    endpoint = start_endpoint(hub, o.serve, scenario, team, ids, o.quiet, [m = metrics.get()] { return m->text(); },
-                              view ? view->feed() : nullptr);
+    endpoint = start_endpoint(
+        hub, o.serve, scenario, team, ids, o.quiet, [m = metrics.get()] { return m->text(); },
+        view ? view->feed() : nullptr);
     if (endpoint) opt.hub = &hub;
     opt.wait_controllers = o.wait_controllers;
     if (progress_wanted(o.quiet)) {
-      progress = std::make_unique<progress_line>(tree, static_cast<int>(team.size()),
-                                                 [m = metrics.get()] { return m->time_and_conflicts(); },
-                                                 out_mutex);
+      progress = std::make_unique<progress_line>(
+          tree, static_cast<int>(team.size()), [m = metrics.get()] { return m->time_and_conflicts(); },
+          out_mutex);
       progress->start();
     }
     report = sim::run_scenario(scenario, opt, registry);

@@ -5,3 +5,8 @@ add_dependencies(cli_limits_test teamtree)
 # Issue 8: check catches what run would (unknown kinds, near-miss names, preconditions never set).
 teamtree_test(cli_check_catches_test SOURCES check_catches.test.cpp LIBS teamtree::task TIMEOUT 120)
 add_dependencies(cli_check_catches_test teamtree)
+# Issue 12: run's progress line on a terminal (a pseudo-terminal, forkpty from libutil); its
+# text and figures tested directly on apps/progress_line.cpp.
+teamtree_test(cli_progress_line_test SOURCES progress_line.test.cpp ${PROJECT_SOURCE_DIR}/apps/progress_line.cpp
+  LIBS teamtree::sim util TIMEOUT 180)
+add_dependencies(cli_progress_line_test teamtree)
