@@ -17,6 +17,7 @@ add_executable(teamtree
   certs_command.cpp
   gantt_command.cpp
   replay_command.cpp
+  view_lines.cpp
   task_input.cpp)
 target_compile_definitions(teamtree PRIVATE TEAMTREE_VERSION="${PROJECT_VERSION}")
 target_link_libraries(teamtree PRIVATE teamtree::task teamtree::sim teamtree::net teamtree::view spdlog::spdlog CLI11::CLI11 nlohmann_json::nlohmann_json teamtree_warnings)

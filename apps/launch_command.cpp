@@ -11,10 +11,13 @@
 
 #include "commands.hpp"
 #include "live_output.hpp"
+#include "serve_setup.hpp"
 #include "task_input.hpp"
 #include "team_processes.hpp"
 #include "team_report.hpp"
+#include "teamtree/net/run_view.hpp"
 #include "teamtree/sim/team_run.hpp"
+#include "view_lines.hpp"
 
 namespace teamtree::cli {
 
@@ -30,7 +33,37 @@ int run_launch(const launch_options& o) {
   team_setup setup;
   if (!prepare_team(o, team, robots, dir, setup)) return bad_input;
   std::filesystem::create_directories(dir);
+  // --serve: the team's live view, drawn from what every robot prints with --view-lines.
+  std::shared_ptr<view::view_feed> feed;
+  behaviors::controller_hub hub;  // no controller is served here: each robot serves its own
+  std::unique_ptr<net::endpoint> endpoint;
+  if (!o.serve.empty()) {
+    std::vector<std::string> ids;
+    for (const auto& r : robots) ids.push_back(r.id);
+    feed = std::make_shared<view::view_feed>(view::team_view(tree.name(), net::view_nodes(tree), ids));
+    net::endpoint_info info;
+    info.task = team.task.name;
+    info.team = ids;
+    info.view = feed;
+    try {
+      auto [address, port] = net::parse_serve_address(o.serve);
+      endpoint = std::make_unique<net::endpoint>(hub, address, port, info);
+      if (!o.quiet)
+        std::cout << "live view of the team: http://" << address << ":" << endpoint->port() << "/view"
+                  << std::endl;
+    } catch (const std::exception& e) {
+      std::cerr << "error: --serve: " << e.what() << "\n";
+      return bad_input;
+    }
+    setup.robot_extra.push_back("--view-lines");
+  }
+  const std::string first_robot = robots.empty() ? "" : robots.front().id;
   line_sink print = [&](const child& c, const std::string& line) {
+    if (feed) {
+      bool taken = false;
+      feed->update([&](view::team_view& v) { taken = take_view_line(line, v, c.robot == first_robot); });
+      if (taken) return;
+    }
     if (!o.quiet) std::cout << "[" << c.name << "] " << line << "\n" << std::flush;
   };
   install_stop_handlers();
@@ -77,6 +110,10 @@ int run_launch(const launch_options& o) {
   auto t = merge_reports(ps, robots, tree, wall);
   if (!o.quiet) print_team_summary(std::cout, team.team, t);
   if (!o.json.empty()) std::ofstream(o.json) << t.dump(2) << "\n";
+  if (feed) {
+    feed->update([&](view::team_view& v) { v.set_report(t); });
+    linger_serving(o.linger, o.quiet);
+  }
   if (rc != ok) return rc;
   return run_exit_code(t["outcome"] == "done", t["duplicates"].get<int>());
 }
@@ -92,6 +129,10 @@ command add_launch_command(CLI::App& app) {
   sub->add_option("--json", o->json, "Write the team report as JSON to this file");
   sub->add_option("--trace", o->trace,
                   "Write the team's merged trace (every process's events) as JSON lines");
+  sub->add_option("--serve", o->serve,
+                  "[ADDR:]PORT: serve the team's live view there (loopback by default; docs/live-view.md)");
+  sub->add_option("--linger", o->linger, "With --serve: go on serving SECONDS after the team ended")
+      ->check(CLI::Range(0.0, 86400.0));
   add_launch_options(sub, *o);
   sub->add_flag("--quiet,-q", o->quiet, "Print only the launcher's own errors");
   return [o] { return run_launch(*o); };

@@ -16,8 +16,10 @@
 #include "team_report.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/net/robot_process.hpp"
+#include "teamtree/net/run_view.hpp"
 #include "teamtree/sim/run_report.hpp"
 #include "teamtree/sim/team_run.hpp"
+#include "view_lines.hpp"
 
 namespace teamtree::cli {
 
@@ -40,6 +42,7 @@ struct robot_options : team_options {
   bool verbose = false;
   bool quiet = false;
   double linger = 0;
+  bool view_lines = false;
 };
 
 int run_robot(const robot_options& o) {
@@ -80,10 +83,20 @@ int run_robot(const robot_options& o) {
   std::vector<std::string> ids;
   for (const auto& r : robots) ids.push_back(r.id);
   run_metrics metrics(*tree, ids, {me});
-  c.on_env = [&metrics](actors::run_env* env) { metrics.watch(env); };
+  std::unique_ptr<net::run_view> view;  // --serve or --view-lines: this robot's view
+  if (!o.serve.empty() || o.view_lines) view = std::make_unique<net::run_view>(*tree, ids);
+  c.on_env = [&metrics, v = view.get()](actors::run_env* env) {
+    metrics.watch(env);
+    if (v) v->watch(env);
+  };
+  std::mutex out;
+  std::unique_ptr<level_lines> levels;  // after view, before endpoint: stops first
+  if (o.view_lines) levels = std::make_unique<level_lines>(view->feed(), me, out);
   std::unique_ptr<net::endpoint> endpoint;  // after metrics: it reads them until it stops
   try {
-    endpoint = start_endpoint(hub, o.serve, team, robots, {my_id}, o.quiet, [&metrics] { return metrics.text(); });
+    endpoint = start_endpoint(
+        hub, o.serve, team, robots, {my_id}, o.quiet, [&metrics] { return metrics.text(); },
+        view && !o.serve.empty() ? view->feed() : nullptr);
   } catch (const std::exception& e) {
     say(std::cerr, std::string("error: --serve: ") + e.what());
     return bad_input;
@@ -93,23 +106,28 @@ int run_robot(const robot_options& o) {
   c.join_timeout_s = o.join_timeout;
   c.stall_timeout_s = o.stall_timeout >= 0 ? o.stall_timeout : team.stall_timeout_s;
   c.loss_timeout_s = o.loss_timeout;
-  std::mutex out;
   c.warning = [](const std::string& line) { say(std::cerr, line); };
   c.error = [](const std::string& line) { say(std::cerr, "error: " + line); };
   if (!o.quiet) {
     c.info = [](const std::string& line) { std::cout << line << std::endl; };
     c.notice = c.warning;
-    c.on_event = [&](const actors::trace_event& e) {
-      std::string line = live_line(e, my_id, *tree, o.verbose);
-      if (line.empty()) return;
-      std::lock_guard<std::mutex> lock(out);
-      std::cout << line << std::endl;
-    };
   }
+  if (!o.quiet || o.view_lines)
+    c.on_event = [&](const actors::trace_event& e) {
+      std::string line = o.quiet ? "" : live_line(e, my_id, *tree, o.verbose);
+      std::string event = o.view_lines ? view_line(e, ids, *tree) : "";
+      if (line.empty() && event.empty()) return;
+      std::lock_guard<std::mutex> lock(out);
+      if (!event.empty()) std::cout << event << "\n";
+      if (!line.empty()) std::cout << line << "\n";
+      std::cout << std::flush;
+    };
   install_stop_handlers();
   c.stop_requested = [] { return stop_signal.load(); };
   c.on_stop = [my_id] { exit_within(2.0, 130, "robot '" + my_id + "'"); };
   auto res = net::run_robot_process(cfg, c);
+  if (levels) levels->stop();
+  if (view) view->set_report(sim::to_json(res.report));
   if (!res.ran) return res.status == net::robot_process_status::bad_input ? bad_input : run_failed;
   const auto& report = res.report;
   if (!o.quiet) {
@@ -160,6 +178,9 @@ command add_robot_command(CLI::App& app) {
                   "With --serve: go on serving SECONDS after the run ended (a last scrape of /metrics); "
                   "Ctrl-C ends it sooner")
       ->check(CLI::Range(0.0, 86400.0));
+  sub->add_flag("--view-lines", o->view_lines,
+                "Also print every trace event and this robot's activation levels as '@view' and '@levels' "
+                "JSON lines on stdout (what `launch --serve` draws the team's live view from)");
   sub->add_option("--json", o->json, "Write this robot's report as JSON to this file");
   sub->add_option("--trace", o->trace, "Write this robot's trace as JSON lines to this file");
   sub->add_option("--scheduler", o->scheduler,

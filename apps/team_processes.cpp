@@ -161,6 +161,7 @@ child start_robot(const team_setup& s, const std::string& id, const std::string&
                              "--json", json,    "--join-timeout", std::to_string(s.join)};
   if (s.trace) a.insert(a.end(), {"--trace", (s.dir / (tag + ".trace.jsonl")).string()});
   a.insert(a.end(), s.common.begin(), s.common.end());
+  a.insert(a.end(), s.robot_extra.begin(), s.robot_extra.end());
   child c = start_process(s, tag, id, a);
   c.report_path = json;
   return c;

@@ -29,6 +29,8 @@ struct launch_options : team_options {
   double timeout = 600;
   std::string wrap;  // a command prefix for every process ({id}: the robot's id or "world")
   bool quiet = false;
+  std::string serve;  // launch: the team's live view there
+  double linger = 0;
 };
 
 /// --robots, --speed, --loss-timeout, --scheduler, --timeout, --join-timeout, --wrap, --certs,
@@ -60,6 +62,7 @@ struct team_setup {
   double join = 3;                  // each robot's --join-timeout
   std::filesystem::path dir;        // reports and traces of this run
   bool trace = false;
+  std::vector<std::string> robot_extra;  // robots only (launch --serve: --view-lines)
 };
 
 /// The certificates (made beside the team file when missing; checked when given with --certs)

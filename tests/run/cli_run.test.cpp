@@ -125,6 +125,14 @@ SCENARIO("teamtree run --trace writes JSON lines with t, robot, node, name, even
   REQUIRE(r.code == 0);
   auto lines = lines_of(read_text(trace));
   REQUIRE(lines.size() >= 12);
+  // The first line is the task (docs/semantics.md "The trace"): a trace alone can be drawn.
+  auto header = nlohmann::json::parse(lines.front());
+  CHECK(header["event"] == "task");
+  CHECK(header["trace"] == 1);
+  CHECK(header["nodes"].size() == 12);
+  CHECK(header["nodes"][0]["parent"] == -1);
+  CHECK(header["robots"] == nlohmann::json::array({"r1"}));
+  lines.erase(lines.begin());
   double last_t = -1;
   int starts = 0, ends = 0, world = 0;
   for (const auto& l : lines) {

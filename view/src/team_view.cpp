@@ -88,7 +88,8 @@ void team_view::apply(double t, int robot, int node, const std::string& event, c
     // Robot-level: a robot reports a teammate (detail: its id) lost, gone or back.
     auto who = robot_index_.find(detail);
     if (who == robot_index_.end()) return;
-    if (event == "lost" || event == "left") set_present(who->second, false);
+    // "left": it finished and went, which is no loss to show.
+    if (event == "lost") set_present(who->second, false);
     if (event == "joined") set_present(who->second, true);
     return;
   }
