@@ -117,7 +117,10 @@ std::pair<std::vector<double>, std::string> outside(int steps, double claim_wind
   timeline tl;
   std::string outcome;
   {
-    net::endpoint ep(hub, "127.0.0.1", 0, net::endpoint_info{"chain", {"r1", "r2"}, {"r1", "r2"}, {}});
+    net::endpoint_info info;  // by field: endpoint_info grows (the view, metrics) and -Wextra minds
+    info.task = "chain";
+    info.team = info.robots = {"r1", "r2"};
+    net::endpoint ep(hub, "127.0.0.1", 0, info);
     std::thread c1(controller, ep.port(), "r1", std::ref(tl));
     std::thread c2(controller, ep.port(), "r2", std::ref(tl));
     sim::run_options opt;
