@@ -180,7 +180,8 @@ command add_run_command(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   sub->add_option("--json", o->json, "Write the report as JSON to this file");
   sub->add_option("--trace", o->trace, "Write the trace as JSON lines to this file");
-  sub->add_option("--gantt", o->gantt, "Write the run's Gantt chart to this file (.svg, or .png with rsvg-convert)");
+  sub->add_option("--gantt", o->gantt,
+                  "Write the run's Gantt chart to this file (.svg, or .png with rsvg-convert)");
   sub->add_option("--serve", o->serve,
                   "[ADDR:]PORT: serve controllers and people's pages there (loopback by default; "
                   "docs/controller-protocol.md)");

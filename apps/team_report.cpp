@@ -120,6 +120,8 @@ bool write_merged_trace(const std::string& path, const std::filesystem::path& di
   std::vector<std::string> files{"world"};
   files.insert(files.end(), tags.begin(), tags.end());
   std::string header;  // every process's trace opens with the task: the team's says it once
+  // A robot's header lists the team and its lower bound; the world's knows neither.
+  bool header_lists_robots = false;
   for (const auto& who : files) {
     std::ifstream f(dir / (who + ".trace.jsonl"));
     std::string text;
@@ -127,7 +129,11 @@ bool write_merged_trace(const std::string& path, const std::filesystem::path& di
       nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
       if (j.is_discarded() || !j.is_object()) continue;
       if (j.contains("trace")) {
-        if (header.empty()) header = text;
+        bool lists = j.contains("robots") && j["robots"].is_array() && !j["robots"].empty();
+        if (header.empty() || (lists && !header_lists_robots)) {
+          header = text;
+          header_lists_robots = lists;
+        }
         continue;
       }
       auto r = rank.find(j.value("robot", "world"));

@@ -121,9 +121,9 @@ struct drawing {
       bool world = l + 1 == m.lanes.size();
       double y = lane_y[l], h = lane_y[l + 1] - y;
       out << "<g class=\"lane\" data-lane=\"" << (world ? "world" : "robot") << "\" data-robot=\""
-          << xml(m.lanes[l]) << "\"><rect class=\"lane-bg\" x=\"0\" y=\"" << num(y) << "\" width=\""
-          << num(width) << "\" height=\"" << num(h) << "\" fill=\"" << (l % 2 ? "#ffffff" : "#f3f4f6")
-          << "\"/><text x=\"8\" y=\"" << num(y + h / 2 + 4) << "\""
+          << xml(shorten(m.lanes[l], max_name)) << "\"><rect class=\"lane-bg\" x=\"0\" y=\"" << num(y)
+          << "\" width=\"" << num(width) << "\" height=\"" << num(h) << "\" fill=\""
+          << (l % 2 ? "#ffffff" : "#f3f4f6") << "\"/><text x=\"8\" y=\"" << num(y + h / 2 + 4) << "\""
           << (world ? " font-style=\"italic\" fill=\"#555\"" : "") << ">" << xml(shorten(m.lanes[l], 28))
           << "</text></g>\n";
     }
@@ -139,21 +139,24 @@ struct drawing {
       double x0 = m.x(r.t0), w = std::max(1.0, m.x(r.t1) - x0), y = bar_y(r.lane, r.row);
       std::string fill = colour(r.goal);
       const std::string robot = m.lanes[static_cast<std::size_t>(r.lane)];
-      std::string name = r.node >= 0 ? doc.nodes[static_cast<std::size_t>(r.node)].label : "";
-      std::string tip = robot + ": ";
+      std::string name =
+          r.node >= 0 ? shorten(doc.nodes[static_cast<std::size_t>(r.node)].label, max_name) : "";
+      std::string tip = shorten(robot, max_name) + ": ";
       if (r.count > 1)
         tip += std::to_string(r.count) + " runs" + (name.empty() ? "" : " of " + name);
       else
-        tip += name + " (" + doc.nodes[static_cast<std::size_t>(r.node)].id + ")";
+        tip += name + " (" + shorten(doc.nodes[static_cast<std::size_t>(r.node)].id, max_name) + ")";
       tip += ", " + num(r.t0) + "–" + seconds(r.t1) + ", " + (r.end == "open" ? "still running" : r.end);
-      if (r.goal >= 0) tip += "; goal " + doc.nodes[static_cast<std::size_t>(r.goal)].label;
+      if (r.goal >= 0)
+        tip += "; goal " + shorten(doc.nodes[static_cast<std::size_t>(r.goal)].label, max_name);
       out << "<rect class=\"bar" << (r.count > 1 ? " merged" : "") << "\" x=\"" << num(x0) << "\" y=\""
           << num(y) << "\" width=\"" << num(w) << "\" height=\"" << num(bar_height) << "\" rx=\"2\" fill=\""
-          << fill << "\" data-robot=\"" << xml(robot) << "\" data-node=\""
-          << (r.node >= 0 ? xml(doc.nodes[static_cast<std::size_t>(r.node)].id) : "") << "\" data-goal=\""
-          << (r.goal >= 0 ? xml(doc.nodes[static_cast<std::size_t>(r.goal)].label) : "") << "\" data-t0=\""
-          << time_attr(r.t0) << "\" data-t1=\"" << time_attr(r.t1) << "\" data-end=\"" << r.end
-          << "\"><title>" << xml(tip) << "</title></rect>\n";
+          << fill << "\" data-robot=\"" << xml(shorten(robot, max_name)) << "\" data-node=\""
+          << (r.node >= 0 ? xml(shorten(doc.nodes[static_cast<std::size_t>(r.node)].id, max_name)) : "")
+          << "\" data-goal=\""
+          << (r.goal >= 0 ? xml(shorten(doc.nodes[static_cast<std::size_t>(r.goal)].label, max_name)) : "")
+          << "\" data-t0=\"" << time_attr(r.t0) << "\" data-t1=\"" << time_attr(r.t1) << "\" data-end=\""
+          << r.end << "\"><title>" << xml(tip) << "</title></rect>\n";
       std::string text = r.count > 1 ? "×" + std::to_string(r.count) : name;
       if (!text.empty() && text_width(text, 11) + 6 <= w)
         out << "<text class=\"bar-label\" x=\"" << num(x0 + 3) << "\" y=\"" << num(y + bar_height - 4)
@@ -174,9 +177,9 @@ struct drawing {
       if (k.kind == "world") cy = (top + bottom) / 2;
       sign g = sign_of(k.kind, m.x(k.t), cy);
       out << "<path class=\"mark " << k.kind << "\" data-robot=\""
-          << xml(m.lanes[static_cast<std::size_t>(k.lane)]) << "\" data-t=\"" << time_attr(k.t)
-          << "\" data-count=\"" << k.count << "\" d=\"" << g.d << "\" " << g.style << "><title>"
-          << xml(shorten(k.title, 2000)) << "</title></path>\n";
+          << xml(shorten(m.lanes[static_cast<std::size_t>(k.lane)], max_name)) << "\" data-t=\""
+          << time_attr(k.t) << "\" data-count=\"" << k.count << "\" d=\"" << g.d << "\" " << g.style
+          << "><title>" << xml(k.title) << "</title></path>\n";
     }
   }
 
@@ -184,8 +187,8 @@ struct drawing {
                 const char* colour) {
     double x = m.x(t);
     out << "<line class=\"" << cls << "\" data-t=\"" << time_attr(t) << "\" x1=\"" << num(x) << "\" y1=\""
-        << num(lower_bound_label_y + 3) << "\" x2=\"" << num(x) << "\" y2=\"" << num(lane_y.back()) << "\" stroke=\""
-        << colour << "\" stroke-width=\"1.5\" stroke-dasharray=\"" << dash << "\"/>\n";
+        << num(lower_bound_label_y + 3) << "\" x2=\"" << num(x) << "\" y2=\"" << num(lane_y.back())
+        << "\" stroke=\"" << colour << "\" stroke-width=\"1.5\" stroke-dasharray=\"" << dash << "\"/>\n";
     label_at(x, label_y, cls + "-label", text);
   }
 
@@ -250,7 +253,7 @@ struct drawing {
     for (int g : m.goals) {
       if (shown++ == max_legend_goals) break;
       const std::string& name = doc.nodes[static_cast<std::size_t>(g)].label;
-      entry("data-goal=\"" + xml(name) + "\"", box(colour(g)), shorten(name, 48));
+      entry("data-goal=\"" + xml(shorten(name, max_name)) + "\"", box(colour(g)), shorten(name, 48));
     }
     if (m.goals.size() > max_legend_goals)
       entry("data-goal=\"\"", {},

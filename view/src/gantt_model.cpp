@@ -124,8 +124,9 @@ struct builder {
       close(it->second, e.t, e.event);
       open.erase(it);
     }
-    std::string what = e.robot + ": " + e.name + " (" + e.node + ") at " + seconds(e.t);
-    if (!e.detail.empty()) what += ": " + e.detail;
+    std::string what = shorten(e.robot, max_name) + ": " + shorten(e.name, max_name) + " (" +
+                       shorten(e.node, max_name) + ") at " + seconds(e.t);
+    if (!e.detail.empty()) what += ": " + shorten(e.detail, max_detail);
     if (e.event == "abort")
       mark(l, row, e.detail.rfind("conflict", 0) == 0 ? "conflict" : "abort", e.t, "abort " + what);
     else if (e.event == "fail")
@@ -139,7 +140,9 @@ struct builder {
     int l = lane(e.detail, false);
     if (l < 0) l = lane(e.robot, true);
     if (l < 0) return;
-    mark(l, 0, e.event, e.t, e.detail + " " + e.event + " at " + seconds(e.t) + " (seen by " + e.robot + ")");
+    mark(l, 0, e.event, e.t,
+         shorten(e.detail, max_name) + " " + e.event + " at " + seconds(e.t) + " (seen by " +
+             shorten(e.robot, max_name) + ")");
   }
 
   void build() {
@@ -158,7 +161,7 @@ struct builder {
     int world = static_cast<int>(m.lanes.size()) - 1;
     for (const auto& e : doc.events)
       if (e.robot == "world" && e.event == "world")
-        mark(world, 0, "world", e.t, seconds(e.t) + ": " + e.detail);
+        mark(world, 0, "world", e.t, seconds(e.t) + ": " + shorten(e.detail, max_detail));
     std::stable_sort(m.marks.begin(), m.marks.end(),
                      [](const gantt_mark& a, const gantt_mark& b) { return a.t < b.t; });
 
@@ -273,10 +276,10 @@ struct builder {
         continue;
       }
       auto& first = out[it->second];
-      if (++first.count <= 5) first.title += "\n" + k.title;
+      if (++first.count <= max_titles_merged) first.title += "\n" + k.title;
     }
     for (auto& k : out)
-      if (k.count > 5) k.title += "\n… " + std::to_string(k.count) + " in all";
+      if (k.count > max_titles_merged) k.title += "\n… " + std::to_string(k.count) + " in all";
     if (out.size() > opt.max_marks) {
       m.marks_left_out = out.size() - opt.max_marks;
       out.resize(opt.max_marks);

@@ -8,6 +8,13 @@
 
 namespace teamtree::view::detail {
 
+/// Text from the trace that the chart repeats is cut, so that its size is bounded by its bars
+/// and marks: names (robots, behaviors, goals, node ids) to this many characters, details (why
+/// an abort, what the world changed) to more, and a merged mark lists the first few.
+inline constexpr std::size_t max_name = 64;
+inline constexpr std::size_t max_detail = 160;
+inline constexpr std::size_t max_titles_merged = 3;
+
 /// Escaped for XML text and attributes; control characters, which XML 1.0 cannot hold even
 /// escaped, become U+FFFD. (The trace reader has refused ill-formed UTF-8 already.)
 inline std::string xml(const std::string& s) {

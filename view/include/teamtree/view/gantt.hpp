@@ -10,7 +10,9 @@
 // most max_bars bars (past that, runs on one lane row that lie closer than a gap are drawn as one
 // merged bar, the gap doubling from one pixel until they fit), at most max_marks marks (marks of
 // one kind at one pixel of one lane row are one mark; past the cap the later ones are left out,
-// a note says how many). So the SVG stays under about 3 MB and 20,000 pixels high.
+// a note says how many). Text from the trace is cut (names to 64 characters, details to 160).
+// So the SVG (with the default caps) stays under 20,000 pixels high and about 12 MB, the worst case being
+// names made of quotes that escape to six bytes each; with plain names a chart at every cap is about 3 MB.
 
 #include <cstddef>
 #include <string>
