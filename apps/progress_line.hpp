@@ -34,7 +34,8 @@ struct progress_figures {
 /// columns (the last column stays free: writing it would wrap on some terminals).
 std::string render_progress(const progress_figures& f, std::size_t width);
 
-/// Whether `run` shows a progress line: not quiet, stderr a terminal, TERM not "dumb".
+/// Whether `run` shows a progress line: not quiet (nor verbose: spdlog's lines share stderr
+/// and would land inside it), stderr a terminal, TERM not "dumb".
 bool progress_wanted(bool quiet);
 
 class progress_line {

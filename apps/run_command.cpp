@@ -90,7 +90,7 @@ int run_run(const run_cli_options& o) {
   behaviors::controller_hub hub;
   const auto tree = task::task_tree::build(scenario.task);
   std::unique_ptr<run_metrics> metrics;
-  std::unique_ptr<net::run_view> view;  // --serve: the live view
+  std::unique_ptr<net::run_view> view;      // --serve: the live view
   std::unique_ptr<net::endpoint> endpoint;  // after metrics: it reads them until it stops
   try {
     auto team = sim::team_of(scenario, o.robots);
@@ -111,7 +111,7 @@ int run_run(const run_cli_options& o) {
         view ? view->feed() : nullptr);
     if (endpoint) opt.hub = &hub;
     opt.wait_controllers = o.wait_controllers;
-    if (progress_wanted(o.quiet)) {
+    if (progress_wanted(o.quiet || o.verbose)) {  // -v: debug logs would write into it
       progress = std::make_unique<progress_line>(
           tree, static_cast<int>(team.size()), [m = metrics.get()] { return m->time_and_conflicts(); },
           out_mutex);

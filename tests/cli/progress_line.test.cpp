@@ -291,6 +291,13 @@ TEST_CASE("progress/silent: without a terminal, and with -q on one, nothing of i
     CHECK(r.bytes.find("world ") == std::string::npos);
     CHECK(r.bytes.find('\x1b') == std::string::npos);
   }
+  SECTION("-v on a terminal (its debug logs go to stderr at any time)") {
+    auto r = run_in_pty(real_run_args({"-v"}));
+    INFO(r.bytes);
+    REQUIRE(r.code == 0);
+    CHECK(r.bytes.find("| robots") == std::string::npos);
+    CHECK(r.bytes.find("outcome: done") != std::string::npos);
+  }
   SECTION("a terminal that says TERM=dumb (it may not know ESC [ K)") {
     auto r = run_in_pty(real_run_args(), "", "dumb");
     INFO(r.bytes);
