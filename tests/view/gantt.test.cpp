@@ -334,6 +334,21 @@ TEST_CASE("at every cap, with names that escape to six bytes a character, the SV
   CHECK(xml_balance(c.svg).empty());
 }
 
+TEST_CASE("the longest and the shortest traces get a finite axis with a few ticks", "[view][gantt][limits]") {
+  for (double end : {1e9, 1e-7, 0.0}) {
+    INFO("the trace ends at " << end);
+    std::string text = job_header() + event_line(0, "r1", "0.0.0", "grab", "start") +
+                       event_line(end, "r1", "0.0.0", "grab", "end");
+    chart c(text);
+    CHECK(std::isfinite(c.pps));
+    CHECK(c.pps > 0);
+    auto ticks = c.of("tick", "g");
+    CHECK(ticks.size() >= 2);
+    CHECK(ticks.size() <= 20);
+    CHECK(xml_balance(c.svg).empty());
+  }
+}
+
 TEST_CASE("robots that only the events name get lanes after the header's", "[view][gantt]") {
   std::string text = header_line("t", {{"0", "a", "BEHAVIOR", -1, 1}}, {}, std::nullopt) +
                      event_line(0, "r2", "0", "a", "start") + event_line(1, "r2", "0", "a", "end");

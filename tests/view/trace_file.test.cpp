@@ -136,6 +136,8 @@ TEST_CASE("bad traces are refused with the file, the line and why", "[view][trac
       {h + R"({"t":"0","robot":"r1","event":"end"})", "t.jsonl:2: the event's \"t\" is not a number"},
       {h + R"({"t":-1,"robot":"r1","event":"end"})", "t.jsonl:2: the event's \"t\" is not a time ≥ 0"},
       {h + R"({"t":0,"event":"end"})", "t.jsonl:2: the event has no \"robot\""},
+      {h + R"({"t":2e9,"robot":"r1","event":"end"})",
+       "t.jsonl:2: the event's \"t\" is past 1e+09 s (the limit)"},
       {h + R"({"t":0,"robot":"r1","event":5})", "t.jsonl:2: the event's \"event\" is not a string"},
       {h + R"({"t":0,"robot":"r1","event":"end","detail":[]})",
        "t.jsonl:2: the event's \"detail\" is not a string"},

@@ -99,7 +99,7 @@ struct drawing {
     int decimals = step >= 1 ? 0 : static_cast<int>(std::ceil(-std::log10(step) - 1e-9));
     out << "<g class=\"axis\">\n<line x1=\"" << num(m.left) << "\" y1=\"" << num(bottom) << "\" x2=\""
         << num(m.left + m.plot_width) << "\" y2=\"" << num(bottom) << "\" stroke=\"#333\"/>\n";
-    for (long k = 0; k * step <= m.t_end * (1 + 1e-9); ++k) {
+    for (long k = 0; k * step <= m.t_end * (1 + 1e-9) && k <= 1000; ++k) {
       double t = static_cast<double>(k) * step, x = m.x(t);
       char text[40];
       std::snprintf(text, sizeof text, "%.*f", decimals, t);

@@ -174,7 +174,8 @@ struct builder {
     m.t_end = std::max(m.makespan, doc.lower_bound.value_or(0));
     if (!doc.events.empty()) m.t_end = std::max(m.t_end, doc.events.back().t);
     for (const auto& r : m.runs) m.t_end = std::max(m.t_end, r.t1);
-    if (!(m.t_end > 0)) m.t_end = 1;
+    // A trace all at 0 gets a second; a very short one a millisecond (ticks need decimals).
+    m.t_end = m.t_end > 0 ? std::max(m.t_end, 1e-3) : 1;
     layout();
     // The axis ends at the first tick at or after the last time: 1, 2 or 5 times a power of ten,
     // about 90 pixels apart.

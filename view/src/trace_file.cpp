@@ -149,6 +149,9 @@ double number_field(const json& j, const char* key, const place& at, const char*
   if (!it->is_number()) at.fail(std::string(what) + "'s \"" + key + "\" is not a number");
   double v = it->get<double>();
   if (!std::isfinite(v) || v < 0) at.fail(std::string(what) + "'s \"" + key + "\" is not a time ≥ 0");
+  if (v > max_trace_seconds)
+    at.fail(std::string(what) + "'s \"" + key + "\" is past " + time_text(max_trace_seconds) +
+            " (the limit)");
   return v;
 }
 

@@ -43,6 +43,9 @@ inline constexpr std::size_t max_trace_line_bytes = 1024 * 1024;
 inline constexpr std::size_t max_trace_header_bytes = 64 * 1024 * 1024;
 inline constexpr std::size_t max_trace_events = 10'000'000;
 inline constexpr int max_trace_nesting = 32;
+/// Times (an event's, a duration, the lower bound): 31 years of world time, so that a chart's
+/// scale and ticks stay finite.
+inline constexpr double max_trace_seconds = 1e9;
 
 /// Throws std::runtime_error "ORIGIN:LINE: what is wrong" (no header, not JSON, a field of the
 /// wrong type, a node id the header does not know, time going back, too long, too many).
