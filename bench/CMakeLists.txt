@@ -23,3 +23,7 @@ target_link_libraries(bench_tables PRIVATE nlohmann_json::nlohmann_json teamtree
 
 add_executable(controller_latency controller_latency.cpp)
 target_link_libraries(controller_latency PRIVATE teamtree_bench_support teamtree::net spdlog::spdlog nlohmann_json::nlohmann_json teamtree_warnings)
+
+find_package(Boost 1.74 REQUIRED)  # view_cost's browser: a Beast WebSocket client
+add_executable(view_cost view_cost.cpp)
+target_link_libraries(view_cost PRIVATE teamtree_bench_support teamtree::net Boost::headers nlohmann_json::nlohmann_json teamtree_warnings)

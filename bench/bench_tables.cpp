@@ -1,8 +1,9 @@
 // Turns the JSON that bench/run_all collected into the README's performance tables, so that
 // no figure in the README is copied by hand:
 //   bench_tables DIR
-// DIR holds decision_latency.json, claim_latency.json, controller_latency.json, team_stress.json,
-// team_table.json, contest.json and machine.json (any of them may be missing: its table is left out).
+// DIR holds decision_latency.json, claim_latency.json, controller_latency.json, view_cost.json,
+// team_stress.json, team_table.json, contest.json and machine.json (any of them may be missing: its table is
+// left out).
 
 #include <cmath>
 #include <cstdio>
@@ -159,6 +160,21 @@ void controller_latency(const json& d) {
             << num(d, "no_window_ratio") << "× | |\n\n";
 }
 
+void view_cost(const json& d) {
+  std::cout << "**What the live view costs** (`bench/view_cost`, median of " << count(d, "repeats")
+            << " alternating runs): a run with `--serve` (a level board every node writes, the endpoint "
+               "listening) against the same run without, and with one browser reading every frame.\n\n"
+            << "| | without a view | served, no browser | one browser |\n|---|---|---|---|\n"
+            << "| decision latency, " << count(d, "chain_steps") << "-step THEN chain, median µs | "
+            << num(d, "plain_latency_median_us") << " | " << num(d, "served_latency_median_us") << " ("
+            << num(d, "served_latency_ratio") << "×) | " << num(d, "watched_latency_median_us") << " ("
+            << num(d, "watched_latency_ratio") << "×) |\n"
+            << "| wall time, " << count(d, "robots") << " robots × " << count(d, "team_nodes")
+            << " nodes (virtual clock), s | " << num(d, "plain_team_wall_s") << " | "
+            << num(d, "served_team_wall_s") << " (" << num(d, "served_wall_ratio") << "×) | "
+            << num(d, "watched_team_wall_s") << " (" << num(d, "watched_wall_ratio") << "×) |\n\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -175,6 +191,7 @@ int main(int argc, char** argv) {
   if (auto d = load(dir, "decision_latency.json")) decision_latency(*d);
   if (auto d = load(dir, "claim_latency.json")) claim_latency(*d);
   if (auto d = load(dir, "controller_latency.json")) controller_latency(*d);
+  if (auto d = load(dir, "view_cost.json")) view_cost(*d);
   if (auto d = load(dir, "team_stress.json")) team_stress(*d);
   if (auto d = load(dir, "team_table.json")) team_table(*d);
   if (auto d = load(dir, "contest.json")) contest(*d);
