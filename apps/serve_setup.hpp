@@ -14,8 +14,8 @@
 namespace teamtree::cli {
 
 /// Starts the endpoint for `robots` (ids) of `team` on `serve` and says where; nothing when
-/// `serve` is empty. `metrics` makes GET /metrics (run_metrics::text); `view` is the live view (/view). Throws
-/// std::invalid_argument / std::runtime_error with what is wrong.
+/// `serve` is empty. `metrics` makes GET /metrics (run_metrics::text); `view` is the live view (/view).
+/// Throws std::invalid_argument / std::runtime_error with what is wrong.
 std::unique_ptr<net::endpoint> start_endpoint(behaviors::controller_hub& hub, const std::string& serve,
                                               const task::scenario_spec& scenario,
                                               const std::vector<task::robot_spec>& team,
