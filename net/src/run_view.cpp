@@ -1,21 +1,11 @@
 #include "teamtree/net/run_view.hpp"
 
-#include <cctype>
-
 namespace teamtree::net {
-
-namespace {
-std::string lowercase(std::string_view s) {
-  std::string out(s);
-  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-}  // namespace
 
 std::vector<view::trace_node> view_nodes(const task::task_tree& tree) {
   std::vector<view::trace_node> out;
   for (const auto& n : tree.nodes())
-    out.push_back({n.id, n.label(), lowercase(task::to_string(n.kind)),
+    out.push_back({n.id, n.label(), std::string(task::json_name(n.kind)),
                    std::string(task::to_string(n.collab)), n.parent, n.is_leaf() ? n.behavior.duration : 0});
   return out;
 }

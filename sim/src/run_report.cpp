@@ -3,7 +3,6 @@
 #include <sys/resource.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <iomanip>
 #include <set>
@@ -182,20 +181,12 @@ nlohmann::json to_json(const run_report& r) {
   return j;
 }
 
-namespace {
-std::string lowercase(std::string_view s) {
-  std::string out(s);
-  for (auto& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
-}  // namespace
-
 nlohmann::json trace_header(const run_report& r, const task::task_tree& tree) {
   nlohmann::json nodes = nlohmann::json::array();
   for (const auto& n : tree.nodes()) {
     nlohmann::json j{{"id", n.id},
                      {"label", n.label()},
-                     {"kind", lowercase(task::to_string(n.kind))},
+                     {"kind", std::string(task::json_name(n.kind))},
                      {"collab", std::string(task::to_string(n.collab))},
                      {"parent", n.parent}};
     if (n.is_leaf()) j["duration"] = n.behavior.duration;

@@ -21,6 +21,22 @@ std::string_view to_string(node_kind k) {
   return "?";
 }
 
+std::string_view json_name(node_kind k) {
+  switch (k) {
+    case node_kind::then_node:
+      return "then";
+    case node_kind::or_node:
+      return "or";
+    case node_kind::and_node:
+      return "and";
+    case node_kind::while_node:
+      return "while";
+    case node_kind::behavior:
+      return "behavior";
+  }
+  return "?";
+}
+
 std::optional<node_kind> operator_from_keyword(std::string_view word) {
   if (word.size() > 5) return std::nullopt;  // longer than any keyword
   std::string up;

@@ -55,7 +55,9 @@ void replay::seek(team_view& v, double t, double now) {
 
 std::string replay::control(const nlohmann::json& m, team_view& v, double now) {
   advance(v, now);
-  const std::string type = m.value("type", "");
+  if (!m.is_object() || !m.contains("type") || !m["type"].is_string())
+    return "expected {\"type\": \"pause\" | \"play\" | \"seek\" | \"speed\"}";
+  const std::string type = m["type"].get<std::string>();
   if (type == "pause") {
     playing_ = false;
   } else if (type == "play") {

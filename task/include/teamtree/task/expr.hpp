@@ -13,6 +13,8 @@ enum class node_kind { then_node, or_node, and_node, while_node, behavior };
 
 /// "THEN", "OR", "AND", "WHILE" or "BEHAVIOR".
 std::string_view to_string(node_kind k);
+/// The same in lower case (then, or, and, while, behavior): how JSON names it (traces, the view).
+std::string_view json_name(node_kind k);
 
 /// The operator named by a keyword, in any case; nothing for other words.
 std::optional<node_kind> operator_from_keyword(std::string_view word);
