@@ -3,6 +3,7 @@
 // until Ctrl-C.
 
 #include <chrono>
+#include <fstream>
 #include <iostream>
 
 #include "commands.hpp"
@@ -17,6 +18,7 @@ namespace {
 struct replay_cli_options {
   std::string trace;
   std::string serve;
+  std::string report;
   double speed = 1;
   bool paused = false;
   bool quiet = false;
@@ -32,6 +34,12 @@ int run_replay(const replay_cli_options& o) {
   try {
     at = net::parse_serve_address(o.serve);
     player = std::make_shared<view::replay>(view::read_trace_file(o.trace), o.speed, !o.paused);
+    if (!o.report.empty()) {
+      std::ifstream f(o.report);
+      auto j = nlohmann::json::parse(f, nullptr, false);
+      if (!f || !j.is_object()) throw std::runtime_error(o.report + ": not a JSON report (a run's --json)");
+      player->set_report(std::move(j));
+    }
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return bad_input;
@@ -73,6 +81,7 @@ command add_replay_command(CLI::App& app) {
   sub->add_option("--serve", o->serve, "[ADDR:]PORT to serve the view on (loopback by default)")->required();
   sub->add_option("--speed", o->speed, "World seconds per wall second (0.1 to 1000; default 1)")
       ->check(CLI::Range(view::replay::min_speed, view::replay::max_speed));
+  sub->add_option("--report", o->report, "The run's --json report, shown when the replay reaches the end");
   sub->add_flag("--paused", o->paused, "Start paused at t = 0");
   sub->add_flag("--quiet,-q", o->quiet, "Print only errors");
   return [o] { return run_replay(*o); };

@@ -37,6 +37,7 @@ void replay::advance(team_view& v, double now) {
   if (playing_) t_ = std::min(t_end_, anchor_t_ + (now - anchor_wall_) * speed_);
   while (next_ < doc_.events.size() && doc_.events[next_].t <= t_) v.apply(doc_.events[next_++]);
   v.set_time(t_);
+  if (next_ == doc_.events.size() && t_ >= t_end_ && !report_.is_null() && !v.ended()) v.set_report(report_);
   if (playing_ && next_ == doc_.events.size() && t_ >= t_end_) {
     playing_ = false;  // the end: it stays there until seek or play
     publish(v);

@@ -17,6 +17,8 @@ class replay {
 
   /// Throws std::invalid_argument for a speed out of [min_speed, max_speed].
   replay(trace_doc doc, double speed, bool playing);
+  /// The run's report (its --json), shown once the replay reaches the end.
+  void set_report(nlohmann::json report) { report_ = std::move(report); }
   /// The empty view this replay plays into.
   team_view make_view() const;
   /// Applies what happened up to the world time of wall instant `now` (seconds). The first
@@ -40,6 +42,7 @@ class replay {
   double t_ = 0, t_end_ = 0;
   double anchor_wall_ = -1, anchor_t_ = 0;  // world time t_ was anchor_t_ at wall anchor_wall_
   std::size_t next_ = 0;                    // the first event not yet applied
+  nlohmann::json report_;
 };
 
 }  // namespace teamtree::view
