@@ -31,17 +31,14 @@ void say(std::ostream& out, const std::string& line) {
   out << (line + "\n") << std::flush;
 }
 
-struct robot_options : team_options {
+struct robot_options : team_options, serve_options {
   std::string id;
   std::string json;
-  std::string serve;
-  int wait_controllers = 0;
   std::string trace;
   double join_timeout = 3.0;  // wait this long for teammates before starting
   double stall_timeout = -1;
   bool verbose = false;
   bool quiet = false;
-  double linger = 0;
   bool view_lines = false;
 };
 
@@ -167,17 +164,7 @@ command add_robot_command(CLI::App& app) {
       ->check(CLI::Range(1, 10000));
   sub->add_option("--speed", o->speed, "World seconds per wall second (default: the file's clock speed)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--serve", o->serve,
-                  "[ADDR:]PORT: serve this robot's controllers (and a person's page) there (loopback by "
-                  "default; docs/controller-protocol.md)");
-  sub->add_option("--wait-controllers", o->wait_controllers,
-                  "With --serve: start working once N controllers are connected; fail (exit 2) if they are "
-                  "not within 30 s")
-      ->check(CLI::Range(0, 64));
-  sub->add_option("--linger", o->linger,
-                  "With --serve: go on serving SECONDS after the run ended (a last scrape of /metrics); "
-                  "Ctrl-C ends it sooner")
-      ->check(CLI::Range(0.0, 86400.0));
+  add_serve_options(sub, *o, "this robot's controllers (and a person's page)");
   sub->add_flag("--view-lines", o->view_lines,
                 "Also print every trace event and this robot's activation levels as '@view' and '@levels' "
                 "JSON lines on stdout (what `launch --serve` draws the team's live view from)");

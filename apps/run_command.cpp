@@ -24,7 +24,7 @@ namespace teamtree::cli {
 
 namespace {
 
-struct run_cli_options {
+struct run_cli_options : serve_options {
   std::string scenario;
   std::string clock;
   double speed = 0;
@@ -38,9 +38,6 @@ struct run_cli_options {
   std::string gantt;
   bool verbose = false;
   bool quiet = false;
-  std::string serve;
-  int wait_controllers = 0;
-  double linger = 0;
 };
 
 int run_run(const run_cli_options& o) {
@@ -182,17 +179,7 @@ command add_run_command(CLI::App& app) {
   sub->add_option("--trace", o->trace, "Write the trace as JSON lines to this file");
   sub->add_option("--gantt", o->gantt,
                   "Write the run's Gantt chart to this file (.svg, or .png with rsvg-convert)");
-  sub->add_option("--serve", o->serve,
-                  "[ADDR:]PORT: serve controllers and people's pages there (loopback by default; "
-                  "docs/controller-protocol.md)");
-  sub->add_option("--wait-controllers", o->wait_controllers,
-                  "With --serve: start once N controllers (or pages) are connected; fail (exit 2) if they "
-                  "are not within 30 s")
-      ->check(CLI::Range(0, 64));
-  sub->add_option("--linger", o->linger,
-                  "With --serve: go on serving SECONDS after the run ended (a last scrape of /metrics); "
-                  "Ctrl-C ends it sooner")
-      ->check(CLI::Range(0.0, 86400.0));
+  add_serve_options(sub, *o, "controllers and people's pages");
   sub->add_flag("--verbose,-v", o->verbose, "Also print world changes and debug logs");
   sub->add_flag("--quiet,-q", o->quiet, "Print nothing; only the exit code (and --json/--trace files)");
   return [o] { return run_run(*o); };

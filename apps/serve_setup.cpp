@@ -49,4 +49,19 @@ void linger_serving(double seconds, bool quiet) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
 }
 
+void add_serve_options(CLI::App* sub, serve_options& o, const std::string& what) {
+  sub->add_option("--serve", o.serve,
+                  "[ADDR:]PORT: serve " + what +
+                      ", the live view (/view) and /metrics there (loopback by default; "
+                      "docs/controller-protocol.md, docs/live-view.md)");
+  sub->add_option("--wait-controllers", o.wait_controllers,
+                  "With --serve: start once N controllers (or pages) are connected; fail (exit 2) if they "
+                  "are not within 30 s")
+      ->check(CLI::Range(0, 64));
+  sub->add_option("--linger", o.linger,
+                  "With --serve: go on serving SECONDS after the run ended (a last look at the view, a last "
+                  "scrape of /metrics); Ctrl-C ends it sooner")
+      ->check(CLI::Range(0.0, 86400.0));
+}
+
 }  // namespace teamtree::cli

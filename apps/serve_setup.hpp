@@ -2,6 +2,7 @@
 // --serve [ADDR:]PORT for `teamtree run` and `teamtree robot`: the endpoint for controllers
 // and people (docs/controller-protocol.md).
 
+#include <CLI/CLI.hpp>
 #include <functional>
 #include <memory>
 #include <string>
@@ -22,6 +23,15 @@ std::unique_ptr<net::endpoint> start_endpoint(behaviors::controller_hub& hub, co
                                               const std::vector<std::string>& robots, bool quiet,
                                               std::function<std::string()> metrics = {},
                                               std::shared_ptr<view::view_feed> view = {});
+
+/// What --serve, --wait-controllers and --linger set.
+struct serve_options {
+  std::string serve;
+  int wait_controllers = 0;
+  double linger = 0;
+};
+/// Declares them on `sub`; `what` says what is served ("every robot's controllers", ...).
+void add_serve_options(CLI::App* sub, serve_options& o, const std::string& what);
 
 /// --linger: after the run, keeps the caller's endpoint up for `seconds` or until SIGINT or
 /// SIGTERM (a last scrape of /metrics, a last look at the view), saying so unless `quiet`.
