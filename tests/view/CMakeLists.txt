@@ -10,3 +10,7 @@ add_dependencies(view_gantt_cli_test teamtree)
 teamtree_test(view_gantt_launch_test SOURCES gantt_launch.test.cpp
   LIBS teamtree::view nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(view_gantt_launch_test teamtree)
+# The live view's model (view::team_view) and the replay (view::replay), pure: statuses, holds,
+# robots, frames and cursors, epochs, the event caps; pause, play, seek, speed on a test's clock.
+teamtree_test(view_live_view_test SOURCES live_view.test.cpp LIBS teamtree::view)
+teamtree_test(view_replay_test SOURCES replay.test.cpp LIBS teamtree::view)
