@@ -103,27 +103,10 @@ class call_reader {
     if (i_ >= t_.size() || at(')') || at(',')) return fail(i_, "expected a value");
     const char c = t_[i_];
     if (c == '"' || c == '[' || c == '{') {
-      // JSON: scan to its end (brackets balanced outside strings), then parse.
-      int depth = 0;
-      bool in_string = false;
-      size_t j = i_;
-      for (; j < t_.size(); ++j) {
-        const char d = t_[j];
-        if (in_string) {
-          if (d == '\\')
-            ++j;
-          else if (d == '"')
-            in_string = false;
-        } else if (d == '"') {
-          in_string = true;
-        } else if (d == '[' || d == '{') {
-          ++depth;
-        } else if (d == ']' || d == '}') {
-          --depth;
-        }
-        if (!in_string && depth == 0 && (d == '"' || d == ']' || d == '}')) break;
-      }
-      if (j >= t_.size()) return fail(start, c == '"' ? "unterminated string" : "unterminated JSON value");
+      // JSON: scan to its end, then parse.
+      const size_t j = balanced_end(t_, i_);
+      if (j == std::string_view::npos)
+        return fail(start, c == '"' ? "unterminated string" : "unterminated JSON value");
       i_ = j + 1;
       value v = value::parse(t_.substr(start, i_ - start), nullptr, false);
       if (v.is_discarded()) return fail(start, "not a valid JSON value");
@@ -188,6 +171,29 @@ std::string_view value_type_name(const value& v) {
     default:
       return "a value";
   }
+}
+
+std::size_t balanced_end(std::string_view text, std::size_t start, std::size_t max) {
+  std::string open;  // the closers expected, innermost last
+  bool in_string = false;
+  for (std::size_t j = start; j < text.size() && j - start < max; ++j) {
+    const char c = text[j];
+    if (in_string) {
+      if (c == '\\')
+        ++j;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '(' || c == '[' || c == '{') {
+      open += c == '(' ? ')' : c == '[' ? ']' : '}';
+    } else if (c == ')' || c == ']' || c == '}') {
+      if (open.empty() || open.back() != c) return std::string_view::npos;  // closes what is not open
+      open.pop_back();
+    }
+    if (!in_string && open.empty()) return j;
+  }
+  return std::string_view::npos;
 }
 
 }  // namespace teamtree::task

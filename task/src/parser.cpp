@@ -133,28 +133,14 @@ class parser {
 
   // The call that starts at the cursor and whose '(' is at `open`: to its matching ')'.
   token lex_call(token t, size_t open) {
-    size_t j = open;
-    int depth = 0;
-    bool in_string = false;
-    for (; j < text_.size(); ++j) {
-      const char c = text_[j];
-      if (in_string) {
-        if (c == '\\')
-          ++j;
-        else if (c == '"')
-          in_string = false;
-      } else if (c == '"') {
-        in_string = true;
-      } else if (c == '(' || c == '[' || c == '{') {
-        ++depth;
-      } else if (c == ')' || c == ']' || c == '}') {
-        if (--depth == 0) break;
-      }
-      if (j - i_ >= limits::max_call_length)
+    const size_t room = limits::max_call_length - std::min(limits::max_call_length, open - i_);
+    const size_t j = balanced_end(text_, open, room);
+    if (j == std::string_view::npos) {
+      if (balanced_end(text_, open) != std::string_view::npos)
         fail(t.pos,
              "call longer than " + std::to_string(limits::max_call_length) + " characters (the limit)");
+      fail(t.pos, "expected ')' to close the arguments of " + quote(t.text));
     }
-    if (j >= text_.size()) fail(t.pos, "expected ')' to close the arguments of " + quote(t.text));
     const std::string_view text = text_.substr(i_, j + 1 - i_);
     call_error err;
     auto c = parse_call(text, err);

@@ -39,6 +39,12 @@ struct call_error {
 /// without '(' is a plain name: nothing (no call), `error` untouched.
 std::optional<call> parse_call(std::string_view text, call_error& error);
 
+/// The index of the character that closes what opens at text[start] ('(', '[', '{' or '"'):
+/// brackets balanced and matched outside JSON strings (with their escapes). npos when nothing
+/// closes it within `max` characters of start (or before the end), or a bracket closes what
+/// is not open.
+std::size_t balanced_end(std::string_view text, std::size_t start, std::size_t max = std::string_view::npos);
+
 /// The call's canonical text: `base(a, k=v)`, values written as they would be read back
 /// (a bare word where one reads back the same, JSON otherwise).
 std::string call_text(const call& c);
