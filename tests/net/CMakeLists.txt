@@ -54,3 +54,22 @@ endif()
 teamtree_test(net_metrics_test SOURCES metrics.test.cpp
   LIBS teamtree::net nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads TIMEOUT 300)
 add_dependencies(net_metrics_test teamtree)
+# Issue 12, the live view over the network (docs/live-view.md), from Boost.Beast clients: GET
+# /view and /state, the WebSocket's snapshot and frames against teamtree run --serve (both
+# clocks, 1 to 4 robots), replay (pause, seek, speed, bad controls) and launch --serve; hostile
+# browsers (never reading, floods, 1 MB controls, 40 at once, HTTP garbage).
+find_package(Boost 1.74 REQUIRED)
+teamtree_test(net_view_stream_test SOURCES view_stream.test.cpp
+  LIBS nlohmann_json::nlohmann_json Boost::headers Threads::Threads TIMEOUT 600)
+add_dependencies(net_view_stream_test teamtree)
+teamtree_test(net_view_stream_hostile_test SOURCES view_stream_hostile.test.cpp
+  LIBS teamtree::net nlohmann_json::nlohmann_json Boost::headers Threads::Threads TIMEOUT 600)
+add_dependencies(net_view_stream_hostile_test teamtree)
+# The live view's page (net/assets/view.html) in headless Chromium during a real-clock run, until
+# the root is done and the report shown; skipped (77) without chromium. The screenshot is kept.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME net_view_page_test
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/view_page_test.py
+            --teamtree $<TARGET_FILE:teamtree> --out ${CMAKE_CURRENT_BINARY_DIR}/view_page.png)
+  set_tests_properties(net_view_page_test PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
+endif()

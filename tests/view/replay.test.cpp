@@ -349,3 +349,33 @@ TEST_CASE("replay/a trace of only its header: nothing to play, nothing breaks", 
   p.advance(v, 7);
   CHECK(v.events_recorded() == 0);
 }
+
+TEST_CASE("replay/report: given, it is the view's once the replay reaches the end; a seek back takes it away",
+          "[view][replay]") {
+  replay p(job_doc(), 10, true);
+  const json report{{"outcome", "done"}, {"makespan", 5}};
+  p.set_report(report);
+  team_view v = p.make_view();
+  p.advance(v, 0);
+  p.advance(v, 0.5);  // world time 5: done, but the trace goes on to 10
+  CHECK_FALSE(v.ended());
+  CHECK(snap(v)["report"].is_null());
+  p.advance(v, 2);
+  CHECK(p.world_time() == 10);
+  CHECK(v.ended());
+  CHECK(snap(v)["report"] == report);
+  CHECK(snap(v)["ended"] == true);
+  REQUIRE(p.control(json{{"type", "seek"}, {"t", 4}}, v, 2) == "");
+  CHECK_FALSE(v.ended());
+  CHECK(snap(v)["report"].is_null());
+  REQUIRE(p.control(json{{"type", "seek"}, {"t", 10}}, v, 3) == "");
+  p.advance(v, 3);
+  CHECK(snap(v)["report"] == report);
+  // Without one, a replay never ends with a report.
+  replay q(job_doc(), 10, true);
+  team_view w = q.make_view();
+  q.advance(w, 0);
+  q.advance(w, 5);
+  CHECK_FALSE(w.ended());
+  CHECK(snap(w)["report"].is_null());
+}

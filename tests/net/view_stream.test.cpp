@@ -1,0 +1,639 @@
+// The live view over the network (docs/live-view.md), from Boost.Beast clients of our own against
+// real processes: `teamtree run --serve` on either clock with one, two, three and four robots,
+// `teamtree replay` of a run's trace and of a launched team's merged one, and `teamtree launch
+// --serve`. GET /view is the page, GET /state the snapshot; the WebSocket gives a snapshot, then
+// frames that, applied to it, make the view /state shows at the end, no faster than ~30 a
+// second; a replay takes pause, seek, speed and play, and refuses bad controls; a live view
+// refuses every control.
+
+#include <catch2/catch.hpp>
+
+#include "../cli_runner.hpp"
+#include "net_support.hpp"
+#include "view_stream_support.hpp"
+
+using namespace teamtree::testing;
+using namespace std::chrono_literals;
+
+namespace {
+
+struct live_case {
+  std::string name;
+  std::vector<std::string> args;  // scenario first
+  std::size_t robots;
+  double speed;
+};
+
+/// A browser's whole stream, checked: one snapshot first, then frames, within the protocol; the
+/// end seen; the same view as /state; every event of the run's trace; the rate (a real-clock run
+/// at `speed`).
+void check_whole_stream(const view_browser& b, int port, const trace_lines& trace, std::size_t robots,
+                        double speed) {
+  const view_model m = b.model();
+  const auto msgs = b.messages();
+  INFO("breaches:\n"
+       << [&] {
+            std::string s;
+            for (const auto& x : m.breaches) s += "  " + x + "\n";
+            return s;
+          }());
+  REQUIRE_FALSE(msgs.empty());
+  CHECK(msgs.front().type == "snapshot");
+  CHECK(m.snapshots == 1);
+  CHECK(m.breaches.empty());
+  CHECK(m.idle_frames == 0);
+  CHECK(m.gaps == 0);
+  CHECK(m.errors.empty());
+  CHECK(m.mode == "live");
+  CHECK(m.robots.size() == robots);
+  CHECK(m.ended);
+  REQUIRE(m.report.is_object());
+  CHECK(m.report.value("outcome", "") == "done");
+  CHECK(m.root_done());
+  const json state = get_state(port);
+  CHECK(differences(m, state) == "");
+  // Connected as soon as the run served: every event from the first.
+  CHECK(m.events_first == 0);
+  CHECK(event_differences(m.events, trace.events) == "");
+  // Frames: some, and no more than ~30 a second.
+  CHECK(m.frames >= 10);
+  check_frame_rate(m, speed);
+}
+
+}  // namespace
+
+TEST_CASE(
+    "view_stream/page: GET /view is one self-contained page; /state the protocol's snapshot; the end "
+    "with the report --json writes",
+    "[net][view]") {
+  temp_dir dir;
+  const std::string report_path = (dir.path() / "report.json").string();
+  auto run = serve_run(dir, "run", config("tea_and_sandwich_2robots.yaml"),
+                       {"--clock", "real", "--speed", "3", "--linger", "30", "--json", report_path});
+  INFO(run.output());
+  auto page = beast_get(run.port, "/view");
+  INFO(page.error);
+  REQUIRE(page.status == 200);
+  CHECK(page.content_type.rfind("text/html", 0) == 0);
+  CHECK(page.body.rfind("<!doctype html>", 0) == 0);
+  for (const char* needed : {"/ws/view", "/state", "id=\"root-status\"", "id=\"report\""})
+    CHECK_THAT(page.body, Catch::Contains(needed));
+  // Nothing fetched from elsewhere: no build step, no CDN.
+  for (const auto& re : {std::regex(R"((src|href)\s*=\s*["']?(https?:)?//)"), std::regex(R"(@import)"),
+                         std::regex(R"(url\(\s*["']?(https?:)?//)"), std::regex(R"(<script[^>]*\ssrc=)")}) {
+    CHECK_FALSE(std::regex_search(page.body, re));
+  }
+  CHECK(beast_get(run.port, "/view?robot=r1").body == page.body);
+  CHECK(beast_get(run.port, "/no/such/page").status == 404);
+
+  json s = get_state(run.port);
+  INFO(s.dump().substr(0, 2000));
+  auto breaches = snapshot_breaches(s);
+  CHECK(breaches == std::vector<std::string>{});
+  CHECK(s["mode"] == "live");
+  CHECK(s["task"] == "tea_and_sandwich");
+  CHECK(s["replay"].is_null());
+  REQUIRE(s["robots"].size() == 2);
+  CHECK(s["robots"][0]["id"] == "r1");
+  CHECK(s["robots"][1]["id"] == "r2");
+  REQUIRE(s["nodes"].size() == 12);
+  CHECK(s["nodes"][0]["parent"] == -1);
+  CHECK(s["nodes"][0]["label"] == "serve");
+  for (const auto& [label, id] : tea_nodes()) {
+    bool found = false;
+    for (const auto& n : s["nodes"])
+      if (n["label"] == label) {
+        found = true;
+        CHECK(n["id"] == id);
+        CHECK(n["kind"] == "behavior");
+        CHECK(n["duration"].get<double>() > 0);
+        CHECK(n["children"] == json::array());
+      }
+    CHECK(found);
+  }
+
+  // The end: the report is the one --json writes, every robot's root is done.
+  REQUIRE(run.proc->wait_for_line(ended_line(), 40s));
+  json end = get_state(run.port);
+  CHECK(end["ended"] == true);
+  CHECK(end["report"] == read_json(report_path));
+  for (const auto& row : end["cells"]) CHECK(row[0][0] == "done");
+  // A live run in one process knows its levels.
+  std::size_t known = 0;
+  for (const auto& row : end["cells"])
+    for (const auto& c : row) known += c[1].is_number() ? 1 : 0;
+  CHECK(known > 0);
+  CHECK(get_state(run.port) == end);  // nothing moves once it is over
+  run.proc->signal(SIGTERM);
+  CHECK(run.proc->wait(10s) == std::optional<int>(0));
+}
+
+TEST_CASE(
+    "view_stream/live: a snapshot, then frames that make /state's view at the end; the root done; "
+    "at most ~30 frames a second",
+    "[net][view]") {
+  auto c = GENERATE(
+      live_case{"one robot", {config("tea_and_sandwich_1robot.yaml"), "--speed", "5"}, 1, 5},
+      live_case{"two robots", {config("tea_and_sandwich_2robots.yaml"), "--speed", "3"}, 2, 3},
+      live_case{"three robots", {config("tea_and_sandwich_2robots.yaml"), "-n", "3", "--speed", "3"}, 3, 3},
+      live_case{
+          "four robots, joint and WHILE", {config("carry_and_pour_4robots.yaml"), "--speed", "4"}, 4, 4});
+  SECTION(c.name) {
+    temp_dir dir;
+    const auto trace_path = dir.path() / "trace.jsonl";
+    std::vector<std::string> extra(c.args.begin() + 1, c.args.end());
+    for (const char* a : {"--clock", "real", "--linger", "30", "--trace"}) extra.push_back(a);
+    extra.push_back(trace_path.string());
+    auto run = serve_run(dir, "run", c.args.front(), extra);
+    view_browser b(run.port);
+    REQUIRE(b.opened());
+    INFO(run.output());
+    REQUIRE(b.wait_end(60s));
+    REQUIRE(run.proc->wait_for_line(ended_line(), 30s));  // the trace is written
+    auto trace = read_trace_lines(trace_path);
+    check_whole_stream(b, run.port, trace, c.robots, c.speed);
+    if (c.robots == 4) {
+      const view_model m = b.model();
+      INFO("most holders of a leaf: " << m.max_holders);
+      CHECK(m.max_holders >= 2);  // carry_table is joint: two or three robots carried it
+      const int hold_cup = trace.node("hold_cup");
+      REQUIRE(hold_cup >= 0);
+      CHECK(m.achieved.count(static_cast<std::size_t>(hold_cup)) == 1);  // the WHILE's condition held
+    }
+    run.proc->signal(SIGINT);
+    CHECK(run.proc->wait(10s) == std::optional<int>(0));  // the run's own exit code: done
+  }
+}
+
+TEST_CASE("view_stream/virtual clock with --linger: a browser that comes after the end sees the whole run",
+          "[net][view]") {
+  temp_dir dir;
+  const auto trace_path = dir.path() / "trace.jsonl";
+  auto run = serve_run(dir, "run", config("carry_and_pour_4robots.yaml"),
+                       {"--linger", "30", "--trace", trace_path.string()});
+  INFO(run.output());
+  REQUIRE(run.proc->wait_for_line(ended_line(), 30s));
+  view_browser b(run.port);
+  REQUIRE(b.opened());
+  REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 1; }, 10s));
+  view_model m = b.model();
+  CHECK(m.breaches.empty());
+  CHECK(m.ended);
+  REQUIRE(m.report.is_object());
+  CHECK(m.report.value("outcome", "") == "done");
+  CHECK(m.root_done());
+  auto trace = read_trace_lines(trace_path);
+  CHECK(m.events_first == 0);
+  CHECK(event_differences(m.events, trace.events) == "");
+  CHECK(m.t == Approx(trace.t_end()).margin(1e-9));
+  CHECK(differences(m, get_state(run.port)) == "");
+  // Nothing changes any more: no frame comes.
+  CHECK_FALSE(b.wait([](const view_model& x) { return x.frames > 0; }, 500ms));
+  run.proc->signal(SIGINT);
+  CHECK(run.proc->wait(10s) == std::optional<int>(0));  // the run's own exit code: done
+}
+
+TEST_CASE(
+    "view_stream/the lingering ends on its own with browsers watching: exit 0, their connections closed",
+    "[net][view]") {
+  temp_dir dir;
+  auto run = serve_run(dir, "run", config("tea_and_sandwich_2robots.yaml"), {"--linger", "2"});
+  INFO(run.output());
+  std::vector<std::unique_ptr<view_browser>> browsers;
+  for (int i = 0; i < 6; ++i) {
+    browsers.push_back(std::make_unique<view_browser>(run.port));
+    REQUIRE(browsers.back()->opened());
+  }
+  CHECK(run.proc->wait(20s) == std::optional<int>(0));
+  for (auto& b : browsers) {
+    CHECK(b->wait([](const view_model&) { return false; }, 5s) == false);
+    CHECK(b->closed());
+    CHECK(b->model().breaches.empty());
+  }
+}
+
+TEST_CASE("view_stream/five browsers at once all see the whole run, each the view /state has",
+          "[net][view]") {
+  temp_dir dir;
+  const auto trace_path = dir.path() / "trace.jsonl";
+  auto run = serve_run(dir, "run", config("tea_and_sandwich_2robots.yaml"),
+                       {"--clock", "real", "--speed", "3", "--linger", "30", "--trace", trace_path.string()});
+  INFO(run.output());
+  std::vector<std::unique_ptr<view_browser>> browsers;
+  for (int i = 0; i < 5; ++i) browsers.push_back(std::make_unique<view_browser>(run.port));
+  for (auto& b : browsers) REQUIRE(b->opened());
+  for (auto& b : browsers) REQUIRE(b->wait_end(60s));
+  REQUIRE(run.proc->wait_for_line(ended_line(), 30s));
+  auto trace = read_trace_lines(trace_path);
+  for (std::size_t i = 0; i < browsers.size(); ++i) {
+    INFO("browser " << i);
+    check_whole_stream(*browsers[i], run.port, trace, 2, 3);
+  }
+  run.proc->signal(SIGINT);
+  CHECK(run.proc->wait(10s) == std::optional<int>(0));  // the run's own exit code: done
+}
+
+TEST_CASE("view_stream/live: every control is refused with an error; the stream and the run go on",
+          "[net][view]") {
+  temp_dir dir;
+  auto run = serve_run(dir, "run", config("tea_and_sandwich_2robots.yaml"),
+                       {"--clock", "real", "--speed", "2", "--linger", "30"});
+  INFO(run.output());
+  view_browser b(run.port);
+  REQUIRE(b.opened());
+  const std::vector<json> controls{
+      {{"type", "pause"}}, {{"type", "play"}}, {{"type", "seek"}, {"t", 0}}, {{"type", "speed"}, {"x", 10}}};
+  for (std::size_t i = 0; i < controls.size(); ++i) {
+    // Right after a frame came: the server is not writing one when the control arrives.
+    const int frames = b.model().frames;
+    REQUIRE(b.wait([&](const view_model& m) { return m.frames > frames; }, 5s));
+    b.send(controls[i]);
+    INFO(controls[i].dump());
+    REQUIRE(b.wait([&](const view_model& m) { return m.errors.size() > i; }, 5s));
+    CHECK_THAT(b.model().errors[i], Catch::Contains("live"));
+  }
+  // Not paused: time goes on, frames keep coming, and the run ends done.
+  const view_model before = b.model();
+  CHECK_FALSE(before.ended);
+  REQUIRE(
+      b.wait([&](const view_model& m) { return m.t > before.t + 0.5 && m.frames > before.frames + 5; }, 10s));
+  REQUIRE(b.wait_end(40s));
+  CHECK(b.model().report.value("outcome", "") == "done");
+  CHECK(b.model().snapshots == 1);
+  CHECK(b.model().breaches.empty());
+  // After the end (nothing in flight): still refused, each with an error.
+  for (std::size_t i = 0; i < controls.size(); ++i) {
+    const std::size_t had = b.model().errors.size();
+    b.send(controls[i]);
+    REQUIRE(b.wait([&](const view_model& m) { return m.errors.size() > had; }, 5s));
+  }
+  CHECK(differences(b.model(), get_state(run.port)) == "");
+  run.proc->signal(SIGINT);
+  CHECK(run.proc->wait(10s) == std::optional<int>(0));  // the run's own exit code: done
+}
+
+TEST_CASE(
+    "view_stream/replay: plays the trace, pauses, seeks to a new snapshot, changes speed, ends, plays "
+    "again; bad controls get an error and change nothing",
+    "[net][view][replay]") {
+  temp_dir dir;
+  const std::string trace_path = record_trace(dir, config("tea_and_sandwich_2robots.yaml"), "tea.jsonl");
+  const auto trace = read_trace_lines(trace_path);
+  const double t_end = trace.t_end();
+  REQUIRE(t_end > 5);
+  auto rp = serve_replay(dir, "replay", trace_path, {"--speed", "2"});
+  INFO(rp.output());
+  view_browser b(rp.port);
+  REQUIRE(b.opened());
+  REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 1; }, 10s));
+  {
+    view_model m = b.model();
+    CHECK(m.mode == "replay");
+    CHECK(m.task == "tea_and_sandwich");
+    REQUIRE(m.replay.is_object());
+    CHECK(m.replay["playing"] == true);
+    CHECK(m.replay["speed"] == 2);
+    CHECK(m.replay["t_end"].get<double>() == Approx(t_end).margin(1e-9));
+    CHECK(m.report.is_null());
+  }
+  // Playing: time moves.
+  REQUIRE(b.wait([](const view_model& m) { return m.t > 1; }, 10s));
+
+  // Pause: time stands.
+  b.send(json{{"type", "pause"}});
+  REQUIRE(b.wait([](const view_model& m) { return m.replay.value("playing", true) == false; }, 5s));
+  const double paused_at = b.model().t;
+  CHECK_FALSE(b.wait([&](const view_model& m) { return m.t != paused_at; }, 700ms));
+
+  // Seek: a new snapshot at that world time, with the events up to it.
+  b.send(json{{"type", "seek"}, {"t", 3}});
+  REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 2; }, 5s));
+  {
+    view_model m = b.model();
+    CHECK(m.snapshot_t.back() == 3);
+    CHECK(m.t == 3);
+    CHECK(m.events_first == 0);
+    CHECK(m.events.size() == trace.up_to(3));
+    CHECK(m.replay.value("playing", true) == false);
+    CHECK(m.breaches.empty());
+    // Levels are not known in a replay.
+    for (const auto& row : m.cells)
+      for (const auto& cell : row) CHECK(cell[1].is_null());
+  }
+
+  // Bad controls: an error each (nothing is in flight while paused), and nothing moves.
+  const std::vector<std::pair<std::string, std::string>> bad{
+      {R"({"type": "seek"})", "seek"},
+      {R"({"type": "seek", "t": "soon"})", "seek"},
+      {R"({"type": "speed", "x": 0})", "1000"},
+      {R"({"type": "speed", "x": 5000})", "1000"},
+      {R"({"type": "speed"})", "speed"},
+      {R"({"type": "rewind"})", "rewind"},
+      {R"({"type": 5})", "type"},
+      {R"({})", "type"},
+      {R"([1, 2])", "type"},
+      {"not json at all", "JSON"},
+      {"", "JSON"},
+  };
+  for (const auto& [text, says] : bad) {
+    INFO("sent: " << text);
+    const std::size_t had = b.model().errors.size();
+    b.send(text);
+    REQUIRE(b.wait([&](const view_model& m) { return m.errors.size() > had; }, 5s));
+    CHECK_THAT(b.model().errors.back(), Catch::Contains(says));
+  }
+  {
+    view_model m = b.model();
+    CHECK(m.snapshots == 2);
+    CHECK(m.t == 3);
+    CHECK(m.replay.value("playing", true) == false);
+    CHECK(m.replay["speed"] == 2);
+    CHECK(m.breaches.empty());
+  }
+
+  // Faster, then play to the end: stops there, every robot's root done, /state agrees.
+  b.send(json{{"type", "speed"}, {"x", 50}});
+  REQUIRE(b.wait([](const view_model& m) { return m.replay.value("speed", 0.0) == 50; }, 5s));
+  b.send(json{{"type", "play"}});
+  REQUIRE(b.wait(
+      [&](const view_model& m) {
+        return m.t == Approx(t_end).margin(1e-9) && !m.replay.value("playing", true);
+      },
+      10s));
+  {
+    view_model m = b.model();
+    CHECK(m.root_done());
+    CHECK(m.events.size() == trace.events.size());
+    CHECK(event_differences(m.events, trace.events) == "");
+    CHECK(differences(m, get_state(rp.port)) == "");
+    CHECK(m.breaches.empty());
+  }
+
+  // Play at the end plays it again, from the start.
+  b.send(json{{"type", "play"}});
+  REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 3; }, 5s));
+  CHECK(b.model().snapshot_t.back() < 1);
+  REQUIRE(b.wait(
+      [&](const view_model& m) {
+        return m.t == Approx(t_end).margin(1e-9) && !m.replay.value("playing", true);
+      },
+      10s));
+  CHECK(b.model().root_done());
+  CHECK(b.model().breaches.empty());
+
+  // Seek clamps: below 0 to 0, beyond the end to the end.
+  b.send(json{{"type", "seek"}, {"t", -50}});
+  REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 4; }, 5s));
+  CHECK(b.model().snapshot_t.back() == 0);
+  b.send(json{{"type", "seek"}, {"t", 1e9}});
+  REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 5; }, 5s));
+  CHECK(b.model().snapshot_t.back() == Approx(t_end).margin(1e-9));
+
+  rp.proc->signal(SIGINT);
+  CHECK(rp.proc->wait(10s) == std::optional<int>(0));
+}
+
+TEST_CASE("view_stream/replay --report: the run's report at the end, none after a seek back",
+          "[net][view][replay]") {
+  temp_dir dir;
+  const std::string report_path = (dir.path() / "report.json").string();
+  const std::string trace_path =
+      record_trace(dir, config("tea_and_sandwich_2robots.yaml"), "tea.jsonl", {"--json", report_path});
+  const json report = read_json(report_path);
+  REQUIRE(report.is_object());
+  auto rp = serve_replay(dir, "replay", trace_path, {"--speed", "100", "--report", report_path});
+  INFO(rp.output());
+  view_browser b(rp.port);
+  REQUIRE(b.opened());
+  REQUIRE(b.wait_end(20s));
+  CHECK(b.model().report == report);
+  CHECK(b.model().root_done());
+  b.send(json{{"type", "seek"}, {"t", 2}});
+  REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 2; }, 5s));
+  CHECK_FALSE(b.model().ended);
+  CHECK(b.model().report.is_null());
+  CHECK(b.model().breaches.empty());
+  CHECK(differences(b.model(), get_state(rp.port)) == "");
+  rp.proc->signal(SIGINT);
+  CHECK(rp.proc->wait(10s) == std::optional<int>(0));
+  // Not a report: refused before anything is served.
+  const std::string bad = dir.write("bad.json", "[1, 2");
+  auto r = run_cli({"replay", trace_path, "--serve", "127.0.0.1:0", "--report", bad});
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Catch::Contains("bad.json"));
+}
+
+TEST_CASE("view_stream/replay --paused: at world time 0 until play", "[net][view][replay]") {
+  temp_dir dir;
+  const std::string trace_path = record_trace(dir, config("tea_and_sandwich_1robot.yaml"), "tea1.jsonl");
+  auto rp = serve_replay(dir, "replay", trace_path, {"--paused", "--speed", "20"});
+  INFO(rp.output());
+  view_browser b(rp.port);
+  REQUIRE(b.opened());
+  REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 1; }, 10s));
+  CHECK(b.model().t == 0);
+  CHECK(b.model().replay.value("playing", true) == false);
+  CHECK(b.model().replay.value("speed", 0.0) == 20);
+  CHECK_FALSE(b.wait([](const view_model& m) { return m.t > 0; }, 700ms));
+  b.send(json{{"type", "play"}});
+  REQUIRE(b.wait([](const view_model& m) { return m.root_done() && !m.replay.value("playing", true); }, 20s));
+  CHECK(b.model().breaches.empty());
+  rp.proc->signal(SIGTERM);
+  CHECK(rp.proc->wait(10s) == std::optional<int>(0));
+}
+
+TEST_CASE("view_stream/replay seeks show joint engagement and a WHILE's condition held as the run had them",
+          "[net][view][replay]") {
+  temp_dir dir;
+  const std::string trace_path = record_trace(dir, config("carry_and_pour_4robots.yaml"), "carry.jsonl");
+  const auto trace = read_trace_lines(trace_path);
+  const int carry = trace.node("carry_table"), hold = trace.node("hold_cup"), pour = trace.node("pour");
+  REQUIRE(carry >= 0);
+  REQUIRE(hold >= 0);
+  REQUIRE(pour >= 0);
+  // From the trace itself: who holds carry_table at t = 3, and when hold_cup was achieved.
+  std::set<std::string> carriers;
+  double achieved_at = -1, pour_end = -1;
+  for (const auto& e : trace.events) {
+    const std::string label = e.value("name", ""), ev = e.value("event", "");
+    if (label == "carry_table" && ev == "start" && e.value("t", 0.0) <= 3)
+      carriers.insert(e.value("robot", ""));
+    if (label == "hold_cup" && ev == "achieved" && achieved_at < 0) achieved_at = e.value("t", 0.0);
+    if (label == "pour" && ev == "end") pour_end = e.value("t", 0.0);
+  }
+  REQUIRE(carriers.size() >= 2);
+  REQUIRE(achieved_at > 0);
+  REQUIRE(pour_end > achieved_at);
+  auto rp = serve_replay(dir, "replay", trace_path, {"--paused"});
+  INFO(rp.output());
+  view_browser b(rp.port);
+  REQUIRE(b.opened());
+  REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 1; }, 10s));
+  REQUIRE(b.model().robots.size() == 4);
+
+  b.send(json{{"type", "seek"}, {"t", 3}});
+  REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 2; }, 5s));
+  {
+    view_model m = b.model();
+    CHECK(m.holders(static_cast<std::size_t>(carry)) == carriers.size());
+    for (std::size_t r = 0; r < m.robots.size(); ++r) {
+      const bool carrying = carriers.count(m.robots[r]["id"].get<std::string>()) == 1;
+      INFO("robot " << m.robots[r].dump());
+      CHECK((m.cells[r][static_cast<std::size_t>(carry)][2] == 1) == carrying);
+      CHECK(m.robots[r]["busy"] == carrying);
+    }
+  }
+  const double mid = (achieved_at + pour_end) / 2;
+  b.send(json{{"type", "seek"}, {"t", mid}});
+  REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 3; }, 5s));
+  {
+    view_model m = b.model();
+    CHECK(m.achieved.count(static_cast<std::size_t>(hold)) == 1);
+    CHECK(m.holders(static_cast<std::size_t>(pour)) == 1);
+    CHECK(m.holders(static_cast<std::size_t>(carry)) == 0);
+    for (std::size_t r = 0; r < m.robots.size(); ++r)
+      CHECK(m.status(r, static_cast<std::size_t>(carry)) == "done");
+  }
+  b.send(json{{"type", "seek"}, {"t", trace.t_end()}});
+  REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 4; }, 5s));
+  CHECK(b.model().root_done());
+  CHECK(b.model().breaches.empty());
+  rp.proc->signal(SIGINT);
+  CHECK(rp.proc->wait(10s) == std::optional<int>(0));
+}
+
+TEST_CASE(
+    "view_stream/a launched team: its merged trace replayed shows every robot; launch --serve shows the "
+    "team live",
+    "[net][view][replay][processes]") {
+  net_team t;
+  const auto team = t.write_tea_team("team.yaml", "view_team", 6);
+  const auto trace_path = t.dir() / "team-trace.jsonl";
+  auto& l = t.start("launch", {"launch", team, "--serve", "127.0.0.1:0", "--linger", "30", "--trace",
+                               trace_path.string(), "--json", (t.dir() / "team.json").string()});
+  auto line = l.wait_for_line(launch_view_line(), 30s);
+  INFO(t.output("launch"));
+  REQUIRE(line);
+  std::smatch mm;
+  REQUIRE(std::regex_search(*line, mm, launch_view_line()));
+  const int port = std::stoi(mm[1]);
+
+  SECTION("live") {
+    view_browser b(port);
+    REQUIRE(b.opened());
+    REQUIRE(b.wait_end(60s));
+    view_model m = b.model();
+    INFO("breaches: " << (m.breaches.empty() ? "" : m.breaches.front()));
+    CHECK(m.breaches.empty());
+    REQUIRE(m.robots.size() == 3);
+    CHECK(m.report.value("outcome", "") == "done");
+    CHECK(m.root_done());
+    CHECK(differences(m, get_state(port)) == "");
+    CHECK(no_faster_than_30(b.arrivals("frame")));
+  }
+  SECTION("replayed") {
+    REQUIRE(l.wait_for_line(std::regex("still serving"), 60s));
+    const auto trace = read_trace_lines(trace_path);
+    CHECK(trace.header["robots"] == json::array({"r1", "r2", "r3"}));
+    temp_dir dir;
+    auto rp = serve_replay(dir, "replay", trace_path.string(), {"--speed", "50"});
+    INFO(rp.output());
+    view_browser b(rp.port);
+    REQUIRE(b.opened());
+    REQUIRE(b.wait([&](const view_model& m) { return m.snapshots == 1; }, 10s));
+    CHECK(b.model().robots.size() == 3);
+    REQUIRE(b.wait(
+        [&](const view_model& m) {
+          return m.t == Approx(trace.t_end()).margin(1e-9) && !m.replay.value("playing", true);
+        },
+        20s));
+    view_model m = b.model();
+    CHECK(m.breaches.empty());
+    CHECK(m.root_done());
+    CHECK(event_differences(m.events, trace.events) == "");
+    CHECK(differences(m, get_state(rp.port)) == "");
+    rp.proc->signal(SIGINT);
+    CHECK(rp.proc->wait(10s) == std::optional<int>(0));
+  }
+  t.finish();
+}
+
+TEST_CASE("view_stream/replay's bad input: an error naming the file (and line), exit 2, nothing served",
+          "[net][view][replay]") {
+  temp_dir dir;
+  const std::string good = record_trace(dir, config("tea_and_sandwich_1robot.yaml"), "good.jsonl");
+  const auto header = slurp(good).substr(0, slurp(good).find('\n') + 1);
+  const std::string not_trace = dir.write("not_trace.jsonl", "{\"t\": 0}\n");
+  const std::string bad_node = dir.write(
+      "bad_node.jsonl", header + "{\"t\": 1, \"robot\": \"r1\", \"node\": \"9.9\", \"event\": \"start\"}\n");
+  const std::string not_json = dir.write("not_json.jsonl", header + "{\"t\": 1, \"robot\n");
+  struct bad {
+    std::vector<std::string> args;
+    std::string says;
+  };
+  for (const auto& c : std::vector<bad>{
+           {{"replay", (dir.path() / "missing.jsonl").string(), "--serve", "127.0.0.1:0"}, "missing.jsonl"},
+           {{"replay", not_trace, "--serve", "127.0.0.1:0"}, "not_trace.jsonl:1:"},
+           {{"replay", bad_node, "--serve", "127.0.0.1:0"}, "bad_node.jsonl:2:"},
+           {{"replay", not_json, "--serve", "127.0.0.1:0"}, "not_json.jsonl:2:"},
+           {{"replay", good, "--serve", "127.0.0.1:0", "--speed", "0"}, "--speed"},
+           {{"replay", good, "--serve", "127.0.0.1:0", "--speed", "2000"}, "--speed"},
+           {{"replay", good, "--serve", "127.0.0.1:70000"}, "70000"},
+           {{"replay", good}, "--serve"},
+       }) {
+    auto r = run_cli(c.args);
+    INFO(c.args[1] << ": " << r.out << r.err);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Catch::Contains(c.says));
+    CHECK(r.out.find("replaying") == std::string::npos);
+  }
+}
+
+TEST_CASE(
+    "view_stream/a robot process's view: a teammate killed is shown lost, back when it is started again",
+    "[net][view][processes][faults]") {
+  net_team t(5);  // world, r1, r2, r3, r1's view
+  const int serve = t.port(3);
+  t.write("long.yaml",
+          "task: long_work\n"
+          "tree: \"long1 AND long2 AND long3\"\n"
+          "behaviors:\n"
+          "  long1: {duration: 8}\n"
+          "  long2: {duration: 8}\n"
+          "  long3: {duration: 8}\n");
+  const auto team = t.write_team("team.yaml", "view_lost", "long.yaml", {"r1", "r2", "r3"}, 2);
+  t.world(team, {"--insecure"});
+  auto& r1 =
+      t.robot(team, "r1", {"--insecure", "--serve", "127.0.0.1:" + std::to_string(serve), "--linger", "30"});
+  t.robot(team, "r2", {"--insecure"});
+  auto* r3 = &t.robot(team, "r3", {"--insecure"});
+  REQUIRE(r1.wait_for_line(std::regex("live view: http://127\\.0\\.0\\.1:" + std::to_string(serve) + "/view"),
+                           15s));
+  view_browser b(serve);
+  REQUIRE(b.opened());
+  REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 1; }, 10s));
+  REQUIRE(b.model().robots.size() == 3);
+  // r3 has started work when it is killed.
+  REQUIRE(wait_until([&] { return !events_of(t.events({"r3"}), "start").empty(); }, 20s));
+  r3->signal(SIGKILL);
+  REQUIRE(r3->wait(5s));
+  {
+    INFO(t.outputs({"r1", "r2"}));
+    REQUIRE(b.wait([](const view_model& m) { return m.robots[2].value("present", true) == false; }, 20s));
+  }
+  CHECK(b.model().robots[0]["present"] == true);
+  CHECK(b.model().robots[1]["present"] == true);
+  r3 = &t.robot(team, "r3", {"--insecure"}, "r3-again");
+  {
+    INFO(t.outputs({"r1", "r2", "r3-again"}));
+    REQUIRE(b.wait([](const view_model& m) { return m.robots[2].value("present", false) == true; }, 30s));
+    REQUIRE(b.wait_end(60s));
+  }
+  view_model m = b.model();
+  CHECK(m.breaches.empty());
+  CHECK(m.lost == std::set<std::size_t>{2});
+  CHECK(m.report.value("outcome", "") == "done");
+  CHECK(m.status(0, 0) == "done");  // r1's own copy of the root
+  CHECK(differences(m, get_state(serve)) == "");
+  t.finish();
+}
