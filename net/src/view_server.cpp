@@ -23,11 +23,11 @@ class viewer : public std::enable_shared_from_this<viewer> {
     ws_.async_accept(req, [self = shared_from_this()](beast::error_code ec) {
       if (ec) return self->close();
       self->accepted_ = true;
-      self->read();
-      self->server_.tick();  // the snapshot goes out now, not at the next tick
+      self->read();  // the snapshot goes out at the next tick, within 33 ms
     });
   }
-  bool ready() const { return accepted_ && !writing_ && !closed_; }
+  // A browser that acks gets its next frame only once it has applied the last one.
+  bool ready() const { return accepted_ && !writing_ && !closed_ && (!acking_ || unacked_ == 0); }
   bool stuck(std::chrono::steady_clock::time_point now) const {
     return writing_ && now - write_began_ > view_server::write_deadline;
   }
@@ -35,7 +35,8 @@ class viewer : public std::enable_shared_from_this<viewer> {
   bool has_snapshot() const { return has_snapshot_; }
   void got_snapshot() { has_snapshot_ = true; }
 
-  void send(std::string text) {
+  void send(std::string text, bool frame = true) {
+    if (frame) ++unacked_;
     writing_ = true;
     write_began_ = std::chrono::steady_clock::now();
     out_ = std::move(text);
@@ -66,15 +67,22 @@ class viewer : public std::enable_shared_from_this<viewer> {
   }
   void on_message(const std::string& text) {
     auto j = nlohmann::json::parse(text, nullptr, false);
+    if (j.is_object() && j.value("type", nlohmann::json()) == "ack") {
+      acking_ = true;
+      unacked_ = 0;
+      return;
+    }
     std::string error = !j.is_object() || !j.contains("type") || !j["type"].is_string()
                             ? "expected a JSON object with a \"type\""
                             : server_.feed_->control(j);
     if (!error.empty() && !writing_) {
       // Errors are rare and tiny; one that finds a frame in flight is dropped, never queued.
       send(nlohmann::json{{"type", "error"}, {"message", error}}.dump(
-          -1, ' ', false, nlohmann::json::error_handler_t::replace));
+               -1, ' ', false, nlohmann::json::error_handler_t::replace),
+           false);
     }
-    server_.tick();
+    // What a control changed goes out at the next tick: a flood of controls makes no more
+    // frames than the period allows, for this browser or any other.
   }
 
   view_server& server_;
@@ -83,7 +91,8 @@ class viewer : public std::enable_shared_from_this<viewer> {
   std::string out_;
   view::team_view::cursor cursor_;
   std::chrono::steady_clock::time_point write_began_{};
-  bool accepted_ = false, writing_ = false, closed_ = false, has_snapshot_ = false;
+  bool accepted_ = false, writing_ = false, closed_ = false, has_snapshot_ = false, acking_ = false;
+  int unacked_ = 0;  // frames sent since its last ack
 };
 
 view_server::view_server(asio::io_context& io, std::shared_ptr<view::view_feed> feed)
@@ -96,6 +105,10 @@ void view_server::accept(tcp::socket sock, beast::http::request<beast::http::str
     sock.close(ec);
     return;
   }
+  // A small send buffer: a browser that reads slowly fills it soon, its frame stays in flight,
+  // and what changes meanwhile goes in its next frame instead of queueing in the kernel.
+  beast::error_code ec;
+  sock.set_option(asio::socket_base::send_buffer_size(send_buffer_bytes), ec);
   auto v = std::make_shared<viewer>(*this, std::move(sock));
   viewers_.push_back(v);
   count_ = viewers_.size();

@@ -19,6 +19,7 @@ class viewer;
 class view_server : public std::enable_shared_from_this<view_server> {
  public:
   static constexpr std::size_t max_viewers = 32;
+  static constexpr int send_buffer_bytes = 16 * 1024;
   static constexpr auto frame_period = std::chrono::milliseconds(33);
   /// A frame not written within this long: the browser is gone or stuck, and is dropped.
   static constexpr auto write_deadline = std::chrono::seconds(20);

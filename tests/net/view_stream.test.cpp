@@ -372,7 +372,8 @@ TEST_CASE(
   // Play at the end plays it again, from the start.
   b.send(json{{"type", "play"}});
   REQUIRE(b.wait([](const view_model& m) { return m.snapshots == 3; }, 5s));
-  CHECK(b.model().snapshot_t.back() < 1);
+  // From the start: the snapshot goes out at the next tick (≤ 33 ms at 50×: ≤ 1.7 world s).
+  CHECK(b.model().snapshot_t.back() < 2.5);
   REQUIRE(b.wait(
       [&](const view_model& m) {
         return m.t == Approx(t_end).margin(1e-9) && !m.replay.value("playing", true);

@@ -324,6 +324,7 @@ class view_browser {
     int rcvbuf = 0;                           // > 0: this small a receive buffer
     std::chrono::milliseconds read_pause{0};  // waits this long after each message
     bool read = true;                         // false: never reads after the handshake
+    bool ack = true;                          // acks each snapshot and frame once applied (flow control)
     std::string target = "/ws/view";
     seconds_d handshake_timeout = seconds_d(10);
   };
@@ -465,10 +466,16 @@ class view_browser {
         model_.apply(text);
       }
       cv_.notify_all();
+      const bool ack = o_.ack && (text.find("\"type\":\"frame\"") != std::string::npos ||
+                                  text.find("\"type\":\"snapshot\"") != std::string::npos);
       if (o_.read_pause.count() > 0) {
         pause_.expires_after(o_.read_pause);
-        pause_.async_wait([this](beast::error_code) { read(); });
+        pause_.async_wait([this, ack](beast::error_code) {
+          if (ack) send(std::string(R"({"type":"ack"})"));
+          read();
+        });
       } else {
+        if (ack) send(std::string(R"({"type":"ack"})"));
         read();
       }
     });
