@@ -638,3 +638,52 @@ TEST_CASE(
   CHECK(differences(m, get_state(serve)) == "");
   t.finish();
 }
+
+TEST_CASE(
+    "view_stream/flow control: a browser that acks gets its next message only after its ack: one that "
+    "applies slowly gets fewer frames and sees the end soon after the others; one that never acks is paced "
+    "by its socket",
+    "[net][view]") {
+  temp_dir dir;
+  auto run = serve_run(dir, "run", config("tea_and_sandwich_2robots.yaml"),
+                       {"--clock", "real", "--speed", "2", "--linger", "30"});
+  INFO(run.output());
+  view_browser::options late;  // acks each message 0.3 s after it came, reading on meanwhile
+  late.ack_delay = 300ms;
+  view_browser::options slow;  // applies each message in 0.3 s, then acks it: a busy page
+  slow.read_pause = 300ms;
+  view_browser::options no_acks;  // reads slowly and never acks
+  no_acks.ack = false;
+  no_acks.read_pause = 150ms;
+  no_acks.rcvbuf = 4096;
+  view_browser fast(run.port), acking(run.port, late), busy(run.port, slow), paced(run.port, no_acks);
+  for (auto* b : {&fast, &acking, &busy, &paced}) REQUIRE(b->opened());
+  REQUIRE(fast.wait_end(60s));
+  const auto fast_end = clock_type::now();
+  REQUIRE(acking.wait_end(10s));
+  REQUIRE(busy.wait_end(20s));
+  const double busy_lag = seconds_d(clock_type::now() - fast_end).count();
+  REQUIRE(paced.wait_end(60s));
+  const double paced_lag = seconds_d(clock_type::now() - fast_end).count();
+  const view_model f = fast.model(), a = acking.model(), b = busy.model(), p = paced.model();
+  INFO("frames: fast " << f.frames << "; acking 0.3 s late " << a.frames << " (at most "
+                       << acking.most_unacked() << " between two acks); applying in 0.3 s " << b.frames
+                       << " (the end " << busy_lag << " s after the fast one); never acking " << p.frames
+                       << " (the end " << paced_lag << " s after)");
+  // "gets its next frame only after that ack": a message an ack 0.3 s apart, once the server has
+  // seen the first ack (before it, ~10 ticks' frames may go out: it cannot know yet).
+  const double run_wall = (f.frame_t.back() - f.frame_t.front()) / 2;
+  CHECK(a.frames <= run_wall / 0.3 + 12);
+  CHECK(b.frames <= run_wall / 0.3 + 12);
+  // Fewer, larger frames, never a backlog: the end comes within about one apply and one tick.
+  CHECK(busy_lag < 1.5);
+  for (const view_model* m : {&f, &a, &b, &p}) {
+    CHECK(m->breaches.empty());
+    CHECK(m->gaps == 0);
+    CHECK(m->errors.empty());  // an ack is no control: no error for it, live or not
+    CHECK(m->root_done());
+    CHECK(differences(*m, get_state(run.port)) == "");
+  }
+  run.proc->signal(SIGINT);
+  CHECK(run.proc->wait(10s) == std::optional<int>(0));
+}

@@ -325,6 +325,7 @@ class view_browser {
     std::chrono::milliseconds read_pause{0};  // waits this long after each message
     bool read = true;                         // false: never reads after the handshake
     bool ack = true;                          // acks each snapshot and frame once applied (flow control)
+    std::chrono::milliseconds ack_delay{0};   // acks this long after it came, reading on meanwhile
     std::string target = "/ws/view";
     seconds_d handshake_timeout = seconds_d(10);
   };
@@ -428,6 +429,11 @@ class view_browser {
     std::lock_guard<std::mutex> l(m_);
     return messages_;
   }
+  /// The most snapshots and frames that came between two acks of this browser (with acks: 1).
+  int most_unacked() const {
+    std::lock_guard<std::mutex> l(m_);
+    return most_unacked_;
+  }
   std::size_t count() const {
     std::lock_guard<std::mutex> l(m_);
     return messages_.size();
@@ -457,28 +463,40 @@ class view_browser {
       if (ec) return fail("read: " + ec.message());
       std::string text = beast::buffers_to_string(in_.data());
       in_.consume(in_.size());
+      json j = json::parse(text, nullptr, false);
+      const std::string type =
+          j.is_object() && j.contains("type") && j["type"].is_string() ? j["type"].get<std::string>() : "";
       {
         std::lock_guard<std::mutex> l(m_);
-        json j = json::parse(text, nullptr, false);
-        std::string type =
-            j.is_object() && j.contains("type") && j["type"].is_string() ? j["type"].get<std::string>() : "";
         messages_.push_back({text, clock_type::now(), type});
         model_.apply(text);
+        if (type == "frame" || type == "snapshot") most_unacked_ = std::max(most_unacked_, ++unacked_);
       }
       cv_.notify_all();
-      const bool ack = o_.ack && (text.find("\"type\":\"frame\"") != std::string::npos ||
-                                  text.find("\"type\":\"snapshot\"") != std::string::npos);
-      if (o_.read_pause.count() > 0) {
+      const bool ack = o_.ack && (type == "frame" || type == "snapshot");
+      if (ack && o_.ack_delay.count() > 0) {
+        // Late acks while reading on: anything that comes before the ack came unasked.
+        auto timer = std::make_shared<asio::steady_timer>(io_, o_.ack_delay);
+        timer->async_wait([this, timer](beast::error_code) { send_ack(); });
+        read();
+      } else if (o_.read_pause.count() > 0) {
         pause_.expires_after(o_.read_pause);
         pause_.async_wait([this, ack](beast::error_code) {
-          if (ack) send(std::string(R"({"type":"ack"})"));
+          if (ack) send_ack();
           read();
         });
       } else {
-        if (ack) send(std::string(R"({"type":"ack"})"));
+        if (ack) send_ack();
         read();
       }
     });
+  }
+  void send_ack() {
+    {
+      std::lock_guard<std::mutex> l(m_);
+      unacked_ = 0;
+    }
+    send(std::string(R"({"type":"ack"})"));
   }
   void write_next() {
     ws_.binary(out_.front().second);
@@ -505,6 +523,7 @@ class view_browser {
   bool open_ = false, settled_ = false, closed_ = false;
   std::string why_;
   int close_code_ = 0;
+  int unacked_ = 0, most_unacked_ = 0;  // snapshots and frames since the last ack sent
   view_model model_;
   std::vector<message> messages_;
 };

@@ -101,7 +101,9 @@ TEST_CASE("view_hostile/browsers that never read: the run keeps its pace, the ot
     const double lag = seconds_d(clock_type::now() - fast_end).count();
     const view_model s = slow.model();
     INFO("the slow browser got " << s.frames << " frames, the fast one " << b.model().frames
-                                 << "; the slow one saw the end " << lag << " s after the fast one");
+                                 << "; the slow one saw the end " << lag
+                                 << " s after the fast one; breaches: "
+                                 << (s.breaches.empty() ? "none" : s.breaches.front()));
     CHECK(s.breaches.empty());
     CHECK(s.gaps == 0);
     CHECK(s.root_done());
