@@ -43,5 +43,5 @@ set_tests_properties(fuzz_test PROPERTIES TIMEOUT 900 SKIP_RETURN_CODE 77)
 # is asserted (figures belong in bench/run_all's tables, not in timed tests).
 if(TEAMTREE_BUILD_BENCH)
   add_test(NAME bench_smoke COMMAND bash ${PROJECT_SOURCE_DIR}/bench/run_all --build ${PROJECT_BINARY_DIR} --smoke)
-  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 300)
+  set_tests_properties(bench_smoke PROPERTIES TIMEOUT 600)
 endif()

@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
 #include <optional>
@@ -68,8 +69,9 @@ class viewer : public std::enable_shared_from_this<viewer> {
   void on_message(const std::string& text) {
     auto j = nlohmann::json::parse(text, nullptr, false);
     if (j.is_object() && j.value("type", nlohmann::json()) == "ack") {
+      // One ack a frame: frames sent before its first ack are drained too, not forgotten.
       acking_ = true;
-      unacked_ = 0;
+      unacked_ = std::max(0, unacked_ - 1);
       return;
     }
     std::string error = !j.is_object() || !j.contains("type") || !j["type"].is_string()
