@@ -20,6 +20,8 @@ class viewer : public std::enable_shared_from_this<viewer> {
   viewer(view_server& server, tcp::socket sock) : server_(server), ws_(std::move(sock)) {}
 
   void start(beast::http::request<beast::http::string_body> req) {
+    // /ws/view?ack=1: it acks every frame from the first (the page does); others from their first ack.
+    acking_ = std::string(req.target()).find("ack=1") != std::string::npos;
     ws_.read_message_max(4096);  // controls are a few bytes
     ws_.async_accept(req, [self = shared_from_this()](beast::error_code ec) {
       if (ec) return self->close();

@@ -348,7 +348,7 @@ class view_browser {
         tcp::endpoint(asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)),
         [this, port](beast::error_code ec) {
           if (ec) return fail("connect: " + ec.message());
-          ws_.async_handshake("127.0.0.1:" + std::to_string(port), o_.target, [this](beast::error_code ec) {
+          ws_.async_handshake("127.0.0.1:" + std::to_string(port), target(), [this](beast::error_code ec) {
             if (ec) return fail("handshake: " + ec.message());
             beast::get_lowest_layer(ws_).expires_never();
             {
@@ -458,6 +458,8 @@ class view_browser {
     }
     cv_.notify_all();
   }
+  // An acking browser says so as it connects, as the page does (docs/live-view.md).
+  std::string target() const { return o_.ack && o_.target == "/ws/view" ? "/ws/view?ack=1" : o_.target; }
   void read() {
     ws_.async_read(in_, [this](beast::error_code ec, std::size_t) {
       if (ec) return fail("read: " + ec.message());
