@@ -12,7 +12,9 @@
 #include <boost/asio.hpp>
 #include <boost/beast/core.hpp>
 #include <boost/beast/websocket.hpp>
+#include <chrono>
 #include <cstring>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -42,21 +44,24 @@ class browser {
       ws.next_layer().connect({boost::asio::ip::make_address("127.0.0.1"), port}, ec);
       if (!ec) ws.handshake("127.0.0.1", "/ws/view", ec);
       ready_ = true;
-      ws.next_layer().non_blocking(false);
-      // Reads with a timeout so that stop() is seen: the socket's receive timeout.
-      timeval tv{0, 100'000};
-      setsockopt(ws.next_layer().native_handle(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+      if (ec) return;
+      // Asynchronous reads, the loop woken every 100 ms to see stop(): a blocking read waits
+      // for good once the run has ended and no frame comes (it hung CI's smoke run).
       beast::flat_buffer buf;
-      while (!ec && !stop_) {
-        ws.read(buf, ec);
-        if (ec == beast::error::timeout || ec == boost::asio::error::would_block ||
-            ec == boost::asio::error::try_again) {
-          ec = {};
-          continue;
-        }
-        if (!ec) ++frames_;
-        buf.consume(buf.size());
-      }
+      bool closed = false;
+      std::function<void()> read_next = [&] {
+        ws.async_read(buf, [&](beast::error_code e, std::size_t) {
+          if (e) {
+            closed = true;
+            return;
+          }
+          ++frames_;
+          buf.consume(buf.size());
+          read_next();
+        });
+      };
+      read_next();
+      while (!closed && !stop_) io.run_for(std::chrono::milliseconds(100));
     });
     while (!ready_) std::this_thread::yield();
   }
