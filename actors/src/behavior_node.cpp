@@ -103,7 +103,7 @@ void report(leaf_ptr self) {
                     (!st.fail_reason.empty() ? st.fail_reason
                      : st.failures > 0       ? "failed " + std::to_string(st.failures) + " times"
                                              : "failed at a teammate");
-    ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
+    ctx.send_node(self, ctx.parent_of(st.me), std::move(m));
   }
   leaf_msg l;
   l.node = st.me;
@@ -132,7 +132,7 @@ void report(leaf_ptr self) {
       l.claim_since != o.claim_since) {
     st.leaf_reported = true;
     st.last_leaf = l;
-    ctx.env->send_node(self, ctx.robot_actor, l);
+    ctx.send_node(self, ctx.robot_actor, l);
   }
 }
 
@@ -387,17 +387,17 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
   c.enter_team(self, me);
   return {
       [self](const activation_msg& m) {
-        auto g = self->state.ctx->env->guard();
+        auto g = self->state.ctx->guard(self);
         self->state.input = task::activation{m.level, m.enabled};
         self->state.ctx->env->show_level(self->state.ctx->robot, self->state.me, m.level);
         on_activation(self);
       },
       [self](const start_msg& m) {
-        auto g = self->state.ctx->env->guard();
+        auto g = self->state.ctx->guard(self);
         start_run(self, m);
       },
       [self](const abort_msg& m) {
-        auto g = self->state.ctx->env->guard();
+        auto g = self->state.ctx->guard(self);
         abort_run(self, m.why);
         report(self);
       },
@@ -420,7 +420,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         into_behavior(self, "a job's completion", [&] { st.run->job_ended(m); });
       },
       [self](const quarantine_msg& m) {
-        auto g = self->state.ctx->env->guard();
+        auto g = self->state.ctx->guard(self);
         auto& st = self->state;
         st.awaiting_sync.clear();
         for (auto r : m.awaiting)
@@ -443,12 +443,12 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         on_run_succeeded(self);
       },
       [self](const quarantine_over_msg& m) {
-        auto g = self->state.ctx->env->guard();
+        auto g = self->state.ctx->guard(self);
         if (m.force) self->state.awaiting_sync.clear();
         release_held(self);
       },
       [self](const world_update_msg& m) {
-        auto g = self->state.ctx->env->guard();
+        auto g = self->state.ctx->guard(self);
         auto& st = self->state;
         if (!st.running()) return;
         st.world[m.predicate] = m.value;
@@ -457,7 +457,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
                       [&] { st.impl->world_changed(*st.run, m.predicate, m.value); });
       },
       [self](const world_value_msg& m) {
-        auto g = self->state.ctx->env->guard();
+        auto g = self->state.ctx->guard(self);
         auto& st = self->state;
         if (!st.running()) return;
         st.values[m.name] = m.json;
@@ -473,7 +473,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         into_behavior(self, "a message from outside", [&] { (*m.fn)(); });
       },
       [self](const peer_msg& m) {
-        auto g = self->state.ctx->env->remote_guard();
+        auto g = self->state.ctx->peer_guard(self);
         auto& st = self->state;
         if (!st.ctx->takes(st.me, m)) return;
         // A whole state is sent only once the sender has linked with us again: it is no late
@@ -491,7 +491,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         report(self);
       },
       [self](const peer_link_msg& m) {
-        auto g = self->state.ctx->env->guard();
+        auto g = self->state.ctx->guard(self);
         auto& st = self->state;
         st.peers.revive(m.robot);
         st.links.add(m.robot, m.node);
@@ -508,7 +508,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         st.ctx->env->send_remote(self, m.node, std::move(pm));
       },
       [self](const peer_lost_msg& m) {
-        auto g = self->state.ctx->env->guard();
+        auto g = self->state.ctx->guard(self);
         auto& st = self->state;
         st.links.remove(m.robot);
         if (st.peers.drop_robot(m.robot)) {

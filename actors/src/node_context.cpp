@@ -19,7 +19,8 @@ bool node_context::remaining_matters(task::node_index i) const {
 }
 
 std::string node_context::robot_name(int index) const {
-  if (index >= 0 && static_cast<size_t>(index) < team_ids.size()) return team_ids[static_cast<size_t>(index)];
+  if (team && index >= 0 && static_cast<size_t>(index) < team->size())
+    return (*team)[static_cast<size_t>(index)].id;
   return "#" + std::to_string(index);
 }
 

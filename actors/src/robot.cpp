@@ -21,19 +21,41 @@ namespace teamtree::actors {
 
 using task::node_status;
 using decide_now_atom = caf::atom_constant<caf::atom("tt_decide")>;
-using decide_deadline_atom = caf::atom_constant<caf::atom("tt_ddline")>;
 
-// Real clock: decide after the messages already queued have been handled — siblings activated
-// together arrive as a burst, and a decision on the first alone would send a robot to the
-// farther of two jobs.
+// Real clock: decide once the wave of messages to this robot's actors has ended — siblings
+// activated together arrive as a burst, and a decision on the first alone would send a robot
+// to the farther of two jobs. The handler that ends the wave wakes the robot (robot_wave.hpp):
+// its own (robot_guard), or a node's (settled_atom). With nothing in flight, it decides after
+// the messages already queued.
 void changed(robot_ptr self) {
   auto& st = self->state;
   if (st.cfg.env->virtual_clock() || st.decide_pending || st.ended) return;
   st.decide_pending = true;
-  self->send(self, decide_now_atom::value);
+  if (!st.ctx->wave || st.ctx->wave->wait()) self->send(self, decide_now_atom::value);
 }
 
 namespace {
+
+void decide(robot_ptr self);
+
+// RAII in the robot's handler of a message counted in its wave: the robot's own handler may
+// end the wave, and then decides at once (no message to itself).
+struct robot_guard {
+  robot_ptr self;
+  run_env* env;
+  robot_wave* wave;
+  ~robot_guard() {
+    if (env) env->handled();
+    if (wave && wave->handled() && self->state.decide_pending) decide(self);
+  }
+};
+robot_guard local_guard(robot_ptr self) {
+  return {self, self->state.cfg.env, self->state.ctx->wave};
+}
+robot_guard peer_guard(robot_ptr self) {
+  bool counted = self->state.cfg.env->whole_run();
+  return {self, counted ? self->state.cfg.env : nullptr, counted ? self->state.ctx->wave : nullptr};
+}
 
 class view_adapter : public behaviors::world_view {
  public:
@@ -96,7 +118,7 @@ std::vector<task::candidate> candidates(robot_state& st, bool wanted_only) {
 
 void tell_team(robot_ptr self, const robot_state_msg& m) {
   auto& st = self->state;
-  if (st.team_group) st.cfg.env->send_peers(self, st.team_group, static_cast<int>(st.cfg.team.size()), m);
+  if (st.team_group) st.cfg.env->send_peers(self, st.team_group, static_cast<int>(st.cfg.team->size()), m);
   for (const auto& [r, a] : st.remote_robots) {
     (void)r;
     st.cfg.env->send_remote(self, a, m);
@@ -123,7 +145,7 @@ void update_activity(robot_ptr self) {
   bool idle_changed = (a == robot_activity::idle) != (st.activity == robot_activity::idle);
   st.activity = a;
   st.team.idle[static_cast<size_t>(st.cfg.index)] = a == robot_activity::idle;
-  if (st.cfg.team.size() <= 1) return;
+  if (st.cfg.team->size() <= 1) return;
   // Across processes the watchdog needs every change; in one process the run counts workers
   // itself, and teammates need only idle/busy.
   if (idle_changed || !st.cfg.in_process_team) tell_team(self, robot_state_msg{st.cfg.index, a});
@@ -152,9 +174,8 @@ void act(robot_ptr self, const std::vector<task::node_index>& chosen) {
       st.cfg.env->log().latency_us(d.count());
     }
     st.last_end.reset();
-    st.cfg.env->send_node(
-        self, st.ctx->nodes[static_cast<size_t>(n)],
-        start_msg{n, st.orders, world_true, st.leaves[st.leaf_of[n]].suitability, st.values});
+    st.ctx->send_node(self, st.ctx->nodes[static_cast<size_t>(n)],
+                      start_msg{n, st.orders, world_true, st.leaves[st.leaf_of[n]].suitability, st.values});
   }
 }
 
@@ -271,23 +292,27 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
   ctx->hub = st.cfg.hub;
   ctx->person = st.cfg.spec.kind == "human";
   ctx->robot_actor = caf::actor_cast<caf::actor>(self);
+  ctx->wave = st.cfg.env->wave(st.cfg.index);
   const auto& tree = *st.cfg.tree;
   auto measures = task::measure_all(tree);
   ctx->initial_remaining = task::initial_remaining(tree);
-  if (st.cfg.team.empty()) st.cfg.team.push_back(st.cfg.spec);
-  ctx->team_size = static_cast<int>(st.cfg.team.size());
-  for (const auto& r : st.cfg.team) ctx->team_ids.push_back(r.id);
+  if (!st.cfg.team || st.cfg.team->empty())
+    st.cfg.team = std::make_shared<const std::vector<task::robot_spec>>(1, st.cfg.spec);
+  ctx->team_size = static_cast<int>(st.cfg.team->size());
+  ctx->team = st.cfg.team;
+  if (!st.cfg.able_in_team)
+    st.cfg.able_in_team = std::make_shared<const std::vector<int>>(task::able_in_team(tree, *st.cfg.team));
   st.team.me = st.cfg.index;
   // Teammates in other processes are not available until they link (they then say what they
   // do); a lost one is not available either: it must not hold a place in spreading ties.
-  st.team.idle.assign(st.cfg.team.size(), st.cfg.in_process_team);
+  st.team.idle.assign(st.cfg.team->size(), st.cfg.in_process_team);
   st.team.idle[static_cast<size_t>(st.cfg.index)] = true;
-  st.teammates.assign(st.cfg.team.size(), robot_activity::idle);
+  st.teammates.assign(st.cfg.team->size(), robot_activity::idle);
   // Across processes a robot meets its team before it works (the driver's join wait): until
   // then teammates must not leave it a job in spreading (a robot still waiting for one slow
   // link held pour for the whole join timeout while five idle teammates deferred to it).
   if (!st.cfg.in_process_team) st.activity = robot_activity::starting;
-  st.team.robots = &st.cfg.team;
+  st.team.robots = st.cfg.team.get();
   st.team.objects = &st.cfg.objects;
   if (ctx->team_size > 1 && st.cfg.in_process_team) {
     // One group per node: the copies of that node on every robot of the team.
@@ -317,12 +342,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         l.missing_capabilities.push_back(cap);
     l.capable = l.missing_capabilities.empty();
     l.suitability = task::suitability_for(n.behavior, st.cfg.spec, st.cfg.objects);
-    l.able_in_team = 0;
-    for (const auto& r : st.cfg.team)
-      l.able_in_team += std::all_of(
-          n.behavior.capabilities.begin(), n.behavior.capabilities.end(), [&](const std::string& c) {
-            return std::find(r.capabilities.begin(), r.capabilities.end(), c) != r.capabilities.end();
-          });
+    l.able_in_team = (*st.cfg.able_in_team)[i];
     l.urgency = task::urgency(tree, idx, measures);
     l.probe = st.cfg.registry->create(n.behavior);  // kinds were checked before the run
     st.leaf_of[idx] = st.leaves.size();
@@ -335,7 +355,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
 
   return {
       [self](const leaf_msg& m) {
-        auto g = self->state.cfg.env->guard();
+        auto g = local_guard(self);
         on_leaf(self, m);
         publish_person_state(self);
       },
@@ -350,13 +370,13 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         auto& st = self->state;
         if (st.activity == robot_activity::starting) {
           st.activity = robot_activity::idle;
-          if (st.cfg.team.size() > 1) tell_team(self, robot_state_msg{st.cfg.index, st.activity});
+          if (st.cfg.team->size() > 1) tell_team(self, robot_state_msg{st.cfg.index, st.activity});
         }
         for (task::node_index r : st.ctx->tree->roots())
-          st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(r)], activation_msg{1.0, true});
+          st.ctx->send_node(self, st.ctx->nodes[static_cast<size_t>(r)], activation_msg{1.0, true});
       },
       [self](const status_msg& m) {
-        auto g = self->state.cfg.env->guard();
+        auto g = local_guard(self);
         on_root_status(self, m);
       },
       [self](const world_update_msg& m) {
@@ -368,7 +388,10 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
           // teammate's word (uncounted, like any message from another process), or this
           // robot's own from an earlier run of its process (a restart after the team had
           // finished and left: nobody else can tell it).
-          if (!m.value || static_cast<size_t>(robot) >= st.cfg.team.size() ||
+          // (Only a team across processes has them: in one process these sends would not be
+          // counted like the peer messages the leaves' handlers take them for.)
+          if (!m.value || !st.cfg.env->across_processes() ||
+              static_cast<size_t>(robot) >= st.cfg.team->size() ||
               static_cast<size_t>(node) >= st.ctx->nodes.size() ||
               st.ctx->tree->at(node).kind != task::node_kind::behavior)
             return;
@@ -382,7 +405,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         st.world[m.predicate] = m.value;
         for (const auto& [n, res] : st.held) {
           (void)res;
-          st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(n)], m);
+          st.ctx->send(self, st.ctx->nodes[static_cast<size_t>(n)], m);
         }
         changed(self);
       },
@@ -392,7 +415,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         st.values[m.name] = m.json;
         for (const auto& [n, res] : st.held) {
           (void)res;
-          st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(n)], m);
+          st.ctx->send(self, st.ctx->nodes[static_cast<size_t>(n)], m);
         }
       },
       [self](const decide_msg&) {
@@ -416,22 +439,13 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         act(self, chosen);
       },
       [self](decide_now_atom) {
-        auto& st = self->state;
-        if (!st.decide_pending) return;
-        if (st.cfg.env->settled()) return decide(self);
-        // In one process: wait (told, 2 ms at most) until the wave that triggered this
-        // decision has settled, so that siblings activated together are weighed together.
-        st.cfg.env->notify_when_settled(caf::actor_cast<caf::actor>(self));
-        self->delayed_send(self, settle_deadline, decide_deadline_atom::value, ++st.decision);
-      },
-      [self](settled_atom) {
         if (self->state.decide_pending) decide(self);
       },
-      [self](decide_deadline_atom, std::uint64_t n) {
-        if (self->state.decide_pending && n == self->state.decision) decide(self);
+      [self](settled_atom) {  // a node's handler ended the wave
+        if (self->state.decide_pending) decide(self);
       },
       [self](const robot_state_msg& m) {
-        auto g = self->state.cfg.env->remote_guard();
+        auto g = peer_guard(self);
         auto& st = self->state;
         if (m.robot == st.cfg.index || !well_formed(m, static_cast<std::int32_t>(st.team.idle.size())))
           return;
@@ -451,13 +465,13 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         st.ended = true;
         for (const auto& [n, res] : st.held) {
           (void)res;
-          st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(n)], abort_msg{n, "robot stopping"});
+          st.ctx->send(self, st.ctx->nodes[static_cast<size_t>(n)], abort_msg{n, "robot stopping"});
         }
       },
       [self](const team_link_msg& m) {
         auto g = self->state.cfg.env->remote_guard();
         auto& st = self->state;
-        if (m.robot < 0 || static_cast<size_t>(m.robot) >= st.cfg.team.size() || m.robot == st.cfg.index ||
+        if (m.robot < 0 || static_cast<size_t>(m.robot) >= st.cfg.team->size() || m.robot == st.cfg.index ||
             m.nodes.size() != st.ctx->nodes.size()) {
           // The link checked team and fingerprint already; a directory that does not fit is
           // bad input: named and dropped.
@@ -467,10 +481,10 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         }
         st.remote_robots[m.robot] = m.robot_actor;
         for (size_t i = 0; i < m.nodes.size(); ++i)
-          st.cfg.env->send(self, st.ctx->nodes[i], peer_link_msg{m.robot, m.nodes[i]});
+          st.ctx->send(self, st.ctx->nodes[i], peer_link_msg{m.robot, m.nodes[i]});
         st.cfg.env->send_remote(self, m.robot_actor, robot_state_msg{st.cfg.index, st.activity});
         st.left.erase(m.robot);
-        st.ctx->trace(-1, "joined", st.cfg.team[static_cast<size_t>(m.robot)].id);
+        st.ctx->trace(-1, "joined", (*st.cfg.team)[static_cast<size_t>(m.robot)].id);
         if (st.awaiting.erase(m.robot) && st.awaiting.empty()) end_quarantine(self, false);
       },
       [self](frozen_atom, double gap) { on_frozen(self, gap); },
@@ -497,7 +511,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
           st.team.idle[static_cast<size_t>(m.robot)] = false;
         }
         for (const auto& n : st.ctx->nodes) st.cfg.env->send(self, n, m);
-        st.ctx->trace(-1, m.finished ? "left" : "lost", st.cfg.team[static_cast<size_t>(m.robot)].id);
+        st.ctx->trace(-1, m.finished ? "left" : "lost", (*st.cfg.team)[static_cast<size_t>(m.robot)].id);
         changed(self);
       },
       [self](const explain_msg&) {

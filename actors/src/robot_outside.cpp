@@ -68,10 +68,10 @@ void publish_person_state(robot_ptr self) {
                       {"goal", tree.at(l.node).parent >= 0 ? tree.at(tree.at(l.node).parent).label() : ""}});
   }
   task::value team = task::value::array();
-  for (size_t r = 0; r < st.cfg.team.size(); ++r) {
+  for (size_t r = 0; r < st.cfg.team->size(); ++r) {
     task::value d = task::value::array();
     for (const auto& b : doing[static_cast<int>(r)]) d.push_back(b);
-    team.push_back({{"robot", st.cfg.team[r].id}, {"kind", st.cfg.team[r].kind}, {"doing", d}});
+    team.push_back({{"robot", (*st.cfg.team)[r].id}, {"kind", (*st.cfg.team)[r].kind}, {"doing", d}});
   }
   task::value state{{"type", "state"},
                     {"robot", st.cfg.spec.id},

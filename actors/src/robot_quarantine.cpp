@@ -16,7 +16,7 @@ void on_frozen(robot_ptr self, double gap) {
   st.freeze_window = true;
   st.relinking = false;
   st.awaiting.clear();
-  for (int r = 0; r < static_cast<int>(st.cfg.team.size()); ++r)
+  for (int r = 0; r < static_cast<int>(st.cfg.team->size()); ++r)
     if (r != st.cfg.index && !st.left.count(r)) st.awaiting.insert(r);
   // The world's state too: teammates that finished while we were frozen may have exited, and
   // only the world still knows their DONE (docs/semantics.md §8).

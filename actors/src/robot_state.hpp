@@ -54,7 +54,6 @@ struct robot_state {
   std::vector<task::node_index> chosen;
   std::optional<std::chrono::steady_clock::time_point> last_end;
   bool decide_pending = false;  // real clock: a decision is due
-  std::uint64_t decision = 0;   // real clock: which decision a deadline belongs to
   size_t ready_nodes = 0;
   bool ended = false;
   task::team_availability team;

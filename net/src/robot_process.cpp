@@ -81,6 +81,7 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
   // clock started before ours stopped): be safe, quarantine.
   env.freeze_after_s = c.loss_timeout_s / 2;
   env.set_claim_window(default_remote_claim_window_s * team.clock.speed);
+  env.make_waves(robots.size());
   if (c.on_event) env.log().observe(c.on_event);
   env_watch watched(c.on_env, env);  // the actor system below goes first: see env_watch.hpp
   auto start_wall = std::chrono::steady_clock::now();
@@ -119,7 +120,8 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
     auto proxy = spawn_world_proxy(sys, team.team, team.world_host,
                                    static_cast<std::uint16_t>(team.world_port), world);
 
-    auto rc = sim::robot_config_for(team, tree, robots, c.me, team.seed, *c.registry);
+    auto rc = sim::robot_config_for(team, tree, std::make_shared<const std::vector<task::robot_spec>>(robots),
+                                    c.me, team.seed, *c.registry);
     rc.env = &env;
     rc.world_actor = proxy;
     rc.hub = c.hub;

@@ -6,18 +6,18 @@ namespace teamtree::sim {
 
 actors::robot_config robot_config_for(const task::scenario_spec& scenario,
                                       std::shared_ptr<const task::task_tree> tree,
-                                      const std::vector<task::robot_spec>& team, int index,
+                                      std::shared_ptr<const std::vector<task::robot_spec>> team, int index,
                                       std::uint64_t seed, const behaviors::registry& registry) {
   actors::robot_config rc;
   rc.tree = std::move(tree);
   rc.index = index;
-  rc.spec = team[static_cast<size_t>(index)];
+  rc.spec = (*team)[static_cast<size_t>(index)];
   rc.world = scenario.predicates;
   rc.values = scenario.values;
   rc.objects = scenario.objects;
   rc.seed = seed;
   rc.registry = &registry;
-  rc.team = team;
+  rc.team = std::move(team);
   return rc;
 }
 

@@ -11,6 +11,7 @@
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/robot.hpp"
+#include "teamtree/sim/capacity.hpp"
 #include "teamtree/sim/run_driver.hpp"
 #include "teamtree/sim/world_actor.hpp"
 #include "teamtree/task/bounds.hpp"
@@ -65,6 +66,11 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
                         const behaviors::registry& registry) {
   check_behavior_kinds(scenario, registry);
   auto tree = std::make_shared<const task::task_tree>(task::task_tree::build(scenario.task));
+  // Refused before anything is made (even the team's list) rather than out of memory later.
+  std::size_t team_size = opt.robots > 0 ? static_cast<std::size_t>(opt.robots)
+                                         : std::max<std::size_t>(1, scenario.robots.size());
+  if (auto avail = available_memory_kib())
+    if (auto why = too_big_for_memory(team_size, tree->size(), *avail)) throw std::runtime_error(*why);
   auto robots = team_of(scenario, opt.robots);
   bool virt = opt.clock.value_or(scenario.clock.kind) == task::clock_kind::virtual_clock;
   double speed = opt.speed.value_or(scenario.clock.speed);
@@ -85,6 +91,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     run_env env(virt, speed);
     env_watch watched(opt.on_env, env);  // between the env and the system: see env_watch.hpp
     if (!virt) env.set_claim_window(opt.claim_window_s.value_or(default_claim_window_s) * speed);
+    env.make_waves(robots.size());
     caf::actor_system sys{cfg};
     if (opt.on_event)
       env.log().observe([&](const trace_event& e) {
@@ -93,8 +100,12 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     caf::scoped_actor driver{sys};
     auto world = spawn_world(sys, &env, scenario.predicates, scenario.values, scenario.events);
     std::vector<caf::actor> robot_actors;
+    // One copy of the team and of its counts for every robot: linear in the team.
+    auto team = std::make_shared<const std::vector<task::robot_spec>>(robots);
+    auto able = std::make_shared<const std::vector<int>>(task::able_in_team(*tree, robots));
     for (size_t i = 0; i < robots.size(); ++i) {
-      auto rc = robot_config_for(scenario, tree, robots, static_cast<int>(i), seed, registry);
+      auto rc = robot_config_for(scenario, tree, team, static_cast<int>(i), seed, registry);
+      rc.able_in_team = able;
       rc.env = &env;
       rc.world_actor = world;
       rc.hub = opt.hub;
@@ -107,8 +118,6 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
       clock = sys.spawn(virtual_clock, &env, robot_actors, caf::actor_cast<caf::actor>(driver));
       env.set_clock(clock);
     }
-    report.rss_spawned_kib = current_rss_kib();
-    report.rss_before_kib = rss_before;
     // No robot starts before every node actor of the team is initialized (in its peer group).
     for (size_t ready = 0; ready < robot_actors.size();)
       driver->receive(
@@ -116,6 +125,9 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
           [&](const caf::down_msg& dm) {
             throw std::runtime_error("a robot actor ended while starting: " + sys.render(dm.reason));
           });
+    // Every node actor is initialized now (spawned in its robot's initialization).
+    report.rss_spawned_kib = current_rss_kib();
+    report.rss_before_kib = rss_before;
     if (opt.hub) {
       // Counted like any message of the run: the world's handler ends it.
       opt.hub->on_world_write([world, &env](const behaviors::report& r) {

@@ -36,7 +36,9 @@ class node_fixture : public actor_fixture {
     ctx->robot_id = "r1";
     ctx->registry = &registry_;
     ctx->team_size = team_size;
-    for (int r = 0; r < team_size; ++r) ctx->team_ids.push_back("r" + std::to_string(r + 1));
+    auto team = std::make_shared<std::vector<teamtree::task::robot_spec>>(static_cast<size_t>(team_size));
+    for (int r = 0; r < team_size; ++r) (*team)[static_cast<size_t>(r)].id = "r" + std::to_string(r + 1);
+    ctx->team = team;
     ctx->initial_remaining = tt::initial_remaining(*tree);
     boxes_.resize(tree->size());
     ctx->nodes.resize(tree->size());

@@ -10,3 +10,6 @@ add_dependencies(cli_check_catches_test teamtree)
 teamtree_test(cli_progress_line_test SOURCES progress_line.test.cpp ${PROJECT_SOURCE_DIR}/apps/progress_line.cpp
   LIBS teamtree::sim util TIMEOUT 180)
 add_dependencies(cli_progress_line_test teamtree)
+# Issue 13: a team too big for the machine is refused with the figures; 10,000 robots run.
+teamtree_test(cli_capacity_test SOURCES capacity.test.cpp LIBS teamtree::sim TIMEOUT 180)
+add_dependencies(cli_capacity_test teamtree)

@@ -8,6 +8,20 @@
 
 namespace teamtree::task {
 
+std::vector<int> able_in_team(const task_tree& tree, const std::vector<robot_spec>& team) {
+  std::vector<int> out(tree.size(), 0);
+  for (size_t i = 0; i < tree.size(); ++i) {
+    const auto& n = tree.at(static_cast<node_index>(i));
+    if (!n.is_leaf()) continue;
+    const auto& caps = n.behavior.capabilities;
+    for (const auto& r : team)
+      out[i] += std::all_of(caps.begin(), caps.end(), [&](const std::string& c) {
+        return std::find(r.capabilities.begin(), r.capabilities.end(), c) != r.capabilities.end();
+      });
+  }
+  return out;
+}
+
 double suitability_for(const behavior_spec& b, const robot_spec& r, const object_places& objects) {
   auto o = r.suitability.find(b.name);
   if (o == r.suitability.end() && !b.base.empty()) o = r.suitability.find(b.base);  // goto(table): goto's

@@ -9,8 +9,8 @@ namespace teamtree::actors {
 
 using namespace std::chrono_literals;
 
-/// Real clock in one process: a robot's decision waits for the wave of consequences that
-/// triggered it to settle (told by the run), at most this long.
+/// Real clock: a robot's decision waits for the wave of messages to its actors that triggered
+/// it to end (robot_wave.hpp), at most this long (under steady traffic from a big team).
 inline constexpr auto settle_deadline = 2ms;
 /// Real clock in one process: when the task ends, its consequences (releases, adoptions) are
 /// awaited this long at most before the report is made.

@@ -7,9 +7,8 @@
 // of a team may start before, or its first claims would reach nobody.
 // With the virtual clock it decides in rounds: decide_msg computes the choice at a quiescent
 // point (nothing is sent), act_msg carries it out. With the real clock it decides after each
-// change, once the messages already queued are handled and (in one process) the wave of
-// consequences has settled — told by the run, 2 ms at most — so that siblings activated
-// together are weighed together.
+// change, once the wave of messages to its actors has ended (robot_wave.hpp, 2 ms at most),
+// so that siblings activated together are weighed together.
 
 #include <caf/all.hpp>
 #include <map>
@@ -38,8 +37,13 @@ struct robot_config {
   /// The run's endpoint for controllers and people (docs/controller-protocol.md), if it has one.
   behaviors::controller_hub* hub = nullptr;
   world_api world_actor;
-  caf::actor driver;                   // told when the task ends
-  std::vector<task::robot_spec> team;  // every robot of the team, by index (this one included)
+  caf::actor driver;  // told when the task ends
+  /// Every robot of the team, by index (this one included): shared by the robots of a process
+  /// (a copy each made a team's memory grow with the square of its size).
+  std::shared_ptr<const std::vector<task::robot_spec>> team;
+  /// By node index: how many robots of the team have a leaf's capabilities, counted once for
+  /// the team (task::able_in_team); null: the robot counts them.
+  std::shared_ptr<const std::vector<int>> able_in_team;
   /// Teammates in this process share a CAF group per node; false when they are in other
   /// processes and reached through team_link_msg instead.
   bool in_process_team = true;

@@ -6,11 +6,13 @@
 #include <atomic>
 #include <caf/all.hpp>
 #include <chrono>
+#include <memory>
 #include <mutex>
 #include <vector>
 
 #include "teamtree/actors/level_board.hpp"
 #include "teamtree/actors/messages.hpp"
+#include "teamtree/actors/robot_wave.hpp"
 #include "teamtree/actors/trace_log.hpp"
 
 namespace teamtree::actors {
@@ -110,9 +112,24 @@ class run_env {
   void send_peers(Self* self, const caf::group& to, int members, Ts&&... xs) {
     if (members <= 1) return;
     if (counting_) in_flight_.fetch_add(members, std::memory_order_acq_rel);
+    for (size_t i = 0; i < wave_count_; ++i) waves_[i].sent();
     messages_remote_.fetch_add(static_cast<std::uint64_t>(members - 1), std::memory_order_relaxed);
     self->send(to, std::forward<Ts>(xs)...);
   }
+  /// Real clock: one wave counter a robot of the team (by index), made before they spawn;
+  /// wave(i) is null with the virtual clock (robots decide in its rounds) or before.
+  void make_waves(size_t robots) {
+    if (virtual_) return;
+    waves_ = std::make_unique<robot_wave[]>(robots);
+    wave_count_ = robots;
+  }
+  robot_wave* wave(int robot) const {
+    return robot >= 0 && static_cast<size_t>(robot) < wave_count_ ? &waves_[static_cast<size_t>(robot)]
+                                                                  : nullptr;
+  }
+  /// Messages between the robots of this process (a team in one process) are counted.
+  bool whole_run() const { return whole_run_; }
+
   /// Marks work as begun outside a message (the driver's first kick).
   void begin_work() {
     if (counting_) in_flight_.fetch_add(1, std::memory_order_acq_rel);
@@ -273,6 +290,8 @@ class run_env {
   std::atomic<std::uint64_t> messages_remote_{0};
   clock_api clock_;
   std::shared_ptr<level_board> levels_;
+  std::unique_ptr<robot_wave[]> waves_;
+  size_t wave_count_ = 0;
   trace_log log_;
 };
 

@@ -28,7 +28,7 @@ namespace teamtree::sim {
 /// driver, in_process_team).
 actors::robot_config robot_config_for(const task::scenario_spec& scenario,
                                       std::shared_ptr<const task::task_tree> tree,
-                                      const std::vector<task::robot_spec>& team, int index,
+                                      std::shared_ptr<const std::vector<task::robot_spec>> team, int index,
                                       std::uint64_t seed, const behaviors::registry& registry);
 
 /// World time of the scenario's last world event (0 without any): the real clock's watchdog

@@ -57,6 +57,9 @@ struct team_availability {
   const object_places* objects = nullptr;
 };
 
+/// By node index: how many robots of `team` have every capability a leaf needs (0 for goals).
+std::vector<int> able_in_team(const task_tree& tree, const std::vector<robot_spec>& team);
+
 /// Two leaves under different children of an OR: only one of them can be of use.
 bool alternatives(const task_tree& tree, node_index a, node_index b);
 
