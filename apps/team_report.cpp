@@ -256,6 +256,7 @@ nlohmann::json merge_reports(const std::vector<robot_process>& ps,
           completed.push_back(n.get<std::string>());
       }
       rr["peak_rss_kib"] = std::max(rr.value("peak_rss_kib", 0), r.value("peak_rss_kib", 0));
+      rr["cpu_s"] = std::max(rr.value("cpu_s", 0.0), r.value("cpu_s", 0.0));  // its process's
       rr["messages"] = r["messages"];
       for (const auto& l : r["lost"]) lost.insert({l.value("robot", ""), l.value("t", 0.0)});
       ids_of(r.value("done", nlohmann::json::object()), final_done);

@@ -27,3 +27,9 @@ target_link_libraries(controller_latency PRIVATE teamtree_bench_support teamtree
 find_package(Boost 1.74 REQUIRED)  # view_cost's browser: a Beast WebSocket client
 add_executable(view_cost view_cost.cpp)
 target_link_libraries(view_cost PRIVATE teamtree_bench_support teamtree::net Boost::headers nlohmann_json::nlohmann_json teamtree_warnings)
+
+add_executable(process_team process_team.cpp)
+target_link_libraries(process_team PRIVATE nlohmann_json::nlohmann_json teamtree_warnings)
+target_compile_definitions(process_team PRIVATE TEAMTREE_BINARY="$<TARGET_FILE:teamtree>"
+  TEAMTREE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(process_team teamtree)

@@ -2,8 +2,8 @@
 // no figure in the README is copied by hand:
 //   bench_tables DIR
 // DIR holds decision_latency.json, claim_latency.json, controller_latency.json, view_cost.json,
-// team_stress.json, team_table.json, contest.json and machine.json (any of them may be missing: its table is
-// left out).
+// team_stress.json, team_table.json, contest.json, process_team.json and machine.json (any of them may be
+// missing: its table is left out).
 
 #include <cmath>
 #include <cstdio>
@@ -175,6 +175,25 @@ void view_cost(const json& d) {
             << num(d, "watched_team_wall_s") << " (" << num(d, "watched_wall_ratio") << "×) |\n\n";
 }
 
+void process_team(const json& d) {
+  std::cout << "**A team of robot processes on this machine** (`bench/process_team`: `teamtree launch` of "
+            << count(d, "robots")
+            << " identical robots, plain TCP, the 100-node task of `configs/team_16_processes.yaml`, real "
+               "clock at speed 10):\n\n"
+            << "| figure | value |\n|---|---|\n"
+            << "| outcome, duplicates, conflicts | " << d.value("outcome", "?") << ", "
+            << count(d, "duplicates") << ", " << count(d, "conflicts") << " |\n"
+            << "| processes that reported | " << count(d, "processes_reporting") << " |\n"
+            << "| the launch's wall time, the task's makespan (world s) | " << num(d, "wall_s") << " s, "
+            << num(d, "makespan") << " |\n"
+            << "| a robot process's peak RSS: median, max, all of them (MiB) | "
+            << fig(d.value("peak_rss_kib_median", 0.0) / 1024.0) << ", "
+            << fig(d.value("peak_rss_kib_max", 0.0) / 1024.0) << ", "
+            << fig(d.value("peak_rss_kib_total", 0.0) / 1024.0) << " |\n"
+            << "| a robot process's CPU time: median, max, all of them (s) | " << num(d, "cpu_s_median")
+            << ", " << num(d, "cpu_s_max") << ", " << num(d, "cpu_s_total") << " |\n\n";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -195,4 +214,5 @@ int main(int argc, char** argv) {
   if (auto d = load(dir, "team_stress.json")) team_stress(*d);
   if (auto d = load(dir, "team_table.json")) team_table(*d);
   if (auto d = load(dir, "contest.json")) contest(*d);
+  if (auto d = load(dir, "process_team.json")) process_team(*d);
 }

@@ -2,7 +2,8 @@
 // only coordination costs): wall time, messages, peak memory, against raw CAF in the same run.
 //
 //   bench/team_stress [--robots R] [--nodes N] [--seed S] [--threads T]   one run, JSON
-//   bench/team_stress --table [--max-robots R] [--max-nodes N]            10/100/1,000 grid
+//   bench/team_stress --table [--max-robots R] [--max-nodes N]   10/100/1,000(/10,000) grid,
+//                                                                 up to a million node actors
 //
 // Memory: RSS growth while the team runs, per node actor, minus what a plain CAF actor costs
 // (spawned in the same process). Throughput: the team's message rate against raw CAF's
@@ -56,6 +57,7 @@ nlohmann::json run_once(int robots, int nodes, std::uint64_t seed, int threads) 
       {"messages_local", report.messages_local},
       {"messages_between_robots", report.messages_remote},
       {"run_wall_s", report.run_wall_s},
+      {"rounds", report.rounds},  // the virtual clock's decision rounds: each waits for the team
       {"messages_per_s", report.run_wall_s > 0 ? msgs / report.run_wall_s : 0},
       {"messages_per_node_and_robot", msgs / node_actors},
       {"peak_rss_kib", report.peak_rss_kib},
@@ -95,6 +97,8 @@ int main(int argc, char** argv) {
     out["runs"] = nlohmann::json::array();
     for (int r = 10; r <= o.max_robots; r *= 10)
       for (int n = 10; n <= o.max_nodes; n *= 10) {
+        // The biggest teams on the smaller trees only: at most about a million node actors.
+        if (static_cast<long>(r) * n > 1'000'000) continue;
         out["runs"].push_back(run_once(r, n, o.seed, o.threads));
         std::cerr << out["runs"].back().dump() << "\n";
       }

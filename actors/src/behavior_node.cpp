@@ -103,7 +103,7 @@ void report(leaf_ptr self) {
                     (!st.fail_reason.empty() ? st.fail_reason
                      : st.failures > 0       ? "failed " + std::to_string(st.failures) + " times"
                                              : "failed at a teammate");
-    ctx.send_node(self, ctx.parent_of(st.me), std::move(m));
+    ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
   }
   leaf_msg l;
   l.node = st.me;
@@ -132,7 +132,7 @@ void report(leaf_ptr self) {
       l.claim_since != o.claim_since) {
     st.leaf_reported = true;
     st.last_leaf = l;
-    ctx.send_node(self, ctx.robot_actor, l);
+    ctx.env->send_node(self, ctx.robot_actor, l);
   }
 }
 
@@ -387,22 +387,22 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
   c.enter_team(self, me);
   return {
       [self](const activation_msg& m) {
-        auto g = self->state.ctx->guard(self);
+        auto g = self->state.ctx->env->guard(self);
         self->state.input = task::activation{m.level, m.enabled};
         self->state.ctx->env->show_level(self->state.ctx->robot, self->state.me, m.level);
         on_activation(self);
       },
       [self](const start_msg& m) {
-        auto g = self->state.ctx->guard(self);
+        auto g = self->state.ctx->env->guard(self);
         start_run(self, m);
       },
       [self](const abort_msg& m) {
-        auto g = self->state.ctx->guard(self);
+        auto g = self->state.ctx->env->guard(self);
         abort_run(self, m.why);
         report(self);
       },
       [self](const timer_msg& m) {
-        auto g = self->state.ctx->env->guard();
+        auto g = self->state.ctx->env->guard(self);
         auto& env = *self->state.ctx->env;
         env.timer_done();
         env.alive();  // a timer that comes very late is how a frozen process may learn it first
@@ -412,7 +412,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         into_behavior(self, "a timer", [&] { st.run->fire(m.token); });
       },
       [self](const job_done_msg& m) {
-        auto g = self->state.ctx->env->guard();
+        auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         st.ctx->env->job_done();
         if (!st.run) return;
@@ -420,7 +420,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         into_behavior(self, "a job's completion", [&] { st.run->job_ended(m); });
       },
       [self](const quarantine_msg& m) {
-        auto g = self->state.ctx->guard(self);
+        auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         st.awaiting_sync.clear();
         for (auto r : m.awaiting)
@@ -443,12 +443,12 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         on_run_succeeded(self);
       },
       [self](const quarantine_over_msg& m) {
-        auto g = self->state.ctx->guard(self);
+        auto g = self->state.ctx->env->guard(self);
         if (m.force) self->state.awaiting_sync.clear();
         release_held(self);
       },
       [self](const world_update_msg& m) {
-        auto g = self->state.ctx->guard(self);
+        auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         if (!st.running()) return;
         st.world[m.predicate] = m.value;
@@ -457,7 +457,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
                       [&] { st.impl->world_changed(*st.run, m.predicate, m.value); });
       },
       [self](const world_value_msg& m) {
-        auto g = self->state.ctx->guard(self);
+        auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         if (!st.running()) return;
         st.values[m.name] = m.json;
@@ -473,7 +473,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         into_behavior(self, "a message from outside", [&] { (*m.fn)(); });
       },
       [self](const peer_msg& m) {
-        auto g = self->state.ctx->peer_guard(self);
+        auto g = self->state.ctx->env->remote_guard(self);
         auto& st = self->state;
         if (!st.ctx->takes(st.me, m)) return;
         // A whole state is sent only once the sender has linked with us again: it is no late
@@ -484,14 +484,14 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         if (m.sync && self->state.awaiting_sync.erase(m.robot)) release_held(self);
       },
       [self](const done_before_msg&) {
-        auto g = self->state.ctx->env->remote_guard();
+        auto g = self->state.ctx->env->remote_guard(self);
         auto& st = self->state;
         if (st.status == node_status::done) return;  // our own mark, echoed: nothing new
         adopt(self, node_status::done, "by an earlier run of this robot");
         report(self);
       },
       [self](const peer_link_msg& m) {
-        auto g = self->state.ctx->guard(self);
+        auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         st.peers.revive(m.robot);
         st.links.add(m.robot, m.node);
@@ -508,7 +508,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         st.ctx->env->send_remote(self, m.node, std::move(pm));
       },
       [self](const peer_lost_msg& m) {
-        auto g = self->state.ctx->guard(self);
+        auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         st.links.remove(m.robot);
         if (st.peers.drop_robot(m.robot)) {
@@ -525,10 +525,11 @@ void on_run_succeeded(leaf_ptr self) {
   auto& st = self->state;
   auto& env = *st.ctx->env;
   double early = st.started_at + env.claim_window() - env.now();
-  if (!env.virtual_clock() && is_exclusive(st) && early > 0) {
+  if (!env.virtual_clock() && is_exclusive(st) && early > 0 && st.ctx->team_size > 1) {
     // A success within the claim window of its start (an instant condition, a short job) waits
     // the window out: a teammate's claim made at the same moment may still outrank ours, and a
-    // completion that the verdict then takes back would be a duplicate.
+    // completion that the verdict then takes back would be a duplicate. (A robot alone has
+    // nobody to be outranked by.)
     st.phase = run_phase::confirming;
     self->delayed_send(self, env.wall_for(early), confirm_atom::value, st.attempts);
     report(self);

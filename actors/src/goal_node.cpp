@@ -63,8 +63,8 @@ void recompute(caf::stateful_actor<goal_state>* self) {
   for (size_t i = 0; i < out.size(); ++i) {
     if (out[i] == st.sent[i]) continue;
     st.sent[i] = out[i];
-    ctx.send_node(self, ctx.nodes[static_cast<size_t>(n.children[i])],
-                  activation_msg{out[i].level, out[i].enabled});
+    ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(n.children[i])],
+                       activation_msg{out[i].level, out[i].enabled});
   }
 
   // Claims and levels go to the peers. DONE and FAILED do not: every copy derives them from
@@ -113,7 +113,7 @@ void recompute(caf::stateful_actor<goal_state>* self) {
     if (st.peers.failed() && m.fail_path.find('>') == std::string::npos)
       m.fail_path += ": failed at a teammate";
   }
-  ctx.send_node(self, ctx.parent_of(st.me), std::move(m));
+  ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
 }
 
 caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr ctx, task::node_index me) {
@@ -137,13 +137,13 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
   st.ctx->enter_team(self, me);
   return {
       [self](const activation_msg& m) {
-        auto g = self->state.ctx->guard(self);
+        auto g = self->state.ctx->env->guard(self);
         self->state.input = task::activation{m.level, m.enabled};
         self->state.ctx->env->show_level(self->state.ctx->robot, self->state.me, m.level);
         recompute(self);
       },
       [self](const status_msg& m) {
-        auto g = self->state.ctx->guard(self);
+        auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         if (m.slot < 0 || static_cast<size_t>(m.slot) >= st.children.size() || m.status > node_status::failed)
           return;
@@ -157,7 +157,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         recompute(self);
       },
       [self](const peer_msg& m) {
-        auto g = self->state.ctx->peer_guard(self);
+        auto g = self->state.ctx->env->remote_guard(self);
         auto& st = self->state;
         if (!st.ctx->takes(st.me, m)) return;
         if (m.sync) st.peers.revive(m.robot);  // linked again (see behavior_node)
@@ -165,7 +165,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
           recompute(self);
       },
       [self](const peer_link_msg& m) {
-        auto g = self->state.ctx->guard(self);
+        auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         st.peers.revive(m.robot);
         st.links.add(m.robot, m.node);  // the same copy again after a freeze: tell it again
@@ -181,7 +181,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         }
       },
       [self](const peer_lost_msg& m) {
-        auto g = self->state.ctx->guard(self);
+        auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         st.links.remove(m.robot);
         if (st.peers.drop_robot(m.robot)) recompute(self);

@@ -32,42 +32,6 @@ struct node_context {
   std::vector<double> initial_remaining;                      // per node: task::initial_remaining(tree)
   /// Per node index: the group of that node's copies on every robot of the team.
   std::vector<caf::group> peer_groups;
-  /// Real clock: the messages in flight to this robot's actors (null with the virtual clock).
-  robot_wave* wave = nullptr;
-
-  /// A message to an actor of this robot (a node, or the robot): in flight in the run and in
-  /// this robot's wave until its handler's wave_guard ends; send_node also counts it in the
-  /// report's messages within robots.
-  template <class Self, class... Ts>
-  void send(Self* self, const caf::actor& to, Ts&&... xs) const {
-    if (wave) wave->sent();
-    env->send(self, to, std::forward<Ts>(xs)...);
-  }
-  template <class Self, class... Ts>
-  void send_node(Self* self, const caf::actor& to, Ts&&... xs) const {
-    if (wave) wave->sent();
-    env->send_node(self, to, std::forward<Ts>(xs)...);
-  }
-
-  /// RAII in a node's handler of a message sent with send()/send_node(): handled in the run
-  /// and in the wave; the handler that ends the wave the robot waits for wakes it.
-  struct wave_guard {
-    run_env* env;
-    robot_wave* wave;
-    caf::event_based_actor* self;
-    const caf::actor* robot;
-    ~wave_guard() {
-      if (env) env->handled();
-      if (wave && wave->handled()) self->send(*robot, settled_atom::value);
-    }
-  };
-  wave_guard guard(caf::event_based_actor* self) const { return {env, wave, self, &robot_actor}; }
-  /// The same for a teammate's peer message: counted only in a team in one process (from
-  /// another process it is not).
-  wave_guard peer_guard(caf::event_based_actor* self) const {
-    return env->whole_run() ? wave_guard{env, wave, self, &robot_actor}
-                            : wave_guard{nullptr, nullptr, self, nullptr};
-  }
 
   /// The parent of node i, or the robot for a root.
   const caf::actor& parent_of(task::node_index i) const {

@@ -22,40 +22,19 @@ namespace teamtree::actors {
 using task::node_status;
 using decide_now_atom = caf::atom_constant<caf::atom("tt_decide")>;
 
-// Real clock: decide once the wave of messages to this robot's actors has ended — siblings
-// activated together arrive as a burst, and a decision on the first alone would send a robot
-// to the farther of two jobs. The handler that ends the wave wakes the robot (robot_wave.hpp):
-// its own (robot_guard), or a node's (settled_atom). With nothing in flight, it decides after
-// the messages already queued.
+// Real clock: decide once the run has no consequence in flight — siblings activated together
+// arrive as a burst, and a decision on the first alone would send a robot to the farther of two
+// jobs; a teammate's news (its claim, its idle state) and the world's answer to a write come in
+// before the choice too. First after the messages already queued (decide_now), then, if the run
+// is not quiet yet, told by the handler that makes it so (run_env::notify_when_settled).
 void changed(robot_ptr self) {
   auto& st = self->state;
   if (st.cfg.env->virtual_clock() || st.decide_pending || st.ended) return;
   st.decide_pending = true;
-  if (!st.ctx->wave || st.ctx->wave->wait()) self->send(self, decide_now_atom::value);
+  self->send(self, decide_now_atom::value);
 }
 
 namespace {
-
-void decide(robot_ptr self);
-
-// RAII in the robot's handler of a message counted in its wave: the robot's own handler may
-// end the wave, and then decides at once (no message to itself).
-struct robot_guard {
-  robot_ptr self;
-  run_env* env;
-  robot_wave* wave;
-  ~robot_guard() {
-    if (env) env->handled();
-    if (wave && wave->handled() && self->state.decide_pending) decide(self);
-  }
-};
-robot_guard local_guard(robot_ptr self) {
-  return {self, self->state.cfg.env, self->state.ctx->wave};
-}
-robot_guard peer_guard(robot_ptr self) {
-  bool counted = self->state.cfg.env->whole_run();
-  return {self, counted ? self->state.cfg.env : nullptr, counted ? self->state.ctx->wave : nullptr};
-}
 
 class view_adapter : public behaviors::world_view {
  public:
@@ -174,8 +153,9 @@ void act(robot_ptr self, const std::vector<task::node_index>& chosen) {
       st.cfg.env->log().latency_us(d.count());
     }
     st.last_end.reset();
-    st.ctx->send_node(self, st.ctx->nodes[static_cast<size_t>(n)],
-                      start_msg{n, st.orders, world_true, st.leaves[st.leaf_of[n]].suitability, st.values});
+    st.cfg.env->send_node(
+        self, st.ctx->nodes[static_cast<size_t>(n)],
+        start_msg{n, st.orders, world_true, st.leaves[st.leaf_of[n]].suitability, st.values});
   }
 }
 
@@ -292,7 +272,6 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
   ctx->hub = st.cfg.hub;
   ctx->person = st.cfg.spec.kind == "human";
   ctx->robot_actor = caf::actor_cast<caf::actor>(self);
-  ctx->wave = st.cfg.env->wave(st.cfg.index);
   const auto& tree = *st.cfg.tree;
   auto measures = task::measure_all(tree);
   ctx->initial_remaining = task::initial_remaining(tree);
@@ -355,7 +334,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
 
   return {
       [self](const leaf_msg& m) {
-        auto g = local_guard(self);
+        auto g = self->state.cfg.env->guard(self);
         on_leaf(self, m);
         publish_person_state(self);
       },
@@ -366,21 +345,21 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         if (++st.ready_nodes == st.ctx->nodes.size()) self->send(st.cfg.driver, ready_atom::value);
       },
       [self](go_atom) {
-        auto g = self->state.cfg.env->guard();
+        auto g = self->state.cfg.env->guard(self);
         auto& st = self->state;
         if (st.activity == robot_activity::starting) {
           st.activity = robot_activity::idle;
           if (st.cfg.team->size() > 1) tell_team(self, robot_state_msg{st.cfg.index, st.activity});
         }
         for (task::node_index r : st.ctx->tree->roots())
-          st.ctx->send_node(self, st.ctx->nodes[static_cast<size_t>(r)], activation_msg{1.0, true});
+          st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(r)], activation_msg{1.0, true});
       },
       [self](const status_msg& m) {
-        auto g = local_guard(self);
+        auto g = self->state.cfg.env->guard(self);
         on_root_status(self, m);
       },
       [self](const world_update_msg& m) {
-        auto g = self->state.cfg.env->remote_guard();
+        auto g = self->state.cfg.env->remote_guard(self);
         auto& st = self->state;
         std::int32_t node = 0, robot = 0;
         if (parse_done_mark(m.predicate, node, robot)) {
@@ -405,21 +384,21 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         st.world[m.predicate] = m.value;
         for (const auto& [n, res] : st.held) {
           (void)res;
-          st.ctx->send(self, st.ctx->nodes[static_cast<size_t>(n)], m);
+          st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(n)], m);
         }
         changed(self);
       },
       [self](const world_value_msg& m) {
-        auto g = self->state.cfg.env->remote_guard();
+        auto g = self->state.cfg.env->remote_guard(self);
         auto& st = self->state;
         st.values[m.name] = m.json;
         for (const auto& [n, res] : st.held) {
           (void)res;
-          st.ctx->send(self, st.ctx->nodes[static_cast<size_t>(n)], m);
+          st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(n)], m);
         }
       },
       [self](const decide_msg&) {
-        auto g = self->state.cfg.env->guard();
+        auto g = self->state.cfg.env->guard(self);
         auto& st = self->state;
         st.chosen = st.ended
                         ? std::vector<task::node_index>{}
@@ -432,20 +411,23 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         st.cfg.env->send(self, st.cfg.env->clock(), decided_msg{st.cfg.index, !st.chosen.empty(), best});
       },
       [self](const act_msg&) {
-        auto g = self->state.cfg.env->guard();
+        auto g = self->state.cfg.env->guard(self);
         auto& st = self->state;
         auto chosen = std::move(st.chosen);
         st.chosen.clear();
         act(self, chosen);
       },
       [self](decide_now_atom) {
-        if (self->state.decide_pending) decide(self);
+        auto& st = self->state;
+        if (!st.decide_pending) return;
+        if (st.cfg.env->settled()) return decide(self);
+        st.cfg.env->notify_when_settled(caf::actor_cast<caf::actor>(self));
       },
-      [self](settled_atom) {  // a node's handler ended the wave
+      [self](settled_atom) {  // the run fell quiet, or the wait reached its deadline
         if (self->state.decide_pending) decide(self);
       },
       [self](const robot_state_msg& m) {
-        auto g = peer_guard(self);
+        auto g = self->state.cfg.env->remote_guard(self);
         auto& st = self->state;
         if (m.robot == st.cfg.index || !well_formed(m, static_cast<std::int32_t>(st.team.idle.size())))
           return;
@@ -465,11 +447,11 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         st.ended = true;
         for (const auto& [n, res] : st.held) {
           (void)res;
-          st.ctx->send(self, st.ctx->nodes[static_cast<size_t>(n)], abort_msg{n, "robot stopping"});
+          st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(n)], abort_msg{n, "robot stopping"});
         }
       },
       [self](const team_link_msg& m) {
-        auto g = self->state.cfg.env->remote_guard();
+        auto g = self->state.cfg.env->remote_guard(self);
         auto& st = self->state;
         if (m.robot < 0 || static_cast<size_t>(m.robot) >= st.cfg.team->size() || m.robot == st.cfg.index ||
             m.nodes.size() != st.ctx->nodes.size()) {
@@ -481,7 +463,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         }
         st.remote_robots[m.robot] = m.robot_actor;
         for (size_t i = 0; i < m.nodes.size(); ++i)
-          st.ctx->send(self, st.ctx->nodes[i], peer_link_msg{m.robot, m.nodes[i]});
+          st.cfg.env->send(self, st.ctx->nodes[i], peer_link_msg{m.robot, m.nodes[i]});
         st.cfg.env->send_remote(self, m.robot_actor, robot_state_msg{st.cfg.index, st.activity});
         st.left.erase(m.robot);
         st.ctx->trace(-1, "joined", (*st.cfg.team)[static_cast<size_t>(m.robot)].id);
@@ -493,7 +475,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         if (freeze == self->state.freezes) end_quarantine(self, m.force);
       },
       [self](const peer_lost_msg& m) {
-        auto g = self->state.cfg.env->remote_guard();
+        auto g = self->state.cfg.env->remote_guard(self);
         auto& st = self->state;
         if (!st.remote_robots.erase(m.robot)) return;
         if (m.finished) {
@@ -515,7 +497,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         changed(self);
       },
       [self](const explain_msg&) {
-        auto g = self->state.cfg.env->guard();
+        auto g = self->state.cfg.env->guard(self);
         auto& st = self->state;
         explanation_msg m{st.cfg.index, explain(st)};
         if (st.cfg.env->virtual_clock())

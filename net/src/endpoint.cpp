@@ -19,6 +19,7 @@
 
 #include "person_page.hpp"
 #include "teamtree/behaviors/reports.hpp"
+#include "teamtree/view/xml_escape.hpp"
 #include "view_page.hpp"
 #include "view_server.hpp"
 
@@ -43,26 +44,7 @@ std::string shortened(std::string_view s) {
 }
 
 std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '&':
-        out += "&amp;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
+  return view::xml_escape(s);
 }
 
 }  // namespace

@@ -81,7 +81,6 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
   // clock started before ours stopped): be safe, quarantine.
   env.freeze_after_s = c.loss_timeout_s / 2;
   env.set_claim_window(default_remote_claim_window_s * team.clock.speed);
-  env.make_waves(robots.size());
   if (c.on_event) env.log().observe(c.on_event);
   env_watch watched(c.on_env, env);  // the actor system below goes first: see env_watch.hpp
   auto start_wall = std::chrono::steady_clock::now();

@@ -61,10 +61,9 @@ std::optional<std::string> too_big_for_memory(std::size_t robots, std::size_t no
     (memory_estimate::kib(mid, nodes) <= available_kib ? lo : hi) = mid;
   }
   std::ostringstream out;
-  out << robots << " robots of a " << nodes << "-node task are " << robots * nodes
-      << " node actors, about " << gib(need) << " (" << memory_estimate::kib_per_node_actor
-      << " KiB a node actor); this machine has " << gib(available_kib) << " available: at most " << lo
-      << " robots of this task fit";
+  out << robots << " robots of a " << nodes << "-node task are " << robots * nodes << " node actors, about "
+      << gib(need) << " (" << memory_estimate::kib_per_node_actor << " KiB a node actor); this machine has "
+      << gib(available_kib) << " available: at most " << lo << " robots of this task fit";
   return out.str();
 }
 

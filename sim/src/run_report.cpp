@@ -100,10 +100,16 @@ run_report make_report(actors::run_env& env, const task::task_tree& tree,
   report.efficiency = report.result == outcome::done && report.makespan > 0 && !std::isinf(report.lower_bound)
                           ? report.lower_bound / report.makespan
                           : (report.result == outcome::done ? 1.0 : 0.0);
+  read_usage(report);
+  return report;
+}
+
+void read_usage(run_report& report) {
   struct rusage ru {};
   getrusage(RUSAGE_SELF, &ru);
   report.peak_rss_kib = ru.ru_maxrss;
-  return report;
+  report.cpu_s = static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+                 static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) * 1e-6;
 }
 
 std::string stall_reason(const std::vector<task::leaf_block>& blocks, const task::task_tree& tree,
@@ -178,6 +184,7 @@ nlohmann::json to_json(const run_report& r) {
   j["lost"] = nlohmann::json::array();
   for (const auto& l : r.lost) j["lost"].push_back({{"robot", l.robot}, {"t", l.t}});
   j["peak_rss_kib"] = r.peak_rss_kib;
+  j["cpu_s"] = r.cpu_s;
   return j;
 }
 

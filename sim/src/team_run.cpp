@@ -91,7 +91,6 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     run_env env(virt, speed);
     env_watch watched(opt.on_env, env);  // between the env and the system: see env_watch.hpp
     if (!virt) env.set_claim_window(opt.claim_window_s.value_or(default_claim_window_s) * speed);
-    env.make_waves(robots.size());
     caf::actor_system sys{cfg};
     if (opt.on_event)
       env.log().observe([&](const trace_event& e) {
@@ -184,10 +183,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     if (clock) driver->send_exit(clock, caf::exit_reason::kill);
   }
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_wall).count();
-  // Peak RSS includes the teardown: read it again.
-  struct rusage ru {};
-  getrusage(RUSAGE_SELF, &ru);
-  report.peak_rss_kib = ru.ru_maxrss;
+  read_usage(report);  // again: the peak includes the teardown
   return report;
 }
 

@@ -103,14 +103,14 @@ actors::clock_api::behavior_type virtual_clock(clock_ptr self, run_env* env, std
   return {
       [self](quiescent_atom) { on_quiescent(self); },
       [self](const schedule_msg& m) {
-        auto g = self->state.env->guard();
+        auto g = self->state.env->guard(self);
         auto& st = self->state;
         clock_state::key k{m.at, m.key_robot, m.key_node, m.token};
         st.queue[k] = m.target;
         st.index[{m.target.address(), m.token}] = k;
       },
       [self](const unschedule_msg& m) {
-        auto g = self->state.env->guard();
+        auto g = self->state.env->guard(self);
         auto& st = self->state;
         auto it = st.index.find({m.target.address(), m.token});
         if (it == st.index.end()) return;
@@ -118,11 +118,11 @@ actors::clock_api::behavior_type virtual_clock(clock_ptr self, run_env* env, std
         st.index.erase(it);
       },
       [self](const decided_msg& m) {
-        auto g = self->state.env->guard();
+        auto g = self->state.env->guard(self);
         if (m.changed) self->state.to_act.emplace_back(m.score, m.robot);
       },
       [self](const explanation_msg& m) {
-        auto g = self->state.env->guard();
+        auto g = self->state.env->guard(self);
         auto& st = self->state;
         st.blocks.insert(st.blocks.end(), m.blocks.begin(), m.blocks.end());
       },

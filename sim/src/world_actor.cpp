@@ -70,7 +70,7 @@ world_actor_type::behavior_type world_actor(world_actor_type::stateful_pointer<w
   });
   return {
       [self](const world_subscribe_msg& m) {
-        auto g = self->state.env->guard();
+        auto g = self->state.env->guard(self);
         auto& st = self->state;
         if (!m.subscriber) return;
         auto& subs = st.subscribers;
@@ -89,16 +89,16 @@ world_actor_type::behavior_type world_actor(world_actor_type::stateful_pointer<w
         return {self->state.team, self->state.env->epoch_ns()};
       },
       [self](const world_set_msg& m) {
-        auto g = self->state.env->guard();
+        auto g = self->state.env->guard(self);
         set(self, m.predicate, m.value);
       },
       [self](const world_value_msg& m) {
-        auto g = self->state.env->guard();
+        auto g = self->state.env->guard(self);
         set_value(self, m.name, m.json);
       },
       [self](const timer_msg& m) {
         // A scheduled world event came due.
-        auto g = self->state.env->guard();
+        auto g = self->state.env->guard(self);
         self->state.env->timer_done();
         if (m.token >= self->state.events.size()) return;
         for (const auto& [p, v] : self->state.events[m.token].set) set(self, p, v);

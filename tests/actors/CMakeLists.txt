@@ -4,5 +4,3 @@ foreach(t goal_node behavior_node world_actor)
   teamtree_test(actors_${t}_test SOURCES ${t}.test.cpp LIBS teamtree::sim TIMEOUT 60)
   target_include_directories(actors_${t}_test PRIVATE ${PROJECT_SOURCE_DIR}/actors/src)
 endforeach()
-# The robot's wave counter, alone (two threads race it).
-teamtree_test(actors_robot_wave_test SOURCES robot_wave.test.cpp LIBS teamtree::actors TIMEOUT 60)

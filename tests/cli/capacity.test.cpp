@@ -1,12 +1,13 @@
 // A team too big for this machine's memory is refused before anything is spawned, with the
 // figures and the largest team of that task that fits (sim/capacity.hpp); one that fits runs.
 
+#include "teamtree/sim/capacity.hpp"
+
 #include <catch2/catch.hpp>
 #include <string>
 
 #include "../cli_runner.hpp"
 #include "../test_support.hpp"
-#include "teamtree/sim/capacity.hpp"
 
 using teamtree::sim::memory_estimate;
 using teamtree::sim::too_big_for_memory;
@@ -22,8 +23,7 @@ TEST_CASE("the memory estimate grows with robots × nodes, and a robot's view of
   CHECK(memory_estimate::kib(10000, 100) < 6.0 * 1024 * 1024);
 }
 
-TEST_CASE("too_big_for_memory names the team, the need, what is available and what fits",
-          "[cli][capacity]") {
+TEST_CASE("too_big_for_memory names the team, the need, what is available and what fits", "[cli][capacity]") {
   double avail = 1024.0 * 1024;  // 1 GiB
   CHECK_FALSE(too_big_for_memory(100, 100, avail));
   auto why = too_big_for_memory(100000, 109, avail);
@@ -50,7 +50,8 @@ TEST_CASE("cli/run --robots beyond the machine's memory is refused at once with 
 }
 
 TEST_CASE("cli/run --robots 10000 on the race runs to the end", "[cli][capacity]") {
-  cli_result r = run_cli({"run", TEAMTREE_SOURCE_DIR "/configs/race_ten_robots.yaml", "--robots", "10000", "-q"});
+  cli_result r =
+      run_cli({"run", TEAMTREE_SOURCE_DIR "/configs/race_ten_robots.yaml", "--robots", "10000", "-q"});
   INFO(r.err);
   CHECK(r.code == 0);
 }

@@ -271,3 +271,28 @@ robots: [{id: r1}]
     }
   }
 }
+
+SCENARIO("a robot alone does not wait out the claim window after an instant success, a team does",
+         "[cli][run][claim-window]") {
+  // Three instant steps, real clock, a claim window of 3 s: a robot with teammates waits the
+  // window out after each success (a teammate's claim might outrank it); alone, nobody can.
+  temp_dir dir;
+  auto task = dir.write("instant.yaml",
+                        "task: instant\ntree: a THEN b THEN c\nbehaviors:\n  a: {duration: 0}\n"
+                        "  b: {duration: 0}\n  c: {duration: 0}\n");
+  const std::string json = (dir.path() / "report.json").string();
+  for (int robots : {1, 2}) {
+    WHEN(robots << " robot(s)") {
+      auto r = run_cli({"run", task, "--clock", "real", "--claim-window", "3", "--robots",
+                        std::to_string(robots), "-q", "--json", json});
+      INFO(r.err);
+      REQUIRE(r.code == 0);
+      auto j = nlohmann::json::parse(read_text(json));
+      double makespan = j.at("makespan").get<double>();
+      if (robots == 1)
+        CHECK(makespan < 3.0);  // before: 9 s, one window a step
+      else
+        CHECK(makespan >= 9.0);
+    }
+  }
+}

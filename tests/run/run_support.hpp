@@ -121,6 +121,7 @@ inline nlohmann::json comparable_json(const ts::run_report& r, bool keep_message
   auto j = ts::to_json(r);
   j.erase("wall_s");
   j.erase("peak_rss_kib");
+  j.erase("cpu_s");
   j.erase("decision_latency_us");
   if (!keep_messages) j.erase("messages");
   return j;

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <string>
 
+#include "teamtree/view/xml_escape.hpp"
+
 namespace teamtree::view::detail {
 
 /// Text from the trace that the chart repeats is cut, so that its size is bounded by its bars
@@ -15,42 +17,9 @@ inline constexpr std::size_t max_name = 64;
 inline constexpr std::size_t max_detail = 160;
 inline constexpr std::size_t max_titles_merged = 3;
 
-/// Escaped for XML text and attributes; control characters, which XML 1.0 cannot hold even
-/// escaped, become U+FFFD. (The trace reader has refused ill-formed UTF-8 already.)
+/// Escaped for SVG text and attributes (xml_escape.hpp).
 inline std::string xml(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      case '\n':
-        out += "&#10;";
-        break;
-      case '\t':
-        out += ' ';
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7F)
-          out += "\xEF\xBF\xBD";
-        else
-          out += c;
-    }
-  }
-  return out;
+  return xml_escape(s);
 }
 
 /// A coordinate: two decimals, never "-0.00".

@@ -9,8 +9,8 @@ namespace teamtree::actors {
 
 using namespace std::chrono_literals;
 
-/// Real clock: a robot's decision waits for the wave of messages to its actors that triggered
-/// it to end (robot_wave.hpp), at most this long (under steady traffic from a big team).
+/// Real clock: a robot's decision waits until the run has no consequence in flight, at most
+/// this long (under steady traffic, a big team: the first handler after it ends the wait).
 inline constexpr auto settle_deadline = 2ms;
 /// Real clock in one process: when the task ends, its consequences (releases, adoptions) are
 /// awaited this long at most before the report is made.

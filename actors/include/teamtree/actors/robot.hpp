@@ -7,8 +7,9 @@
 // of a team may start before, or its first claims would reach nobody.
 // With the virtual clock it decides in rounds: decide_msg computes the choice at a quiescent
 // point (nothing is sent), act_msg carries it out. With the real clock it decides after each
-// change, once the wave of messages to its actors has ended (robot_wave.hpp, 2 ms at most),
-// so that siblings activated together are weighed together.
+// change, once the messages already queued are handled and the run has no consequence in
+// flight (told by the handler that makes it so, 2 ms at most), so that siblings activated
+// together are weighed together.
 
 #include <caf/all.hpp>
 #include <map>

@@ -10,9 +10,9 @@
 #include <mutex>
 #include <vector>
 
+#include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/level_board.hpp"
 #include "teamtree/actors/messages.hpp"
-#include "teamtree/actors/robot_wave.hpp"
 #include "teamtree/actors/trace_log.hpp"
 
 namespace teamtree::actors {
@@ -112,24 +112,9 @@ class run_env {
   void send_peers(Self* self, const caf::group& to, int members, Ts&&... xs) {
     if (members <= 1) return;
     if (counting_) in_flight_.fetch_add(members, std::memory_order_acq_rel);
-    for (size_t i = 0; i < wave_count_; ++i) waves_[i].sent();
     messages_remote_.fetch_add(static_cast<std::uint64_t>(members - 1), std::memory_order_relaxed);
     self->send(to, std::forward<Ts>(xs)...);
   }
-  /// Real clock: one wave counter a robot of the team (by index), made before they spawn;
-  /// wave(i) is null with the virtual clock (robots decide in its rounds) or before.
-  void make_waves(size_t robots) {
-    if (virtual_) return;
-    waves_ = std::make_unique<robot_wave[]>(robots);
-    wave_count_ = robots;
-  }
-  robot_wave* wave(int robot) const {
-    return robot >= 0 && static_cast<size_t>(robot) < wave_count_ ? &waves_[static_cast<size_t>(robot)]
-                                                                  : nullptr;
-  }
-  /// Messages between the robots of this process (a team in one process) are counted.
-  bool whole_run() const { return whole_run_; }
-
   /// Marks work as begun outside a message (the driver's first kick).
   void begin_work() {
     if (counting_) in_flight_.fetch_add(1, std::memory_order_acq_rel);
@@ -164,35 +149,50 @@ class run_env {
   }
   /// Called when a counted message has been handled; when the run settles, the virtual clock
   /// hears that it is quiet and the actors waiting for it (notify_when_settled) are told.
-  void handled() {
+  /// `eu`: the worker of the handler that calls, if any: notices are queued there (an
+  /// anonymous send goes to a worker chosen round-robin, which may be asleep in its poll).
+  void handled(caf::execution_unit* eu = nullptr) {
     if (!counting_) return;
-    auto left = in_flight_.fetch_sub(1, std::memory_order_acq_rel) - 1;
-    if (left > pending_.load(std::memory_order_acquire)) return;
-    if (virtual_) caf::anon_send(clock_, quiescent_atom::value);
-    if (waiting_.load(std::memory_order_acquire) > 0) notify_settled();
+    auto left = in_flight_.fetch_sub(1) - 1;
+    if (left > pending_.load(std::memory_order_acquire)) {
+      // Not quiet; under steady traffic (a big team) a wait ends at its deadline, seen by the
+      // first handler after it: no timer.
+      if (waiting_.load() > 0 &&
+          now_ns() - wait_since_ns_.load(std::memory_order_relaxed) > settle_deadline_ns)
+        notify_settled(eu);
+      return;
+    }
+    if (virtual_ && clock_)
+      caf::actor_cast<caf::abstract_actor*>(clock_)->enqueue(
+          caf::make_mailbox_element(nullptr, caf::make_message_id(), {}, quiescent_atom::value), eu);
+    if (waiting_.load() > 0) notify_settled(eu);
   }
   std::int64_t in_flight() const { return in_flight_.load(std::memory_order_acquire); }
   /// Tells `who` (settled_atom, once) when the run has settled; at once if it has.
   void notify_when_settled(const caf::actor& who) {
     {
       std::lock_guard<std::mutex> lock(waiters_mutex_);
+      if (waiters_.empty()) wait_since_ns_.store(now_ns(), std::memory_order_relaxed);
       waiters_.push_back(who);
-      waiting_.fetch_add(1, std::memory_order_acq_rel);
+      waiting_.fetch_add(1);
     }
-    if (settled()) notify_settled();  // it settled before we were in the list
+    if (settled()) notify_settled(nullptr);  // it settled before we were in the list
   }
 
   /// RAII: handled() when a handler of a counted message returns.
   struct handler_guard {
     run_env* env;
+    caf::execution_unit* eu;
     ~handler_guard() {
-      if (env) env->handled();
+      if (env) env->handled(eu);
     }
   };
-  handler_guard guard() { return handler_guard{this}; }
+  handler_guard guard(caf::local_actor* self) { return handler_guard{this, self->context()}; }
   /// The same for a message that may come from another process (a peer's report, a
   /// teammate's state, the link's news, the world's updates): counted only in a whole run.
-  handler_guard remote_guard() { return handler_guard{whole_run_ ? this : nullptr}; }
+  handler_guard remote_guard(caf::local_actor* self) {
+    return handler_guard{whole_run_ ? this : nullptr, self->context()};
+  }
   /// A write to the world: counted when the world is in this run's count.
   template <class Self, class... Ts>
   void send_world(Self* self, const world_api& world, Ts&&... xs) {
@@ -258,15 +258,24 @@ class run_env {
   std::atomic<double> last_progress{0};
 
  private:
-  void notify_settled() {
+  void notify_settled(caf::execution_unit* eu) {
     std::vector<caf::actor> who;
     {
       std::lock_guard<std::mutex> lock(waiters_mutex_);
       who.swap(waiters_);
-      waiting_.store(0, std::memory_order_release);
+      waiting_.store(0);
     }
-    for (const auto& a : who) caf::anon_send(a, settled_atom::value);
+    for (const auto& a : who)
+      caf::actor_cast<caf::abstract_actor*>(a)->enqueue(
+          caf::make_mailbox_element(nullptr, caf::make_message_id(), {}, settled_atom::value), eu);
   }
+  static std::int64_t now_ns() {
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(
+               std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  }
+  static constexpr std::int64_t settle_deadline_ns =
+      std::chrono::duration_cast<std::chrono::nanoseconds>(settle_deadline).count();
 
   bool virtual_;
   bool counting_;
@@ -282,6 +291,7 @@ class run_env {
   std::mutex waiters_mutex_;
   std::vector<caf::actor> waiters_;
   std::atomic<int> waiting_{0};
+  std::atomic<std::int64_t> wait_since_ns_{0};  // when the first of the waiters began
   double claim_window_ = 0;
   std::atomic<std::int64_t> last_alive_{0};
   std::atomic<bool> quarantined_{false};
@@ -290,8 +300,6 @@ class run_env {
   std::atomic<std::uint64_t> messages_remote_{0};
   clock_api clock_;
   std::shared_ptr<level_board> levels_;
-  std::unique_ptr<robot_wave[]> waves_;
-  size_t wave_count_ = 0;
   trace_log log_;
 };
 

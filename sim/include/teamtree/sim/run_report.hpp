@@ -44,6 +44,7 @@ struct run_report {
   double wall_s = 0;
   double run_wall_s = 0;  // from the first activation to the end (no spawning, no teardown)
   long peak_rss_kib = 0;
+  double cpu_s = 0;                        // CPU time of this process so far, user + system
   long rss_before_kib = 0;                 // before the team was spawned
   long rss_spawned_kib = 0;                // once every node actor exists, before anything runs
   std::vector<actors::trace_event> trace;  // sorted
@@ -57,6 +58,9 @@ struct run_report {
 };
 
 /// The report of a run from what its env recorded (everything but the wall-time figures).
+/// Peak RSS and CPU time of this process, now (read again after a teardown).
+void read_usage(run_report& report);
+
 run_report make_report(actors::run_env& env, const task::task_tree& tree,
                        const std::vector<task::robot_spec>& robots, outcome result, std::string reason);
 
