@@ -15,6 +15,7 @@
 #include "task_input.hpp"
 #include "team_processes.hpp"
 #include "team_report.hpp"
+#include "teamtree/net/protocol.hpp"
 #include "teamtree/net/run_view.hpp"
 #include "teamtree/sim/team_run.hpp"
 #include "view_lines.hpp"
@@ -28,6 +29,9 @@ int run_launch(const launch_options& o) {
   if (!loaded) return bad_input;
   task::scenario_spec team = std::move(*loaded);
   auto robots = sim::team_of(team, o.robots);
+  if (auto range = net::ephemeral_ports(); range && !o.quiet)
+    if (auto why = net::ports_in_ephemeral_range(team, robots, *range); !why.empty())
+      std::cerr << "warning: launch: " << why << "\n";
   auto tree = task::task_tree::build(team.task);
   auto dir = std::filesystem::temp_directory_path() / ("teamtree-launch-" + std::to_string(getpid()));
   team_setup setup;

@@ -1,6 +1,6 @@
 # Sixteen robot processes on one machine, a random task of about 100 nodes (the stress run of
 # the README): teamtree launch configs/team_16_processes.yaml --robots 16
-# With --robots N the team is N identical robots r01…rN on ports 47300 + 1 + rank.
+# With --robots N the team is N identical robots r01…rN on ports 27300 + 1 + rank.
 team: sixteen
 task:
   task: random_100
@@ -8,6 +8,6 @@ task:
   defaults: {duration: 1}
 robots:
   - {id: r01}
-world: {port: 47300}
+world: {port: 27300}
 clock: {kind: real, speed: 10}
 seed: 1

@@ -2,7 +2,7 @@
 # the fault trials (`teamtree chaos configs/team_chaos_4robots.yaml --trials 100 --kind kill`,
 # bench/chaos_trials.sh; README "Faults, measured"). 18 behaviors under THEN, AND, OR and one
 # WHILE; about 40 world seconds of work, a lower bound of 12 s for four robots; at speed 2 a
-# trial takes about 10 s of wall time. Ports: the world on 47500, robot rN on 47500 + N.
+# trial takes about 10 s of wall time. Ports: the world on 27500, robot rN on 27500 + N.
 #   (survey THEN (pick_a AND pick_b AND pick_c) THEN pack)
 #   AND ((fetch_near OR fetch_far) THEN (weld_1 AND weld_2) THEN inspect)
 #   AND (clean_1 AND clean_2 AND (paint_fast OR paint_slow))
@@ -39,7 +39,7 @@ robots:
   - {id: r4}
 world:
   host: 127.0.0.1
-  port: 47500
+  port: 27500
   predicates: {level_steady: false}
 clock: {kind: real, speed: 2}
 seed: 1

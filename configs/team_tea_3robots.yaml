@@ -1,7 +1,7 @@
 # Three robot processes on tea-and-sandwich, on this machine (teamtree launch, or by hand:
 # `teamtree certs F` once, then `teamtree world --team F` and `teamtree robot --team F --id rN`
 # for each robot; the certificates go to team_tea_3robots.certs/ beside this file).
-# Ports: the world on 47100, robot rN on 47100 + N (world port + 1 + rank).
+# Ports: the world on 27100, robot rN on 27100 + N (world port + 1 + rank).
 team: tea_trio
 task: tea_and_sandwich.yaml
 robots:
@@ -10,7 +10,7 @@ robots:
   - {id: r3, position: [2, 0]}
 world:
   host: 127.0.0.1
-  port: 47100
+  port: 27100
   predicates: {cup_on_table: false, bread_down: false, meat_in_fridge: true}
   objects: {cup: [1, 0], sugar: [2, 1], teapot: [2, -1], bread: [-1, 0], fridge: [-3, 2]}
 clock: {kind: real, speed: 20}

@@ -2,7 +2,7 @@
 # only (a gripper, wheels), so who does what is fixed and the run ends the same way every time.
 #   ./build/apps/teamtree launch examples/03-team-of-processes/team.yaml
 # The launcher makes the team's certificates in team.certs/ beside this file the first time.
-# Ports: the world on 47350, robot rN on 47350 + N (the world's port + 1 + rank).
+# Ports: the world on 27350, robot rN on 27350 + N (the world's port + 1 + rank).
 team: delivery
 task:
   task: delivery
@@ -18,5 +18,5 @@ robots:
   - {id: r2, capabilities: [wheels]}
 world:
   host: 127.0.0.1
-  port: 47350
+  port: 27350
 clock: {kind: real, speed: 10}   # across processes the clock is real: 10 world seconds a second

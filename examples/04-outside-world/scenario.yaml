@@ -16,5 +16,5 @@ task:
 robots: [{id: r1}, {id: r2}]
 world:
   host: 127.0.0.1
-  port: 47400
+  port: 27400
 clock: {kind: real}

@@ -57,6 +57,14 @@ void tell(const std::function<void(const std::string&)>& f, const std::string& l
   if (f) f(line);
 }
 
+// A port in the ephemeral range may be held by any outgoing connection on the machine.
+std::string ephemeral_hint(int port) {
+  auto r = ephemeral_ports();
+  if (!r || port < r->first || port > r->second) return "";
+  return " Or an outgoing connection holds it: it lies in this machine's ephemeral range " +
+         std::to_string(r->first) + "–" + std::to_string(r->second) + " (choose team ports outside it).";
+}
+
 }  // namespace
 
 robot_process_result run_robot_process(caf::actor_system_config& cfg, const robot_process_config& c) {
@@ -167,7 +175,8 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
       return fail(robot_process_status::bad_input, who + ": cannot listen on " + host + ":" +
                                                        std::to_string(ports[static_cast<size_t>(c.me)]) +
                                                        " (" + why + "): is another robot '" + my_id +
-                                                       "' running?");
+                                                       "' running?" +
+                                                       ephemeral_hint(ports[static_cast<size_t>(c.me)]));
     }
     tell(c.info, who + " of team '" + team.team + "' listening on " + host + ":" + std::to_string(*port));
     if (!uses_tls(sys))

@@ -15,7 +15,7 @@ namespace {
 // The chaos team with its world on `t`'s first port (robot rN on the world's port + N).
 std::string chaos_team(const net_team& t) {
   std::string y = read_text(source_dir() / "configs" / "team_chaos_4robots.yaml");
-  auto at = y.find("port: 47500");
+  auto at = y.find("port: 27500");
   REQUIRE(at != std::string::npos);
   y.replace(at, 11, "port: " + std::to_string(t.world_port()));
   return t.write("team.yaml", y);

@@ -4,6 +4,7 @@
 
 #include <caf/all.hpp>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -109,5 +110,15 @@ std::string check_hello(const hello_msg& h, const std::string& team, const std::
 /// A robot's port: its own, or the world's port + 1 + its rank in `robots` (the team that runs,
 /// which --robots N may make other than the file's).
 int port_of(const task::scenario_spec& team, const std::vector<task::robot_spec>& robots, size_t rank);
+
+/// This machine's range of ephemeral ports (/proc/sys/net/ipv4/ip_local_port_range), from which
+/// outgoing connections take their source port; nullopt when it cannot be read.
+std::optional<std::pair<int, int>> ephemeral_ports();
+
+/// Why the team's listening ports (the world's and every robot's) may be taken before their
+/// process listens — those inside [lo, hi], the ephemeral range: any outgoing connection on the
+/// machine (a teammate dialing another) may take one as its source port — or "" when none is.
+std::string ports_in_ephemeral_range(const task::scenario_spec& team,
+                                     const std::vector<task::robot_spec>& robots, std::pair<int, int> range);
 
 }  // namespace teamtree::net
