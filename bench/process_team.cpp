@@ -60,9 +60,8 @@ int main(int argc, char** argv) {
   int status = 0;
   waitpid(pid, &status, 0);
   double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  nlohmann::json out{{"robots", robots},
-                     {"launch_exit", WIFEXITED(status) ? WEXITSTATUS(status) : -1},
-                     {"wall_s", wall}};
+  nlohmann::json out{
+      {"robots", robots}, {"launch_exit", WIFEXITED(status) ? WEXITSTATUS(status) : -1}, {"wall_s", wall}};
   std::ifstream f(json);
   auto j = f ? nlohmann::json::parse(f, nullptr, false) : nlohmann::json();
   fs::remove_all(dir);
