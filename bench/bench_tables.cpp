@@ -181,8 +181,9 @@ void process_team(const json& d) {
             << " identical robots, plain TCP, the 100-node task of `configs/team_16_processes.yaml`, real "
                "clock at speed 10):\n\n"
             << "| figure | value |\n|---|---|\n"
-            << "| outcome, duplicates, conflicts | " << d.value("outcome", "?") << ", "
-            << count(d, "duplicates") << ", " << count(d, "conflicts") << " |\n"
+            << "| outcome, duplicates, conflicts, the launch's exit code | " << d.value("outcome", "?")
+            << ", " << count(d, "duplicates") << ", " << count(d, "conflicts") << ", "
+            << count(d, "launch_exit") << " |\n"
             << "| processes that reported | " << count(d, "processes_reporting") << " |\n"
             << "| the launch's wall time, the task's makespan (world s) | " << num(d, "wall_s") << " s, "
             << num(d, "makespan") << " |\n"
