@@ -162,9 +162,7 @@ class run_env {
         notify_settled(eu);
       return;
     }
-    if (virtual_ && clock_)
-      caf::actor_cast<caf::abstract_actor*>(clock_)->enqueue(
-          caf::make_mailbox_element(nullptr, caf::make_message_id(), {}, quiescent_atom::value), eu);
+    if (virtual_ && clock_) tell_on(eu, caf::actor_cast<caf::abstract_actor*>(clock_), quiescent_atom::value);
     if (waiting_.load() > 0) notify_settled(eu);
   }
   std::int64_t in_flight() const { return in_flight_.load(std::memory_order_acquire); }
@@ -265,9 +263,12 @@ class run_env {
       who.swap(waiters_);
       waiting_.store(0);
     }
-    for (const auto& a : who)
-      caf::actor_cast<caf::abstract_actor*>(a)->enqueue(
-          caf::make_mailbox_element(nullptr, caf::make_message_id(), {}, settled_atom::value), eu);
+    for (const auto& a : who) tell_on(eu, caf::actor_cast<caf::abstract_actor*>(a), settled_atom::value);
+  }
+  /// An anonymous message queued on worker `eu` (null: wherever the scheduler puts it).
+  template <class Atom>
+  static void tell_on(caf::execution_unit* eu, caf::abstract_actor* to, Atom x) {
+    to->enqueue(caf::make_mailbox_element(nullptr, caf::make_message_id(), {}, x), eu);
   }
   static std::int64_t now_ns() {
     return std::chrono::duration_cast<std::chrono::nanoseconds>(
