@@ -38,6 +38,26 @@ def free_port():
     return p
 
 
+def stop_processes(procs):
+    """Kills what is still running of `procs` (each started in its own process group)."""
+    for p in procs:
+        if p is not None and p.poll() is None:
+            try:
+                os.killpg(p.pid, signal.SIGKILL)
+            except OSError:
+                pass
+            p.wait()
+
+
+def verdict(failures):
+    """The exit code of a page test: 1 with the count of failures, else 0."""
+    if failures:
+        print("%d failure(s)" % len(failures))
+        return 1
+    print("passed")
+    return 0
+
+
 def wait_for(what, pred, timeout, step=0.05):
     """Polls pred() until it returns something truthy, within timeout; raises otherwise."""
     deadline = time.monotonic() + timeout
@@ -272,19 +292,9 @@ def main():
         print("FAIL ", repr(e))
         print("--- teamtree run output:\n" + run_output())
     finally:
-        for p in (browser, run):
-            if p is not None and p.poll() is None:
-                try:
-                    os.killpg(p.pid, signal.SIGKILL)
-                except OSError:
-                    pass
-                p.wait()
+        stop_processes((browser, run))
         shutil.rmtree(tmp, ignore_errors=True)
-    if failures:
-        print("%d failure(s)" % len(failures))
-        return 1
-    print("passed")
-    return 0
+    return verdict(failures)
 
 
 if __name__ == "__main__":

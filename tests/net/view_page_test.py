@@ -20,7 +20,6 @@ import os
 import re
 import shutil
 import signal
-import socket
 import struct
 import subprocess
 import sys
@@ -29,18 +28,10 @@ import urllib.request
 
 sys.dont_write_bytecode = True  # nothing written beside the sources
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from person_page_test import DevTools, wait_for  # noqa: E402  (the same browser plumbing)
+from person_page_test import DevTools, free_port, stop_processes, verdict, wait_for  # noqa: E402  (the same plumbing)
 
 SKIP = 77
 WIDTH, HEIGHT = 1280, 900
-
-
-def free_port():
-    s = socket.socket()
-    s.bind(("127.0.0.1", 0))
-    p = s.getsockname()[1]
-    s.close()
-    return p
 
 
 def png_size(data):
@@ -174,20 +165,10 @@ def main():
         print("FAIL ", repr(e))
         print("--- teamtree run output:\n" + run_output())
     finally:
-        for p in (browser, run):
-            if p is not None and p.poll() is None:
-                try:
-                    os.killpg(p.pid, signal.SIGKILL)
-                except OSError:
-                    pass
-                p.wait()
+        stop_processes((browser, run))
         run_out.close()
         shutil.rmtree(tmp, ignore_errors=True)
-    if failures:
-        print("%d failure(s)" % len(failures))
-        return 1
-    print("passed")
-    return 0
+    return verdict(failures)
 
 
 if __name__ == "__main__":
