@@ -156,9 +156,10 @@ inline std::string robots_yaml(int n) {
 
 /// A scenario: its name, the task's tree and behaviors (a YAML block, indented 4), the robots,
 /// the world's predicates, the clock, more top-level YAML.
-inline std::string scenario_text(const std::string& name, const std::string& tree, const std::string& behaviors,
-                          int robots, const std::string& clock, const std::string& predicates = "{}",
-                          const std::string& extra = "", double stall_timeout = 5) {
+inline std::string scenario_text(const std::string& name, const std::string& tree,
+                                 const std::string& behaviors, int robots, const std::string& clock,
+                                 const std::string& predicates = "{}", const std::string& extra = "",
+                                 double stall_timeout = 5) {
   return "scenario: " + name + "\ntask:\n  task: " + name + "\n  tree: " + tree + "\n  behaviors:\n" +
          behaviors + robots_yaml(robots) + "world: {predicates: " + predicates + "}\n" +
          clock_yaml(clock, stall_timeout) + extra;
@@ -216,7 +217,7 @@ struct cli_run {
   std::string out, err;
 };
 inline cli_run teamtree_cli(const cmd_env& env, const std::vector<std::string>& args, double deadline,
-                     const std::string& tag = "cli") {
+                            const std::string& tag = "cli") {
   std::vector<std::string> argv{TEAMTREE_BINARY};
   argv.insert(argv.end(), args.begin(), args.end());
   process p(argv, env.path(tag + ".out"), env.path(tag + ".err"));
