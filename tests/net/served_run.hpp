@@ -17,10 +17,10 @@ namespace teamtree::testing {
 
 /// A scenario with the task inline: `behaviors` are YAML lines (indented four spaces) of the
 /// task's behaviors map; `robots` YAML flow maps or plain ids.
-inline std::string scenario_yaml(const std::string& name, const std::string& tree, const std::string& behaviors,
-                          const std::vector<std::string>& robots,
-                          const std::string& clock = "{kind: real, speed: 1}",
-                          const std::string& task_extra = "") {
+inline std::string scenario_yaml(const std::string& name, const std::string& tree,
+                                 const std::string& behaviors, const std::vector<std::string>& robots,
+                                 const std::string& clock = "{kind: real, speed: 1}",
+                                 const std::string& task_extra = "") {
   std::ostringstream y;
   y << "scenario: " << name << "\n"
     << "task:\n"
