@@ -172,8 +172,15 @@ void pump(child& c, const line_sink& sink) {
   char buf[4096];
   for (;;) {
     ssize_t n = read(c.out, buf, sizeof buf);
-    if (n <= 0) break;
-    c.partial.append(buf, static_cast<size_t>(n));
+    if (n > 0) {
+      c.partial.append(buf, static_cast<size_t>(n));
+      continue;
+    }
+    if (n == 0) {  // it closed its output (it exited): a closed pipe would wake every poll
+      close(c.out);
+      c.out = -1;
+    }
+    break;
   }
   // "[    4.00] r1 end cup (0.0.0)": a completion, printed before its DONE leaves the process.
   static const std::regex end_re(R"(^\[\s*[0-9.]+\] (\S+) end .* \(([0-9.]+)\)$)");
@@ -225,15 +232,21 @@ team_end supervise(std::deque<child>& cs, std::chrono::steady_clock::time_point 
                    const std::function<std::chrono::steady_clock::time_point()>& due) {
   for (;;) {
     std::vector<pollfd> fds;
+    std::vector<child*> of;  // whose fds[i] is
     for (auto& c : cs)
-      if (c.out >= 0) fds.push_back(pollfd{c.out, POLLIN, 0});
+      if (c.out >= 0) {
+        fds.push_back(pollfd{c.out, POLLIN, 0});
+        of.push_back(&c);
+      }
     auto wait = std::chrono::nanoseconds(actors::supervise_period);
     if (due)
       wait = std::clamp<std::chrono::nanoseconds>(due() - std::chrono::steady_clock::now(),
                                                   std::chrono::nanoseconds(0), wait);
     timespec ts{0, static_cast<long>(wait.count())};
-    ppoll(fds.data(), fds.size(), &ts, nullptr);
-    for (auto& c : cs) pump(c, sink);
+    // Only the children that wrote: a team of 64 wakes this loop hundreds of times a second.
+    if (ppoll(fds.data(), fds.size(), &ts, nullptr) > 0)
+      for (size_t i = 0; i < fds.size(); ++i)
+        if (fds[i].revents != 0) pump(*of[i], sink);
     reap(cs);
     if (tick) tick();
     bool robots_done = true;
