@@ -1,6 +1,7 @@
 #include "net_setup.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <iostream>
 #include <thread>
 
@@ -79,7 +80,12 @@ bool configure_for_team(caf::actor_system_config& cfg, const team_options& o, co
   cfg.set("scheduler.max-threads", static_cast<std::size_t>(std::max(1, o.threads)));
   cfg.set("logger.verbosity", caf::atom("quiet"));
   cfg.set("scheduler.policy", o.scheduler == "stealing" ? caf::atom("stealing") : caf::atom("sharing"));
-  cfg.set("middleman.heartbeat-interval", caf::timespan{actors::heartbeat_interval});
+  // A heartbeat on every link every interval: a team of 64 processes sends 40,000 a second at
+  // 100 ms. Four to a loss timeout (CAF counts any traffic as a sign of life).
+  auto heartbeat = std::max<caf::timespan>(
+      actors::heartbeat_interval,
+      std::chrono::duration_cast<caf::timespan>(std::chrono::duration<double>(o.loss_timeout / 4)));
+  cfg.set("middleman.heartbeat-interval", heartbeat);
   cfg.set("middleman.connection-timeout",
           caf::timespan{std::chrono::milliseconds(static_cast<long>(o.loss_timeout * 1000))});
   if (o.insecure) return true;

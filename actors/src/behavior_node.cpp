@@ -495,11 +495,13 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         auto& st = self->state;
         st.peers.revive(m.robot);
         st.links.add(m.robot, m.node);
-        // The whole state at once to the new (or returning) copy, always (it may be waiting for
-        // it after a freeze); a conflict it reveals is settled by the usual rule on both sides.
+        // The whole state at once to the new (or returning) copy; a conflict it reveals is
+        // settled by the usual rule on both sides. Nothing to tell is told only to a copy that
+        // waits for it (a freeze): elsewhere it is what the copy assumes.
         node_status s = st.running() ? node_status::active : st.status;
         if (s != node_status::done && s != node_status::failed && s != node_status::active)
           s = node_status::inactive;
+        if (s == node_status::inactive && !m.full) return;
         double lvl = s == node_status::active && !is_exclusive(st) ? st.input.level : 0;
         peer_msg pm{
             st.me, st.ctx->robot, s, lvl, st.score, st.started_at, s == node_status::active && st.achieved,

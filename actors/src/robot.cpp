@@ -10,6 +10,7 @@
 #include "behavior_node.hpp"
 #include "goal_node.hpp"
 #include "node_context.hpp"
+#include "peer_courier.hpp"
 #include "robot_state.hpp"
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/messages.hpp"
@@ -104,6 +105,17 @@ void tell_team(robot_ptr self, const robot_state_msg& m) {
   }
 }
 
+void announce_activity(robot_ptr self);
+
+// Whether a teammate doing `a` takes a place in spreading ties (is idle). Once this robot has
+// started, so have its teammates that were still starting (the team starts together, once
+// every robot is linked with every other): their idle news may still be on the way, and a
+// robot that left them no place raced them for the same jobs.
+bool takes_part(const robot_state& st, robot_activity a) {
+  return a == robot_activity::idle ||
+         (a == robot_activity::starting && st.activity != robot_activity::starting);
+}
+
 // Robot-level state to the team, on change: idle robots take part in spreading ties, and the
 // stall watchdog waits while anyone works. Only what leaves confirm counts: a start that the
 // leaf refuses never makes news.
@@ -125,12 +137,27 @@ void update_activity(robot_ptr self) {
   st.activity = a;
   st.team.idle[static_cast<size_t>(st.cfg.index)] = a == robot_activity::idle;
   if (st.cfg.team->size() <= 1) return;
-  // Across processes the watchdog needs every change; in one process the run counts workers
-  // itself, and teammates need only idle/busy.
-  if (idle_changed || !st.cfg.in_process_team) tell_team(self, robot_state_msg{st.cfg.index, a});
+  // In one process the run counts workers itself, and teammates need only idle/busy.
+  if (st.cfg.in_process_team) {
+    if (idle_changed) tell_team(self, robot_state_msg{st.cfg.index, a});
+    return;
+  }
+  // Across processes the watchdog needs every change, but a robot that stops working says so
+  // only once it has decided and taken nothing new (decide): one going from job to job says
+  // nothing, where its idle and busy news were half the messages between robot processes.
+  if (a == robot_activity::working) announce_activity(self);
 }
 
-void act(robot_ptr self, const std::vector<task::node_index>& chosen) {
+void announce_activity(robot_ptr self) {
+  auto& st = self->state;
+  if (st.activity == st.announced || st.activity == robot_activity::starting) return;
+  st.announced = st.activity;
+  tell_team(self, robot_state_msg{st.cfg.index, st.activity});
+}
+
+// The starts it ordered.
+int act(robot_ptr self, const std::vector<task::node_index>& chosen) {
+  int ordered = 0;
   auto& st = self->state;
   std::vector<std::string> world_true;
   for (const auto& [p, v] : st.world)
@@ -153,10 +180,12 @@ void act(robot_ptr self, const std::vector<task::node_index>& chosen) {
       st.cfg.env->log().latency_us(d.count());
     }
     st.last_end.reset();
+    ++ordered;
     st.cfg.env->send_node(
         self, st.ctx->nodes[static_cast<size_t>(n)],
         start_msg{n, st.orders, world_true, st.leaves[st.leaf_of[n]].suitability, st.values});
   }
+  return ordered;
 }
 
 void release(robot_state& st, task::node_index n) {
@@ -172,7 +201,10 @@ void decide(robot_ptr self) {
   st.decide_pending = false;
   // After a freeze: nothing new before the team's state.
   if (st.ended || st.cfg.env->quarantined() || st.relinking) return;
-  act(self, task::choose(candidates(st, true), st.busy_resources, &st.team, st.ctx->tree.get()));
+  int ordered =
+      act(self, task::choose(candidates(st, true), st.busy_resources, &st.team, st.ctx->tree.get()));
+  // A start is told by its leaf's confirmation; a refused one brings the robot back here.
+  if (ordered == 0 && !st.cfg.in_process_team) announce_activity(self);
 }
 
 void on_root_status(robot_ptr self, const status_msg& m) {
@@ -328,6 +360,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
     st.leaves.push_back(std::move(l));
   }
   st.roots.assign(tree.roots().size(), node_status::inactive);
+  if (!st.cfg.in_process_team) st.courier = spawn_peer_courier(self, node_context_ptr(ctx));
   attach_outside(self);
   // One robot a process: it hears of its process's freezes.
   if (st.cfg.env->freeze_after_s > 0) st.cfg.env->set_freeze_listener(caf::actor_cast<caf::actor>(self));
@@ -348,8 +381,12 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         auto g = self->state.cfg.env->guard(self);
         auto& st = self->state;
         if (st.activity == robot_activity::starting) {
-          st.activity = robot_activity::idle;
+          st.activity = st.announced = robot_activity::idle;
           if (st.cfg.team->size() > 1) tell_team(self, robot_state_msg{st.cfg.index, st.activity});
+          for (const auto& [r, a] : st.remote_robots) {
+            (void)a;
+            st.team.idle[static_cast<size_t>(r)] = takes_part(st, st.teammates[static_cast<size_t>(r)]);
+          }
         }
         for (task::node_index r : st.ctx->tree->roots())
           st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(r)], activation_msg{1.0, true});
@@ -438,10 +475,10 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
           if (was == robot_activity::working) st.cfg.env->working_robots.fetch_sub(1);
         }
         was = m.activity;
-        st.team.idle[static_cast<size_t>(m.robot)] = m.activity == robot_activity::idle;
+        st.team.idle[static_cast<size_t>(m.robot)] = takes_part(st, m.activity);
         changed(self);
       },
-      [self](directory_atom) { return self->state.ctx->nodes; },
+      [self](courier_atom) { return self->state.courier; },
       [self](halt_atom) {
         auto& st = self->state;
         st.ended = true;
@@ -454,16 +491,16 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         auto g = self->state.cfg.env->remote_guard(self);
         auto& st = self->state;
         if (m.robot < 0 || static_cast<size_t>(m.robot) >= st.cfg.team->size() || m.robot == st.cfg.index ||
-            m.nodes.size() != st.ctx->nodes.size()) {
-          // The link checked team and fingerprint already; a directory that does not fit is
-          // bad input: named and dropped.
-          spdlog::error("robot {}: dropped the node directory of robot #{} ({} nodes, this tree has {})",
-                        st.cfg.spec.id, m.robot, m.nodes.size(), st.ctx->nodes.size());
+            !m.courier || !m.robot_actor) {
+          // The link checked team and fingerprint already; anything else is bad input: named
+          // and dropped.
+          spdlog::error("robot {}: dropped the link news of robot #{} (not a teammate, or no courier)",
+                        st.cfg.spec.id, m.robot);
           return;
         }
         st.remote_robots[m.robot] = m.robot_actor;
-        for (size_t i = 0; i < m.nodes.size(); ++i)
-          st.cfg.env->send(self, st.ctx->nodes[i], peer_link_msg{m.robot, m.nodes[i]});
+        for (const auto& n : st.ctx->nodes)
+          st.cfg.env->send(self, n, peer_link_msg{m.robot, m.courier, m.full});
         st.cfg.env->send_remote(self, m.robot_actor, robot_state_msg{st.cfg.index, st.activity});
         st.left.erase(m.robot);
         st.ctx->trace(-1, "joined", (*st.cfg.team)[static_cast<size_t>(m.robot)].id);

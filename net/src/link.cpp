@@ -27,8 +27,8 @@ struct link_state {
   link_config cfg;
   struct peer {
     caf::actor link;
-    caf::actor robot_actor;  // its robot and node directory, from its hello
-    std::vector<caf::actor> nodes;
+    caf::actor robot_actor;  // its robot and courier, from its hello
+    caf::actor courier;
     bool alive = false;
     bool confirmed = false;  // it accepted us too: told to the driver as linked
     bool left = false;       // said bye: its task was done; not knocked on again
@@ -41,6 +41,8 @@ struct link_state {
   std::map<std::int32_t, peer> peers;
   std::minstd_rand jitter;  // spreads retries, so that two robots dialing each other do not keep crossing
   int dials_in_flight = 0;  // at most max_dials: a TLS handshake costs milliseconds of CPU
+  bool was_frozen = false;  // our hellos ask for the whole state (hello_msg::wants_state)
+  bool linked_all = false;  // we have linked with every teammate once: each hears it (team_ready_msg)
   std::deque<std::int32_t> dial_queue;
 };
 
@@ -88,7 +90,14 @@ hello_msg my_hello(link_ptr self) {
                    c.fingerprint,
                    caf::actor_cast<caf::actor>(self),
                    c.robot,
-                   c.nodes};
+                   c.courier,
+                   self->state.was_frozen};
+}
+
+// Tells teammate p that we have linked with the whole team (once we have): also one that links
+// later (it came back, or joins late).
+void say_ready(link_ptr self, const link_state::peer& p) {
+  if (self->state.linked_all && p.link) self->send(as_link(p.link), team_ready_msg{self->state.cfg.me});
 }
 
 // A teammate passed the handshake: its node actors and ours now talk directly. `confirmed`: it
@@ -99,14 +108,18 @@ void accept(link_ptr self, const hello_msg& h, bool confirmed) {
     if (!confirmed || p.confirmed) return;
     p.confirmed = true;
     tell(self, self->state.cfg.driver, linked_msg{h.robot});
+    say_ready(self, p);
   };
   if (p.alive && p.link == h.link) return confirm();
+  // Linked before (it comes back, or we do after a freeze), or it asks: both sides may hold a
+  // stale view, so every node tells all. On a first link only what is not INACTIVE is news.
+  const bool full = p.link || h.wants_state;
   if (p.dialed && p.dialed != h.link) self->demonitor(p.dialed);
   if (p.dialed != h.link) self->monitor(h.link);
   p.dialed = nullptr;
   p.link = h.link;
   p.robot_actor = h.robot_actor;
-  p.nodes = h.nodes;
+  p.courier = h.courier;
   p.alive = true;
   p.left = false;
   p.connecting = false;
@@ -114,7 +127,7 @@ void accept(link_ptr self, const hello_msg& h, bool confirmed) {
   release_slot(self, h.robot);
   p.backoff = actors::link_retry_min;
   p.confirmed = false;
-  tell(self, self->state.cfg.robot, actors::team_link_msg{h.robot, h.robot_actor, h.nodes});
+  tell(self, self->state.cfg.robot, actors::team_link_msg{h.robot, h.robot_actor, h.courier, full});
   confirm();
 }
 
@@ -138,7 +151,7 @@ void retry_later(link_ptr self, std::int32_t robot, const std::string& why = "")
 // Why the actors a hello names are not all of the process that sent it, or "".
 std::string foreign_actors(const hello_msg& h, const caf::node_id& sender) {
   bool mine = h.link && h.link.node() == sender && h.robot_actor && h.robot_actor.node() == sender;
-  for (const auto& n : h.nodes) mine = mine && n && n.node() == sender;
+  mine = mine && h.courier && h.courier.node() == sender;
   return mine ? "" : "robot '" + h.robot_id + "' names actors of another process than its own in its hello";
 }
 
@@ -332,6 +345,21 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
         if (p.confirmed) return;
         p.confirmed = true;
         tell(self, self->state.cfg.driver, linked_msg{m.robot});
+        say_ready(self, p);
+      },
+      [=](linked_all_atom) {
+        if (self->state.linked_all) return;
+        self->state.linked_all = true;
+        for (auto& [r, p] : self->state.peers)
+          if (p.alive && p.confirmed) say_ready(self, p);
+      },
+      [=](const team_ready_msg& m) {
+        auto it = self->state.peers.find(m.robot);
+        auto sender = self->current_sender();
+        if (it == self->state.peers.end() || !it->second.alive || !sender ||
+            sender->address() != it->second.link.address())
+          return;  // not from that teammate's link
+        tell(self, self->state.cfg.driver, team_ready_msg{m.robot});
       },
       [=](retry_atom, std::int32_t robot) { connect(self, robot); },
       [=](leave_atom) {
@@ -341,19 +369,20 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
           if (p.link) self->send(as_link(p.link), bye_msg{self->state.cfg.me});
       },
       [=](resync_atom) {
+        self->state.was_frozen = true;
         // After our freeze: every teammate whose connection survived exchanges its state with
         // us again (the others link anew, which does the same).
         for (auto& [r, p] : self->state.peers) {
           if (!p.alive) continue;
           self->send(as_link(p.link), resync_msg{self->state.cfg.me});
-          tell(self, self->state.cfg.robot, actors::team_link_msg{r, p.robot_actor, p.nodes});
+          tell(self, self->state.cfg.robot, actors::team_link_msg{r, p.robot_actor, p.courier, true});
         }
       },
       [=](const resync_msg& m) {
         auto it = self->state.peers.find(m.robot);
         if (it == self->state.peers.end() || !it->second.alive) return;  // it will link anew
         tell(self, self->state.cfg.robot,
-             actors::team_link_msg{m.robot, it->second.robot_actor, it->second.nodes});
+             actors::team_link_msg{m.robot, it->second.robot_actor, it->second.courier, true});
       },
       [=](const bye_msg& m) {
         auto it = self->state.peers.find(m.robot);

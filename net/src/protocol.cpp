@@ -13,6 +13,7 @@ void register_net_messages(caf::actor_system_config& cfg) {
   cfg.add_message_type<hello_done_msg>("teamtree.hello_done_msg");
   cfg.add_message_type<bye_msg>("teamtree.bye_msg");
   cfg.add_message_type<resync_msg>("teamtree.resync_msg");
+  cfg.add_message_type<team_ready_msg>("teamtree.team_ready_msg");
   cfg.add_message_type<linked_msg>("teamtree.linked_msg");
   cfg.add_message_type<lost_msg>("teamtree.lost_msg");
   cfg.add_message_type<refused_msg>("teamtree.refused_msg");

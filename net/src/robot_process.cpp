@@ -145,21 +145,21 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
     // Every node initialized before anyone can reach them.
     bool ready = false;
     self->receive([&](ready_atom) { ready = true; }, caf::after(spawn_deadline) >> [] {});
-    std::vector<caf::actor> nodes;
+    caf::actor courier;
     std::string no_nodes =
         "its node actors were not ready within " + std::to_string(spawn_deadline.count()) + " s";
     if (ready)
-      self->request(robot, directory_deadline, directory_atom::value)
-          .receive([&](std::vector<caf::actor>& d) { nodes = std::move(d); },
-                   [&](caf::error& e) { no_nodes = "no node directory: " + sys.render(e); });
-    if (nodes.empty()) {
+      self->request(robot, courier_deadline, courier_atom::value)
+          .receive([&](caf::actor& a) { courier = std::move(a); },
+                   [&](caf::error& e) { no_nodes = "no courier: " + sys.render(e); });
+    if (!courier) {
       shutdown_actors();
       return fail(robot_process_status::not_started, who + ": " + no_nodes);
     }
     self->send(proxy, world_subscribe_msg{robot});
 
     link_config lc{team.team, task::fingerprint(team.task),     c.me, robots, ports, robot,
-                   nodes,     caf::actor_cast<caf::actor>(self)};
+                   courier,   caf::actor_cast<caf::actor>(self)};
     auto link = spawn_link(sys, std::move(lc));
     const auto& host = me_spec.host;
     // reuse: a robot that restarts must get its port back while old connections linger.
@@ -201,17 +201,28 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
     // Meet the team before working, so nothing done is redone (a late joiner learns it here).
     // Freeze detection is armed first: a freeze right after the start must not let an overdue
     // timer complete before we notice.
+    // The team starts together: each robot once every teammate has linked with the whole team
+    // (team_ready_msg), so that no robot works while others still make their links.
     bool refused = false;
+    std::set<int> team_ready;  // teammates linked with the whole team
+    bool said_ready = false;
     auto join_deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(c.join_timeout_s);
     env.alive();
-    while (!refused && live.size() + 1 < robots.size() && std::chrono::steady_clock::now() < join_deadline &&
-           stop_signal() == 0) {
+    while (!refused && (live.size() + 1 < robots.size() || team_ready.size() + 1 < robots.size()) &&
+           std::chrono::steady_clock::now() < join_deadline && stop_signal() == 0) {
+      if (!said_ready && live.size() + 1 == robots.size()) {
+        said_ready = true;
+        self->send(link, linked_all_atom::value);
+      }
       self->receive(
           on_linked, [&](const lost_msg& m) { on_lost(m, c.notice); },
           [&](const refused_msg& m) { refused = refusal(m) || refused; },
-          caf::after(watchdog_period) >> [] {});
+          [&](const team_ready_msg& m) { team_ready.insert(m.robot); }, caf::after(watchdog_period) >> [] {});
       env.alive();
     }
+    // Linked with the whole team only now (a late teammate), or at the deadline with some
+    // missing: those that link later hear it from the link.
+    if (!said_ready) self->send(link, linked_all_atom::value);
     if (refused) {
       shutdown();
       return fail(robot_process_status::bad_input, "");  // the refusal was told
@@ -243,7 +254,7 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
           driver.stop(sim::outcome::stalled, "stopped by signal " + std::to_string(sig));
           if (c.on_stop) c.on_stop();
         },
-        on_linked, [&](const lost_msg& m) { on_lost(m, c.notice); },
+        on_linked, [&](const lost_msg& m) { on_lost(m, c.notice); }, [](const team_ready_msg&) {},
         [&](frozen_atom, double gap) {
           tell(c.notice, who + ": this process was frozen for " + std::to_string(gap) +
                              " s: holding completions until the team's state is known");
@@ -261,7 +272,8 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
       auto until = std::chrono::steady_clock::now() + how_long;
       while (std::chrono::steady_clock::now() < until)
         self->receive([&](const linked_msg&) {}, [&](const lost_msg&) {}, [&](const refused_msg&) {},
-                      [&](const task_end_msg&) {}, caf::after(flush_period) >> [] {});
+                      [](const team_ready_msg&) {}, [&](const task_end_msg&) {},
+                      caf::after(flush_period) >> [] {});
     };
     flush(halt_flush);
     self->send(link, leave_atom::value);

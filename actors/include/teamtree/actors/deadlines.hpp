@@ -29,8 +29,8 @@ inline constexpr auto quarantine_min = 1s;
 
 // A team across processes.
 
-/// CAF's heartbeats between processes: a teammate silent for the loss timeout (several
-/// heartbeats) is lost.
+/// CAF's heartbeats between processes: a teammate silent for the loss timeout (four
+/// heartbeats, this at least) is lost.
 inline constexpr auto heartbeat_interval = 100ms;
 
 /// One connection attempt to a port (TCP, TLS and CAF's handshake) gets this long.
@@ -57,9 +57,9 @@ inline constexpr auto world_answer_deadline = 10s;
 inline constexpr auto world_reconnect_retry = 200ms;
 inline constexpr auto world_impostor_retry = 1s;
 /// A robot process's node actors are all initialized within this, and its robot answers with
-/// their directory within directory_deadline.
+/// its courier within courier_deadline.
 inline constexpr auto spawn_deadline = 30s;
-inline constexpr auto directory_deadline = 5s;
+inline constexpr auto courier_deadline = 5s;
 /// At its end a robot process lets its last messages leave: its claims withdrawn
 /// (halt_flush), then its bye (leave_flush), looking every flush_period.
 inline constexpr auto halt_flush = 100ms;

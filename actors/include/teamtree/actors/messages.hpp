@@ -112,12 +112,17 @@ struct quarantine_over_msg {
   bool force = false;
 };
 
-/// Robot → node: a peer copy of this node on another robot, reached directly (across
-/// processes); the node tells it its whole state at once (a robot that joins or comes back
-/// learns what is done and claimed).
+/// Robot → node: the copies of this node on another robot (across processes) are reached
+/// through that robot's courier, which hands them what they are sent; the node tells its
+/// copy its whole state at once (a robot that joins or comes back learns what is done and
+/// claimed).
 struct peer_link_msg {
   std::int32_t robot = 0;
-  caf::actor node;
+  caf::actor node;  // the teammate's courier
+  /// Also a state with nothing to tell (INACTIVE): the copy waits for it (after its freeze, or
+  /// ours). On a first link nothing said means INACTIVE, and a team of R processes would send
+  /// R²·nodes messages to say so.
+  bool full = false;
 };
 
 /// Robot → its behavior node: this robot completed the node in an earlier run of its process
@@ -141,7 +146,8 @@ struct peer_lost_msg {
 struct team_link_msg {
   std::int32_t robot = 0;
   caf::actor robot_actor;
-  std::vector<caf::actor> nodes;  // its node directory, by node index
+  caf::actor courier;  // its nodes' peer messages go there
+  bool full = false;   // every node tells its whole state (peer_link_msg::full)
 };
 
 /// Robot → its teammates, on change: what it is doing (idle robots take part in spreading
@@ -286,7 +292,7 @@ typename Inspector::result_type inspect(Inspector& f, quarantine_over_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_link_msg& x) {
-  return f(caf::meta::type_name("peer_link_msg"), x.robot, x.node);
+  return f(caf::meta::type_name("peer_link_msg"), x.robot, x.node, x.full);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_lost_msg& x) {
@@ -294,7 +300,7 @@ typename Inspector::result_type inspect(Inspector& f, peer_lost_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, team_link_msg& x) {
-  return f(caf::meta::type_name("team_link_msg"), x.robot, x.robot_actor, x.nodes);
+  return f(caf::meta::type_name("team_link_msg"), x.robot, x.robot_actor, x.courier, x.full);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, robot_state_msg& x) {

@@ -53,7 +53,9 @@ struct robot_config {
 /// Spawns a robot with its tree of node actors.
 caf::actor spawn_robot(caf::actor_system& sys, robot_config cfg);
 
-using directory_atom = caf::atom_constant<caf::atom("tt_dir")>;
+/// Driver → robot (a team across processes): its courier, the actor its teammates' nodes send
+/// their peer messages to (handed to teammates in the link's hello).
+using courier_atom = caf::atom_constant<caf::atom("tt_courier")>;
 /// Driver → robot: stop working (the process ends): running behaviors are aborted, so their
 /// claims are withdrawn, and nothing new starts.
 using halt_atom = caf::atom_constant<caf::atom("tt_halt")>;

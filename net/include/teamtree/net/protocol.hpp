@@ -12,9 +12,10 @@
 
 namespace teamtree::net {
 
-constexpr std::int32_t protocol_version = 2;  // 2: hello_done_msg
+constexpr std::int32_t protocol_version = 3;  // 2: hello_done_msg; 3: courier, wants_state
 
-/// Link → link: who I am, and the handles of my robot and of every node of my tree.
+/// Link → link: who I am, and the handles of my robot and of its courier (where my teammates'
+/// nodes send their peer messages to mine).
 struct hello_msg {
   std::int32_t protocol = protocol_version;
   std::string team;
@@ -23,7 +24,10 @@ struct hello_msg {
   std::string fingerprint;
   caf::actor link;
   caf::actor robot_actor;
-  std::vector<caf::actor> nodes;
+  caf::actor courier;
+  /// This process was frozen: it waits for the whole state of every teammate, also of the
+  /// nodes that have nothing to tell (else those tell only what is done, claimed or held).
+  bool wants_state = false;
 };
 
 /// The answer to hello: accepted (with the answerer's own hello) or refused with why.
@@ -52,6 +56,17 @@ struct resync_msg {
   std::int32_t robot = 0;
 };
 
+/// Link → link, passed on to the process: this robot has linked with every teammate. A robot
+/// process starts working once every teammate has said so (or at its join timeout): the team
+/// starts together, after the linking, which on a machine of many robot processes is a storm of
+/// handshakes that slows every message (a robot that started as soon as its own links were made
+/// raced teammates whose claims came late).
+struct team_ready_msg {
+  std::int32_t robot = 0;
+};
+/// Process → its link: linked with every teammate; tell them (and any that links later).
+using linked_all_atom = caf::atom_constant<caf::atom("tt_allnk")>;
+
 /// Link → its process: a teammate joined, was lost, or this robot was refused (fatal).
 struct linked_msg {
   std::int32_t robot = 0;
@@ -69,7 +84,7 @@ struct refused_msg {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, hello_msg& x) {
   return f(caf::meta::type_name("hello_msg"), x.protocol, x.team, x.robot_id, x.robot, x.fingerprint, x.link,
-           x.robot_actor, x.nodes);
+           x.robot_actor, x.courier, x.wants_state);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, hello_reply& x) {
@@ -86,6 +101,10 @@ typename Inspector::result_type inspect(Inspector& f, bye_msg& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, resync_msg& x) {
   return f(caf::meta::type_name("resync_msg"), x.robot);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, team_ready_msg& x) {
+  return f(caf::meta::type_name("team_ready_msg"), x.robot);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, linked_msg& x) {

@@ -1,0 +1,35 @@
+#include "peer_courier.hpp"
+
+#include <spdlog/spdlog.h>
+
+namespace teamtree::actors {
+
+namespace {
+
+caf::behavior peer_courier(caf::event_based_actor* self, node_context_ptr ctx) {
+  // Whatever else arrives from the network is logged and dropped; it changes nothing.
+  self->set_default_handler([](caf::scheduled_actor*, caf::message_view& x) -> caf::result<caf::message> {
+    spdlog::warn("courier: dropped an unexpected message {}", to_string(x.content()));
+    return caf::sec::unexpected_message;
+  });
+  return {
+      [self, ctx](const peer_msg& m) {
+        // Not counted in flight: it came from another process, as it would have straight to
+        // the node (whose handler checks the rest: robot, status, numbers).
+        if (m.node < 0 || static_cast<size_t>(m.node) >= ctx->nodes.size()) {
+          spdlog::warn("robot {}: dropped a peer message for node #{} from robot #{}: this tree has {} nodes",
+                       ctx->robot_id, m.node, m.robot, ctx->nodes.size());
+          return;
+        }
+        self->send(ctx->nodes[static_cast<size_t>(m.node)], m);
+      },
+  };
+}
+
+}  // namespace
+
+caf::actor spawn_peer_courier(caf::event_based_actor* robot, node_context_ptr ctx) {
+  return robot->spawn<caf::linked>(peer_courier, std::move(ctx));
+}
+
+}  // namespace teamtree::actors
