@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -176,23 +177,37 @@ void view_cost(const json& d) {
 }
 
 void process_team(const json& d) {
+  const json runs = d.value("runs", json::array());
   std::cout << "**A team of robot processes on this machine** (`bench/process_team`: `teamtree launch` of "
             << count(d, "robots")
-            << " identical robots, plain TCP, the 100-node task of `configs/team_16_processes.yaml`, real "
-               "clock at speed 10):\n\n"
-            << "| figure | value |\n|---|---|\n"
-            << "| outcome, duplicates, conflicts, the launch's exit code | " << d.value("outcome", "?")
-            << ", " << count(d, "duplicates") << ", " << count(d, "conflicts") << ", "
-            << count(d, "launch_exit") << " |\n"
-            << "| processes that reported | " << count(d, "processes_reporting") << " |\n"
-            << "| the launch's wall time, the task's makespan (world s) | " << num(d, "wall_s") << " s, "
-            << num(d, "makespan") << " |\n"
-            << "| a robot process's peak RSS: median, max, all of them (MiB) | "
-            << fig(d.value("peak_rss_kib_median", 0.0) / 1024.0) << ", "
-            << fig(d.value("peak_rss_kib_max", 0.0) / 1024.0) << ", "
-            << fig(d.value("peak_rss_kib_total", 0.0) / 1024.0) << " |\n"
-            << "| a robot process's CPU time: median, max, all of them (s) | " << num(d, "cpu_s_median")
-            << ", " << num(d, "cpu_s_max") << ", " << num(d, "cpu_s_total") << " |\n\n";
+            << " identical robots, plain TCP, a full mesh of links, the 100-node task of "
+               "`configs/team_16_processes.yaml` with the real clock; at speed 1 its behaviors take a wall "
+               "second each, at speed 10 a tenth):\n\n"
+            << "| figure |";
+  for (const auto& r : runs) std::cout << " speed " << num(r, "speed") << " |";
+  std::cout << "\n|---|";
+  for (size_t i = 0; i < runs.size(); ++i) std::cout << "---|";
+  auto row = [&](const std::string& name, const std::function<std::string(const json&)>& cell) {
+    std::cout << "\n| " << name << " |";
+    for (const auto& r : runs) std::cout << " " << cell(r) << " |";
+  };
+  row("outcome, duplicates, conflicts, the launch's exit code", [](const json& r) {
+    return r.value("outcome", std::string("?")) + ", " + count(r, "duplicates") + ", " +
+           count(r, "conflicts") + ", " + count(r, "launch_exit");
+  });
+  row("processes that reported", [](const json& r) { return count(r, "processes_reporting"); });
+  row("the launch's wall time, the task's makespan (world s)",
+      [](const json& r) { return num(r, "wall_s") + " s, " + num(r, "makespan"); });
+  row("messages between robots", [](const json& r) { return count(r, "messages_between_robots"); });
+  row("a robot process's peak RSS: median, max, all of them (MiB)", [](const json& r) {
+    return fig(r.value("peak_rss_kib_median", 0.0) / 1024.0) + ", " +
+           fig(r.value("peak_rss_kib_max", 0.0) / 1024.0) + ", " +
+           fig(r.value("peak_rss_kib_total", 0.0) / 1024.0);
+  });
+  row("a robot process's CPU time: median, max, all of them (s)", [](const json& r) {
+    return num(r, "cpu_s_median") + ", " + num(r, "cpu_s_max") + ", " + num(r, "cpu_s_total");
+  });
+  std::cout << "\n\n";
 }
 
 }  // namespace

@@ -107,13 +107,14 @@ void tell_team(robot_ptr self, const robot_state_msg& m) {
 
 void announce_activity(robot_ptr self);
 
-// Whether a teammate doing `a` takes a place in spreading ties (is idle). Once this robot has
-// started, so have its teammates that were still starting (the team starts together, once
-// every robot is linked with every other): their idle news may still be on the way, and a
-// robot that left them no place raced them for the same jobs.
-bool takes_part(const robot_state& st, robot_activity a) {
+// Whether teammate r doing `a` takes a place in spreading ties (is idle). Once this robot has
+// started, so have its teammates still starting that had linked with the whole team (the team
+// starts together): their idle news may still be on the way, and a robot that left them no
+// place raced them for the same jobs. One still meeting its team takes nothing yet.
+bool takes_part(const robot_state& st, int r, robot_activity a) {
   return a == robot_activity::idle ||
-         (a == robot_activity::starting && st.activity != robot_activity::starting);
+         (a == robot_activity::starting && st.activity != robot_activity::starting &&
+          st.ready_teammates.count(r));
 }
 
 // Robot-level state to the team, on change: idle robots take part in spreading ties, and the
@@ -385,7 +386,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
           if (st.cfg.team->size() > 1) tell_team(self, robot_state_msg{st.cfg.index, st.activity});
           for (const auto& [r, a] : st.remote_robots) {
             (void)a;
-            st.team.idle[static_cast<size_t>(r)] = takes_part(st, st.teammates[static_cast<size_t>(r)]);
+            st.team.idle[static_cast<size_t>(r)] = takes_part(st, r, st.teammates[static_cast<size_t>(r)]);
           }
         }
         for (task::node_index r : st.ctx->tree->roots())
@@ -475,10 +476,19 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
           if (was == robot_activity::working) st.cfg.env->working_robots.fetch_sub(1);
         }
         was = m.activity;
-        st.team.idle[static_cast<size_t>(m.robot)] = takes_part(st, m.activity);
+        st.team.idle[static_cast<size_t>(m.robot)] = takes_part(st, m.robot, m.activity);
         changed(self);
       },
       [self](courier_atom) { return self->state.courier; },
+      [self](const team_ready_robots_msg& m) {
+        auto& st = self->state;
+        for (auto r : m.robots) {
+          if (r < 0 || static_cast<size_t>(r) >= st.cfg.team->size() || r == st.cfg.index) continue;
+          st.ready_teammates.insert(r);
+          if (st.activity != robot_activity::starting)
+            st.team.idle[static_cast<size_t>(r)] = takes_part(st, r, st.teammates[static_cast<size_t>(r)]);
+        }
+      },
       [self](halt_atom) {
         auto& st = self->state;
         st.ended = true;

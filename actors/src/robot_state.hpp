@@ -60,10 +60,11 @@ struct robot_state {
   caf::group team_group;  // every robot: its activity on change
   robot_activity activity = robot_activity::idle;
   robot_activity announced = robot_activity::idle;  // across processes: what teammates were told
-  std::vector<robot_activity> teammates;            // by index: what each last said
-  std::map<int, caf::actor> remote_robots;          // teammates in other processes, by index
-  caf::actor courier;  // across processes: hands teammates' peer messages to our nodes
-  std::set<int> left;  // teammates that said bye (their task was done)
+  std::set<int> ready_teammates;  // across processes: linked with the whole team (team_ready_robots_msg)
+  std::vector<robot_activity> teammates;    // by index: what each last said
+  std::map<int, caf::actor> remote_robots;  // teammates in other processes, by index
+  caf::actor courier;                       // across processes: hands teammates' peer messages to our nodes
+  std::set<int> left;                       // teammates that said bye (their task was done)
   // After a freeze: the teammates that have not linked again yet (docs/semantics.md §8).
   std::set<int> awaiting;
   std::uint64_t freezes = 0;

@@ -202,7 +202,9 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
     // Freeze detection is armed first: a freeze right after the start must not let an overdue
     // timer complete before we notice.
     // The team starts together: each robot once every teammate has linked with the whole team
-    // (team_ready_msg), so that no robot works while others still make their links.
+    // (team_ready_msg), so that no robot works while others still make their links — but a
+    // robot linked with everyone waits for the others' word only team_ready_grace: one slow
+    // link between two teammates must not hold the whole team for the join timeout.
     bool refused = false;
     std::set<int> team_ready;  // teammates linked with the whole team
     bool said_ready = false;
@@ -213,6 +215,8 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
       if (!said_ready && live.size() + 1 == robots.size()) {
         said_ready = true;
         self->send(link, linked_all_atom::value);
+        auto grace_end = std::chrono::steady_clock::now() + team_ready_grace;
+        if (grace_end < join_deadline) join_deadline = grace_end;
       }
       self->receive(
           on_linked, [&](const lost_msg& m) { on_lost(m, c.notice); },
@@ -241,6 +245,7 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
       }
     }
     spdlog::info("robot '{}' starts with {} of {} teammates", my_id, live.size(), robots.size() - 1);
+    self->send(robot, team_ready_robots_msg{std::vector<std::int32_t>(team_ready.begin(), team_ready.end())});
     env.send(self.ptr(), robot, go_atom::value);
 
     res.ran = true;
@@ -254,7 +259,8 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
           driver.stop(sim::outcome::stalled, "stopped by signal " + std::to_string(sig));
           if (c.on_stop) c.on_stop();
         },
-        on_linked, [&](const lost_msg& m) { on_lost(m, c.notice); }, [](const team_ready_msg&) {},
+        on_linked, [&](const lost_msg& m) { on_lost(m, c.notice); },
+        [&](const team_ready_msg& m) { self->send(robot, team_ready_robots_msg{{m.robot}}); },
         [&](frozen_atom, double gap) {
           tell(c.notice, who + ": this process was frozen for " + std::to_string(gap) +
                              " s: holding completions until the team's state is known");

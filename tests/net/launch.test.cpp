@@ -224,3 +224,37 @@ SCENARIO("the merged report of a launch with no fault lists no lost robot", "[ne
     t.check_clean();
   }
 }
+
+SCENARIO("linking a team of processes costs messages for what is news, not for every node",
+         "[net][processes][launch][scale]") {
+  // Issue 13: on a first link every node of every robot used to tell each teammate's copy its
+  // state, INACTIVE included (R·(R−1)·N messages: 64 processes on a 118-node task sent 476,000
+  // before any work), and the hello carried every node's handle (a CAF proxy each). Now a link
+  // carries one courier, and a copy with nothing to tell says nothing.
+  GIVEN("four robot processes on `a OR (b1 THEN … THEN b60)`: 62 nodes, one short job to do") {
+    net_team t;
+    std::string tree = "a OR (";
+    for (int i = 1; i <= 60; ++i) tree += (i > 1 ? " THEN b" : "b") + std::to_string(i);
+    tree += ")";
+    t.write("task.yaml", "task: wide\ntree: \"" + tree + "\"\ndefaults: {duration: 1}\n");
+    auto team = t.write_team("team.yaml", "wide", "task.yaml", {"r1", "r2", "r3", "r4"}, 4);
+    auto json = (t.dir() / "team-report.json").string();
+    WHEN("it is launched") {
+      auto& l = t.start("launch", launch_args(team, json));
+      auto code = l.wait(60s);
+      INFO(t.output("launch"));
+      REQUIRE(code.has_value());
+      THEN("the task is done once, with fewer messages between robots than one a node and link") {
+        CHECK(*code == 0);
+        auto r = read_json(json);
+        REQUIRE(r.is_object());
+        CHECK(r.value("outcome", "") == "done");
+        CHECK(r.value("duplicates", -1) == 0);
+        REQUIRE(r.contains("messages"));
+        // 62 nodes × 12 directed links = 744 (the code before sent 786); the work itself needs
+        // a claim, a DONE and the robots' idle/busy news: a few dozen.
+        CHECK(r["messages"].value("remote", 100000ull) < 100);
+      }
+    }
+  }
+}

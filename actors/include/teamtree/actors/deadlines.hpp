@@ -47,6 +47,9 @@ inline constexpr auto link_retry_rejoin = 200ms;
 /// link_rank_stagger per rank between them) unless it was dialed first: fewer crossed dials.
 inline constexpr auto link_higher_rank_delay = 250ms;
 inline constexpr auto link_rank_stagger = 20ms;
+/// A robot process linked with every teammate starts once each has said it is too, or after
+/// this (a slow link between two others must not hold it for the whole join timeout).
+inline constexpr auto team_ready_grace = 2s;
 /// Finding the world at a robot process's start: retries from the minimum, doubling to the
 /// maximum; then it must answer (its team and epoch) within world_answer_deadline.
 inline constexpr auto world_retry_min = 20ms;

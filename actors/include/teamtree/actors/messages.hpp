@@ -157,6 +157,13 @@ struct robot_state_msg {
   robot_activity activity = robot_activity::idle;
 };
 
+/// Driver → robot (a team across processes): these teammates have linked with the whole team
+/// and start with it (before go, and for each that does so later): until their own word that
+/// they are idle arrives, they take part in spreading ties.
+struct team_ready_robots_msg {
+  std::vector<std::int32_t> robots;
+};
+
 /// Robot → leaf: start the behavior; or stop it (abort).
 struct start_msg {
   std::int32_t node = 0;
@@ -305,6 +312,10 @@ typename Inspector::result_type inspect(Inspector& f, team_link_msg& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, robot_state_msg& x) {
   return f(caf::meta::type_name("robot_state_msg"), x.robot, x.activity);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, team_ready_robots_msg& x) {
+  return f(caf::meta::type_name("team_ready_robots_msg"), x.robots);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, start_msg& x) {
