@@ -59,7 +59,7 @@ void take_peer(const actors::peer_msg& m) {
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;
-  const uint8_t kind = data[0] % 10;
+  const uint8_t kind = data[0] % 11;
   ++data;
   --size;
   std::vector<task::robot_spec> team(3);
@@ -109,6 +109,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     case 8: {
       net::resync_msg m;
+      decode(data, size, m);
+      break;
+    }
+    case 9: {
+      net::team_ready_msg m;
       decode(data, size, m);
       break;
     }
