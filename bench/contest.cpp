@@ -94,7 +94,9 @@ tally processes(const char* task, int runs, const fs::path& dir, const std::stri
   std::mt19937 rng(std::random_device{}());
   tally t;
   for (int i = 0; i < runs; ++i) {
-    int port = 20000 + static_cast<int>(rng() % 20000);
+    // Below this machine's ephemeral range (32768 up on Linux): a port in it may be held by
+    // any outgoing connection, and a robot that cannot listen makes a run that is not done.
+    int port = 20000 + static_cast<int>(rng() % 10000);
     write(dir / "team.yaml", scenario_text("team: contest\n", port));
     auto json = (dir / "report.json").string();
     fs::remove(json);

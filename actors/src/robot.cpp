@@ -485,7 +485,8 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         for (auto r : m.robots) {
           if (r < 0 || static_cast<size_t>(r) >= st.cfg.team->size() || r == st.cfg.index) continue;
           st.ready_teammates.insert(r);
-          if (st.activity != robot_activity::starting)
+          // Its word may come after its loss (the driver passes it on): a lost one holds no place.
+          if (st.activity != robot_activity::starting && st.remote_robots.count(r))
             st.team.idle[static_cast<size_t>(r)] = takes_part(st, r, st.teammates[static_cast<size_t>(r)]);
         }
       },
