@@ -2,16 +2,14 @@
 
 #include <spdlog/spdlog.h>
 
+#include "teamtree/actors/drop_unexpected.hpp"
+
 namespace teamtree::actors {
 
 namespace {
 
 caf::behavior peer_courier(caf::event_based_actor* self, node_context_ptr ctx) {
-  // Whatever else arrives from the network is logged and dropped; it changes nothing.
-  self->set_default_handler([](caf::scheduled_actor*, caf::message_view& x) -> caf::result<caf::message> {
-    spdlog::warn("courier: dropped an unexpected message {}", to_string(x.content()));
-    return caf::sec::unexpected_message;
-  });
+  drop_unexpected(self, "courier");
   return {
       [self, ctx](const peer_msg& m) {
         // Not counted in flight: it came from another process, as it would have straight to

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "teamtree/actors/deadlines.hpp"
+#include "teamtree/actors/drop_unexpected.hpp"
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/actors/run_env.hpp"
 #include "teamtree/net/transport.hpp"
@@ -258,13 +259,7 @@ void connect(link_ptr self, std::int32_t robot) {
 
 link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
   self->state.cfg = std::move(cfg);
-  // Whatever else arrives from the network (another program, a garbled or unregistered type)
-  // is logged and dropped; it changes nothing.
-  self->set_default_handler([](caf::scheduled_actor* a, caf::message_view& x) -> caf::result<caf::message> {
-    spdlog::warn("link: dropped an unexpected message {} from {}", to_string(x.content()),
-                 a->current_sender() ? to_string(a->current_sender()->address()) : std::string("?"));
-    return caf::sec::unexpected_message;
-  });
+  actors::drop_unexpected(self, "link");
   const auto me = self->state.cfg.me;
   self->state.jitter.seed(static_cast<unsigned>(me) * 7919u +
                           static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count()));
