@@ -31,15 +31,8 @@
 #include "command_support.hpp"
 #include "teamtree/task/diagnostic.hpp"
 
-using namespace teamtree::testing::run;
+// command_support.hpp's namespace brings the run helpers, the process helpers, fs and steady.
 using namespace teamtree::testing::command;
-using teamtree::testing::process;
-using teamtree::testing::processes_mentioning;
-using teamtree::testing::seconds_d;
-using teamtree::testing::temp_dir;
-using teamtree::testing::wait_until;
-namespace fs = std::filesystem;
-using steady = std::chrono::steady_clock;
 
 // =============================================================================================
 // Exit codes
