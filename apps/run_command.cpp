@@ -29,6 +29,7 @@ struct run_cli_options : serve_options {
   std::string clock;
   double speed = 0;
   int threads = 2;
+  std::string scheduler = "sharing";
   int robots = 0;
   long long seed = -1;
   double stall_timeout = -1;
@@ -67,6 +68,8 @@ int run_run(const run_cli_options& o) {
   if (o.stall_timeout >= 0) opt.stall_timeout_s = o.stall_timeout;
   if (o.claim_window >= 0) opt.claim_window_s = o.claim_window;
   opt.threads = o.threads;
+  opt.scheduler =
+      o.scheduler == "stealing" ? sim::scheduler_policy::stealing : sim::scheduler_policy::sharing;
   opt.robots = o.robots;
   std::mutex out_mutex;
   std::unique_ptr<progress_line> progress;  // a terminal's (progress_line.hpp)
@@ -165,6 +168,9 @@ command add_run_command(CLI::App& app) {
   sub->add_option("--speed", o->speed, "Real clock: world seconds per wall second")
       ->check(CLI::PositiveNumber);
   sub->add_option("--threads,-t", o->threads, "CAF scheduler threads (default 2)")->check(CLI::Range(1, 256));
+  sub->add_option("--scheduler", o->scheduler,
+                  "CAF scheduler policy: sharing (default: one queue, best for big teams) or stealing")
+      ->check(CLI::IsMember({"sharing", "stealing"}));
   sub->add_option("--robots,-n", o->robots, "Run N identical robots instead of the scenario's team")
       ->check(CLI::Range(1, 1000000));
   sub->add_option("--seed", o->seed, "Random seed (default: the scenario's)")->check(CLI::NonNegativeNumber);

@@ -13,6 +13,13 @@
 
 namespace teamtree::sim {
 
+/// CAF's scheduler for a run in one process. Sharing (one queue) is the default: a claim or a
+/// robot's news wakes R actors at once, and work stealing queues them all on the sender's
+/// worker, whose thief then walks that whole list for every job it takes (CAF 0.17's
+/// double_ended_queue::take_tail is linear), under the owner's lock: a 10,000-robot team ran
+/// 4–6× slower. Latency over a chain of single hops is the same with both (bench/decision_latency).
+enum class scheduler_policy { sharing, stealing };
+
 struct run_options {
   std::optional<task::clock_kind> clock;  // default: the scenario's
   std::optional<double> speed;            // real clock
@@ -22,7 +29,8 @@ struct run_options {
   /// (default actors::default_claim_window_s).
   std::optional<double> claim_window_s;
   int threads = 2;  // CAF scheduler threads
-  int robots = 0;   // > 0: that many identical robots instead of the scenario's
+  scheduler_policy scheduler = scheduler_policy::sharing;
+  int robots = 0;  // > 0: that many identical robots instead of the scenario's
   /// The endpoint's hub (docs/controller-protocol.md), if the run serves one; the run starts
   /// once `wait_controllers` controllers are attached (or fails after controllers_timeout_s).
   behaviors::controller_hub* hub = nullptr;
