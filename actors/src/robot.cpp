@@ -136,7 +136,7 @@ void update_activity(robot_ptr self) {
   if (st.activity == robot_activity::working) st.cfg.env->working_robots.fetch_sub(1);
   bool idle_changed = (a == robot_activity::idle) != (st.activity == robot_activity::idle);
   st.activity = a;
-  st.team.idle[static_cast<size_t>(st.cfg.index)] = a == robot_activity::idle;
+  st.team.idle.set(static_cast<size_t>(st.cfg.index), a == robot_activity::idle);
   if (st.cfg.team->size() <= 1) return;
   // In one process the run counts workers itself, and teammates need only idle/busy.
   if (st.cfg.in_process_team) {
@@ -318,7 +318,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
   // Teammates in other processes are not available until they link (they then say what they
   // do); a lost one is not available either: it must not hold a place in spreading ties.
   st.team.idle.assign(st.cfg.team->size(), st.cfg.in_process_team);
-  st.team.idle[static_cast<size_t>(st.cfg.index)] = true;
+  st.team.idle.set(static_cast<size_t>(st.cfg.index), true);
   st.teammates.assign(st.cfg.team->size(), robot_activity::idle);
   // Across processes a robot meets its team before it works (the driver's join wait): until
   // then teammates must not leave it a job in spreading (a robot still waiting for one slow
@@ -326,6 +326,10 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
   if (!st.cfg.in_process_team) st.activity = robot_activity::starting;
   st.team.robots = st.cfg.team.get();
   st.team.objects = &st.cfg.objects;
+  if (!st.cfg.ranking)
+    st.cfg.ranking =
+        std::make_shared<const task::team_ranking>(task::rank_team(tree, *st.cfg.team, st.cfg.objects));
+  st.team.ranking = st.cfg.ranking.get();
   if (ctx->team_size > 1 && st.cfg.in_process_team) {
     // One group per node: the copies of that node on every robot of the team.
     auto& groups = self->system().groups();
@@ -386,7 +390,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
           if (st.cfg.team->size() > 1) tell_team(self, robot_state_msg{st.cfg.index, st.activity});
           for (const auto& [r, a] : st.remote_robots) {
             (void)a;
-            st.team.idle[static_cast<size_t>(r)] = takes_part(st, r, st.teammates[static_cast<size_t>(r)]);
+            st.team.idle.set(static_cast<size_t>(r), takes_part(st, r, st.teammates[static_cast<size_t>(r)]));
           }
         }
         for (task::node_index r : st.ctx->tree->roots())
@@ -476,7 +480,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
           if (was == robot_activity::working) st.cfg.env->working_robots.fetch_sub(1);
         }
         was = m.activity;
-        st.team.idle[static_cast<size_t>(m.robot)] = takes_part(st, m.robot, m.activity);
+        st.team.idle.set(static_cast<size_t>(m.robot), takes_part(st, m.robot, m.activity));
         changed(self);
       },
       [self](courier_atom) { return self->state.courier; },
@@ -487,7 +491,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
           st.ready_teammates.insert(r);
           // Its word may come after its loss (the driver passes it on): a lost one holds no place.
           if (st.activity != robot_activity::starting && st.remote_robots.count(r))
-            st.team.idle[static_cast<size_t>(r)] = takes_part(st, r, st.teammates[static_cast<size_t>(r)]);
+            st.team.idle.set(static_cast<size_t>(r), takes_part(st, r, st.teammates[static_cast<size_t>(r)]));
         }
       },
       [self](halt_atom) {
@@ -538,7 +542,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
           auto& was = st.teammates[static_cast<size_t>(m.robot)];
           if (was == robot_activity::working) st.cfg.env->working_robots.fetch_sub(1);
           was = robot_activity::idle;  // gone: runs nothing of ours, takes nothing new
-          st.team.idle[static_cast<size_t>(m.robot)] = false;
+          st.team.idle.set(static_cast<size_t>(m.robot), false);
         }
         for (const auto& n : st.ctx->nodes) st.cfg.env->send(self, n, m);
         st.ctx->trace(-1, m.finished ? "left" : "lost", (*st.cfg.team)[static_cast<size_t>(m.robot)].id);

@@ -104,9 +104,12 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     // One copy of the team and of its counts for every robot: linear in the team.
     auto team = std::make_shared<const std::vector<task::robot_spec>>(robots);
     auto able = std::make_shared<const std::vector<int>>(task::able_in_team(*tree, robots));
+    auto ranking =
+        std::make_shared<const task::team_ranking>(task::rank_team(*tree, robots, scenario.objects));
     for (size_t i = 0; i < robots.size(); ++i) {
       auto rc = robot_config_for(scenario, tree, team, static_cast<int>(i), seed, registry);
       rc.able_in_team = able;
+      rc.ranking = ranking;
       rc.env = &env;
       rc.world_actor = world;
       rc.hub = opt.hub;

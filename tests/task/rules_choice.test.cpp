@@ -14,6 +14,7 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <random>
 #include <set>
 #include <string>
 #include <vector>
@@ -78,7 +79,7 @@ std::vector<node_index> pick(const std::vector<candidate>& leaves, std::set<std:
 struct team {
   std::vector<robot_spec> robots;
   object_places objects;
-  team_availability as(int me, std::vector<bool> idle) const {
+  team_availability as(int me, robot_set idle) const {
     return team_availability{me, std::move(idle), &robots, &objects};
   }
 };
@@ -413,4 +414,88 @@ TEST_CASE("choice/a leaf carried outside is not left to a teammate that ranks fi
   auto outside = of_behavior(ready(3), b);
   outside.spread = false;
   CHECK(choose({outside}, {}, &at) == std::vector<node_index>{3});
+}
+
+// --- the team's ranking ---------------------------------------------------------------------
+
+TEST_CASE("choice/with the team's ranking a robot chooses as it does a teammate at a time",
+          "[rules][choice][spread][ranking]") {
+  // The ranking (rank_team) is what a big team uses; the teammate-at-a-time path is the
+  // reference. Random teams of 1 to 150 robots (capabilities, suitability overrides, positions),
+  // random idle sets, every robot choosing among tied leaves of several kinds.
+  task_spec spec = task_from_expression("a AND b AND c AND d AND e AND f");
+  spec.behaviors["a"] = behavior("a");
+  spec.behaviors["b"] = behavior("b", {"arm"});
+  spec.behaviors["c"] = behavior("c", {}, "crate");
+  spec.behaviors["d"] = behavior("d", {"arm", "wheels"}, "crate");
+  spec.behaviors["e"] = behavior("e");
+  spec.behaviors["f"] = behavior("f", {"wheels"});
+  add_default_behaviors(spec);
+  task_tree tree = task_tree::build(spec);
+  std::mt19937 rng(7);
+  auto coin = [&](double p) { return std::uniform_real_distribution<double>(0, 1)(rng) < p; };
+  int compared = 0, spread_away = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    int n = 1 + static_cast<int>(rng() % 150);
+    team t;
+    bool placed = coin(0.5), overrides = coin(0.5);
+    for (int r = 0; r < n; ++r) {
+      std::vector<std::string> caps;
+      if (coin(0.7)) caps.push_back("arm");
+      if (coin(0.5)) caps.push_back("wheels");
+      std::map<std::string, double> suit;
+      if (overrides && coin(0.3)) suit["a"] = coin(0.5) ? 2.0 : 0.5;
+      std::optional<std::array<double, 2>> pos;
+      if (placed) pos = std::array<double, 2>{double(rng() % 5), double(rng() % 5)};
+      t.robots.push_back(robot("r" + std::to_string(r), caps, suit, pos));
+    }
+    t.objects["crate"] = {2, 2};
+    team_ranking ranking = rank_team(tree, t.robots, t.objects);
+    robot_set idle;
+    idle.assign(static_cast<size_t>(n), false);
+    for (int r = 0; r < n; ++r) idle.set(static_cast<size_t>(r), coin(0.8));
+    for (int me = 0; me < n; ++me) {
+      auto reference = t.as(me, idle);
+      reference.idle.set(static_cast<size_t>(me), true);
+      auto ranked = reference;
+      ranked.ranking = &ranking;
+      // Tied leaves: some of one kind, each of its own node, as the robot would offer them.
+      std::vector<candidate> leaves;
+      for (size_t i = 0; i < tree.size(); ++i) {
+        const tree_node& node = tree.at(static_cast<node_index>(i));
+        if (!node.is_leaf() || coin(0.4)) continue;
+        // Suitability 1 in the candidate: tied scores, so that places decide.
+        leaves.push_back(
+            of_behavior(ready(static_cast<node_index>(i), 1, coin(0.5) ? body : arm), node.behavior));
+      }
+      if (leaves.empty()) continue;
+      auto want = choose(leaves, {}, &reference, &tree);
+      CHECK(choose(leaves, {}, &ranked, &tree) == want);
+      ++compared;
+      spread_away += want.empty();
+    }
+  }
+  CHECK(compared > 10000);
+  CHECK(spread_away > 1000);  // the cases where places decide something were exercised
+}
+
+TEST_CASE("choice/a robot set counts its members below an index across word boundaries",
+          "[rules][robot_set]") {
+  robot_set s, mask;
+  s.assign(130, true);
+  mask.assign(130, false);
+  for (size_t i = 0; i < 130; i += 2) mask.set(i, true);
+  CHECK(s.count_below(0) == 0);
+  CHECK(s.count_below(64) == 64);
+  CHECK(s.count_below(65) == 65);
+  CHECK(s.count_below(1000) == 130);  // past the end: every member
+  CHECK(s.count_below(129, &mask) == 65);
+  s.set(128, false);
+  CHECK(s.count_below(130, &mask) == 64);
+  CHECK_FALSE(s[128]);
+  CHECK_FALSE(s[500]);  // past the end: not a member
+  std::vector<size_t> seen;
+  s.for_each(&mask, [&](size_t r) { seen.push_back(r); });
+  CHECK(seen.size() == 64);
+  CHECK(seen.back() == 126);
 }

@@ -49,20 +49,58 @@ struct team_places {
   size_t ahead = 0;
   size_t able = 1;
 };
-team_places place_in_team(const team_availability& t, const behavior_spec& b) {
+team_places place_in_team(const team_availability& t, const behavior_spec& b, node_index node) {
+  team_places p;
+  auto me_index = static_cast<size_t>(t.me);
+  if (t.ranking && static_cast<size_t>(node) < t.ranking->size()) {
+    const leaf_ranking& l = (*t.ranking)[static_cast<size_t>(node)];
+    size_t n = std::min(t.idle.size(), t.robots->size());
+    bool me_counted = t.idle[me_index] && l.able[me_index];  // counted below; I am not a teammate
+    if (l.suitability.empty()) {  // equal suitabilities: the lower index is the better placed
+      p.ahead = t.idle.count_below(std::min(me_index, n), &l.able);
+      p.able += t.idle.count_below(n, &l.able) - (me_counted ? 1 : 0);
+      return p;
+    }
+    rank me{l.suitability[me_index], t.me};
+    t.idle.for_each(&l.able, [&](size_t r) {
+      if (r >= n || r == me_index) return;
+      ++p.able;
+      p.ahead += outranks(rank{l.suitability[r], static_cast<int>(r)}, me);
+    });
+    return p;
+  }
   static const object_places none;
   const auto& objects = t.objects ? *t.objects : none;
   const auto& robots = *t.robots;
-  rank me{suitability_for(b, robots[static_cast<size_t>(t.me)], objects), t.me};
-  team_places p;
+  rank me{suitability_for(b, robots[me_index], objects), t.me};
   for (size_t r = 0; r < t.idle.size() && r < robots.size(); ++r) {
-    if (static_cast<int>(r) == t.me || !t.idle[r] || !able(robots[r], b)) continue;
+    if (r == me_index || !t.idle[r] || !able(robots[r], b)) continue;
     ++p.able;
     p.ahead += outranks(rank{suitability_for(b, robots[r], objects), static_cast<int>(r)}, me);
   }
   return p;
 }
 }  // namespace
+
+team_ranking rank_team(const task_tree& tree, const std::vector<robot_spec>& team,
+                       const object_places& objects) {
+  team_ranking out(tree.size());
+  for (size_t i = 0; i < tree.size(); ++i) {
+    const tree_node& n = tree.at(static_cast<node_index>(i));
+    if (!n.is_leaf()) continue;
+    leaf_ranking& l = out[i];
+    l.able.assign(team.size(), false);
+    l.suitability.resize(team.size());
+    bool all_equal = true;
+    for (size_t r = 0; r < team.size(); ++r) {
+      l.able.set(r, able(team[r], n.behavior));
+      l.suitability[r] = suitability_for(n.behavior, team[r], objects);
+      all_equal = all_equal && l.suitability[r] == l.suitability[0];
+    }
+    if (all_equal) l.suitability = {};
+  }
+  return out;
+}
 
 std::string to_string(block_kind k) {
   switch (k) {
@@ -129,7 +167,7 @@ std::vector<node_index> choose(const std::vector<candidate>& leaves, std::set<st
     std::vector<const candidate*> spread;
     for (const candidate* c : tied)
       if (!alternative_of_any(c, spread)) spread.push_back(c);
-    auto places = place_in_team(*team, *spread.front()->spec);
+    auto places = place_in_team(*team, *spread.front()->spec, spread.front()->node);
     const candidate* mine = nullptr;
     size_t first_place = 0;
     for (const candidate* c : spread) {

@@ -20,6 +20,7 @@
 #include "teamtree/actors/run_env.hpp"
 #include "teamtree/behaviors/controller_hub.hpp"
 #include "teamtree/behaviors/registry.hpp"
+#include "teamtree/task/choice.hpp"
 #include "teamtree/task/scenario_spec.hpp"
 #include "teamtree/task/task_tree.hpp"
 
@@ -45,6 +46,9 @@ struct robot_config {
   /// By node index: how many robots of the team have a leaf's capabilities, counted once for
   /// the team (task::able_in_team); null: the robot counts them.
   std::shared_ptr<const std::vector<int>> able_in_team;
+  /// Who is able and how well placed, per leaf, for spreading ties (task::rank_team of `team`
+  /// and `objects`), shared likewise; null: the robot ranks them.
+  std::shared_ptr<const task::team_ranking> ranking;
   /// Teammates in this process share a CAF group per node; false when they are in other
   /// processes and reached through team_link_msg instead.
   bool in_process_team = true;

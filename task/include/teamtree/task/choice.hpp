@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "teamtree/task/robot_set.hpp"
 #include "teamtree/task/scenario_spec.hpp"
 #include "teamtree/task/task_tree.hpp"
 
@@ -49,12 +50,27 @@ struct candidate {
 /// Eligible by §5, resources aside.
 bool eligible(const candidate& c);
 
+/// What spreading ties needs of a team per leaf and does not change during a run, computed
+/// once for all the robots of a process: who is able, and how well placed each robot is.
+struct leaf_ranking {
+  robot_set able;                   // the robots with every capability the leaf needs
+  std::vector<double> suitability;  // by robot index; empty when every robot's is the same
+};
+using team_ranking = std::vector<leaf_ranking>;  // by node index; empty entries for goals
+
+/// The ranking of `team` for each leaf of `tree`: O(leaves × robots), once.
+team_ranking rank_team(const task_tree& tree, const std::vector<robot_spec>& team,
+                       const object_places& objects);
+
 /// What a robot knows of its team for spreading ties: who is idle, who can do what, where.
 struct team_availability {
   int me = 0;
-  std::vector<bool> idle;  // by robot index: runs nothing and is there (not lost, not gone)
+  robot_set idle;  // by robot index: runs nothing and is there (not lost, not gone)
   const std::vector<robot_spec>* robots = nullptr;  // by robot index
   const object_places* objects = nullptr;
+  /// rank_team(…) of `robots` and `objects`: a robot's place then costs a popcount over the
+  /// team's bits, not a suitability a teammate (null: computed a teammate at a time).
+  const team_ranking* ranking = nullptr;
 };
 
 /// By node index: how many robots of `team` have every capability a leaf needs (0 for goals).
