@@ -7,6 +7,7 @@
 
 #include "task_input.hpp"
 #include "teamtree/actors/deadlines.hpp"
+#include "teamtree/actors/scheduler.hpp"
 #include "teamtree/net/protocol.hpp"
 #include "teamtree/net/tls.hpp"
 #include "teamtree/net/transport.hpp"
@@ -77,9 +78,10 @@ bool configure_for_team(caf::actor_system_config& cfg, const team_options& o, co
                         size_t team_size, const std::string& who) {
   cfg.load<caf::io::middleman>();
   net::register_net_messages(cfg);
-  cfg.set("scheduler.max-threads", static_cast<std::size_t>(std::max(1, o.threads)));
+  actors::configure_scheduler(
+      cfg, o.scheduler == "stealing" ? actors::scheduler_policy::stealing : actors::scheduler_policy::sharing,
+      static_cast<std::size_t>(std::max(1, o.threads)));
   cfg.set("logger.verbosity", caf::atom("quiet"));
-  cfg.set("scheduler.policy", o.scheduler == "stealing" ? caf::atom("stealing") : caf::atom("sharing"));
   // A heartbeat on every link every interval: a team of 64 processes sends 40,000 a second at
   // 100 ms. Four to a loss timeout (CAF counts any traffic as a sign of life).
   auto heartbeat = std::max<caf::timespan>(

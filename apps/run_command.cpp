@@ -29,7 +29,7 @@ struct run_cli_options : serve_options {
   std::string clock;
   double speed = 0;
   int threads = 2;
-  std::string scheduler = "sharing";
+  std::string scheduler = "stealing";
   int robots = 0;
   long long seed = -1;
   double stall_timeout = -1;
@@ -69,7 +69,7 @@ int run_run(const run_cli_options& o) {
   if (o.claim_window >= 0) opt.claim_window_s = o.claim_window;
   opt.threads = o.threads;
   opt.scheduler =
-      o.scheduler == "stealing" ? sim::scheduler_policy::stealing : sim::scheduler_policy::sharing;
+      o.scheduler == "sharing" ? actors::scheduler_policy::sharing : actors::scheduler_policy::stealing;
   opt.robots = o.robots;
   std::mutex out_mutex;
   std::unique_ptr<progress_line> progress;  // a terminal's (progress_line.hpp)
@@ -169,7 +169,7 @@ command add_run_command(CLI::App& app) {
       ->check(CLI::PositiveNumber);
   sub->add_option("--threads,-t", o->threads, "CAF scheduler threads (default 2)")->check(CLI::Range(1, 256));
   sub->add_option("--scheduler", o->scheduler,
-                  "CAF scheduler policy: sharing (default: one queue, best for big teams) or stealing")
+                  "CAF scheduler policy: stealing (default) or sharing (one queue, a system call a hop)")
       ->check(CLI::IsMember({"sharing", "stealing"}));
   sub->add_option("--robots,-n", o->robots, "Run N identical robots instead of the scenario's team")
       ->check(CLI::Range(1, 1000000));

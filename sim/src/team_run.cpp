@@ -81,9 +81,7 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
   caf::actor_system_config cfg;
   register_messages(cfg);
   cfg.add_message_type<stalled_msg>("teamtree.stalled_msg");
-  cfg.set("scheduler.max-threads", static_cast<std::size_t>(std::max(1, opt.threads)));
-  cfg.set("scheduler.policy",
-          opt.scheduler == scheduler_policy::stealing ? caf::atom("stealing") : caf::atom("sharing"));
+  configure_scheduler(cfg, opt.scheduler, static_cast<std::size_t>(std::max(1, opt.threads)));
   cfg.set("logger.verbosity", caf::atom("quiet"));
   auto start_wall = std::chrono::steady_clock::now();
   run_report report;

@@ -4,3 +4,6 @@ foreach(t goal_node behavior_node world_actor)
   teamtree_test(actors_${t}_test SOURCES ${t}.test.cpp LIBS teamtree::sim TIMEOUT 60)
   target_include_directories(actors_${t}_test PRIVATE ${PROJECT_SOURCE_DIR}/actors/src)
 endforeach()
+
+# The run's scheduler on real threads.
+teamtree_test(actors_scheduler_test SOURCES scheduler.test.cpp LIBS teamtree::actors TIMEOUT 120)

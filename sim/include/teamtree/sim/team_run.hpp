@@ -6,19 +6,13 @@
 #include <optional>
 
 #include "teamtree/actors/env_watch.hpp"
+#include "teamtree/actors/scheduler.hpp"
 #include "teamtree/behaviors/controller_hub.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/sim/run_report.hpp"
 #include "teamtree/task/scenario_spec.hpp"
 
 namespace teamtree::sim {
-
-/// CAF's scheduler for a run in one process. Sharing (one queue) is the default: a claim or a
-/// robot's news wakes R actors at once, and work stealing queues them all on the sender's
-/// worker, whose thief then walks that whole list for every job it takes (CAF 0.17's
-/// double_ended_queue::take_tail is linear), under the owner's lock: a 10,000-robot team ran
-/// 4–6× slower. Latency over a chain of single hops is the same with both (bench/decision_latency).
-enum class scheduler_policy { sharing, stealing };
 
 struct run_options {
   std::optional<task::clock_kind> clock;  // default: the scenario's
@@ -28,8 +22,8 @@ struct run_options {
   /// Real clock: wall seconds within which a claim may be contested by a better-placed robot
   /// (default actors::default_claim_window_s).
   std::optional<double> claim_window_s;
-  int threads = 2;  // CAF scheduler threads
-  scheduler_policy scheduler = scheduler_policy::sharing;
+  int threads = 2;                                                          // CAF scheduler threads
+  actors::scheduler_policy scheduler = actors::scheduler_policy::stealing;  // see actors/scheduler.hpp
   int robots = 0;  // > 0: that many identical robots instead of the scenario's
   /// The endpoint's hub (docs/controller-protocol.md), if the run serves one; the run starts
   /// once `wait_controllers` controllers are attached (or fails after controllers_timeout_s).
