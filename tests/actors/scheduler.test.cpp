@@ -13,6 +13,9 @@ namespace {
 
 using hit_atom = caf::atom_constant<caf::atom("hit")>;
 
+// (Spawned with an argument: CAF 0.17 dereferences a null tuple for a spawn without one, which
+// UBSan reports.)
+
 struct counter {
   std::atomic<long> hits{0};
   // Waits (deadline: `within`) until at least n hits have been counted.
@@ -34,23 +37,28 @@ long fan_out(scheduler_policy policy, std::size_t threads, int width, int rounds
     caf::actor_system sys{cfg};
     std::vector<caf::actor> leaves;
     for (int i = 0; i < width; ++i)
-      leaves.push_back(sys.spawn([&c](caf::event_based_actor* self) -> caf::behavior {
-        return {[&c, self](hit_atom, const caf::actor& back) {
-          c.hits.fetch_add(1);
-          self->send(back, hit_atom::value, back);
-        }};
-      }));
+      leaves.push_back(sys.spawn(
+          [](caf::event_based_actor* self, counter* c) -> caf::behavior {
+            return {[c, self](hit_atom, const caf::actor& back) {
+              c->hits.fetch_add(1);
+              self->send(back, hit_atom::value, back);
+            }};
+          },
+          &c));
     // The hub starts the next round once every leaf has answered the last.
-    auto hub = sys.spawn([&leaves, width, rounds](caf::event_based_actor* self) -> caf::behavior {
-      auto answers = std::make_shared<int>(0);
-      auto round = std::make_shared<int>(1);
-      return {[=, &leaves](hit_atom, const caf::actor&) {
-        if (++*answers < width || *round == rounds) return;
-        *answers = 0;
-        ++*round;
-        for (const auto& l : leaves) self->send(l, hit_atom::value, caf::actor_cast<caf::actor>(self));
-      }};
-    });
+    auto hub = sys.spawn(
+        [width, rounds](caf::event_based_actor* self,
+                        const std::vector<caf::actor>* leaves) -> caf::behavior {
+          auto answers = std::make_shared<int>(0);
+          auto round = std::make_shared<int>(1);
+          return {[=](hit_atom, const caf::actor&) {
+            if (++*answers < width || *round == rounds) return;
+            *answers = 0;
+            ++*round;
+            for (const auto& l : *leaves) self->send(l, hit_atom::value, caf::actor_cast<caf::actor>(self));
+          }};
+        },
+        &leaves);
     for (const auto& l : leaves) caf::anon_send(l, hit_atom::value, hub);
     c.reaches(static_cast<long>(width) * rounds, std::chrono::seconds(60));
     caf::anon_send_exit(hub, caf::exit_reason::kill);
@@ -87,12 +95,14 @@ TEST_CASE("scheduler/a system ends while jobs are still queued", "[scheduler]") 
     caf::actor_system sys{cfg};
     std::vector<caf::actor> ring;
     for (int i = 0; i < 1000; ++i)
-      ring.push_back(sys.spawn([&c](caf::event_based_actor* self) -> caf::behavior {
-        return {[&c, self](hit_atom, const caf::actor& next) {
-          c.hits.fetch_add(1);
-          self->send(next, hit_atom::value, next);
-        }};
-      }));
+      ring.push_back(sys.spawn(
+          [](caf::event_based_actor* self, counter* c) -> caf::behavior {
+            return {[c, self](hit_atom, const caf::actor& next) {
+              c->hits.fetch_add(1);
+              self->send(next, hit_atom::value, next);
+            }};
+          },
+          &c));
     for (const auto& a : ring) caf::anon_send(a, hit_atom::value, a);
     REQUIRE(c.reaches(100000, std::chrono::seconds(60)));
     for (const auto& a : ring) caf::anon_send_exit(a, caf::exit_reason::kill);
