@@ -6,6 +6,7 @@ add_executable(teamtree
   serve_setup.cpp
   run_metrics.cpp
   progress_line.cpp
+  line_writer.cpp
   live_output.cpp
   net_setup.cpp
   world_command.cpp

@@ -8,6 +8,7 @@
 #include <mutex>
 
 #include "commands.hpp"
+#include "line_writer.hpp"
 #include "live_output.hpp"
 #include "net_setup.hpp"
 #include "run_metrics.hpp"
@@ -109,15 +110,13 @@ int run_robot(const robot_options& o) {
     c.info = [](const std::string& line) { std::cout << line << std::endl; };
     c.notice = c.warning;
   }
+  line_writer live(std::cout, &out);  // the actors' lines: written off their threads
   if (!o.quiet || o.view_lines)
     c.on_event = [&](const actors::trace_event& e) {
       std::string line = o.quiet ? "" : live_line(e, my_id, *tree, o.verbose);
       std::string event = o.view_lines ? view_line(e, ids, *tree) : "";
       if (line.empty() && event.empty()) return;
-      std::lock_guard<std::mutex> lock(out);
-      if (!event.empty()) std::cout << event << "\n";
-      if (!line.empty()) std::cout << line << "\n";
-      std::cout << std::flush;
+      live.write((event.empty() ? "" : event + "\n") + (line.empty() ? "" : line + "\n"));
     };
   install_stop_handlers();
   c.stop_requested = [] { return stop_signal.load(); };
@@ -127,6 +126,7 @@ int run_robot(const robot_options& o) {
   if (view) view->set_report(sim::to_json(res.report));
   if (!res.ran) return res.status == net::robot_process_status::bad_input ? bad_input : run_failed;
   const auto& report = res.report;
+  live.flush();  // every live line before the summary
   if (!o.quiet) {
     std::cout << "robot '" << my_id << "': ";
     sim::print_summary(std::cout, report);

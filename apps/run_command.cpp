@@ -10,6 +10,7 @@
 
 #include "commands.hpp"
 #include "gantt_command.hpp"
+#include "line_writer.hpp"
 #include "live_output.hpp"
 #include "progress_line.hpp"
 #include "run_metrics.hpp"
@@ -73,16 +74,15 @@ int run_run(const run_cli_options& o) {
   opt.robots = o.robots;
   std::mutex out_mutex;
   std::unique_ptr<progress_line> progress;  // a terminal's (progress_line.hpp)
+  line_writer live(std::cout, &out_mutex);  // the actors' lines, written off their threads
   if (!o.quiet)
     opt.on_event = [&](const actors::trace_event& e, const std::string& robot, const task::task_tree& tree) {
       if (progress) progress->on_event(e);
       std::string line = live_line(e, robot, tree, o.verbose);
       if (line.empty()) return;
+      if (!progress) return live.write(line + "\n");
       std::lock_guard<std::mutex> lock(out_mutex);
-      if (progress)
-        progress->print_above(std::cout, line);
-      else
-        std::cout << line << "\n";
+      progress->print_above(std::cout, line);
     };
 
   auto registry = behaviors::registry::with_builtins();
@@ -121,9 +121,11 @@ int run_run(const run_cli_options& o) {
     if (progress) progress->stop();  // before the summary
   } catch (const std::exception& e) {
     if (progress) progress->stop();
+    live.flush();
     print_errors(e);
     return bad_input;
   }
+  live.flush();  // every live line before the summary
   if (!o.quiet) sim::print_summary(std::cout, report);
   if (!o.json.empty()) {
     std::ofstream f(o.json);

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "line_writer.hpp"
 #include "live_output.hpp"
 #include "net_setup.hpp"
 #include "task_input.hpp"
@@ -35,15 +36,17 @@ int run_world(const world_options& o) {
   c.info = [](const std::string& line) { std::cout << line << std::endl; };
   c.warning = [](const std::string& line) { std::cerr << line << std::endl; };
   c.error = [](const std::string& line) { std::cerr << "error: " << line << "\n"; };
+  line_writer live(std::cout);  // the world actor's lines, written off its thread
   c.on_event = [&](const actors::trace_event& e) {
     std::string line = live_line(e, "world", tree, o.verbose);
-    if (!line.empty()) std::cout << line << std::endl;
+    if (!line.empty()) live.write(line + "\n");
   };
   install_stop_handlers();
   c.wait_for_stop = [] { wait_for_stop_signal(); };
   // Nothing to save: if CAF's network thread is stuck, do not wait for it.
   c.on_stop = [&] { exit_within(1.0, ok, "world of team '" + team.team + "'"); };
   auto res = net::run_world_process(cfg, c);
+  live.flush();
   if (!res.ran) return run_failed;
   if (!o.trace.empty()) {
     // The world's own events (world changes), in the same JSON lines as a robot's trace.

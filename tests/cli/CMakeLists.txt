@@ -13,3 +13,5 @@ add_dependencies(cli_progress_line_test teamtree)
 # Issue 13: a team too big for the machine is refused with the figures; 10,000 robots run.
 teamtree_test(cli_capacity_test SOURCES capacity.test.cpp LIBS teamtree::sim TIMEOUT 180)
 add_dependencies(cli_capacity_test teamtree)
+# The actors' live lines, written by a thread of their own (apps/line_writer.cpp).
+teamtree_test(cli_line_writer_test SOURCES line_writer.test.cpp ${PROJECT_SOURCE_DIR}/apps/line_writer.cpp TIMEOUT 120)
