@@ -266,6 +266,12 @@ void adopt(leaf_ptr self, node_status s, const char* detail) {
 
 void on_peer(leaf_ptr self, const peer_msg& m) {
   auto& st = self->state;
+  auto& env = *st.ctx->env;
+  if (env.across_processes() && !m.sync && m.status == node_status::active && m.since > 0 &&
+      is_exclusive(st) &&
+      std::none_of(st.peers.claims().begin(), st.peers.claims().end(),
+                   [&](const task::claim& c) { return c.robot == m.robot; }))
+    env.note_claim_age(env.now() - m.since);  // a new claim: how late it came
   if (!st.peers.apply(task::peer_report{m.robot, m.status, m.level, m.score, m.since, m.achieved})) return;
   if (st.peers.done() && st.status != node_status::done) {
     adopt(self, node_status::done, "by a teammate");

@@ -3,9 +3,11 @@
 // clock advances only when it is zero; the real clock's run waits for it at the end), message
 // counters and the trace log.
 
+#include <algorithm>
 #include <atomic>
 #include <caf/all.hpp>
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -214,9 +216,32 @@ class run_env {
   }
 
   /// World seconds within which a claim may still be contested by a better-placed robot
-  /// (docs/semantics.md §5); 0 (the virtual clock): claims are firm at once.
-  double claim_window() const { return claim_window_; }
+  /// (docs/semantics.md §5); 0 (the virtual clock): claims are firm at once. Across processes
+  /// it widens to twice the age at which teammates' claims have lately been arriving (see
+  /// note_claim_age), so that an early success still waits for a rival claim in flight.
+  double claim_window() const {
+    if (claim_window_ <= 0) return 0;
+    std::lock_guard<std::mutex> lock(claim_age_mutex_);
+    if (claim_age_ <= 0) return claim_window_;
+    double faded = claim_age_ * std::exp(-(now() - claim_age_at_) / claim_age_fade_s);
+    return std::clamp(2 * faded, claim_window_, max_claim_window_s * speed_);
+  }
   void set_claim_window(double world_seconds) { claim_window_ = world_seconds; }
+  /// A teammate's claim reached us `age` world seconds after it was made (one machine's clock,
+  /// or the world's epoch). A saturated team of processes delivers claims late: two robots may
+  /// both finish a short job before either hears of the other, and both would count it.
+  void note_claim_age(double age) {
+    if (!(age > 0) || claim_window_ <= 0) return;
+    std::lock_guard<std::mutex> lock(claim_age_mutex_);
+    double t = now();
+    double faded = claim_age_ * std::exp(-(t - claim_age_at_) / claim_age_fade_s);
+    claim_age_ = std::max(age, faded);
+    claim_age_at_ = t;
+  }
+  /// The widest the claim window grows, in wall seconds (past the loss timeout a teammate this
+  /// late is lost anyway), and how fast a late age is forgotten (world seconds).
+  static constexpr double max_claim_window_s = 2.0;
+  static constexpr double claim_age_fade_s = 3.0;
 
   /// Set by the robot that sees the task end; the virtual clock then stops at the next quiet point.
   std::atomic<bool> ended{false};
@@ -294,6 +319,9 @@ class run_env {
   std::atomic<int> waiting_{0};
   std::atomic<std::int64_t> wait_since_ns_{0};  // when the first of the waiters began
   double claim_window_ = 0;
+  mutable std::mutex claim_age_mutex_;
+  double claim_age_ = 0;     // the largest recent age of a teammate's claim (note_claim_age)
+  double claim_age_at_ = 0;  // when it was noted
   std::atomic<std::int64_t> last_alive_{0};
   std::atomic<bool> quarantined_{false};
   caf::actor freeze_listener_;
