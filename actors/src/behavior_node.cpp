@@ -532,7 +532,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
 void on_run_succeeded(leaf_ptr self) {
   auto& st = self->state;
   auto& env = *st.ctx->env;
-  double early = st.started_at + env.claim_window() - env.now();
+  double early = st.started_at + env.confirm_window() - env.now();
   if (!env.virtual_clock() && is_exclusive(st) && early > 0 && st.ctx->team_size > 1) {
     // A success within the claim window of its start (an instant condition, a short job) waits
     // the window out: a teammate's claim made at the same moment may still outrank ours, and a

@@ -216,10 +216,14 @@ class run_env {
   }
 
   /// World seconds within which a claim may still be contested by a better-placed robot
-  /// (docs/semantics.md §5); 0 (the virtual clock): claims are firm at once. Across processes
-  /// it widens to twice the age at which teammates' claims have lately been arriving (see
-  /// note_claim_age), so that an early success still waits for a rival claim in flight.
-  double claim_window() const {
+  /// (docs/semantics.md §5); 0 (the virtual clock): claims are firm at once.
+  double claim_window() const { return claim_window_; }
+  /// How long an exclusive behavior's early success waits before it is DONE: the claim window,
+  /// widened across processes to twice the age at which teammates' claims have lately been
+  /// arriving (see note_claim_age), so that a rival claim still in flight lands first. (Only
+  /// the wait widens: contesting a claim already heard of within a wider window would abort
+  /// runs far along for nothing.)
+  double confirm_window() const {
     if (claim_window_ <= 0) return 0;
     std::lock_guard<std::mutex> lock(claim_age_mutex_);
     if (claim_age_ <= 0) return claim_window_;
@@ -238,7 +242,7 @@ class run_env {
     claim_age_ = std::max(age, faded);
     claim_age_at_ = t;
   }
-  /// The widest the claim window grows, in wall seconds (past the loss timeout a teammate this
+  /// The widest the confirm window grows, in wall seconds (past the loss timeout a teammate this
   /// late is lost anyway), and how fast a late age is forgotten (world seconds).
   static constexpr double max_claim_window_s = 2.0;
   static constexpr double claim_age_fade_s = 3.0;
