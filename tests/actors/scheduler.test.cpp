@@ -26,6 +26,14 @@ struct counter {
   }
 };
 
+// Counts each hit and sends one back to the actor the hit names (the sender, or itself).
+caf::behavior counting_echo(caf::event_based_actor* self, counter* c) {
+  return {[c, self](hit_atom, const caf::actor& to) {
+    c->hits.fetch_add(1);
+    self->send(to, hit_atom::value, to);
+  }};
+}
+
 // One actor wakes `width` others `rounds` times over (as a claim wakes a node's copies on every
 // robot); each counts its message and answers; the fan-out actor counts the answers.
 long fan_out(scheduler_policy policy, std::size_t threads, int width, int rounds) {
@@ -36,15 +44,7 @@ long fan_out(scheduler_policy policy, std::size_t threads, int width, int rounds
   {
     caf::actor_system sys{cfg};
     std::vector<caf::actor> leaves;
-    for (int i = 0; i < width; ++i)
-      leaves.push_back(sys.spawn(
-          [](caf::event_based_actor* self, counter* c) -> caf::behavior {
-            return {[c, self](hit_atom, const caf::actor& back) {
-              c->hits.fetch_add(1);
-              self->send(back, hit_atom::value, back);
-            }};
-          },
-          &c));
+    for (int i = 0; i < width; ++i) leaves.push_back(sys.spawn(counting_echo, &c));
     // The hub starts the next round once every leaf has answered the last.
     auto hub = sys.spawn(
         [width, rounds](caf::event_based_actor* self,
@@ -94,15 +94,7 @@ TEST_CASE("scheduler/a system ends while jobs are still queued", "[scheduler]") 
   {
     caf::actor_system sys{cfg};
     std::vector<caf::actor> ring;
-    for (int i = 0; i < 1000; ++i)
-      ring.push_back(sys.spawn(
-          [](caf::event_based_actor* self, counter* c) -> caf::behavior {
-            return {[c, self](hit_atom, const caf::actor& next) {
-              c->hits.fetch_add(1);
-              self->send(next, hit_atom::value, next);
-            }};
-          },
-          &c));
+    for (int i = 0; i < 1000; ++i) ring.push_back(sys.spawn(counting_echo, &c));
     for (const auto& a : ring) caf::anon_send(a, hit_atom::value, a);
     REQUIRE(c.reaches(100000, std::chrono::seconds(60)));
     for (const auto& a : ring) caf::anon_send_exit(a, caf::exit_reason::kill);
