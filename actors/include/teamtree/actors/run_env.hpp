@@ -227,8 +227,7 @@ class run_env {
     if (claim_window_ <= 0) return 0;
     std::lock_guard<std::mutex> lock(claim_age_mutex_);
     if (claim_age_ <= 0) return claim_window_;
-    double faded = claim_age_ * std::exp(-(now() - claim_age_at_) / claim_age_fade_s);
-    return std::clamp(2 * faded, claim_window_, max_claim_window_s * speed_);
+    return std::clamp(2 * faded_claim_age(now()), claim_window_, max_claim_window_s * speed_);
   }
   void set_claim_window(double world_seconds) { claim_window_ = world_seconds; }
   /// A teammate's claim reached us `age` world seconds after it was made (one machine's clock,
@@ -238,8 +237,7 @@ class run_env {
     if (!(age > 0) || claim_window_ <= 0) return;
     std::lock_guard<std::mutex> lock(claim_age_mutex_);
     double t = now();
-    double faded = claim_age_ * std::exp(-(t - claim_age_at_) / claim_age_fade_s);
-    claim_age_ = std::max(age, faded);
+    claim_age_ = std::max(age, faded_claim_age(t));
     claim_age_at_ = t;
   }
   /// The widest the confirm window grows, in wall seconds (past the loss timeout a teammate this
@@ -323,6 +321,10 @@ class run_env {
   std::atomic<int> waiting_{0};
   std::atomic<std::int64_t> wait_since_ns_{0};  // when the first of the waiters began
   double claim_window_ = 0;
+  // The largest recent claim age as it stands at world time t (claim_age_mutex_ held).
+  double faded_claim_age(double t) const {
+    return claim_age_ * std::exp(-(t - claim_age_at_) / claim_age_fade_s);
+  }
   mutable std::mutex claim_age_mutex_;
   double claim_age_ = 0;     // the largest recent age of a teammate's claim (note_claim_age)
   double claim_age_at_ = 0;  // when it was noted
