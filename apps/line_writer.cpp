@@ -41,10 +41,9 @@ void line_writer::run() {
     lines.swap(queued_);
     writing_ = true;
     lock.unlock();
-    if (guard_) {
-      std::lock_guard<std::mutex> g(*guard_);
-      out_ << lines << std::flush;
-    } else {
+    {
+      std::unique_lock<std::mutex> g;
+      if (guard_) g = std::unique_lock<std::mutex>(*guard_);
       out_ << lines << std::flush;
     }
     lock.lock();
