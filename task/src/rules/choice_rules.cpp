@@ -8,16 +8,21 @@
 
 namespace teamtree::task {
 
+namespace {
+// Robot r has every capability behavior b needs.
+bool able(const robot_spec& r, const behavior_spec& b) {
+  for (const auto& c : b.capabilities)
+    if (std::find(r.capabilities.begin(), r.capabilities.end(), c) == r.capabilities.end()) return false;
+  return true;
+}
+}  // namespace
+
 std::vector<int> able_in_team(const task_tree& tree, const std::vector<robot_spec>& team) {
   std::vector<int> out(tree.size(), 0);
   for (size_t i = 0; i < tree.size(); ++i) {
     const auto& n = tree.at(static_cast<node_index>(i));
     if (!n.is_leaf()) continue;
-    const auto& caps = n.behavior.capabilities;
-    for (const auto& r : team)
-      out[i] += std::all_of(caps.begin(), caps.end(), [&](const std::string& c) {
-        return std::find(r.capabilities.begin(), r.capabilities.end(), c) != r.capabilities.end();
-      });
+    for (const auto& r : team) out[i] += able(r, n.behavior);
   }
   return out;
 }
@@ -37,11 +42,6 @@ double suitability_for(const behavior_spec& b, const robot_spec& r, const object
 }
 
 namespace {
-bool able(const robot_spec& r, const behavior_spec& b) {
-  for (const auto& c : b.capabilities)
-    if (std::find(r.capabilities.begin(), r.capabilities.end(), c) == r.capabilities.end()) return false;
-  return true;
-}
 
 // The idle teammates able to run `b`: how many are better placed for it than this robot (they
 // take the tied leaves before it), and how many there are with this one.
