@@ -8,6 +8,7 @@
 
 #include "leaf_context.hpp"
 #include "leaf_state.hpp"
+#include "stale_withdrawal.hpp"
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/behaviors/builtin.hpp"
 
@@ -72,6 +73,8 @@ void report(leaf_ptr self) {
   auto& st = self->state;
   const auto& ctx = *st.ctx;
   const task::tree_node& n = ctx.tree->at(st.me);
+  // A withdrawal held while running (stale_withdrawal.hpp) applies once the run is over.
+  if (st.withheld && !st.running()) st.input = *std::exchange(st.withheld, std::nullopt);
   // Peers first (§4): a claim must reach them as early as possible.
   node_status ps = st.running() ? node_status::active
                                 : (st.status == node_status::active ? node_status::inactive : st.status);
@@ -96,8 +99,20 @@ void report(leaf_ptr self) {
       (st.remaining_matters && v.remaining != st.last_view.remaining)) {
     st.reported = true;
     st.last_view = v;
-    status_msg m{ctx.slot_of(st.me), v.status, v.active_here, v.active_elsewhere, v.achieved,
-                 v.remaining,        {}};
+    ++st.seq;
+    if (!v.active_here)
+      st.active_since = 0;
+    else if (st.active_since == 0)
+      st.active_since = st.seq;
+    status_msg m{ctx.slot_of(st.me),
+                 v.status,
+                 v.active_here,
+                 v.active_elsewhere,
+                 v.achieved,
+                 v.remaining,
+                 {},
+                 false,
+                 st.seq};
     if (v.status == node_status::failed)
       m.fail_path = n.label() + "(" + n.id + "): " +
                     (!st.fail_reason.empty() ? st.fail_reason
@@ -394,7 +409,13 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
   return {
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard(self);
-        self->state.input = task::activation{m.level, m.enabled};
+        auto& st = self->state;
+        if (st.running() && st.ctx->tree->at(st.me).parent >= 0 && stale_withdrawal(m, st.active_since)) {
+          st.withheld = task::activation{m.level, m.enabled};  // the parent answers our start
+          return;
+        }
+        st.withheld.reset();
+        st.input = task::activation{m.level, m.enabled};
         self->state.ctx->env->show_level(self->state.ctx->robot, self->state.me, m.level);
         on_activation(self);
       },

@@ -2,6 +2,10 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <optional>
+
+#include "stale_withdrawal.hpp"
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/peers.hpp"
@@ -19,11 +23,17 @@ struct goal_state {
   task::activation input;
   std::vector<task::child_view> children;
   std::vector<task::activation> sent;
+  std::vector<std::uint32_t> sent_seen;  // the stamp of what was sent (activation_msg::seen)
+  std::vector<std::uint32_t> seen;       // each child's last report (status_msg::seq)
   std::vector<std::string> child_fail_paths;
   node_status status = node_status::inactive;
   bool claimed_here = false;  // exclusive goal: stays ACTIVE here between its children
   bool reported = false;
   task::child_view last_view;
+  std::uint32_t seq = 0;                     // of the last report to the parent
+  std::uint32_t active_since = 0;            // the report that said "active here" first (0: not active)
+  std::optional<task::activation> withheld;  // a stale withdrawal (stale_withdrawal.hpp)
+  task::activation live_input;               // the last input with a level: what a held one replaces
   task::peer_state peers;
   task::peer_news told;
   bool remaining_matters = false;
@@ -31,7 +41,7 @@ struct goal_state {
   peer_links links;        // peer copies in other processes
 };
 
-void recompute(caf::stateful_actor<goal_state>* self) {
+void update(caf::stateful_actor<goal_state>* self) {
   auto& st = self->state;
   const auto& ctx = *st.ctx;
   const task::tree_node& n = ctx.tree->at(st.me);
@@ -61,10 +71,13 @@ void recompute(caf::stateful_actor<goal_state>* self) {
 
   auto out = task::child_activations(n.kind, in, st.status, st.children, ctx.tree->rules());
   for (size_t i = 0; i < out.size(); ++i) {
-    if (out[i] == st.sent[i]) continue;
+    if (out[i] == st.sent[i] &&
+        !withdrawal_to_repeat(st.sent[i], st.sent_seen[i], st.seen[i], st.children[i].active_here))
+      continue;
     st.sent[i] = out[i];
+    st.sent_seen[i] = st.seen[i];
     ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(n.children[i])],
-                       activation_msg{out[i].level, out[i].enabled});
+                       activation_msg{out[i].level, out[i].enabled, st.seen[i]});
   }
 
   // Claims and levels go to the peers. DONE and FAILED do not: every copy derives them from
@@ -89,10 +102,15 @@ void recompute(caf::stateful_actor<goal_state>* self) {
       st.peers.claimed() && st.status != node_status::done && st.status != node_status::failed;
   v.achieved = st.status == node_status::done;
   v.remaining = st.status == node_status::done ? 0 : task::remaining_work(n.kind, st.children);
+  v.progressed = std::any_of(st.children.begin(), st.children.end(), [](const task::child_view& c) {
+    return c.status == node_status::done || c.progressed;
+  });
+  // Remaining work and progress are read only by an OR above.
   bool changed = !st.reported || v.status != st.last_view.status ||
                  v.active_here != st.last_view.active_here ||
                  v.active_elsewhere != st.last_view.active_elsewhere ||
-                 (st.remaining_matters && v.remaining != st.last_view.remaining);
+                 (st.remaining_matters &&
+                  (v.remaining != st.last_view.remaining || v.progressed != st.last_view.progressed));
   // A root reports to its robot, which needs only the end of the task (DONE or FAILED).
   if (n.parent < 0 && v.status != node_status::done && v.status != node_status::failed) {
     st.reported = true;
@@ -102,7 +120,13 @@ void recompute(caf::stateful_actor<goal_state>* self) {
   if (!changed) return;
   st.reported = true;
   st.last_view = v;
-  status_msg m{ctx.slot_of(st.me), v.status, v.active_here, v.active_elsewhere, v.achieved, v.remaining, {}};
+  ++st.seq;
+  if (!v.active_here)
+    st.active_since = 0;
+  else if (st.active_since == 0)
+    st.active_since = st.seq;
+  status_msg m{ctx.slot_of(st.me), v.status, v.active_here, v.active_elsewhere, v.achieved, v.remaining, {},
+               v.progressed,       st.seq};
   if (v.status == node_status::failed) {
     m.fail_path = n.label() + "(" + n.id + ")";
     for (size_t i = 0; i < st.children.size(); ++i)
@@ -114,6 +138,16 @@ void recompute(caf::stateful_actor<goal_state>* self) {
       m.fail_path += ": failed at a teammate";
   }
   ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
+}
+
+void recompute(caf::stateful_actor<goal_state>* self) {
+  update(self);
+  // A withdrawal held while active here applies once nothing under us is active any more.
+  auto& st = self->state;
+  if (st.withheld && st.active_since == 0) {
+    st.input = *std::exchange(st.withheld, std::nullopt);
+    update(self);
+  }
 }
 
 caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr ctx, task::node_index me) {
@@ -130,6 +164,8 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
                   (parent >= 0 && st.ctx->tree->at(parent).kind == task::node_kind::or_node);
   st.children.resize(n.children.size());
   st.sent.resize(n.children.size());
+  st.sent_seen.resize(n.children.size());
+  st.seen.resize(n.children.size());
   st.child_fail_paths.resize(n.children.size());
   // Until a child reports, it needs its whole work.
   for (size_t i = 0; i < n.children.size(); ++i)
@@ -138,7 +174,14 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
   return {
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard(self);
-        self->state.input = task::activation{m.level, m.enabled};
+        auto& st = self->state;
+        if (st.ctx->tree->at(st.me).parent >= 0 && stale_withdrawal(m, st.active_since)) {
+          st.withheld = task::activation{m.level, m.enabled};  // the parent answers our start
+          return;
+        }
+        st.withheld.reset();
+        st.input = task::activation{m.level, m.enabled};
+        if (m.level > 0) st.live_input = st.input;
         self->state.ctx->env->show_level(self->state.ctx->robot, self->state.me, m.level);
         recompute(self);
       },
@@ -147,12 +190,21 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         auto& st = self->state;
         if (m.slot < 0 || static_cast<size_t>(m.slot) >= st.children.size() || m.status > node_status::failed)
           return;
-        auto& c = st.children[static_cast<size_t>(m.slot)];
+        auto i = static_cast<size_t>(m.slot);
+        auto& c = st.children[i];
+        if (st.ctx->tree->at(st.me).parent >= 0 && st.live_input.level > 0 &&
+            start_crossed_withdrawal(st.input, st.sent[i], st.sent_seen[i], m.seq, c.active_here,
+                                     m.active_here)) {
+          st.withheld = st.input;  // our parent chose it before it knew of this start
+          st.input = st.live_input;
+        }
         c.status = m.status;
         c.active_here = m.active_here;
         c.active_elsewhere = m.active_elsewhere;
         c.achieved = m.achieved;
         c.remaining = m.remaining;
+        c.progressed = m.progressed;
+        st.seen[static_cast<size_t>(m.slot)] = m.seq;
         st.child_fail_paths[static_cast<size_t>(m.slot)] = m.fail_path;
         recompute(self);
       },

@@ -4,6 +4,7 @@
 #include <caf/all.hpp>
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -53,6 +54,9 @@ struct leaf_state {
   task::child_view last_view;
   leaf_msg last_leaf;
   bool leaf_reported = false;
+  std::uint32_t seq = 0;                     // of the last report to the parent (status_msg::seq)
+  std::uint32_t active_since = 0;            // the report that said "active here" first (0: not active)
+  std::optional<task::activation> withheld;  // a stale withdrawal (stale_withdrawal.hpp)
   task::peer_state peers;
   task::peer_news told;
   peer_links links;  // peer copies in other processes

@@ -102,3 +102,59 @@ SCENARIO("behavior_node/a malformed peer report is dropped", "[actors][behavior]
     }
   }
 }
+
+SCENARIO("behavior_node/a running leaf keeps running on a withdrawal older than its start",
+         "[actors][behavior][race]") {
+  // docs/semantics.md §3: the parent chose the withdrawal before it knew the leaf had started;
+  // its answer to the start follows, and that one counts.
+  GIVEN("leaf a of a OR b, started") {
+    node_fixture f("a OR b", leaf, 2);
+    f.tell(activation_msg{1.0, true});
+    ta::start_msg go;
+    go.node = leaf;
+    go.order = 1;
+    f.tell(go);
+    auto up = f.node(0).of<status_msg>();
+    REQUIRE_FALSE(up.empty());
+    REQUIRE(up.back().active_here);
+    const auto start = up.back().seq;
+    auto aborted = [&] {
+      auto trace = f.env().log().sorted();
+      return std::any_of(trace.begin(), trace.end(),
+                         [](const auto& e) { return e.node == leaf && e.event == "abort"; });
+    };
+    WHEN("a withdrawal stamped before the start arrives") {
+      f.tell(activation_msg{0, false, start - 1});
+      THEN("it keeps running") {
+        CHECK_FALSE(aborted());
+        CHECK(f.node(0).of<status_msg>().back().active_here);
+        CHECK(f.robot().of<leaf_msg>().back().level == Approx(1.0));
+      }
+      AND_WHEN("the parent's answer to the start withdraws it too") {
+        f.tell(activation_msg{0, false, start});
+        THEN("it aborts") {
+          CHECK(aborted());
+          CHECK_FALSE(f.node(0).of<status_msg>().back().active_here);
+        }
+      }
+      AND_WHEN("the parent's answer keeps it") {
+        f.tell(activation_msg{1.0, true, start});
+        THEN("it runs on") {
+          CHECK_FALSE(aborted());
+        }
+      }
+      AND_WHEN("the run ends otherwise first") {
+        f.tell(ta::abort_msg{leaf, "test"});
+        THEN("the held withdrawal applies: the robot sees level 0") {
+          CHECK(f.robot().of<leaf_msg>().back().level == Approx(0));
+        }
+      }
+    }
+    WHEN("a withdrawal that knew the start arrives") {
+      f.tell(activation_msg{0, false, start});
+      THEN("it aborts at once") {
+        CHECK(aborted());
+      }
+    }
+  }
+}

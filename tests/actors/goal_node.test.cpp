@@ -135,3 +135,90 @@ SCENARIO("goal_node/a root tells its robot only that the task ended", "[actors][
     }
   }
 }
+
+SCENARIO("goal_node/a withdrawal sent before a child's start was known is said again, stamped with the start",
+         "[actors][goal][race]") {
+  // docs/semantics.md §3: an OR copy that hears a teammate's claim on its second alternative
+  // before its own first alternative reports its start withdraws the first alternative with a
+  // stale view. The start's report then brings the verdict of both claims, stamped with it.
+  GIVEN("the root of a OR b, activated") {
+    node_fixture f("a OR b", 0);
+    f.tell(activation_msg{1.0, true});
+    WHEN("b is claimed elsewhere before a reports its start here") {
+      auto b = child_status(1, node_status::inactive, false, true);
+      b.seq = 1;
+      f.tell(b);
+      REQUIRE(same(f.node(1).of<activation_msg>().back(), 0, false));
+      CHECK(f.node(1).of<activation_msg>().back().seen == 0);
+      auto a = child_status(0, node_status::active, true);
+      a.seq = 1;
+      f.tell(a);
+      THEN("a gets the activation back, stamped with its start; b is withdrawn") {
+        auto last = f.node(1).of<activation_msg>().back();
+        CHECK(same(last, 1.0, true));
+        CHECK(last.seen == 1);
+        CHECK(same(f.node(2).of<activation_msg>().back(), 0, false));
+      }
+    }
+    WHEN("a is claimed elsewhere before b reports its start here") {
+      auto a = child_status(0, node_status::inactive, false, true);
+      a.seq = 1;
+      f.tell(a);
+      REQUIRE(same(f.node(2).of<activation_msg>().back(), 0, false));
+      const auto withdrawals = f.node(2).count<activation_msg>();
+      auto b = child_status(1, node_status::active, true);
+      b.seq = 1;
+      f.tell(b);
+      THEN("b's withdrawal stands and is said again, stamped with b's start") {
+        REQUIRE(f.node(2).count<activation_msg>() == withdrawals + 1);
+        auto last = f.node(2).of<activation_msg>().back();
+        CHECK(same(last, 0, false));
+        CHECK(last.seen == 1);
+        AND_WHEN("b reports again, still active") {
+          auto again = b;
+          again.seq = 2;
+          again.active_elsewhere = true;
+          f.tell(again);
+          THEN("the withdrawal is said once more, for the report it did not know") {
+            CHECK(f.node(2).count<activation_msg>() == withdrawals + 2);
+            CHECK(f.node(2).of<activation_msg>().back().seen == 2);
+          }
+        }
+      }
+    }
+  }
+}
+
+SCENARIO("goal_node/a goal under a goal keeps running on a withdrawal older than its start",
+         "[actors][goal][race]") {
+  GIVEN("goal (a THEN b) of (a THEN b) OR c, activated, with a running here") {
+    node_fixture f("(a THEN b) OR c", 1);
+    f.tell(activation_msg{1.0, true});
+    auto a = child_status(0, node_status::active, true);
+    a.seq = 1;
+    f.tell(a);
+    auto up = f.node(0).of<status_msg>();
+    REQUIRE_FALSE(up.empty());
+    REQUIRE(up.back().active_here);
+    const auto start = up.back().seq;
+    const auto to_a = f.node(2).count<activation_msg>();
+    WHEN("its parent withdraws it with a view older than that report") {
+      f.tell(activation_msg{0, false, start - 1});
+      THEN("a is not withdrawn") {
+        CHECK(f.node(2).count<activation_msg>() == to_a);
+      }
+      AND_WHEN("the parent says it again, knowing the start") {
+        f.tell(activation_msg{0, false, start});
+        THEN("a is withdrawn") {
+          CHECK(same(f.node(2).of<activation_msg>().back(), 0, false));
+        }
+      }
+      AND_WHEN("a stops by itself meanwhile") {
+        f.tell(child_status(0, node_status::inactive));
+        THEN("the held withdrawal applies: a gets 0") {
+          CHECK(same(f.node(2).of<activation_msg>().back(), 0, false));
+        }
+      }
+    }
+  }
+}

@@ -23,6 +23,11 @@ add_dependencies(net_while_across_test teamtree)
 teamtree_test(net_contest_test SOURCES contest.test.cpp
   LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(net_contest_test teamtree)
+# An OR raced across processes (docs/semantics.md §3, "A withdrawal crossing a start"): robots
+# starting different alternatives at once; the first alternative started must win.
+teamtree_test(net_or_race_test SOURCES or_race.test.cpp
+  LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
+add_dependencies(net_or_race_test teamtree)
 teamtree_test(net_launch_trace_test SOURCES launch_trace.test.cpp
   LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(net_launch_trace_test teamtree)

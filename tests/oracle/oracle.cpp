@@ -174,6 +174,7 @@ class model {
     gclaim_.assign(R_, std::vector<char>(N_, 0));
     act_.assign(R_, std::vector<activation>(N_));
     remaining_.assign(N_, 0);
+    progressed_.assign(N_, 0);
     any_done_.assign(N_, 0);
     any_failed_.assign(N_, 0);
     nrunning_.assign(N_, 0);
@@ -258,9 +259,12 @@ class model {
         if (nd.collab == collaboration::exclusive) gclaim_[r][n] = status_[r][n] == status::active;
       }
     }
-    // Remaining work (§1, §2): equal on every robot.
+    // Remaining work (§1, §2) and progress (§3 OR: part of it DONE): equal on every robot.
     for (int n = N_ - 1; n >= 0; --n) {
       const auto& nd = tree_.at(n);
+      progressed_[n] = 0;
+      for (auto c : nd.children)
+        if (status_[0][c] == status::done || progressed_[c]) progressed_[n] = 1;
       if (status_[0][n] == status::done) {
         remaining_[n] = 0;
         continue;
@@ -384,6 +388,10 @@ class model {
       }
       case node_kind::or_node: {
         int chosen = -1;
+        // §3 OR: the first alternative with part of it DONE keeps it; else the first ACTIVE one.
+        for (size_t i = 0; i < nd.children.size() && chosen < 0; ++i)
+          if (cst(nd.children[i]) != status::failed && progressed_[nd.children[i]])
+            chosen = static_cast<int>(i);
         for (size_t i = 0; i < nd.children.size() && chosen < 0; ++i) {
           auto c = nd.children[i];
           // §3 OR: a FAILED child's claims count for nothing (§4).
@@ -894,6 +902,7 @@ class model {
   std::vector<std::vector<char>> gclaim_;  // exclusive goals: claimed on this robot (§2)
   std::vector<std::vector<activation>> act_;
   std::vector<double> remaining_;
+  std::vector<char> progressed_;  // part of it DONE (team view)
   std::vector<char> any_done_, any_failed_, achieved_;
   std::vector<int> nrunning_;
   std::map<std::string, bool> world_;

@@ -1,6 +1,7 @@
 // OR (docs/semantics.md §3): one alternative completes.
 //
 //   children                              | what each child gets
+//   some child with part of it DONE       | the first such child (a, enabled), every other 0
 //   some child ACTIVE / here / elsewhere  | the first such child (a, enabled), every other 0
 //   none                                  | every child not FAILED (a·(c_min+ε)/(c_i+ε), enabled),
 //                                         | c_i its remaining work, c_min the least not FAILED
@@ -163,5 +164,40 @@ TEST_CASE("or/or_rule is what child_activations applies to a live OR", "[rules][
   for (size_t i = 0; i < via.size(); ++i) {
     CHECK(direct[i].level == Approx(via[i].level));
     CHECK(direct[i].enabled == via[i].enabled);
+  }
+}
+
+SCENARIO("or/an alternative with part of it DONE keeps the OR, between its steps too", "[rules][or]") {
+  GIVEN("alternative 2 of 3 has a DONE step and nobody on its next one yet") {
+    WHEN("no other alternative is active") {
+      auto out = or_of(full(), {inactive(2), progressed(1), inactive(2)});
+      THEN("it alone is activated: nobody starts another alternative in the gap") {
+        CHECK(out[0] == nothing());
+        CHECK(out[1] == full());
+        CHECK(out[2] == nothing());
+      }
+    }
+    WHEN("the first alternative was started at the same moment (active elsewhere and here)") {
+      THEN("the alternative with progress still keeps it") {
+        CHECK(or_of(full(), {active_elsewhere(2), progressed(1), inactive(2)}) ==
+              std::vector<activation>{nothing(), full(), nothing()});
+        CHECK(or_of(full(), {active_here(2), progressed(1), inactive(2)}) ==
+              std::vector<activation>{nothing(), full(), nothing()});
+      }
+    }
+    WHEN("two alternatives have progress") {
+      auto out = or_of(full(), {inactive(2), progressed(1), progressed(0.5)});
+      THEN("the first in child order keeps it") {
+        CHECK(out == std::vector<activation>{nothing(), full(), nothing()});
+      }
+    }
+    WHEN("the alternative with progress FAILED") {
+      auto f = progressed(1);
+      f.status = node_status::failed;
+      auto out = or_of(full(), {inactive(2), f, active_elsewhere(2)});
+      THEN("its progress counts for nothing: the active one keeps it") {
+        CHECK(out == std::vector<activation>{nothing(), nothing(), full()});
+      }
+    }
   }
 }

@@ -48,6 +48,13 @@ inline child_view active_status_only(double remaining = 1) {
   return child_view{node_status::active, false, false, false, remaining};
 }
 
+/// Part of it DONE (a THEN between two steps), nobody working on it now.
+inline child_view progressed(double remaining = 1) {
+  child_view v = inactive(remaining);
+  v.progressed = true;
+  return v;
+}
+
 /// A maintained condition that holds, maintained by this robot.
 inline child_view held_here(double remaining = 1) {
   return child_view{node_status::active, true, false, true, remaining};

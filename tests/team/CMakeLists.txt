@@ -10,3 +10,5 @@ teamtree_test(team_determinism_test SOURCES determinism.test.cpp LIBS teamtree::
 teamtree_test(team_while_across_test SOURCES while_across.test.cpp LIBS teamtree::sim TIMEOUT 180)
 teamtree_test(team_contest_test SOURCES contest.test.cpp LIBS teamtree::sim nlohmann_json::nlohmann_json TIMEOUT 180)
 add_dependencies(team_contest_test teamtree)
+# An OR's alternatives started at once on different robots: the first keeps it, on every run.
+teamtree_test(team_or_race_test SOURCES or_race.test.cpp LIBS teamtree::sim TIMEOUT 180)

@@ -49,6 +49,10 @@ std::string to_string(robot_activity a);
 struct activation_msg {
   double level = 0;
   bool enabled = false;
+  /// The child's last report (status_msg::seq) the parent had when it chose this. A withdrawal
+  /// (level 0) chosen before the parent knew that the child had started is stale: the child
+  /// keeps running until the parent, answering the start, says again (docs/semantics.md §3).
+  std::uint32_t seen = 0;
 };
 
 /// Child → parent (and root → robot), on change: the child's team view.
@@ -59,7 +63,9 @@ struct status_msg {
   bool active_elsewhere = false;
   bool achieved = false;
   double remaining = 0;
-  std::string fail_path;  // FAILED only: the failing nodes, outermost first
+  std::string fail_path;    // FAILED only: the failing nodes, outermost first
+  bool progressed = false;  // part of it is DONE (task::child_view::progressed)
+  std::uint32_t seq = 0;    // numbers the node's reports to its parent, from 1
 };
 
 /// Leaf → robot, on change: what the arbiter needs to know of the leaf.
@@ -272,12 +278,12 @@ struct job_done_msg {
 
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, activation_msg& x) {
-  return f(caf::meta::type_name("activation_msg"), x.level, x.enabled);
+  return f(caf::meta::type_name("activation_msg"), x.level, x.enabled, x.seen);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, status_msg& x) {
   return f(caf::meta::type_name("status_msg"), x.slot, x.status, x.active_here, x.active_elsewhere,
-           x.achieved, x.remaining, x.fail_path);
+           x.achieved, x.remaining, x.fail_path, x.progressed, x.seq);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, leaf_msg& x) {

@@ -32,6 +32,7 @@ struct child_view {
   bool active_elsewhere = false;               // a peer reports ACTIVE on it
   bool achieved = false;                       // a maintained condition holds (WHILE's c)
   double remaining = 0;                        // work still needed along its cheapest choices
+  bool progressed = false;                     // part of it is DONE (team view): an OR keeps to it
 };
 
 /// The activation for each child of a goal of kind `k` that receives `in`.
