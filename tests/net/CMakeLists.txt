@@ -40,11 +40,17 @@ teamtree_test(net_partition_test SOURCES partition.test.cpp
   LIBS nlohmann_json::nlohmann_json TIMEOUT 180)
 add_dependencies(net_partition_test teamtree)
 # The controllers' endpoint (docs/controller-protocol.md): kind: external behaviors carried out
-# by the test's own controllers over JSON lines and WebSocket, hostile input and the bounds,
-# the person's page over HTTP; teamtree run --serve and teamtree robot --serve.
+# by the test's own controllers over JSON lines (teamtree run --serve and teamtree robot
+# --serve), hostile input and the bounds, WebSocket and the person's page over HTTP.
 teamtree_test(net_controllers_test SOURCES controllers.test.cpp
   LIBS nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads TIMEOUT 400)
 add_dependencies(net_controllers_test teamtree)
+teamtree_test(net_controllers_hostile_test SOURCES controllers_hostile.test.cpp
+  LIBS nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads TIMEOUT 400)
+add_dependencies(net_controllers_hostile_test teamtree)
+teamtree_test(net_controllers_ws_test SOURCES controllers_ws.test.cpp
+  LIBS nlohmann_json::nlohmann_json OpenSSL::Crypto Threads::Threads TIMEOUT 400)
+add_dependencies(net_controllers_ws_test teamtree)
 # A person's page (net/assets/person.html) in headless Chromium over the DevTools protocol,
 # driven by a Python 3 (stdlib) script; skipped (77) without chromium. The screenshot is kept.
 find_package(Python3 COMPONENTS Interpreter)

@@ -1,5 +1,5 @@
 #pragma once
-// What tests/net/controllers.test.cpp's cases share: scenario text and `teamtree run --serve` as
+// What tests/net/controllers*.test.cpp's cases share: scenario text and `teamtree run --serve` as
 // a real process with its port, report and trace (served_run), and a controller's hello.
 
 #include <catch2/catch.hpp>
