@@ -73,6 +73,9 @@ find_package(Boost 1.74 REQUIRED)
 teamtree_test(net_view_stream_test SOURCES view_stream.test.cpp
   LIBS nlohmann_json::nlohmann_json Boost::headers Threads::Threads TIMEOUT 600)
 add_dependencies(net_view_stream_test teamtree)
+teamtree_test(net_view_stream_replay_test SOURCES view_stream_replay.test.cpp
+  LIBS nlohmann_json::nlohmann_json Boost::headers Threads::Threads TIMEOUT 600)
+add_dependencies(net_view_stream_replay_test teamtree)
 teamtree_test(net_view_stream_hostile_test SOURCES view_stream_hostile.test.cpp
   LIBS teamtree::net nlohmann_json::nlohmann_json Boost::headers Threads::Threads TIMEOUT 600)
 add_dependencies(net_view_stream_hostile_test teamtree)
