@@ -13,6 +13,9 @@ teamtree_test(run_report_sanity_test SOURCES report_sanity.test.cpp LIBS teamtre
 # A scenario's rule parameters take effect.
 teamtree_test(run_rules_test SOURCES rules.test.cpp LIBS teamtree::sim TIMEOUT 120)
 # kind: command behaviors and behavior params: programs run per attempt, their exit codes, stdout
-# messages, timeouts, cancellation of their process groups, no orphan when the robot dies.
+# messages (run_command_test); timeouts, cancellation of their process groups, no orphan when the
+# robot dies (run_command_cancel_test).
 teamtree_test(run_command_test SOURCES command.test.cpp LIBS teamtree::sim nlohmann_json::nlohmann_json TIMEOUT 600)
 add_dependencies(run_command_test teamtree)
+teamtree_test(run_command_cancel_test SOURCES command_cancel.test.cpp LIBS teamtree::sim nlohmann_json::nlohmann_json TIMEOUT 600)
+add_dependencies(run_command_cancel_test teamtree)

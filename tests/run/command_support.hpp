@@ -1,5 +1,5 @@
 #pragma once
-// What tests/run/command.test.cpp's cases share: finding a test's programs among this
+// What tests/run/command*.test.cpp's cases share: finding a test's programs among this
 // process's children, scenario text, a probe behavior that logs what it sees, `teamtree` as a
 // child process.
 
