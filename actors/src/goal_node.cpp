@@ -76,6 +76,12 @@ void update(caf::stateful_actor<goal_state>* self) {
       continue;
     st.sent[i] = out[i];
     st.sent_seen[i] = st.seen[i];
+    if (st.children[i].status == node_status::done && out[i].level <= 0) {
+      // A DONE child does nothing with its withdrawal (a THEN's earlier steps): only the view
+      // shows the level. Not sent, it costs the child and its robot a message each.
+      ctx.env->show_level(ctx.robot, n.children[i], 0);
+      continue;
+    }
     ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(n.children[i])],
                        activation_msg{out[i].level, out[i].enabled, st.seen[i]});
   }

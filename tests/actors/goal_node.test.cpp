@@ -43,8 +43,10 @@ SCENARIO("goal_node/a THEN activates its first step and shows the next one a·d,
       }
       AND_WHEN("a reports DONE") {
         f.tell(child_status(0, node_status::done));
-        THEN("a gets 0, b (1, enabled), c (0.5, not enabled); the robot hears nothing yet") {
-          CHECK(same(f.node(1).of<activation_msg>().back(), 0, false));
+        THEN(
+            "a, DONE, is sent nothing more; b gets (1, enabled), c (0.5, not enabled); the robot hears "
+            "nothing yet") {
+          CHECK(f.node(1).count<activation_msg>() == 1);  // its 0 would change nothing there
           CHECK(same(f.node(2).of<activation_msg>().back(), 1.0, true));
           REQUIRE(f.node(3).count<activation_msg>() == 1);
           CHECK(same(f.node(3).of<activation_msg>()[0], 0.5, false));
