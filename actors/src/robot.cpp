@@ -21,18 +21,26 @@
 namespace teamtree::actors {
 
 using task::node_status;
+using decide_now_atom = caf::atom_constant<caf::atom("tt_decide")>;
+
 // Real clock: decide once the run has no consequence in flight — siblings activated together
 // arrive as a burst, and a decision on the first alone would send a robot to the farther of two
 // jobs; a teammate's news (its claim, its idle state) and the world's answer to a write come in
 // before the choice too. The handler that makes the run quiet tells the robot
-// (run_env::notify_when_settled), after every message queued before: no message to itself first
-// (the wave is never quiet at a change — the message being handled is in flight — and rarely
-// one handler later: that hop was one of the eight of a chain step).
+// (run_env::notify_when_settled), after every message queued before. In one process the robot
+// asks at once: at a change the run is never quiet (the message being handled is in flight),
+// and a message to itself first was one of the eight of a chain step. Across processes it
+// first lets the messages already queued be handled (decide_now), as before: teammates' claims
+// are not counted in flight there, so the quiet point need not come after them (64 processes
+// measured no difference either way through the noise, so the older order stays).
 void changed(robot_ptr self) {
   auto& st = self->state;
   if (st.cfg.env->virtual_clock() || st.decide_pending || st.ended) return;
   st.decide_pending = true;
-  st.cfg.env->notify_when_settled(caf::actor_cast<caf::actor>(self));
+  if (st.cfg.env->across_processes())
+    self->send(self, decide_now_atom::value);
+  else
+    st.cfg.env->notify_when_settled(caf::actor_cast<caf::actor>(self));
 }
 
 namespace {
@@ -458,6 +466,12 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         auto chosen = std::move(st.chosen);
         st.chosen.clear();
         act(self, chosen);
+      },
+      [self](decide_now_atom) {
+        auto& st = self->state;
+        if (!st.decide_pending) return;
+        if (st.cfg.env->settled()) return decide(self);
+        st.cfg.env->notify_when_settled(caf::actor_cast<caf::actor>(self));
       },
       [self](settled_atom) {  // the run fell quiet, or the wait reached its deadline
         if (self->state.decide_pending) decide(self);
