@@ -99,11 +99,7 @@ void report(leaf_ptr self) {
       (st.remaining_matters && v.remaining != st.last_view.remaining)) {
     st.reported = true;
     st.last_view = v;
-    ++st.seq;
-    if (!v.active_here)
-      st.active_since = 0;
-    else if (st.active_since == 0)
-      st.active_since = st.seq;
+    auto seq = st.reports.next(v.active_here);
     status_msg m{ctx.slot_of(st.me),
                  v.status,
                  v.active_here,
@@ -112,7 +108,7 @@ void report(leaf_ptr self) {
                  v.remaining,
                  {},
                  false,
-                 st.seq};
+                 seq};
     if (v.status == node_status::failed)
       m.fail_path = n.label() + "(" + n.id + "): " +
                     (!st.fail_reason.empty() ? st.fail_reason
@@ -410,7 +406,8 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
-        if (st.running() && st.ctx->tree->at(st.me).parent >= 0 && stale_withdrawal(m, st.active_since)) {
+        if (st.running() && st.ctx->tree->at(st.me).parent >= 0 &&
+            stale_withdrawal(m, st.reports.active_since)) {
           st.withheld = task::activation{m.level, m.enabled};  // the parent answers our start
           return;
         }

@@ -30,8 +30,7 @@ struct goal_state {
   bool claimed_here = false;  // exclusive goal: stays ACTIVE here between its children
   bool reported = false;
   task::child_view last_view;
-  std::uint32_t seq = 0;                     // of the last report to the parent
-  std::uint32_t active_since = 0;            // the report that said "active here" first (0: not active)
+  report_numbers reports;                    // numbers the reports to the parent (stale_withdrawal.hpp)
   std::optional<task::activation> withheld;  // a stale withdrawal (stale_withdrawal.hpp)
   task::activation live_input;               // the last input with a level: what a held one replaces
   task::peer_state peers;
@@ -126,13 +125,9 @@ void update(caf::stateful_actor<goal_state>* self) {
   if (!changed) return;
   st.reported = true;
   st.last_view = v;
-  ++st.seq;
-  if (!v.active_here)
-    st.active_since = 0;
-  else if (st.active_since == 0)
-    st.active_since = st.seq;
+  auto seq = st.reports.next(v.active_here);
   status_msg m{ctx.slot_of(st.me), v.status, v.active_here, v.active_elsewhere, v.achieved, v.remaining, {},
-               v.progressed,       st.seq};
+               v.progressed,       seq};
   if (v.status == node_status::failed) {
     m.fail_path = n.label() + "(" + n.id + ")";
     for (size_t i = 0; i < st.children.size(); ++i)
@@ -150,7 +145,7 @@ void recompute(caf::stateful_actor<goal_state>* self) {
   update(self);
   // A withdrawal held while active here applies once nothing under us is active any more.
   auto& st = self->state;
-  if (st.withheld && st.active_since == 0) {
+  if (st.withheld && st.reports.active_since == 0) {
     st.input = *std::exchange(st.withheld, std::nullopt);
     update(self);
   }
@@ -181,7 +176,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
-        if (st.ctx->tree->at(st.me).parent >= 0 && stale_withdrawal(m, st.active_since)) {
+        if (st.ctx->tree->at(st.me).parent >= 0 && stale_withdrawal(m, st.reports.active_since)) {
           st.withheld = task::activation{m.level, m.enabled};  // the parent answers our start
           return;
         }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "node_context.hpp"
+#include "stale_withdrawal.hpp"
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/behaviors/behavior.hpp"
 #include "teamtree/task/peers.hpp"
@@ -54,8 +55,7 @@ struct leaf_state {
   task::child_view last_view;
   leaf_msg last_leaf;
   bool leaf_reported = false;
-  std::uint32_t seq = 0;                     // of the last report to the parent (status_msg::seq)
-  std::uint32_t active_since = 0;            // the report that said "active here" first (0: not active)
+  report_numbers reports;                    // numbers the reports to the parent (stale_withdrawal.hpp)
   std::optional<task::activation> withheld;  // a stale withdrawal (stale_withdrawal.hpp)
   task::peer_state peers;
   task::peer_news told;

@@ -18,6 +18,21 @@
 
 namespace teamtree::actors {
 
+/// How a node numbers its reports to its parent, and which one began what it is doing now.
+struct report_numbers {
+  std::uint32_t seq = 0;           // of the last report (status_msg::seq)
+  std::uint32_t active_since = 0;  // the report that said "active here" first (0: not active)
+  /// The number of the next report, which says whether the node is active here.
+  std::uint32_t next(bool active_here) {
+    ++seq;
+    if (!active_here)
+      active_since = 0;
+    else if (active_since == 0)
+      active_since = seq;
+    return seq;
+  }
+};
+
 /// Whether a child whose current run (or activity) began with report `start_report` (0: none)
 /// keeps running despite `m`: a withdrawal chosen before the parent had that report.
 inline bool stale_withdrawal(const activation_msg& m, std::uint32_t start_report) {
