@@ -107,10 +107,11 @@ void update(caf::stateful_actor<goal_state>* self) {
       st.peers.claimed() && st.status != node_status::done && st.status != node_status::failed;
   v.achieved = st.status == node_status::done;
   v.remaining = st.status == node_status::done ? 0 : task::remaining_work(n.kind, st.children);
-  v.progressed = std::any_of(st.children.begin(), st.children.end(), [](const task::child_view& c) {
-    return c.status == node_status::done || c.progressed;
-  });
-  // Remaining work and progress are read only by an OR above.
+  // Remaining work and progress are read only by an OR above: without one, not worked out.
+  v.progressed = st.remaining_matters &&
+                 std::any_of(st.children.begin(), st.children.end(), [](const task::child_view& c) {
+                   return c.status == node_status::done || c.progressed;
+                 });
   bool changed = !st.reported || v.status != st.last_view.status ||
                  v.active_here != st.last_view.active_here ||
                  v.active_elsewhere != st.last_view.active_elsewhere ||
@@ -205,8 +206,8 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         c.achieved = m.achieved;
         c.remaining = m.remaining;
         c.progressed = m.progressed;
-        st.seen[static_cast<size_t>(m.slot)] = m.seq;
-        st.child_fail_paths[static_cast<size_t>(m.slot)] = m.fail_path;
+        st.seen[i] = m.seq;
+        st.child_fail_paths[i] = m.fail_path;
         recompute(self);
       },
       [self](const peer_msg& m) {
