@@ -74,6 +74,19 @@ struct leaf_state {
 
 using leaf_ptr = caf::stateful_actor<leaf_state>*;
 
+inline const task::behavior_spec& spec_of(const leaf_state& st) {
+  return st.ctx->tree->at(st.me).behavior;
+}
+inline bool is_exclusive(const leaf_state& st) {
+  return st.ctx->tree->at(st.me).collab == task::collaboration::exclusive;
+}
+
+// What a leaf tells (leaf_report.cpp): its peer copies, its parent and its robot, each what is
+// news for it.
+void report(leaf_ptr self);
+/// Why this leaf failed, as a teammate's report will say it (bounded: a peer refuses longer).
+std::string peer_reason(const leaf_state& st);
+
 // What a run's context tells its leaf (behavior_node.cpp).
 void on_run_succeeded(leaf_ptr self);
 void on_run_failed(leaf_ptr self, std::string reason);
