@@ -64,7 +64,7 @@ void run_driver::on_task_end(const actors::task_end_msg& m) {
       return;  // running until the clock's quiet_atom
     case end_wait::settle:
       // Real clock: let the end's consequences (releases, adoptions) be handled too.
-      env_.notify_when_settled(caf::actor_cast<caf::actor>(self_));
+      env_.notify_when_settled(caf::actor_cast<caf::actor>(self_), actors::end_settle_deadline);
       self_->receive([](actors::settled_atom) {}, caf::after(actors::end_settle_deadline) >> [] {});
       break;
     case end_wait::at_once:

@@ -8,3 +8,4 @@ endforeach()
 # The run's scheduler on real threads.
 teamtree_test(actors_scheduler_test SOURCES scheduler.test.cpp LIBS teamtree::actors TIMEOUT 120)
 teamtree_test(actors_claim_window_test SOURCES claim_window.test.cpp LIBS teamtree::actors)
+teamtree_test(actors_settle_wait_test SOURCES settle_wait.test.cpp LIBS teamtree::actors)

@@ -8,6 +8,7 @@
 #include <caf/all.hpp>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -159,21 +160,25 @@ class run_env {
     if (left > pending_.load(std::memory_order_acquire)) {
       // Not quiet; under steady traffic (a big team) a wait ends at its deadline, seen by the
       // first handler after it: no timer.
-      if (waiting_.load() > 0 &&
-          now_ns() - wait_since_ns_.load(std::memory_order_relaxed) > settle_deadline_ns)
-        notify_settled(eu);
+      if (waiting_.load() > 0 && now_ns() > next_deadline_ns_.load(std::memory_order_relaxed))
+        notify_expired(eu);
       return;
     }
     if (virtual_ && clock_) tell_on(eu, caf::actor_cast<caf::abstract_actor*>(clock_), quiescent_atom::value);
     if (waiting_.load() > 0) notify_settled(eu);
   }
   std::int64_t in_flight() const { return in_flight_.load(std::memory_order_acquire); }
-  /// Tells `who` (settled_atom, once) when the run has settled; at once if it has.
-  void notify_when_settled(const caf::actor& who) {
+  /// Tells `who` (settled_atom, once) when the run has settled, at once if it has, or when
+  /// `deadline` has passed (seen by the first handler after it, or by `who`'s own timeout):
+  /// each waiter has its own, so that a robot's short wait never cuts a longer one short.
+  void notify_when_settled(const caf::actor& who,
+                           std::chrono::steady_clock::duration deadline = settle_deadline) {
     {
       std::lock_guard<std::mutex> lock(waiters_mutex_);
-      if (waiters_.empty()) wait_since_ns_.store(now_ns(), std::memory_order_relaxed);
-      waiters_.push_back(who);
+      auto until = now_ns() + std::chrono::duration_cast<std::chrono::nanoseconds>(deadline).count();
+      if (waiters_.empty() || until < next_deadline_ns_.load(std::memory_order_relaxed))
+        next_deadline_ns_.store(until, std::memory_order_relaxed);
+      waiters_.push_back(waiter{who, until});
       waiting_.fetch_add(1);
     }
     if (settled()) notify_settled(nullptr);  // it settled before we were in the list
@@ -283,14 +288,39 @@ class run_env {
   std::atomic<double> last_progress{0};
 
  private:
+  struct waiter {
+    caf::actor who;
+    std::int64_t until_ns;  // its deadline (steady clock)
+  };
   void notify_settled(caf::execution_unit* eu) {
-    std::vector<caf::actor> who;
+    std::vector<waiter> told;
     {
       std::lock_guard<std::mutex> lock(waiters_mutex_);
-      who.swap(waiters_);
+      told.swap(waiters_);
       waiting_.store(0);
     }
-    for (const auto& a : who) tell_on(eu, caf::actor_cast<caf::abstract_actor*>(a), settled_atom::value);
+    for (const auto& w : told) tell_on(eu, caf::actor_cast<caf::abstract_actor*>(w.who), settled_atom::value);
+  }
+  // Tells the waiters whose deadline has passed; the others wait on.
+  void notify_expired(caf::execution_unit* eu) {
+    std::vector<caf::actor> told;
+    {
+      std::lock_guard<std::mutex> lock(waiters_mutex_);
+      auto now = now_ns();
+      auto next = std::numeric_limits<std::int64_t>::max();
+      auto kept = std::remove_if(waiters_.begin(), waiters_.end(), [&](const waiter& w) {
+        if (w.until_ns < now) {
+          told.push_back(w.who);
+          return true;
+        }
+        next = std::min(next, w.until_ns);
+        return false;
+      });
+      waiters_.erase(kept, waiters_.end());
+      waiting_.store(static_cast<int>(waiters_.size()));
+      next_deadline_ns_.store(next, std::memory_order_relaxed);
+    }
+    for (const auto& a : told) tell_on(eu, caf::actor_cast<caf::abstract_actor*>(a), settled_atom::value);
   }
   /// An anonymous message queued on worker `eu` (null: wherever the scheduler puts it).
   template <class Atom>
@@ -302,8 +332,6 @@ class run_env {
                std::chrono::steady_clock::now().time_since_epoch())
         .count();
   }
-  static constexpr std::int64_t settle_deadline_ns =
-      std::chrono::duration_cast<std::chrono::nanoseconds>(settle_deadline).count();
 
   bool virtual_;
   bool counting_;
@@ -317,9 +345,9 @@ class run_env {
   std::atomic<std::int64_t> pending_{0};  // timers and jobs counted in in_flight_
   std::atomic<std::int64_t> jobs_{0};
   std::mutex waiters_mutex_;
-  std::vector<caf::actor> waiters_;
+  std::vector<waiter> waiters_;
   std::atomic<int> waiting_{0};
-  std::atomic<std::int64_t> wait_since_ns_{0};  // when the first of the waiters began
+  std::atomic<std::int64_t> next_deadline_ns_{0};  // the earliest of the waiters' deadlines
   double claim_window_ = 0;
   // The largest recent claim age as it stands at world time t (claim_age_mutex_ held).
   double faded_claim_age(double t) const {
