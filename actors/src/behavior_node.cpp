@@ -169,6 +169,29 @@ void adopt(leaf_ptr self, node_status s, const char* detail) {
   st.ctx->trace(st.me, s == node_status::done ? "done" : "failed", detail);
 }
 
+// Whether a claim this run contested still stands: its holder has not yet heard ours (or has,
+// and its withdrawal is on the way). Completing now could complete what it completes too.
+bool contest_open(const leaf_state& st) {
+  const auto& claims = st.peers.claims();
+  return std::any_of(st.contested.begin(), st.contested.end(), [&](int r) {
+    return std::any_of(claims.begin(), claims.end(), [&](const task::claim& c) { return c.robot == r; });
+  });
+}
+
+// A success that waited for the claims it contested: once they are gone, it counts (the held
+// completion is the last thing the run did: it goes on as a fresh success).
+void settle_contest(leaf_ptr self) {
+  auto& st = self->state;
+  if (st.phase != run_phase::confirming || st.contested.empty() || contest_open(st)) return;
+  st.contested.clear();
+  if (held_back(st)) {
+    st.confirm_deferred = true;
+    return;
+  }
+  st.phase = run_phase::running;
+  on_run_succeeded(self);
+}
+
 void on_peer(leaf_ptr self, const peer_msg& m) {
   auto& st = self->state;
   auto& env = *st.ctx->env;
@@ -188,6 +211,7 @@ void on_peer(leaf_ptr self, const peer_msg& m) {
   } else {
     check_conflict(self);
     check_joint(self);
+    settle_contest(self);
   }
   report(self);
 }
@@ -232,6 +256,9 @@ void start_run(leaf_ptr self, const start_msg& m) {
   st.achieved = false;
   st.status = node_status::active;
   st.started_at = ctx.env->now();
+  st.contested.clear();
+  if (is_exclusive(st))
+    for (const auto& c : st.peers.claims()) st.contested.push_back(c.robot);
   ctx.trace(st.me, "start");
   report(self);  // the claim goes out before the behavior does anything
   guarded(self, "start()", [&] { st.impl->start(*st.run); });
@@ -433,6 +460,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         st.links.remove(m.robot);
         if (st.peers.drop_robot(m.robot)) {
           check_joint(self);
+          settle_contest(self);
           report(self);  // its claim is gone: the work is available again
         }
       },
@@ -444,6 +472,13 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
 void on_run_succeeded(leaf_ptr self) {
   auto& st = self->state;
   auto& env = *st.ctx->env;
+  if (contest_open(st)) {
+    // We outrank the claim we contested, so its holder withdraws when it hears ours — unless
+    // its run ends before that: then its DONE comes instead, and we adopt it (on_peer).
+    st.phase = run_phase::confirming;
+    report(self);
+    return;
+  }
   double early = st.started_at + env.confirm_window() - env.now();
   if (!env.virtual_clock() && is_exclusive(st) && early > 0 && st.ctx->team_size > 1) {
     // A success within the claim window of its start (an instant condition, a short job) waits

@@ -20,7 +20,8 @@ namespace teamtree::actors {
 class leaf_context;
 
 /// Where a behavior node's run stands: none; running (maybe paused); confirming — the
-/// behavior succeeded early and waits out the claim window (real clock) before it is DONE.
+/// behavior succeeded and waits before it is DONE: out the claim window (an early success, real
+/// clock), or for the verdict on a claim it contested.
 enum class run_phase : std::uint8_t { none, running, confirming };
 
 struct leaf_state {
@@ -41,7 +42,9 @@ struct leaf_state {
   double score = 0;          // level × suitability when the run started: our rank's score
   double started_at = 0;
   std::uint64_t order = 0;  // the last start order handled
-  bool confirming = false;  // real clock: an early success waits out the claim window
+  // The teammates whose claims this run contested when it started (task::may_contest): its
+  // success waits until each has withdrawn, or has ended it first (adopted as DONE).
+  std::vector<int> contested;
   int failures = 0;
   std::string fail_reason;
   int attempts = 0;

@@ -53,6 +53,12 @@ class actor_fixture {
   caf::actor_system& sys() { return sys_; }
   /// Handles every queued message; returns how many.
   size_t run() { return sched_.run(); }
+  /// Fires every pending timer (delayed message) and handles what follows; returns how many fired.
+  size_t fire_timers() {
+    auto n = sched_.trigger_timeouts();
+    sched_.run();
+    return n;
+  }
 
   /// A probe and what it receives.
   std::pair<caf::actor, inbox_ptr> probe() {

@@ -158,3 +158,81 @@ SCENARIO("behavior_node/a running leaf keeps running on a withdrawal older than 
     }
   }
 }
+
+SCENARIO("behavior_node/a run that contested a claim completes only once that claim is gone",
+         "[actors][behavior][peers][contest]") {
+  // docs/semantics.md §5: a better-placed robot may start what a teammate claimed moments ago;
+  // the teammate withdraws when it hears of it. Until then both run, and the teammate's run may
+  // end first (its claim reached us fast, ours reaches it slowly: 64 processes on two cores).
+  // A success of ours that counted then would complete the behavior twice.
+  GIVEN("leaf a of a THEN b, robot 1's claim on it, and robot 0 (better placed by robot order) starting it") {
+    node_fixture f("a THEN b", leaf, 2);
+    f.env().set_claim_window(60);  // a minute: the claim below is young enough to contest
+    f.tell(activation_msg{1.0, true});
+    auto claim = from_teammate(node_status::active);
+    claim.since = f.env().now();
+    f.tell(claim);
+    ta::start_msg go;
+    go.node = leaf;
+    go.order = 1;
+    f.tell(go);
+    auto has = [&](const char* event) {
+      auto trace = f.env().log().sorted();
+      return std::any_of(trace.begin(), trace.end(),
+                         [&](const auto& e) { return e.node == leaf && e.event == event; });
+    };
+    REQUIRE(has("start"));
+    // The wait of an early success (the window out, in wall time) is another rule: off here.
+    f.env().set_claim_window(0);
+    WHEN("its behavior succeeds while robot 1 still claims a") {
+      for (int i = 0; i < 10 && f.fire_timers() > 0;) ++i;
+      THEN("the success waits: not DONE, still working for the robot") {
+        CHECK_FALSE(has("end"));
+        CHECK(f.node(0).of<status_msg>().back().status != node_status::done);
+        CHECK(f.robot().of<leaf_msg>().back().phase == ta::leaf_phase::working);
+      }
+      AND_WHEN("robot 1 withdraws (it heard our claim)") {
+        f.tell(from_teammate(node_status::inactive));
+        for (int i = 0; i < 10 && f.fire_timers() > 0;) ++i;
+        THEN("the success counts: DONE, traced as its end") {
+          CHECK(has("end"));
+          CHECK(f.node(0).of<status_msg>().back().status == node_status::done);
+        }
+      }
+      AND_WHEN("robot 1's run ended first: its DONE comes") {
+        f.tell(from_teammate(node_status::done));
+        THEN("it is adopted, and this run does not complete a second time") {
+          CHECK(has("done"));
+          CHECK_FALSE(has("end"));
+          CHECK(f.node(0).of<status_msg>().back().status == node_status::done);
+        }
+      }
+      AND_WHEN("robot 1 is lost") {
+        f.tell(ta::peer_lost_msg{1, false});
+        for (int i = 0; i < 10 && f.fire_timers() > 0;) ++i;
+        THEN("its claim is gone: the success counts") {
+          CHECK(has("end"));
+        }
+      }
+    }
+  }
+  GIVEN("the same leaf started with no claim to contest") {
+    node_fixture f("a THEN b", leaf, 2);
+    f.tell(activation_msg{1.0, true});
+    ta::start_msg go;
+    go.node = leaf;
+    go.order = 1;
+    f.tell(go);
+    WHEN("its behavior succeeds, and a teammate claims it after our start") {
+      auto claim = from_teammate(node_status::active);
+      claim.since = f.env().now();
+      f.tell(claim);  // we outrank it (robot order): it withdraws; we do not wait for that
+      for (int i = 0; i < 10 && f.fire_timers() > 0;) ++i;
+      THEN("the success counts at once") {
+        auto trace = f.env().log().sorted();
+        CHECK(std::any_of(trace.begin(), trace.end(),
+                          [](const auto& e) { return e.node == leaf && e.event == "end"; }));
+      }
+    }
+  }
+}
