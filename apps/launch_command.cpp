@@ -101,6 +101,13 @@ int run_launch(const launch_options& o) {
       rc = run_failed;
       break;
   }
+  // A robot process that died by itself (a signal, or bad input) is an error to report even
+  // with -q: its teammates went on without it, and the team's outcome alone would not say why.
+  for (size_t i = 1; i < cs.size(); ++i)
+    if (cs[i].exited) {
+      auto why = abnormal_exit(cs[i].status);
+      if (!why.empty()) std::cerr << "launch: the process of robot '" << cs[i].robot << "' " << why << "\n";
+    }
   stop_all(cs, print);
   std::vector<robot_process> ps;
   for (size_t i = 1; i < cs.size(); ++i)

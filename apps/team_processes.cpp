@@ -9,11 +9,13 @@
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstring>
 #include <fstream>
 #include <iostream>
 #include <regex>
 #include <sstream>
 
+#include "commands.hpp"
 #include "live_output.hpp"
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/net/certs.hpp"
@@ -192,6 +194,16 @@ void pump(child& c, const line_sink& sink) {
     if (!c.robot.empty() && std::regex_match(line, m, end_re) && m[1] == c.robot) c.ended.push_back(m[2]);
     if (sink) sink(c, line);
   }
+}
+
+std::string abnormal_exit(int status) {
+  if (WIFSIGNALED(status))
+    return "was killed by signal " + std::to_string(WTERMSIG(status)) + " (" + strsignal(WTERMSIG(status)) +
+           ")";
+  if (!WIFEXITED(status)) return "";
+  int code = WEXITSTATUS(status);
+  if (code == ok || code == run_failed || code == duplicate_work) return "";
+  return "exited with status " + std::to_string(code) + (code == bad_input ? " (bad input)" : "");
 }
 
 void reap(std::deque<child>& cs) {

@@ -51,6 +51,11 @@ struct child {
   std::string report_path;         // its --json ("" for the world)
 };
 
+/// How a child's waitpid status says it ended, when that is not a run's own outcome (0 done,
+/// 1 failed or stalled, 3 duplicates): "was killed by signal 11 (Segmentation fault)", "exited
+/// with status 2 (bad input)"; "" otherwise.
+std::string abnormal_exit(int status);
+
 /// Called with each complete line a child printed.
 using line_sink = std::function<void(const child&, const std::string&)>;
 

@@ -51,6 +51,7 @@ void end_run(leaf_ptr self) {
   st.impl_paused = false;
   st.achieved = false;
   st.release_deferred = false;
+  st.awaiting_answers = false;
   st.confirm_deferred = false;
 }
 
@@ -169,20 +170,23 @@ void adopt(leaf_ptr self, node_status s, const char* detail) {
   st.ctx->trace(st.me, s == node_status::done ? "done" : "failed", detail);
 }
 
-// Whether a claim this run contested still stands: its holder has not yet heard ours (or has,
-// and its withdrawal is on the way). Completing now could complete what it completes too.
-bool contest_open(const leaf_state& st) {
+// Whether a success must wait: a claim this run contested still stands (its holder has not yet
+// heard ours, or its withdrawal is on the way), or a teammate has not yet answered our claim.
+// Completing now could complete what a teammate completes too.
+bool completion_open(const leaf_state& st) {
+  if (!st.unanswered.empty()) return true;
   const auto& claims = st.peers.claims();
   return std::any_of(st.contested.begin(), st.contested.end(), [&](int r) {
     return std::any_of(claims.begin(), claims.end(), [&](const task::claim& c) { return c.robot == r; });
   });
 }
 
-// A success that waited for the claims it contested: once they are gone, it counts (the held
-// completion is the last thing the run did: it goes on as a fresh success).
-void settle_contest(leaf_ptr self) {
+// A success that waited for answers: once it has them all, it counts (the held completion is
+// the last thing the run did: it goes on as a fresh success).
+void settle_completion(leaf_ptr self) {
   auto& st = self->state;
-  if (st.phase != run_phase::confirming || st.contested.empty() || contest_open(st)) return;
+  if (st.phase != run_phase::confirming || !st.awaiting_answers || completion_open(st)) return;
+  st.awaiting_answers = false;
   st.contested.clear();
   if (held_back(st)) {
     st.confirm_deferred = true;
@@ -192,15 +196,34 @@ void settle_contest(leaf_ptr self) {
   on_run_succeeded(self);
 }
 
+// A teammate's claim on this exclusive behavior, new to us, across processes: answer it once it
+// is handled, so that its run knows every claim of ours made before it.
+bool wants_answer(const leaf_state& st, const peer_msg& m) {
+  if (!st.ctx->env->across_processes() || m.status != node_status::active || !is_exclusive(st)) return false;
+  const auto& claims = st.peers.claims();
+  return std::none_of(claims.begin(), claims.end(),
+                      [&](const task::claim& c) { return c.robot == m.robot && c.since == m.since; });
+}
+
+void answer_claim(leaf_ptr self, const peer_msg& m) {
+  auto& st = self->state;
+  for (const auto& [r, node] : st.links.all())
+    if (r == m.robot) st.ctx->env->send_remote(self, node, peer_ack_msg{st.me, st.ctx->robot, m.since});
+}
+
 void on_peer(leaf_ptr self, const peer_msg& m) {
   auto& st = self->state;
   auto& env = *st.ctx->env;
+  const bool answer = wants_answer(st, m);
   if (env.across_processes() && !m.sync && m.status == node_status::active && m.since > 0 &&
       is_exclusive(st) &&
       std::none_of(st.peers.claims().begin(), st.peers.claims().end(),
                    [&](const task::claim& c) { return c.robot == m.robot; }))
     env.note_claim_age(env.now() - m.since);  // a new claim: how late it came
-  if (!st.peers.apply(task::peer_report{m.robot, m.status, m.level, m.score, m.since, m.achieved})) return;
+  if (!st.peers.apply(task::peer_report{m.robot, m.status, m.level, m.score, m.since, m.achieved})) {
+    if (answer) answer_claim(self, m);
+    return;
+  }
   if (st.peers.done() && st.status != node_status::done) {
     adopt(self, node_status::done, "by a teammate");
   } else if (st.peers.failed() && st.status != node_status::done && st.status != node_status::failed) {
@@ -211,9 +234,10 @@ void on_peer(leaf_ptr self, const peer_msg& m) {
   } else {
     check_conflict(self);
     check_joint(self);
-    settle_contest(self);
+    settle_completion(self);
   }
   report(self);
+  if (answer) answer_claim(self, m);  // after our own news (an abort the claim caused)
 }
 
 void start_run(leaf_ptr self, const start_msg& m) {
@@ -257,8 +281,13 @@ void start_run(leaf_ptr self, const start_msg& m) {
   st.status = node_status::active;
   st.started_at = ctx.env->now();
   st.contested.clear();
-  if (is_exclusive(st))
+  st.unanswered.clear();
+  st.awaiting_answers = false;
+  if (is_exclusive(st)) {
     for (const auto& c : st.peers.claims()) st.contested.push_back(c.robot);
+    if (ctx.env->across_processes())
+      for (const auto& l : st.links.all()) st.unanswered.push_back(l.first);
+  }
   ctx.trace(st.me, "start");
   report(self);  // the claim goes out before the behavior does anything
   guarded(self, "start()", [&] { st.impl->start(*st.run); });
@@ -428,6 +457,16 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         on_peer(self, m);
         if (m.sync && self->state.awaiting_sync.erase(m.robot)) release_held(self);
       },
+      [self](const peer_ack_msg& m) {
+        auto g = self->state.ctx->env->remote_guard(self);
+        auto& st = self->state;
+        if (m.node != st.me || m.robot < 0 || m.robot >= st.ctx->team_size || !st.running() ||
+            m.since != st.started_at)
+          return;  // another run's answer, or nonsense
+        st.unanswered.erase(std::remove(st.unanswered.begin(), st.unanswered.end(), m.robot),
+                            st.unanswered.end());
+        settle_completion(self);
+      },
       [self](const done_before_msg&) {
         auto g = self->state.ctx->env->remote_guard(self);
         auto& st = self->state;
@@ -458,11 +497,13 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         st.links.remove(m.robot);
+        st.unanswered.erase(std::remove(st.unanswered.begin(), st.unanswered.end(), m.robot),
+                            st.unanswered.end());
         if (st.peers.drop_robot(m.robot)) {
           check_joint(self);
-          settle_contest(self);
           report(self);  // its claim is gone: the work is available again
         }
+        settle_completion(self);
       },
   };
 }
@@ -472,10 +513,12 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
 void on_run_succeeded(leaf_ptr self) {
   auto& st = self->state;
   auto& env = *st.ctx->env;
-  if (contest_open(st)) {
-    // We outrank the claim we contested, so its holder withdraws when it hears ours — unless
-    // its run ends before that: then its DONE comes instead, and we adopt it (on_peer).
+  if (completion_open(st)) {
+    // We outrank a claim we contested, so its holder withdraws when it hears ours — unless its
+    // run ends before that: then its DONE comes instead, and we adopt it (on_peer). A teammate
+    // that has not answered our claim may have claimed too, unaware: its claim comes first.
     st.phase = run_phase::confirming;
+    st.awaiting_answers = true;
     report(self);
     return;
   }

@@ -42,9 +42,14 @@ struct leaf_state {
   double score = 0;          // level × suitability when the run started: our rank's score
   double started_at = 0;
   std::uint64_t order = 0;  // the last start order handled
-  // The teammates whose claims this run contested when it started (task::may_contest): its
-  // success waits until each has withdrawn, or has ended it first (adopted as DONE).
+  // What a success waits for before it counts (run_phase::confirming, awaiting_answers):
+  //  - the teammates whose claims this run contested when it started (task::may_contest),
+  //    until each has withdrawn, or has ended it first (adopted as DONE);
+  //  - across processes, the linked teammates that have not yet answered this run's claim
+  //    (peer_ack_msg): until then a claim they made unaware of ours may still be on its way.
   std::vector<int> contested;
+  std::vector<int> unanswered;
+  bool awaiting_answers = false;
   int failures = 0;
   std::string fail_reason;
   int attempts = 0;

@@ -86,6 +86,7 @@ void register_messages(caf::actor_system_config& cfg) {
   cfg.add_message_type<leaf_msg>("teamtree.leaf_msg");
   cfg.add_message_type<start_msg>("teamtree.start_msg");
   cfg.add_message_type<peer_msg>("teamtree.peer_msg");
+  cfg.add_message_type<peer_ack_msg>("teamtree.peer_ack_msg");
   cfg.add_message_type<quarantine_msg>("teamtree.quarantine_msg");
   cfg.add_message_type<quarantine_over_msg>("teamtree.quarantine_over_msg");
   cfg.add_message_type<robot_state_msg>("teamtree.robot_state_msg");

@@ -21,6 +21,15 @@ caf::behavior peer_courier(caf::event_based_actor* self, node_context_ptr ctx) {
         }
         self->send(ctx->nodes[static_cast<size_t>(m.node)], m);
       },
+      [self, ctx](const peer_ack_msg& m) {
+        if (m.node < 0 || static_cast<size_t>(m.node) >= ctx->nodes.size() ||
+            !ctx->tree->at(m.node).is_leaf()) {
+          spdlog::warn("robot {}: dropped an answer to a claim on node #{} from robot #{}: no such leaf",
+                       ctx->robot_id, m.node, m.robot);
+          return;
+        }
+        self->send(ctx->nodes[static_cast<size_t>(m.node)], m);
+      },
   };
 }
 

@@ -236,3 +236,90 @@ SCENARIO("behavior_node/a run that contested a claim completes only once that cl
     }
   }
 }
+
+SCENARIO("behavior_node/across processes a run completes once every linked teammate has answered its claim",
+         "[actors][behavior][peers][answer]") {
+  // docs/semantics.md §5: two robots that start one behavior unaware of each other both complete
+  // it if neither claim arrives before the other's run ends (64 processes on two cores: claims
+  // took longer than a 1-s behavior at speed 10). A teammate's answer (peer_ack_msg) follows,
+  // on the same connection, every claim it made before it heard ours.
+  GIVEN("leaf a of a THEN b, in a team of three processes, linked with robots 1 and 2 (probes)") {
+    node_fixture f("a THEN b", leaf, 3);
+    auto [copy1, box1] = f.probe();
+    auto [copy2, box2] = f.probe();
+    f.tell(ta::peer_link_msg{1, copy1, false});
+    f.tell(ta::peer_link_msg{2, copy2, false});
+    f.tell(activation_msg{1.0, true});
+    ta::start_msg go;
+    go.node = leaf;
+    go.order = 1;
+    f.tell(go);
+    auto has = [&](const char* event) {
+      auto trace = f.env().log().sorted();
+      return std::any_of(trace.begin(), trace.end(),
+                         [&](const auto& e) { return e.node == leaf && e.event == event; });
+    };
+    REQUIRE(has("start"));
+    auto claims = box1->of<peer_msg>();
+    REQUIRE_FALSE(claims.empty());
+    const double since = claims.back().since;
+    CHECK(claims.back().status == node_status::active);
+    WHEN("its behavior succeeds before any answer") {
+      for (int i = 0; i < 10 && f.fire_timers() > 0;) ++i;
+      THEN("the success waits") {
+        CHECK_FALSE(has("end"));
+        CHECK(f.robot().of<leaf_msg>().back().phase == ta::leaf_phase::working);
+      }
+      AND_WHEN("robot 1 answers, and robot 2 answers a claim of another run") {
+        f.tell(ta::peer_ack_msg{leaf, 1, since});
+        f.tell(ta::peer_ack_msg{leaf, 2, since - 1});
+        THEN("it still waits for robot 2") {
+          CHECK_FALSE(has("end"));
+        }
+        AND_WHEN("robot 2 answers this run's claim") {
+          f.tell(ta::peer_ack_msg{leaf, 2, since});
+          THEN("the success counts") {
+            CHECK(has("end"));
+            CHECK(f.node(0).of<status_msg>().back().status == node_status::done);
+          }
+        }
+        AND_WHEN("robot 2 is lost instead") {
+          f.tell(ta::peer_lost_msg{2, false});
+          THEN("the success counts") {
+            CHECK(has("end"));
+          }
+        }
+      }
+      AND_WHEN("robot 2's own claim comes before its answer: it started unaware of ours, and outranks us") {
+        auto rival = from_teammate(node_status::active);
+        rival.robot = 2;
+        rival.score = 5;
+        rival.since = since;
+        f.tell(rival);
+        THEN("this run aborts: the verdict, not the order of completion, decides") {
+          CHECK(has("abort"));
+          CHECK_FALSE(has("end"));
+        }
+      }
+    }
+  }
+  GIVEN("the same leaf, idle, linked with robot 1") {
+    node_fixture f("a THEN b", leaf, 2);
+    auto [copy1, box1] = f.probe();
+    f.tell(ta::peer_link_msg{1, copy1, false});
+    f.tell(activation_msg{1.0, true});
+    WHEN("robot 1 claims it, and says the same claim again") {
+      auto claim = from_teammate(node_status::active);
+      claim.since = 7.5;
+      f.tell(claim);
+      f.tell(claim);
+      THEN("robot 1's copy is answered once, for that claim") {
+        auto answers = box1->of<ta::peer_ack_msg>();
+        REQUIRE(answers.size() == 1);
+        CHECK(answers[0].node == leaf);
+        CHECK(answers[0].robot == 0);
+        CHECK(answers[0].since == 7.5);
+      }
+    }
+  }
+}

@@ -172,6 +172,40 @@ SCENARIO("SIGINT to launch mid-run stops every child and exits 130", "[net][proc
   }
 }
 
+SCENARIO("a robot process that dies by a signal is named on the launcher's error output",
+         "[net][processes][launch][signal]") {
+  GIVEN("the tea team launched at speed 1 (a run of ~7 s), working") {
+    net_team t;
+    auto team = t.write_tea_team("team.yaml", "tea_crash", 1);
+    auto json = (t.dir() / "team-report.json").string();
+    auto& l = t.start("launch", launch_args(team, json));
+    bool working =
+        l.wait_for_line(std::regex(R"(^\[r[123]\] \[\s*[0-9.]+\] r[123] start )"), seconds_d(15)).has_value();
+    {
+      INFO(t.output("launch"));
+      REQUIRE(working);
+    }
+    auto r2 = processes_mentioning("robot --id r2 ");
+    REQUIRE(r2.size() == 1);
+    WHEN("r2's process is killed with SIGSEGV") {
+      ::kill(r2.front(), SIGSEGV);
+      auto code = l.wait(60s);
+      INFO(t.output("launch"));
+      REQUIRE(code.has_value());
+      THEN("the launcher says which robot and which signal; its teammates finish the task") {
+        CHECK(process::find_line(l.err(),
+                                 std::regex("^launch: the process of robot 'r2' was killed by signal 11 ")));
+        auto r = read_json(json);
+        REQUIRE(r.is_object());
+        CHECK(r.value("outcome", "") == "done");
+        CHECK(r["robots"]["r2"].value("report", "") == "none");
+        check_no_child_now(t);
+        t.check_clean();
+      }
+    }
+  }
+}
+
 SCENARIO("the merged report of a stalled launch says why it stalled",
          "[net][processes][launch][stall][bug]") {
   // docs/semantics.md §8, §9: outcome stalled "with why", naming what each blocked node waits for. Seen:

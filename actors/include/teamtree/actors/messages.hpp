@@ -101,6 +101,16 @@ struct peer_msg {
   std::string reason = {};  // FAILED: why, so every robot's report can say it (≤ max_peer_reason)
 };
 
+/// A behavior node's copy → a copy in another process that claimed it: "your claim (the run
+/// that began at `since`) has reached me". One connection between two processes keeps its
+/// order, so every claim this copy made before it is known to the claimant once it arrives: a
+/// run across processes completes only when every linked teammate has answered its claim.
+struct peer_ack_msg {
+  std::int32_t node = 0;
+  std::int32_t robot = 0;  // who answers
+  double since = 0;        // the claim's start, as the claim said it
+};
+
 /// A peer's failure reason is cut to this many bytes when sent, and refused when longer.
 inline constexpr std::size_t max_peer_reason = 1024;
 
@@ -294,6 +304,10 @@ template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_msg& x) {
   return f(caf::meta::type_name("peer_msg"), x.node, x.robot, x.status, x.level, x.score, x.since, x.achieved,
            x.sync, x.reason);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, peer_ack_msg& x) {
+  return f(caf::meta::type_name("peer_ack_msg"), x.node, x.robot, x.since);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, quarantine_msg& x) {
