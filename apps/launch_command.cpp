@@ -105,8 +105,12 @@ int run_launch(const launch_options& o) {
   // with -q: its teammates went on without it, and the team's outcome alone would not say why.
   for (size_t i = 1; i < cs.size(); ++i)
     if (cs[i].exited) {
+      pump(cs[i], print);  // what it wrote just before it died
       auto why = abnormal_exit(cs[i].status);
-      if (!why.empty()) std::cerr << "launch: the process of robot '" << cs[i].robot << "' " << why << "\n";
+      if (why.empty()) continue;
+      std::cerr << "launch: the process of robot '" << cs[i].robot << "' " << why;
+      std::cerr << (cs[i].last_lines.empty() ? ", having printed nothing\n" : "; its last lines:\n");
+      for (const auto& line : cs[i].last_lines) std::cerr << "  [" << cs[i].name << "] " << line << "\n";
     }
   stop_all(cs, print);
   std::vector<robot_process> ps;

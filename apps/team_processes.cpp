@@ -192,6 +192,8 @@ void pump(child& c, const line_sink& sink) {
     c.partial.erase(0, nl + 1);
     std::smatch m;
     if (!c.robot.empty() && std::regex_match(line, m, end_re) && m[1] == c.robot) c.ended.push_back(m[2]);
+    c.last_lines.push_back(line);
+    if (c.last_lines.size() > child::kept_lines) c.last_lines.pop_front();
     if (sink) sink(c, line);
   }
 }

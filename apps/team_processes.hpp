@@ -47,8 +47,10 @@ struct child {
   bool exited = false;
   int status = 0;  // as waitpid gives it
   std::chrono::steady_clock::time_point started{};
-  std::vector<std::string> ended;  // node ids of its "end" lines: its completions, as printed
-  std::string report_path;         // its --json ("" for the world)
+  std::vector<std::string> ended;      // node ids of its "end" lines: its completions, as printed
+  std::string report_path;             // its --json ("" for the world)
+  std::deque<std::string> last_lines;  // what it printed last (told if it dies, also with -q)
+  static constexpr size_t kept_lines = 5;
 };
 
 /// How a child's waitpid status says it ended, when that is not a run's own outcome (0 done,
