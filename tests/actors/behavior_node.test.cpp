@@ -29,6 +29,26 @@ peer_msg from_teammate(node_status s) {
   return m;
 }
 
+// Starts the leaf, as its robot would.
+void start_leaf(node_fixture& f) {
+  ta::start_msg go;
+  go.node = leaf;
+  go.order = 1;
+  f.tell(go);
+}
+
+// Whether the leaf's trace has `event`.
+bool traced(node_fixture& f, const std::string& event) {
+  auto trace = f.env().log().sorted();
+  return std::any_of(trace.begin(), trace.end(),
+                     [&](const auto& e) { return e.node == leaf && e.event == event; });
+}
+
+// Fires the run's timers (its behavior's, a confirm wait's) until none is left.
+void run_out_timers(node_fixture& f) {
+  for (int i = 0; i < 10 && f.fire_timers() > 0;) ++i;
+}
+
 }  // namespace
 
 SCENARIO("behavior_node/an activation tells the robot that the leaf may start", "[actors][behavior]") {
@@ -74,9 +94,7 @@ SCENARIO("behavior_node/a teammate's claim and completion reach the parent and t
           CHECK(up.status == node_status::done);
           CHECK(up.remaining == 0);
           CHECK(f.robot().of<leaf_msg>().back().status == node_status::done);
-          auto trace = f.env().log().sorted();
-          CHECK(std::any_of(trace.begin(), trace.end(),
-                            [](const auto& e) { return e.node == leaf && e.event == "done"; }));
+          CHECK(traced(f, "done"));
         }
       }
     }
@@ -110,19 +128,12 @@ SCENARIO("behavior_node/a running leaf keeps running on a withdrawal older than 
   GIVEN("leaf a of a OR b, started") {
     node_fixture f("a OR b", leaf, 2);
     f.tell(activation_msg{1.0, true});
-    ta::start_msg go;
-    go.node = leaf;
-    go.order = 1;
-    f.tell(go);
+    start_leaf(f);
     auto up = f.node(0).of<status_msg>();
     REQUIRE_FALSE(up.empty());
     REQUIRE(up.back().active_here);
     const auto start = up.back().seq;
-    auto aborted = [&] {
-      auto trace = f.env().log().sorted();
-      return std::any_of(trace.begin(), trace.end(),
-                         [](const auto& e) { return e.node == leaf && e.event == "abort"; });
-    };
+    auto aborted = [&] { return traced(f, "abort"); };
     WHEN("a withdrawal stamped before the start arrives") {
       f.tell(activation_msg{0, false, start - 1});
       THEN("it keeps running") {
@@ -172,20 +183,13 @@ SCENARIO("behavior_node/a run that contested a claim completes only once that cl
     auto claim = from_teammate(node_status::active);
     claim.since = f.env().now();
     f.tell(claim);
-    ta::start_msg go;
-    go.node = leaf;
-    go.order = 1;
-    f.tell(go);
-    auto has = [&](const char* event) {
-      auto trace = f.env().log().sorted();
-      return std::any_of(trace.begin(), trace.end(),
-                         [&](const auto& e) { return e.node == leaf && e.event == event; });
-    };
+    start_leaf(f);
+    auto has = [&](const char* event) { return traced(f, event); };
     REQUIRE(has("start"));
     // The wait of an early success (the window out, in wall time) is another rule: off here.
     f.env().set_claim_window(0);
     WHEN("its behavior succeeds while robot 1 still claims a") {
-      for (int i = 0; i < 10 && f.fire_timers() > 0;) ++i;
+      run_out_timers(f);
       THEN("the success waits: not DONE, still working for the robot") {
         CHECK_FALSE(has("end"));
         CHECK(f.node(0).of<status_msg>().back().status != node_status::done);
@@ -193,7 +197,7 @@ SCENARIO("behavior_node/a run that contested a claim completes only once that cl
       }
       AND_WHEN("robot 1 withdraws (it heard our claim)") {
         f.tell(from_teammate(node_status::inactive));
-        for (int i = 0; i < 10 && f.fire_timers() > 0;) ++i;
+        run_out_timers(f);
         THEN("the success counts: DONE, traced as its end") {
           CHECK(has("end"));
           CHECK(f.node(0).of<status_msg>().back().status == node_status::done);
@@ -209,7 +213,7 @@ SCENARIO("behavior_node/a run that contested a claim completes only once that cl
       }
       AND_WHEN("robot 1 is lost") {
         f.tell(ta::peer_lost_msg{1, false});
-        for (int i = 0; i < 10 && f.fire_timers() > 0;) ++i;
+        run_out_timers(f);
         THEN("its claim is gone: the success counts") {
           CHECK(has("end"));
         }
@@ -219,19 +223,14 @@ SCENARIO("behavior_node/a run that contested a claim completes only once that cl
   GIVEN("the same leaf started with no claim to contest") {
     node_fixture f("a THEN b", leaf, 2);
     f.tell(activation_msg{1.0, true});
-    ta::start_msg go;
-    go.node = leaf;
-    go.order = 1;
-    f.tell(go);
+    start_leaf(f);
     WHEN("its behavior succeeds, and a teammate claims it after our start") {
       auto claim = from_teammate(node_status::active);
       claim.since = f.env().now();
       f.tell(claim);  // we outrank it (robot order): it withdraws; we do not wait for that
-      for (int i = 0; i < 10 && f.fire_timers() > 0;) ++i;
+      run_out_timers(f);
       THEN("the success counts at once") {
-        auto trace = f.env().log().sorted();
-        CHECK(std::any_of(trace.begin(), trace.end(),
-                          [](const auto& e) { return e.node == leaf && e.event == "end"; }));
+        CHECK(traced(f, "end"));
       }
     }
   }
@@ -250,22 +249,15 @@ SCENARIO("behavior_node/across processes a run completes once every linked teamm
     f.tell(ta::peer_link_msg{1, copy1, false});
     f.tell(ta::peer_link_msg{2, copy2, false});
     f.tell(activation_msg{1.0, true});
-    ta::start_msg go;
-    go.node = leaf;
-    go.order = 1;
-    f.tell(go);
-    auto has = [&](const char* event) {
-      auto trace = f.env().log().sorted();
-      return std::any_of(trace.begin(), trace.end(),
-                         [&](const auto& e) { return e.node == leaf && e.event == event; });
-    };
+    start_leaf(f);
+    auto has = [&](const char* event) { return traced(f, event); };
     REQUIRE(has("start"));
     auto claims = box1->of<peer_msg>();
     REQUIRE_FALSE(claims.empty());
     const double since = claims.back().since;
     CHECK(claims.back().status == node_status::active);
     WHEN("its behavior succeeds before any answer") {
-      for (int i = 0; i < 10 && f.fire_timers() > 0;) ++i;
+      run_out_timers(f);
       THEN("the success waits") {
         CHECK_FALSE(has("end"));
         CHECK(f.robot().of<leaf_msg>().back().phase == ta::leaf_phase::working);
