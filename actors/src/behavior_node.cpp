@@ -479,6 +479,11 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         auto& st = self->state;
         st.peers.revive(m.robot);
         st.links.add(m.robot, m.node);
+        // Its claim may have come before its link (two paths into this process): answered now.
+        if (st.ctx->env->across_processes() && is_exclusive(st))
+          for (const auto& c : st.peers.claims())
+            if (c.robot == m.robot)
+              st.ctx->env->send_remote(self, m.node, peer_ack_msg{st.me, st.ctx->robot, c.since});
         // The whole state at once to the new (or returning) copy; a conflict it reveals is
         // settled by the usual rule on both sides. Nothing to tell is told only to a copy that
         // waits for it (a freeze): elsewhere it is what the copy assumes.

@@ -315,3 +315,27 @@ SCENARIO("behavior_node/across processes a run completes once every linked teamm
     }
   }
 }
+
+SCENARIO("behavior_node/a claim that comes before its robot's link is answered once the link comes",
+         "[actors][behavior][peers][answer]") {
+  // A teammate's claim reaches a node through the courier; the link to that teammate's copy
+  // comes from this robot: two paths, either first. Unanswered, the teammate's success would
+  // wait for its answer until one of the two lost the other.
+  GIVEN("leaf a of a THEN b, not yet linked with robot 1") {
+    node_fixture f("a THEN b", leaf, 2);
+    f.tell(activation_msg{1.0, true});
+    auto claim = from_teammate(node_status::active);
+    claim.since = 3.25;
+    f.tell(claim);
+    WHEN("the link to robot 1's copy comes") {
+      auto [copy1, box1] = f.probe();
+      f.tell(ta::peer_link_msg{1, copy1, false});
+      THEN("robot 1's copy is answered for that claim") {
+        auto answers = box1->of<ta::peer_ack_msg>();
+        REQUIRE(answers.size() == 1);
+        CHECK(answers[0].since == 3.25);
+        CHECK(answers[0].robot == 0);
+      }
+    }
+  }
+}
