@@ -65,7 +65,7 @@ void check_or_once(const run_result& r) {
 
 /// Real clock: simultaneous starts are resolved, not completed twice. Every conflict counted
 /// is an abort in the trace; every conflict abort names a higher-ranked robot (a higher score,
-/// or the same score and a lower index) that was running the same leaf at that moment; every run that
+/// or the same score and a lower index) that had started the same leaf before it; every run that
 /// did not end was aborted, failed or ended by the teammate's completion.
 void check_conflicts_resolved(const run_result& r) {
   INFO(dump_brief(r));
@@ -97,11 +97,14 @@ void check_conflicts_resolved(const run_result& r) {
       CHECK(lr.detail.find("comes first in robot order") != std::string::npos);
       CHECK(winner < lr.robot);
     }
-    bool winner_running = false;
+    // The winner claimed that leaf before the abort. Its run may have stopped a moment before
+    // the loser's abort in trace time: a third robot outranked it too, and its withdrawal was
+    // still on its way behind the claim the loser acted on (seen on a loaded machine: r011
+    // aborted at 0.1468 for r008, r012 at 0.1537 for r011).
+    bool winner_claimed = false;
     for (const auto& w : runs)
-      winner_running = winner_running || (w.robot == winner && w.node == lr.node && w.from <= lr.to &&
-                                          (w.closed_by.empty() || w.to >= lr.to));
-    CHECK(winner_running);
+      winner_claimed = winner_claimed || (w.robot == winner && w.node == lr.node && w.from <= lr.to);
+    CHECK(winner_claimed);
   }
 }
 
