@@ -160,7 +160,7 @@ std::string foreign_actors(const hello_msg& h, const caf::node_id& sender) {
 hello_reply refuse(link_ptr self, const hello_msg& h, const std::string& why) {
   tell(self, self->state.cfg.driver,
        refused_msg{"refused a process claiming to be '" + h.robot_id + "': " + why, false});
-  return hello_reply{false, why, my_hello(self)};
+  return hello_reply{false, why, my_hello(self), h.robot};
 }
 
 void connect(link_ptr self, std::int32_t robot) {
@@ -216,6 +216,14 @@ void connect(link_ptr self, std::int32_t robot) {
                   }
                   self->state.peers[robot].connecting = false;
                   release_slot(self, robot);
+                  if (!r.accepted && !refusal_about(r, self->state.cfg.me)) {
+                    // Another robot's refusal, delivered here: our own hello is unanswered.
+                    spdlog::warn(
+                        "link: robot '{}' answered with a refusal of another robot's hello ({}): "
+                        "trying again",
+                        spec.id, r.reason);
+                    return retry_later(self, robot, "a misdelivered refusal");
+                  }
                   if (!r.accepted) {
                     tell(self, self->state.cfg.driver,
                          refused_msg{"refused by robot '" + spec.id + "': " + r.reason});

@@ -93,3 +93,5 @@ if(Python3_Interpreter_FOUND)
             --teamtree $<TARGET_FILE:teamtree> --out ${CMAKE_CURRENT_BINARY_DIR}/view_page.png)
   set_tests_properties(net_view_page_test PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77)
 endif()
+# The link's answer to a hello, alone (no process).
+teamtree_test(net_hello_reply_test SOURCES hello_reply.test.cpp LIBS teamtree::net)

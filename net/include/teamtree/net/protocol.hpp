@@ -12,7 +12,8 @@
 
 namespace teamtree::net {
 
-constexpr std::int32_t protocol_version = 4;  // 2: hello_done_msg; 3: courier, wants_state; 4: peer_ack_msg
+constexpr std::int32_t protocol_version =
+    4;  // 2: hello_done_msg; 3: courier, wants_state; 4: peer_ack_msg, hello_reply::about
 
 /// Link → link: who I am, and the handles of my robot and of its courier (where my teammates'
 /// nodes send their peer messages to mine).
@@ -35,7 +36,17 @@ struct hello_reply {
   bool accepted = false;
   std::string reason;
   hello_msg me;
+  /// A refusal: the robot index the refused hello claimed. Under load CAF 0.17 can deliver a
+  /// reply to another process's link than the one that sent the hello (seen with 64 processes:
+  /// "refused by robot 'r47': robot 'r53' names actors of another process"); a refusal about
+  /// another robot is no verdict on us.
+  std::int32_t about = -1;
 };
+
+/// Whether a refusal in `r` is about the hello of robot `me` (and so a verdict on us).
+inline bool refusal_about(const hello_reply& r, std::int32_t me) {
+  return !r.accepted && r.about == me;
+}
 
 /// Link → link: the dialer accepted the answer to its hello (so its robot is telling our nodes
 /// its state): only now does the answering robot count it as linked.
@@ -88,7 +99,7 @@ typename Inspector::result_type inspect(Inspector& f, hello_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, hello_reply& x) {
-  return f(caf::meta::type_name("hello_reply"), x.accepted, x.reason, x.me);
+  return f(caf::meta::type_name("hello_reply"), x.accepted, x.reason, x.me, x.about);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, hello_done_msg& x) {
