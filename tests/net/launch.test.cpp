@@ -27,6 +27,12 @@ void check_no_child_now(const net_team& t) {
   CHECK(left.empty());
 }
 
+// Whether a robot of the tea team prints a start within 15 s: the team is working.
+bool robot_started(process& l) {
+  return l.wait_for_line(std::regex(R"(^\[r[123]\] \[\s*[0-9.]+\] r[123] start )"), seconds_d(15))
+      .has_value();
+}
+
 }  // namespace
 
 SCENARIO("launch runs the team to the end and merges the reports", "[net][processes][launch]") {
@@ -126,11 +132,9 @@ SCENARIO("SIGINT to launch mid-run stops every child and exits 130", "[net][proc
     auto team = t.write_tea_team("team.yaml", "tea_sigint", 0.5);
     auto json = (t.dir() / "team-report.json").string();
     auto& l = t.start("launch", launch_args(team, json));
-    bool working =
-        l.wait_for_line(std::regex(R"(^\[r[123]\] \[\s*[0-9.]+\] r[123] start )"), seconds_d(15)).has_value();
     {
       INFO(t.output("launch"));
-      REQUIRE(working);
+      REQUIRE(robot_started(l));
     }
     REQUIRE(processes_mentioning(t.dir().string()).size() >= 5);  // launch, world, r1, r2, r3
 
@@ -179,11 +183,9 @@ SCENARIO("a robot process that dies by a signal is named on the launcher's error
     auto team = t.write_tea_team("team.yaml", "tea_crash", 1);
     auto json = (t.dir() / "team-report.json").string();
     auto& l = t.start("launch", launch_args(team, json));
-    bool working =
-        l.wait_for_line(std::regex(R"(^\[r[123]\] \[\s*[0-9.]+\] r[123] start )"), seconds_d(15)).has_value();
     {
       INFO(t.output("launch"));
-      REQUIRE(working);
+      REQUIRE(robot_started(l));
     }
     // r2's process of this team (another test's team may have an r2 too).
     std::vector<pid_t> r2;
