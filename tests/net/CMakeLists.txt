@@ -31,9 +31,10 @@ add_dependencies(net_or_race_test teamtree)
 # "What a success waits for" across processes (docs/semantics.md §5; §8): a teammate frozen while
 # another robot's run would end (its answer to the claim never comes until SIGCONT or its loss),
 # and many short exclusive behaviors raced by 4–8 robot processes: nothing is done twice.
-teamtree_test(net_answers_test SOURCES answers.test.cpp
-  LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
-add_dependencies(net_answers_test teamtree)
+foreach(t answers_freeze answers_race)
+  teamtree_test(net_${t}_test SOURCES ${t}.test.cpp LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
+  add_dependencies(net_${t}_test teamtree)
+endforeach()
 teamtree_test(net_launch_trace_test SOURCES launch_trace.test.cpp
   LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
 add_dependencies(net_launch_trace_test teamtree)

@@ -499,26 +499,6 @@ interrupted interrupt_two(net_team& t, std::vector<process*>& rs) {
   return r;
 }
 
-// Busy threads in this process for as long as it lives: the bug below shows under CPU load.
-class cpu_load {
- public:
-  explicit cpu_load(int threads) {
-    for (int i = 0; i < threads; ++i)
-      threads_.emplace_back([this] {
-        while (!stop_.load(std::memory_order_relaxed)) {
-        }
-      });
-  }
-  ~cpu_load() {
-    stop_ = true;
-    for (auto& t : threads_) t.join();
-  }
-
- private:
-  std::atomic<bool> stop_{false};
-  std::vector<std::thread> threads_;
-};
-
 SCENARIO("robot processes stopped by SIGTERM and SIGINT exit 130 at once",
          "[net][processes][faults][signal]") {
   GIVEN("three robot processes working on tea-and-sandwich, speed 4") {

@@ -187,14 +187,11 @@ SCENARIO("a robot process that dies by a signal is named on the launcher's error
       INFO(t.output("launch"));
       REQUIRE(robot_started(l));
     }
-    // r2's process of this team (another test's team may have an r2 too).
-    std::vector<pid_t> r2;
-    auto ours = processes_mentioning(t.dir().string());
-    for (auto p : processes_mentioning("robot --id r2 "))
-      if (std::find(ours.begin(), ours.end(), p) != ours.end()) r2.push_back(p);
-    REQUIRE(r2.size() == 1);
+    // r2's process of this team (another test's team may have an r2 too): the launcher's child.
+    pid_t r2 = robot_pid(l.pid(), "r2", seconds_d(5));
+    REQUIRE(r2 > 0);
     WHEN("r2's process is killed with SIGSEGV") {
-      ::kill(r2.front(), SIGSEGV);
+      ::kill(r2, SIGSEGV);
       auto code = l.wait(60s);
       INFO(t.output("launch"));
       REQUIRE(code.has_value());

@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <filesystem>
@@ -225,5 +226,56 @@ inline std::vector<pid_t> processes_mentioning(const std::string& needle) {
   }
   return found;
 }
+
+/// The state letter of /proc/PID/stat ('T' stopped, 'Z' zombie), or 0 when there is no such process.
+inline char proc_state(pid_t pid) {
+  std::string stat = slurp("/proc/" + std::to_string(pid) + "/stat");
+  auto close = stat.rfind(')');
+  if (close == std::string::npos || close + 2 >= stat.size()) return 0;
+  return stat[close + 2];
+}
+
+inline bool exited(pid_t pid) {
+  char s = proc_state(pid);
+  return s == 0 || s == 'Z' || s == 'X';
+}
+
+/// The pid of the `teamtree robot --id ID` child of the launcher `launcher`, within `timeout` (-1).
+inline pid_t robot_pid(pid_t launcher, const std::string& id, seconds_d timeout) {
+  pid_t found = -1;
+  wait_until(
+      [&] {
+        for (pid_t p : processes_mentioning("--id " + id + " ")) {
+          std::istringstream st(slurp("/proc/" + std::to_string(p) + "/status"));
+          for (std::string l; std::getline(st, l);)
+            if (l.rfind("PPid:", 0) == 0 && std::stol(l.substr(5)) == launcher) found = p;
+        }
+        return found > 0;
+      },
+      timeout);
+  return found;
+}
+
+/// Busy threads in this process for as long as it lives: a loaded machine.
+class cpu_load {
+ public:
+  explicit cpu_load(int threads) {
+    for (int i = 0; i < threads; ++i)
+      threads_.emplace_back([this] {
+        while (!stop_.load(std::memory_order_relaxed)) {
+        }
+      });
+  }
+  ~cpu_load() {
+    stop_ = true;
+    for (auto& t : threads_) t.join();
+  }
+  cpu_load(const cpu_load&) = delete;
+  cpu_load& operator=(const cpu_load&) = delete;
+
+ private:
+  std::atomic<bool> stop_{false};
+  std::vector<std::thread> threads_;
+};
 
 }  // namespace teamtree::testing
