@@ -205,10 +205,20 @@ bool wants_answer(const leaf_state& st, const peer_msg& m) {
                       [&](const task::claim& c) { return c.robot == m.robot && c.since == m.since; });
 }
 
-void answer_claim(leaf_ptr self, const peer_msg& m) {
+// Tells the copy `to` that its claim of the run begun at `since` has reached us.
+void send_answer(leaf_ptr self, const caf::actor& to, double since) {
   auto& st = self->state;
-  for (const auto& [r, node] : st.links.all())
-    if (r == m.robot) st.ctx->env->send_remote(self, node, peer_ack_msg{st.me, st.ctx->robot, m.since});
+  st.ctx->env->send_remote(self, to, peer_ack_msg{st.me, st.ctx->robot, since});
+}
+
+void answer_claim(leaf_ptr self, const peer_msg& m) {
+  for (const auto& [r, node] : self->state.links.all())
+    if (r == m.robot) send_answer(self, node, m.since);
+}
+
+// A teammate answered our claim, or was lost: not waited for any more.
+void drop_unanswered(leaf_state& st, int robot) {
+  st.unanswered.erase(std::remove(st.unanswered.begin(), st.unanswered.end(), robot), st.unanswered.end());
 }
 
 void on_peer(leaf_ptr self, const peer_msg& m) {
@@ -463,8 +473,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         if (m.node != st.me || m.robot < 0 || m.robot >= st.ctx->team_size || !st.running() ||
             m.since != st.started_at)
           return;  // another run's answer, or nonsense
-        st.unanswered.erase(std::remove(st.unanswered.begin(), st.unanswered.end(), m.robot),
-                            st.unanswered.end());
+        drop_unanswered(st, m.robot);
         settle_completion(self);
       },
       [self](const done_before_msg&) {
@@ -482,8 +491,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         // Its claim may have come before its link (two paths into this process): answered now.
         if (st.ctx->env->across_processes() && is_exclusive(st))
           for (const auto& c : st.peers.claims())
-            if (c.robot == m.robot)
-              st.ctx->env->send_remote(self, m.node, peer_ack_msg{st.me, st.ctx->robot, c.since});
+            if (c.robot == m.robot) send_answer(self, m.node, c.since);
         // The whole state at once to the new (or returning) copy; a conflict it reveals is
         // settled by the usual rule on both sides. Nothing to tell is told only to a copy that
         // waits for it (a freeze): elsewhere it is what the copy assumes.
@@ -502,8 +510,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         st.links.remove(m.robot);
-        st.unanswered.erase(std::remove(st.unanswered.begin(), st.unanswered.end(), m.robot),
-                            st.unanswered.end());
+        drop_unanswered(st, m.robot);
         if (st.peers.drop_robot(m.robot)) {
           check_joint(self);
           report(self);  // its claim is gone: the work is available again

@@ -216,15 +216,15 @@ void connect(link_ptr self, std::int32_t robot) {
                   }
                   self->state.peers[robot].connecting = false;
                   release_slot(self, robot);
-                  if (!r.accepted && !refusal_about(r, self->state.cfg.me)) {
-                    // Another robot's refusal, delivered here: our own hello is unanswered.
-                    spdlog::warn(
-                        "link: robot '{}' answered with a refusal of another robot's hello ({}): "
-                        "trying again",
-                        spec.id, r.reason);
-                    return retry_later(self, robot, "a misdelivered refusal");
-                  }
                   if (!r.accepted) {
+                    if (!refusal_about(r, self->state.cfg.me)) {
+                      // Another robot's refusal, delivered here: our own hello is unanswered.
+                      spdlog::warn(
+                          "link: robot '{}' answered with a refusal of another robot's hello ({}): "
+                          "trying again",
+                          spec.id, r.reason);
+                      return retry_later(self, robot, "a misdelivered refusal");
+                    }
                     tell(self, self->state.cfg.driver,
                          refused_msg{"refused by robot '" + spec.id + "': " + r.reason});
                     return;
