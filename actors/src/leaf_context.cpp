@@ -21,13 +21,19 @@ void run_job(caf::blocking_actor* worker, std::function<std::optional<std::strin
 }
 }  // namespace
 
-leaf_context::leaf_context(self_ptr self, std::uint64_t generation) : self_(self), generation_(generation) {
-  const auto& ctx = *self->state.ctx;
-  // Seeded per run, robot, node and attempt: reproducible whatever the thread count.
-  std::uint64_t s = ctx.seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(ctx.robot) << 40) ^
-                    (static_cast<std::uint64_t>(self->state.me) << 16) ^
-                    static_cast<std::uint64_t>(self->state.attempts);
-  rng_.seed(s);
+leaf_context::leaf_context(self_ptr self, std::uint64_t generation)
+    : self_(self), generation_(generation), attempt_(self->state.attempts) {}
+
+std::mt19937_64& leaf_context::rng() {
+  if (!rng_) {
+    const auto& ctx = *self_->state.ctx;
+    // Seeded per run, robot, node and attempt: reproducible whatever the thread count.
+    std::uint64_t s = ctx.seed * 0x9E3779B97F4A7C15ull ^ (static_cast<std::uint64_t>(ctx.robot) << 40) ^
+                      (static_cast<std::uint64_t>(self_->state.me) << 16) ^
+                      static_cast<std::uint64_t>(attempt_);
+    rng_.emplace(s);
+  }
+  return *rng_;
 }
 
 run_env& leaf_context::env() const {

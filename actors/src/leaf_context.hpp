@@ -41,7 +41,7 @@ class leaf_context : public behaviors::behavior_context {
   const task::behavior_spec& spec() const override;
   double speed() const override;
   double claim_window() const override;
-  std::mt19937_64& rng() override { return rng_; }
+  std::mt19937_64& rng() override;
 
   /// A timer of this run came due (one of an older run or a cancelled one is ignored).
   void fire(std::uint64_t token);
@@ -65,11 +65,14 @@ class leaf_context : public behaviors::behavior_context {
 
   self_ptr self_;
   std::uint64_t generation_;
+  int attempt_;  // the leaf's attempt this run is (the seed's)
   behaviors::timer_id next_timer_ = 0;
   std::map<behaviors::timer_id, std::function<void()>> timers_;
   std::map<behaviors::timer_id, std::function<void(std::optional<std::string>)>> jobs_;
   std::map<behaviors::timer_id, std::chrono::steady_clock::time_point> outside_;
-  std::mt19937_64 rng_;
+  // Seeded when first asked for (a seeding costs thousands of instructions; most behaviors
+  // never draw).
+  std::optional<std::mt19937_64> rng_;
   bool closed_ = false;
 };
 

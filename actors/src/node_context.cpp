@@ -4,14 +4,6 @@
 
 namespace teamtree::actors {
 
-int node_context::slot_of(task::node_index i) const {
-  task::node_index p = tree->at(i).parent;
-  const auto& siblings = p < 0 ? tree->roots() : tree->at(p).children;
-  for (size_t k = 0; k < siblings.size(); ++k)
-    if (siblings[k] == i) return static_cast<int>(k);
-  return 0;
-}
-
 bool node_context::remaining_matters(task::node_index i) const {
   for (task::node_index p = tree->at(i).parent; p >= 0; p = tree->at(p).parent)
     if (tree->at(p).kind == task::node_kind::or_node) return true;

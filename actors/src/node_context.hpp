@@ -39,7 +39,7 @@ struct node_context {
     return p < 0 ? robot_actor : nodes[static_cast<size_t>(p)];
   }
   /// The node's place among its parent's children (a root's among the roots).
-  int slot_of(task::node_index i) const;
+  int slot_of(task::node_index i) const { return tree->at(i).slot; }
   /// Whether an OR lies above node i: only then does its remaining work matter upward
   /// (OR weighs its children by it), so only then is a change of it news for the parent.
   bool remaining_matters(task::node_index i) const;

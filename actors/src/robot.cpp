@@ -131,14 +131,9 @@ bool takes_part(const robot_state& st, int r, robot_activity a) {
 void update_activity(robot_ptr self) {
   auto& st = self->state;
   if (st.activity == robot_activity::starting) return;  // until go: nothing runs yet
-  robot_activity a = robot_activity::idle;
-  for (const auto& l : st.leaves) {
-    if (l.last.phase == leaf_phase::working) {
-      a = robot_activity::working;
-      break;
-    }
-    if (l.last.phase != leaf_phase::idle) a = robot_activity::holding;
-  }
+  robot_activity a = st.leaves_working > 0 ? robot_activity::working
+                     : st.leaves_busy > 0  ? robot_activity::holding
+                                           : robot_activity::idle;
   if (a == st.activity) return;
   if (a == robot_activity::working) st.cfg.env->working_robots.fetch_add(1);
   if (st.activity == robot_activity::working) st.cfg.env->working_robots.fetch_sub(1);
@@ -274,6 +269,8 @@ void on_leaf(robot_ptr self, const leaf_msg& m) {
   auto it = st.leaf_of.find(m.node);
   if (it == st.leaf_of.end()) return;
   auto& l = st.leaves[it->second];
+  st.leaves_working += (m.phase == leaf_phase::working) - (l.last.phase == leaf_phase::working);
+  st.leaves_busy += (m.phase != leaf_phase::idle) - (l.last.phase != leaf_phase::idle);
   l.last = m;
   bool finished = m.status == node_status::done || m.status == node_status::failed;
   if (m.enabled && m.level > 0 && !finished && !m.full) {

@@ -39,6 +39,10 @@ struct robot_state {
   std::map<task::node_index, size_t> leaf_of;
   std::set<size_t> wanted;  // leaves enabled with a level, not finished, not full (by place)
   std::map<size_t, std::chrono::steady_clock::time_point> wanted_since;
+  // Leaves whose last report is working, and not idle (holding, paused or working): the robot's
+  // activity without a pass over its leaves at every report.
+  int leaves_working = 0;
+  int leaves_busy = 0;
   std::map<std::string, bool> world;
   std::map<std::string, std::string> values;  // the world\'s values as JSON, as this robot knows them
   std::set<std::string> busy_resources;

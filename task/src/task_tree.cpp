@@ -21,9 +21,11 @@ size_t count_nodes(const task_spec& spec) {
   return count;
 }
 
-tree_node make_node(const task_spec& spec, const expr& e, std::string id, node_index parent, int depth) {
+tree_node make_node(const task_spec& spec, const expr& e, std::string id, node_index parent, int depth,
+                    size_t slot) {
   tree_node n;
   n.id = std::move(id);
+  n.slot = static_cast<int>(slot);
   n.kind = e.kind;
   n.parent = parent;
   n.depth = depth;
@@ -70,13 +72,13 @@ task_tree task_tree::build(const task_spec& spec) {
     const node_index me = static_cast<node_index>(t.nodes_.size());
     if (p.parent < 0) {
       t.roots_.push_back(me);
-      t.nodes_.push_back(make_node(spec, *p.e, std::to_string(p.index), -1, 0));
+      t.nodes_.push_back(make_node(spec, *p.e, std::to_string(p.index), -1, 0, p.index));
     } else {
       tree_node& parent = t.nodes_[static_cast<size_t>(p.parent)];
       std::string id = parent.id + "." + std::to_string(p.index);
       const int depth = parent.depth + 1;
       parent.children.push_back(me);
-      t.nodes_.push_back(make_node(spec, *p.e, std::move(id), p.parent, depth));
+      t.nodes_.push_back(make_node(spec, *p.e, std::move(id), p.parent, depth, p.index));
     }
     const auto& kids = p.e->children;
     for (size_t i = kids.size(); i-- > 0;) stack.push_back({&kids[i], me, i});

@@ -7,7 +7,9 @@
 //   does this, but its queue is a singly linked list, so a theft walks the victim's whole queue
 //   under the owner's lock; a claim that wakes the 10,000 copies of a node queues 10,000 jobs
 //   on one worker, and the team ran 4–6× slower than with one shared queue. Ours is the same
-//   policy on a queue that both ends reach in constant time (actors/src/scheduler.cpp).
+//   policy on a queue that both ends reach in constant time, run by our own workers, which skip
+//   the logger bookkeeping CAF's do around every job (a fifth of a chain of hops' instructions,
+//   though CAF's log level is quiet; actors/src/scheduler.cpp).
 // sharing: one queue for all workers, behind a mutex; every message may wake a sleeping
 //   worker (a system call), so a chain of hops costs two to three times as much.
 

@@ -22,6 +22,7 @@ struct tree_node {
   node_index parent = -1;
   std::vector<node_index> children;
   int depth = 0;
+  int slot = 0;            // its place among its parent's children (a root: among the roots)
   behavior_spec behavior;  // leaves only
   source_pos pos;
 
