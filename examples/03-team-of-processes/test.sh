@@ -9,13 +9,8 @@ here="$source_dir/examples/03-team-of-processes"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 # A world port whose next two ports are free too (the robots' ports: world + 1 + rank).
-port=""
-for p in $(shuf -i 20000-60000 -n 50); do
-  taken=0
-  for q in $p $((p + 1)) $((p + 2)); do (echo >"/dev/tcp/127.0.0.1/$q") 2>/dev/null && taken=1; done
-  [[ $taken == 0 ]] && { port=$p; break; }
-done
-[[ -n "$port" ]] || { echo "no free ports"; exit 1; }
+source "$source_dir/examples/free_port.sh"
+port="$(free_port 3)" || { echo "no free ports"; exit 1; }
 sed -E "s/^  port: [0-9]+$/  port: $port/" "$here/team.yaml" >"$work/team.yaml"
 bash "$source_dir/examples/check_output.sh" "$here/expected.txt" "^team |^  r[0-9]+:" 's/, makespan .*//' -- \
   "$teamtree" launch "$work/team.yaml" --timeout 60

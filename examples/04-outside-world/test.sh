@@ -14,14 +14,7 @@ cleanup() {
   rm -rf "$work"
 }
 trap cleanup EXIT
-free_port() {  # a port nobody listens on, with the next two free too
-  for p in $(shuf -i 20000-60000 -n 50); do
-    local taken=0
-    for q in $p $((p + 1)) $((p + 2)); do (echo >"/dev/tcp/127.0.0.1/$q") 2>/dev/null && taken=1; done
-    [[ $taken == 0 ]] && { echo "$p"; return; }
-  done
-  return 1
-}
+source "$3/examples/free_port.sh"
 check() {  # check FILE: the run is done and the work went where it could
   grep -q "^outcome: done" "$1" || { echo "not done:"; cat "$1"; exit 1; }
   grep -q "r1 start pick(cup)" "$1" || { echo "pick did not run on r1:"; cat "$1"; exit 1; }
