@@ -70,6 +70,12 @@ void decision_latency(const json& d) {
               << num(c, "robot_reaction_median_us") << " µs | " << num(c, "raw_caf_same_hops_us") << " µs | "
               << num(c, "ratio") << "× |\n";
   std::cout << "\n";
+  if (d.contains("raw_caf_struct_hop_teamtree_scheduler_us"))
+    std::cout << "A raw hop costs " << num(d, "raw_caf_struct_hop_us")
+              << " µs on CAF's own scheduler (the ratio's "
+              << "base) and " << num(d, "raw_caf_struct_hop_teamtree_scheduler_us")
+              << " µs on teamtree's (`actors::configure_scheduler`: CAF's worker loop without its per-job "
+                 "logger bookkeeping).\n\n";
 }
 
 void claim_latency(const json& d) {

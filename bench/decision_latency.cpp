@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "raw_caf.hpp"
+#include "teamtree/actors/scheduler.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/sim/team_run.hpp"
 #include "teamtree/task/task_tree.hpp"
@@ -65,7 +66,13 @@ nlohmann::json measure(const std::string& name, const std::string& expr, int thr
           {"hops", hops},
           {"latency_median_us", median},
           {"latency_max_us", max},
+          {"latency_p25_us", gaps.empty() ? 0 : gaps[gaps.size() / 4]},
+          {"latency_p75_us", gaps.empty() ? 0 : gaps[gaps.size() * 3 / 4]},
           {"robot_reaction_median_us", report.latency_median_us},
+          {"messages_per_decision", report.robots.empty() || report.robots[0].behaviors.empty()
+                                        ? 0.0
+                                        : static_cast<double>(report.messages_local) /
+                                              static_cast<double>(report.robots[0].behaviors.size())},
           {"raw_caf_same_hops_us", raw},
           {"ratio", raw > 0 ? median / raw : 0}};
 }
@@ -84,6 +91,15 @@ int main(int argc, char** argv) {
     caf::actor_system sys{cfg};
     out["raw_caf_hop_us"] = bench::raw_hop_us(sys, 16, 2000, 7);
     out["raw_caf_struct_hop_us"] = bench::raw_struct_hop_us(sys, 16, 2000, 7);
+  }
+  {
+    // The same ring on teamtree's scheduler (what a run uses): how much of the gap is CAF's
+    // own worker loop rather than teamtree's hops.
+    caf::actor_system_config cfg;
+    bench::register_bench_messages(cfg);
+    actors::configure_scheduler(cfg, actors::scheduler_policy::stealing, static_cast<std::size_t>(threads));
+    caf::actor_system sys{cfg};
+    out["raw_caf_struct_hop_teamtree_scheduler_us"] = bench::raw_struct_hop_us(sys, 16, 2000, 7);
   }
   // Compare with the struct ring: teamtree's messages are structs too.
   double hop = out["raw_caf_struct_hop_us"];

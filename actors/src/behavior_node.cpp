@@ -361,6 +361,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
   self->state.world_actor = std::move(world);
   const auto& c = *self->state.ctx;
   self->state.remaining_matters = c.remaining_matters(me);
+  self->state.last_view.remaining = c.initial_remaining[static_cast<size_t>(me)];
   c.enter_team(self, me);
   return {
       [self](const activation_msg& m) {

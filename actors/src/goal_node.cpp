@@ -28,7 +28,8 @@ struct goal_state {
   std::vector<std::string> child_fail_paths;
   node_status status = node_status::inactive;
   bool claimed_here = false;  // exclusive goal: stays ACTIVE here between its children
-  bool reported = false;
+  // The parent's view of us before our first report (an idle goal with its whole work to do):
+  // a first report that says nothing new is not sent.
   task::child_view last_view;
   report_numbers reports;                    // numbers the reports to the parent (stale_withdrawal.hpp)
   std::optional<task::activation> withheld;  // a stale withdrawal (stale_withdrawal.hpp)
@@ -106,25 +107,23 @@ void update(caf::stateful_actor<goal_state>* self) {
   v.active_elsewhere =
       st.peers.claimed() && st.status != node_status::done && st.status != node_status::failed;
   v.achieved = st.status == node_status::done;
-  v.remaining = st.status == node_status::done ? 0 : task::remaining_work(n.kind, st.children);
   // Remaining work and progress are read only by an OR above: without one, not worked out.
+  v.remaining =
+      st.status == node_status::done || !st.remaining_matters ? 0 : task::remaining_work(n.kind, st.children);
   v.progressed = st.remaining_matters &&
                  std::any_of(st.children.begin(), st.children.end(), [](const task::child_view& c) {
                    return c.status == node_status::done || c.progressed;
                  });
-  bool changed = !st.reported || v.status != st.last_view.status ||
-                 v.active_here != st.last_view.active_here ||
+  bool changed = v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
                  v.active_elsewhere != st.last_view.active_elsewhere ||
                  (st.remaining_matters &&
                   (v.remaining != st.last_view.remaining || v.progressed != st.last_view.progressed));
   // A root reports to its robot, which needs only the end of the task (DONE or FAILED).
   if (n.parent < 0 && v.status != node_status::done && v.status != node_status::failed) {
-    st.reported = true;
     st.last_view = v;
     return;
   }
   if (!changed) return;
-  st.reported = true;
   st.last_view = v;
   auto seq = st.reports.next(v.active_here);
   status_msg m{ctx.slot_of(st.me), v.status, v.active_here, v.active_elsewhere, v.achieved, v.remaining, {},
@@ -158,6 +157,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
   st.me = me;
   const task::tree_node& n = st.ctx->tree->at(me);
   st.remaining_matters = st.ctx->remaining_matters(me);
+  st.last_view.remaining = st.ctx->initial_remaining[static_cast<size_t>(me)];
   // Who reads a goal's claim at a peer: an exclusive goal itself (claimed), a joint one (its
   // level), and an OR parent (the child active elsewhere gets the activation). A shared goal
   // under THEN, AND or WHILE, or a root, has nobody to tell.

@@ -61,10 +61,9 @@ void report(leaf_ptr self) {
   // WHILE's "c is achieved" is team knowledge: here, or at a peer that maintains it.
   v.achieved = st.status != node_status::done && (st.achieved || st.peers.achieved());
   v.remaining = st.status == node_status::done ? 0 : n.behavior.duration;
-  if (!st.reported || v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
+  if (v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
       v.active_elsewhere != st.last_view.active_elsewhere || v.achieved != st.last_view.achieved ||
       (st.remaining_matters && v.remaining != st.last_view.remaining)) {
-    st.reported = true;
     st.last_view = v;
     auto seq = st.reports.next(v.active_here);
     status_msg m{ctx.slot_of(st.me),
@@ -101,9 +100,10 @@ void report(leaf_ptr self) {
     l.full = l.engaged >= n.behavior.max_agents;
   }
   // The arbiter needs a level only while the leaf is enabled: a later THEN step's level
-  // changing (it sees the task coming) is no news for it.
+  // changing (it sees the task coming) is no news for it. Whether a leaf that is not enabled
+  // has a level at all is: a stall's explanation names the leaves that wait.
   const leaf_msg& o = st.last_leaf;
-  bool level_news = l.level != o.level && (l.enabled || o.enabled);
+  bool level_news = l.level != o.level && (l.enabled || o.enabled || (l.level > 0) != (o.level > 0));
   if (!st.leaf_reported || level_news || l.enabled != o.enabled || l.status != o.status ||
       l.phase != o.phase || l.order != o.order || l.full != o.full || l.engaged != o.engaged ||
       l.claims != o.claims || l.claim_score != o.claim_score || l.claim_robot != o.claim_robot ||

@@ -58,11 +58,13 @@ struct leaf_state {
   std::map<std::string, bool> world;          // the robot's view, while running
   std::map<std::string, std::string> values;  // and of the world's values, as JSON
   world_api world_actor;
-  // What was last reported, so that only changes are sent.
-  bool reported = false;
+  // What was last reported, so that only changes are sent. Before the first report the parent
+  // and the robot hold the view an idle leaf has (the parent: the leaf's whole work still to
+  // do), so a first report that says nothing new is not sent (a later step's leaf, given its
+  // not-enabled level, would tell both).
   task::child_view last_view;
   leaf_msg last_leaf;
-  bool leaf_reported = false;
+  bool leaf_reported = true;
   report_numbers reports;                    // numbers the reports to the parent (stale_withdrawal.hpp)
   std::optional<task::activation> withheld;  // a stale withdrawal (stale_withdrawal.hpp)
   task::peer_state peers;

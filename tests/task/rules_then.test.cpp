@@ -104,9 +104,24 @@ TEST_CASE("then/levels scale with the input level", "[rules][then]") {
 TEST_CASE("then/a step that may not run yet enables nothing under it", "[rules][then]") {
   // §3: "Nothing under a THEN starts before its earlier siblings are DONE on some robot": a
   // THEN that is itself a later step of an outer THEN receives (a·d, not enabled) and must not
-  // let its own first step run; the levels still flow (the task is seen coming).
+  // let its own first step run. Its first step sees the task coming; its later ones get nothing
+  // until it is enabled (their levels would change at every step above, read by nobody).
   auto out = then_of(waiting(0.5), {inactive(), inactive()});
-  CHECK(out == std::vector<activation>{waiting(0.5), waiting(0.25)});
+  CHECK(out == std::vector<activation>{waiting(0.5), nothing()});
+  CHECK(then_of(waiting(0.5), {done(), inactive(), inactive()}) ==
+        std::vector<activation>{nothing(), waiting(0.5), nothing()});
+}
+
+TEST_CASE("then/a step suspended while it works keeps its working child's level", "[rules][then]") {
+  // A THEN that is a WHILE's x, when c is lost: the child working here must hear (a, not
+  // enabled) to suspend, not 0 (an abort). A later child working here (it started before its
+  // robot heard of a change) keeps it too.
+  CHECK(then_of(waiting(0.5), {active_here(), inactive()}) ==
+        std::vector<activation>{waiting(0.5), nothing()});
+  auto late = then_of(waiting(0.5), {inactive(), active_here()});
+  CHECK(late[0] == waiting(0.5));
+  CHECK(late[1].level > 0);
+  CHECK_FALSE(late[1].enabled);
 }
 
 TEST_CASE("then/lookahead 2 shows two later steps at a·d and a·d²", "[rules][then]") {

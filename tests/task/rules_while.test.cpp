@@ -111,6 +111,18 @@ TEST_CASE("while/a WHILE that may not run yet enables neither child", "[rules][w
   CHECK_FALSE(out[1].enabled);
 }
 
+TEST_CASE("while/a WHILE that may not run yet shows its level to c only, x at work keeps it",
+          "[rules][while]") {
+  // x would not be enabled before c holds, so it sees nothing of a later step's level; x
+  // working here (an outer WHILE lost its condition) keeps a level, to suspend.
+  auto idle = while_of(waiting(0.5), inactive(), inactive());
+  CHECK(idle[0] == nothing());
+  CHECK(idle[1] == waiting(0.5));
+  auto working = while_of(waiting(0.5), active_here(), maintaining_not_held());
+  CHECK(working[0].level > 0);
+  CHECK_FALSE(working[0].enabled);
+}
+
 TEST_CASE("while/a DONE or FAILED goal or level 0 gives both children nothing", "[rules][while]") {
   std::vector<child_view> c{active_here(), held_here()};
   CHECK(child_activations(node_kind::while_node, full(), node_status::done, c) ==

@@ -19,11 +19,10 @@ std::string to_string(node_status s) {
   return "?";
 }
 
-std::vector<activation> child_activations(node_kind k, activation in, node_status self,
-                                          const std::vector<child_view>& children, const rule_params& p) {
-  // A node that is DONE or FAILED, or receives nothing, sends 0 to all its children.
-  if (self == node_status::done || self == node_status::failed || in.level <= 0)
-    return std::vector<activation>(children.size());
+namespace {
+
+std::vector<activation> rule_of(node_kind k, activation in, const std::vector<child_view>& children,
+                                const rule_params& p) {
   switch (k) {
     case node_kind::then_node:
       return rules::then_rule(in, children, p);
@@ -36,7 +35,27 @@ std::vector<activation> child_activations(node_kind k, activation in, node_statu
     case node_kind::behavior:
       break;
   }
-  return {};
+  return std::vector<activation>(children.size());
+}
+
+}  // namespace
+
+std::vector<activation> child_activations(node_kind k, activation in, node_status self,
+                                          const std::vector<child_view>& children, const rule_params& p) {
+  // A node that is DONE or FAILED, or receives nothing, sends 0 to all its children.
+  if (self == node_status::done || self == node_status::failed || in.level <= 0)
+    return std::vector<activation>(children.size());
+  auto out = rule_of(k, in, children, p);
+  if (in.enabled) return out;
+  // A goal that may not run yet (a later THEN step, a WHILE's x while c does not hold) passes
+  // its level on to the children it would enable first, which see the task coming, and to those
+  // working here, which need it to suspend. The others get nothing: nothing under it may start,
+  // and their levels would change at every change above, all through each later subtree at each
+  // step of the task, read by nobody but the live view.
+  auto first = rule_of(k, activation{in.level, true}, children, p);
+  for (size_t i = 0; i < out.size(); ++i)
+    if (!first[i].enabled && !children[i].active_here) out[i] = activation{};
+  return out;
 }
 
 node_status goal_status(node_kind k, const std::vector<child_view>& children) {

@@ -35,7 +35,9 @@ struct child_view {
   bool progressed = false;                     // part of it is DONE (team view): an OR keeps to it
 };
 
-/// The activation for each child of a goal of kind `k` that receives `in`.
+/// The activation for each child of a goal of kind `k` that receives `in`. A goal that is not
+/// enabled passes its level only to the children it would enable first and to those active here
+/// (docs/semantics.md §3); the others get 0.
 std::vector<activation> child_activations(node_kind k, activation in, node_status self,
                                           const std::vector<child_view>& children, const rule_params& p = {});
 
