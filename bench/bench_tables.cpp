@@ -70,6 +70,11 @@ void decision_latency(const json& d) {
               << num(c, "robot_reaction_median_us") << " µs | " << num(c, "raw_caf_same_hops_us") << " µs | "
               << num(c, "ratio") << "× |\n";
   std::cout << "\n";
+  for (const auto& c : d["cases"])
+    if (c.contains("latency_cold_median_us"))
+      std::cout << "Cold (each case's first run, on a machine idle before it; the table has the second): "
+                << c.value("case", "?") << " " << num(c, "latency_cold_median_us") << " µs.\n";
+  std::cout << "\n";
   if (d.contains("raw_caf_struct_hop_teamtree_scheduler_us"))
     std::cout << "A raw hop costs " << num(d, "raw_caf_struct_hop_us")
               << " µs on CAF's own scheduler (the ratio's "

@@ -104,7 +104,17 @@ int main(int argc, char** argv) {
   // Compare with the struct ring: teamtree's messages are structs too.
   double hop = out["raw_caf_struct_hop_us"];
   out["threads"] = threads;
-  out["cases"] = {measure("then_chain_200", bench::then_chain(200), threads, hop),
-                  measure("binary_tree_depth_10", bench::binary_then_tree(10), threads, hop)};
+  // On this VM the first second or so after the machine was idle runs a chain of hops across
+  // both workers about twice as slow (run alone after 15 s idle: chain 9.6–10 µs; right after
+  // another run: 5–6 µs); the raw ring hardly notices. Each case runs once first: that run's
+  // median is kept as the cold figure, the second run's is the case's.
+  auto warm = [&](const std::string& name, const std::string& expr) {
+    auto cold = measure(name, expr, threads, hop);
+    auto j = measure(name, expr, threads, hop);
+    j["latency_cold_median_us"] = cold["latency_median_us"];
+    return j;
+  };
+  out["cases"] = {warm("then_chain_200", bench::then_chain(200)),
+                  warm("binary_tree_depth_10", bench::binary_then_tree(10))};
   std::cout << out.dump(2) << "\n";
 }
