@@ -45,16 +45,17 @@ std::vector<activation> child_activations(node_kind k, activation in, node_statu
   // A node that is DONE or FAILED, or receives nothing, sends 0 to all its children.
   if (self == node_status::done || self == node_status::failed || in.level <= 0)
     return std::vector<activation>(children.size());
-  auto out = rule_of(k, in, children, p);
+  // Each rule's levels do not depend on whether the goal is enabled, and it enables a child
+  // only if the goal is: worked out once as if enabled, the children are then demoted here.
+  auto out = rule_of(k, activation{in.level, true}, children, p);
   if (in.enabled) return out;
   // A goal that may not run yet (a later THEN step, a WHILE's x while c does not hold) passes
-  // its level on to the children it would enable first, which see the task coming, and to those
-  // working here, which need it to suspend. The others get nothing: nothing under it may start,
-  // and their levels would change at every change above, all through each later subtree at each
-  // step of the task, read by nobody but the live view.
-  auto first = rule_of(k, activation{in.level, true}, children, p);
+  // its level on, not enabled, to the children it would enable first, which see the task
+  // coming, and to those working here, which need it to suspend. The others get nothing:
+  // nothing under it may start, and their levels would change at every change above, all
+  // through each later subtree at each step of the task, read by nobody but the live view.
   for (size_t i = 0; i < out.size(); ++i)
-    if (!first[i].enabled && !children[i].active_here) out[i] = activation{};
+    out[i] = out[i].enabled || children[i].active_here ? activation{out[i].level, false} : activation{};
   return out;
 }
 

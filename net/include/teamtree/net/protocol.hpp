@@ -12,8 +12,8 @@
 
 namespace teamtree::net {
 
-constexpr std::int32_t protocol_version =
-    4;  // 2: hello_done_msg; 3: courier, wants_state; 4: peer_ack_msg, hello_reply::about
+// 2: hello_done_msg; 3: courier, wants_state; 4: peer_ack_msg, hello_reply::about
+constexpr std::int32_t protocol_version = 4;
 
 /// Link → link: who I am, and the handles of my robot and of its courier (where my teammates'
 /// nodes send their peer messages to mine).
