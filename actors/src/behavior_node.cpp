@@ -235,6 +235,7 @@ void on_peer(leaf_ptr self, const peer_msg& m) {
     return;
   }
   if (st.peers.done() && st.status != node_status::done) {
+    if (m.status == node_status::done) st.done_by = m.robot;
     adopt(self, node_status::done, "by a teammate");
   } else if (st.peers.failed() && st.status != node_status::done && st.status != node_status::failed) {
     // The why travels with the failure, so the report says it whichever robot writes it.
@@ -353,6 +354,7 @@ void release_held(leaf_ptr self) {
     on_run_succeeded(self);
   }
   if (std::exchange(st.release_deferred, false)) on_activation(self);
+  if (auto m = std::exchange(st.deferred_start, std::nullopt)) start_run(self, *m);
 }
 
 caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_index me, world_api world) {
@@ -379,10 +381,14 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
       },
       [self](const start_msg& m) {
         auto g = self->state.ctx->env->guard(self);
+        auto& st = self->state;
+        // The team's state is on its way: it may say that this is done or held.
+        if (held_back(st)) return void(st.deferred_start = m);
         start_run(self, m);
       },
       [self](const abort_msg& m) {
         auto g = self->state.ctx->env->guard(self);
+        self->state.deferred_start.reset();
         abort_run(self, m.why);
         report(self);
       },
@@ -427,6 +433,12 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         st.phase = run_phase::running;
         on_run_succeeded(self);
       },
+      [self](const await_state_msg& m) {
+        auto g = self->state.ctx->env->guard(self);
+        auto& st = self->state;
+        for (auto r : m.robots)
+          if (r != st.ctx->robot && !st.synced_from.count(r)) st.awaiting_sync.insert(r);
+      },
       [self](const quarantine_over_msg& m) {
         auto g = self->state.ctx->env->guard(self);
         if (m.force) self->state.awaiting_sync.clear();
@@ -464,7 +476,10 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         // A whole state is sent only once the sender has linked with us again: it is no late
         // claim of a robot we lost, though our robot's link news (revive) may still be on the
         // way — its claim must count, or we would take what it holds.
-        if (m.sync) st.peers.revive(m.robot);
+        if (m.sync) {
+          st.peers.revive(m.robot);
+          st.synced_from.insert(m.robot);
+        }
         on_peer(self, m);
         if (m.sync && self->state.awaiting_sync.erase(m.robot)) release_held(self);
       },
@@ -510,6 +525,11 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
       [self](const peer_lost_msg& m) {
         auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
+        // Its own word to the world may have died with it (killed right after the end): the
+        // world must remember its DONE for its restart after we have all left.
+        if (!m.finished && st.status == node_status::done && st.done_by == m.robot &&
+            st.ctx->env->across_processes())
+          st.ctx->env->send_world(self, st.world_actor, world_set_msg{done_mark(st.me, m.robot), true});
         st.links.remove(m.robot);
         drop_unanswered(st, m.robot);
         if (st.peers.drop_robot(m.robot)) {

@@ -71,9 +71,12 @@ struct leaf_state {
   task::peer_news told;
   peer_links links;  // peer copies in other processes
   bool remaining_matters = false;
-  // After a freeze (docs/semantics.md §8): the teammates whose state we wait for, and the
-  // timers and jobs of the run that came due meanwhile, held back.
+  // After a freeze, or while meeting the team (docs/semantics.md §8): the teammates whose
+  // state we wait for, and the start, timers and jobs that came meanwhile, held back.
   std::set<int> awaiting_sync;
+  std::set<int> synced_from;  // teammates whose whole state has come since we started
+  std::optional<start_msg> deferred_start;
+  int done_by = -1;  // the teammate whose DONE we adopted: the world hears it if it is lost
   std::vector<std::uint64_t> deferred_timers;
   std::vector<job_done_msg> deferred_jobs;
   std::vector<std::shared_ptr<std::function<void()>>> deferred_closures;  // from outside (inbox)

@@ -89,6 +89,7 @@ void register_messages(caf::actor_system_config& cfg) {
   cfg.add_message_type<peer_ack_msg>("teamtree.peer_ack_msg");
   cfg.add_message_type<quarantine_msg>("teamtree.quarantine_msg");
   cfg.add_message_type<quarantine_over_msg>("teamtree.quarantine_over_msg");
+  cfg.add_message_type<await_state_msg>("teamtree.await_state_msg");
   cfg.add_message_type<robot_state_msg>("teamtree.robot_state_msg");
   cfg.add_message_type<team_ready_robots_msg>("teamtree.team_ready_robots_msg");
   cfg.add_message_type<peer_link_msg>("teamtree.peer_link_msg");

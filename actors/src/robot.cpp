@@ -203,8 +203,8 @@ void release(robot_state& st, task::node_index n) {
 void decide(robot_ptr self) {
   auto& st = self->state;
   st.decide_pending = false;
-  // After a freeze: nothing new before the team's state.
-  if (st.ended || st.cfg.env->quarantined() || st.relinking) return;
+  // After a freeze, or at the start: nothing new before the team's state.
+  if (st.ended || st.cfg.env->quarantined() || st.relinking || st.awaiting_world) return;
   int ordered =
       act(self, task::choose(candidates(st, true), st.busy_resources, &st.team, st.ctx->tree.get()));
   // A start is told by its leaf's confirmation; a refused one brings the robot back here.
@@ -528,6 +528,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
       },
       [self](frozen_atom, double gap) { on_frozen(self, gap); },
       [self](world_synced_atom) { on_world_synced(self); },
+      [self](const await_state_msg& m) { on_await_state(self, m); },
       [self](const quarantine_over_msg& m, std::uint64_t freeze) {
         if (freeze == self->state.freezes) end_quarantine(self, m.force);
       },

@@ -6,6 +6,17 @@
 
 namespace teamtree::actors {
 
+namespace {
+
+// How long we wait for the team's state before going on without those missing.
+std::chrono::steady_clock::duration state_deadline(const robot_state& st) {
+  return std::max<std::chrono::steady_clock::duration>(
+      quarantine_min, std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                          std::chrono::duration<double>(quarantine_factor * st.cfg.env->freeze_after_s)));
+}
+
+}  // namespace
+
 // Frozen (SIGSTOP, a debugger) long enough that teammates may have counted us lost and taken
 // our work: hold back every completion and start until each teammate has linked again and
 // sent its state, or until the deadline (those missing are then presumed gone).
@@ -25,10 +36,7 @@ void on_frozen(robot_ptr self, double gap) {
   quarantine_msg q{std::vector<std::int32_t>(st.awaiting.begin(), st.awaiting.end())};
   for (const auto& l : st.leaves) st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], q);
   self->send(st.cfg.driver, frozen_atom::value, gap);  // the driver has the link relink everyone
-  auto deadline = std::max<std::chrono::steady_clock::duration>(
-      quarantine_min, std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                          std::chrono::duration<double>(quarantine_factor * st.cfg.env->freeze_after_s)));
-  self->delayed_send(self, deadline, quarantine_over_msg{true}, st.freezes);
+  self->delayed_send(self, state_deadline(st), quarantine_over_msg{true}, st.freezes);
 }
 
 // `force`: the deadline. It also frees leaves still waiting for the state of a teammate whose
@@ -53,9 +61,21 @@ void end_quarantine(robot_ptr self, bool force) {
 
 void on_world_synced(robot_ptr self) {
   auto& st = self->state;
+  st.world_synced = true;
   if (!st.awaiting_world) return;
   st.awaiting_world = false;
   if (st.awaiting.empty()) end_quarantine(self, false);
+  changed(self);  // the start's wait for the world (no freeze) ends here
+}
+
+// Meeting the team, before go: what finished and what is held reaches us only after the
+// links are made (the teammates' state) and the world has answered our subscription. The
+// leaves wait for the first, the robot's decisions for the second.
+void on_await_state(robot_ptr self, const await_state_msg& m) {
+  auto& st = self->state;
+  if (!st.world_synced) st.awaiting_world = true;
+  for (const auto& l : st.leaves) st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], m);
+  self->delayed_send(self, state_deadline(st), quarantine_over_msg{true}, st.freezes);
 }
 
 }  // namespace teamtree::actors

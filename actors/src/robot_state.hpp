@@ -77,10 +77,12 @@ struct robot_state {
   // that died while we were frozen (the link had not heard yet). Nothing new starts until it
   // links again or the deadline passes.
   bool relinking = false;
-  // Across processes, after a freeze: the world has not yet sent its whole state again (the
-  // DONE of teammates that may have finished and left meanwhile).
+  // Across processes, after a freeze or at the start: the world has not yet sent its whole
+  // state (the DONE of teammates that may have finished and left meanwhile, or our own from an
+  // earlier run of this process). Nothing new starts meanwhile.
   bool awaiting_world = false;
-  std::string person_state;  // a person's: the last `state` sent to their page
+  bool world_synced = false;  // it has, once at least
+  std::string person_state;   // a person's: the last `state` sent to their page
 };
 
 using robot_ptr = caf::stateful_actor<robot_state>*;
@@ -104,5 +106,6 @@ void publish_person_state(robot_ptr self);
 void on_frozen(robot_ptr self, double gap);
 void end_quarantine(robot_ptr self, bool force);
 void on_world_synced(robot_ptr self);
+void on_await_state(robot_ptr self, const await_state_msg& m);
 
 }  // namespace teamtree::actors

@@ -32,6 +32,7 @@ struct link_state {
     caf::actor courier;
     bool alive = false;
     bool confirmed = false;  // it accepted us too: told to the driver as linked
+    bool working = false;    // its hello said it had met its team: it sends us its whole state
     bool left = false;       // said bye: its task was done; not knocked on again
     bool connecting = false;
     int attempt = 0;          // which connect() the callbacks in flight belong to
@@ -92,7 +93,8 @@ hello_msg my_hello(link_ptr self) {
                    caf::actor_cast<caf::actor>(self),
                    c.robot,
                    c.courier,
-                   self->state.was_frozen};
+                   self->state.was_frozen,
+                   self->state.linked_all};
 }
 
 // Tells teammate p that we have linked with the whole team (once we have): also one that links
@@ -108,13 +110,14 @@ void accept(link_ptr self, const hello_msg& h, bool confirmed) {
   auto confirm = [&] {
     if (!confirmed || p.confirmed) return;
     p.confirmed = true;
-    tell(self, self->state.cfg.driver, linked_msg{h.robot});
+    tell(self, self->state.cfg.driver, linked_msg{h.robot, p.working});
     say_ready(self, p);
   };
   if (p.alive && p.link == h.link) return confirm();
   // Linked before (it comes back, or we do after a freeze), or it asks: both sides may hold a
-  // stale view, so every node tells all. On a first link only what is not INACTIVE is news.
-  const bool full = p.link || h.wants_state;
+  // stale view, so every node tells all. So does a working robot to one still meeting its team
+  // (a restart, a late joiner), which waits for it. Else only what is not INACTIVE is news.
+  const bool full = p.link || h.wants_state || (self->state.linked_all && !h.working);
   if (p.dialed && p.dialed != h.link) self->demonitor(p.dialed);
   if (p.dialed != h.link) self->monitor(h.link);
   p.dialed = nullptr;
@@ -128,6 +131,7 @@ void accept(link_ptr self, const hello_msg& h, bool confirmed) {
   release_slot(self, h.robot);
   p.backoff = actors::link_retry_min;
   p.confirmed = false;
+  p.working = h.working;
   tell(self, self->state.cfg.robot, actors::team_link_msg{h.robot, h.robot_actor, h.courier, full});
   confirm();
 }
@@ -347,7 +351,7 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
         auto& p = it->second;
         if (p.confirmed) return;
         p.confirmed = true;
-        tell(self, self->state.cfg.driver, linked_msg{m.robot});
+        tell(self, self->state.cfg.driver, linked_msg{m.robot, p.working});
         say_ready(self, p);
       },
       [=](linked_all_atom) {

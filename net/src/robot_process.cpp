@@ -185,10 +185,15 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
 
     // Team news, the same while meeting the team and while working.
     std::set<int> live;
-    auto on_linked = [&](const linked_msg& m) { live.insert(m.robot); };
+    std::set<int> working;  // of those, the ones that had met their team: they hold state
+    auto on_linked = [&](const linked_msg& m) {
+      live.insert(m.robot);
+      if (m.working) working.insert(m.robot);
+    };
     // While meeting the team a loss is a warning (the run starts without that teammate).
     auto on_lost = [&](const lost_msg& m, const std::function<void(const std::string&)>& say) {
       live.erase(m.robot);
+      working.erase(m.robot);
       tell(say, who + ": lost robot '" + robots[static_cast<size_t>(m.robot)].id + "': " + m.why);
     };
     // Logs a refusal; true when it is this robot that was refused (fatal).
@@ -244,8 +249,12 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
                         std::to_string(c.controllers_timeout_s) + " s");
       }
     }
-    spdlog::info("robot '{}' starts with {} of {} teammates", my_id, live.size(), robots.size() - 1);
+    spdlog::info("robot '{}' starts with {} of {} teammates, waiting for the state of {} at work", my_id,
+                 live.size(), robots.size() - 1, working.size());
     self->send(robot, team_ready_robots_msg{std::vector<std::int32_t>(team_ready.begin(), team_ready.end())});
+    // Those linked that were working are telling our nodes their whole state: our leaves wait
+    // for it, and the robot for the world's, before anything starts.
+    self->send(robot, await_state_msg{std::vector<std::int32_t>(working.begin(), working.end())});
     env.send(self.ptr(), robot, go_atom::value);
 
     res.ran = true;

@@ -339,3 +339,107 @@ SCENARIO("behavior_node/a claim that comes before its robot's link is answered o
     }
   }
 }
+
+SCENARIO("behavior_node/while meeting the team a start waits for the state of every teammate linked",
+         "[actors][behavior][peers][join]") {
+  // docs/semantics.md §8: a robot that restarts learns what it finished before from its
+  // teammates' state, which its links bring after its first decision may have been made.
+  GIVEN("leaf a of a THEN b, in a team of three processes, told to await robots 1 and 2") {
+    node_fixture f("a THEN b", leaf, 3);
+    auto [copy1, box1] = f.probe();
+    auto [copy2, box2] = f.probe();
+    f.tell(ta::peer_link_msg{1, copy1, true});
+    f.tell(ta::peer_link_msg{2, copy2, true});
+    auto idle = from_teammate(node_status::inactive);
+    idle.robot = 2;
+    idle.sync = true;
+    WHEN("robot 2's whole state came already, then the wait, an activation and a start order") {
+      f.tell(idle);
+      f.tell(ta::await_state_msg{{1, 2}});
+      f.tell(activation_msg{1.0, true});
+      start_leaf(f);
+      THEN("nothing starts while robot 1's state is missing") {
+        CHECK_FALSE(traced(f, "start"));
+      }
+      AND_WHEN("robot 1's state says it finished the leaf") {
+        auto done = from_teammate(node_status::done);
+        done.sync = true;
+        f.tell(done);
+        THEN("the leaf is done by a teammate and the order is refused: nothing started") {
+          CHECK_FALSE(traced(f, "start"));
+          CHECK(traced(f, "done"));
+          CHECK(f.node(0).of<status_msg>().back().status == node_status::done);
+        }
+      }
+      AND_WHEN("robot 1's state says nothing is done or held there") {
+        auto nothing = from_teammate(node_status::inactive);
+        nothing.sync = true;
+        f.tell(nothing);
+        THEN("the order held back is carried out") {
+          CHECK(traced(f, "start"));
+        }
+      }
+      AND_WHEN("robot 1's state never comes and the robot's deadline passes") {
+        f.tell(ta::quarantine_over_msg{true});
+        THEN("the order is carried out without it") {
+          CHECK(traced(f, "start"));
+        }
+      }
+      AND_WHEN("the robot stops the held order instead") {
+        f.tell(ta::abort_msg{leaf, "robot stopping"});
+        auto nothing = from_teammate(node_status::inactive);
+        nothing.sync = true;
+        f.tell(nothing);
+        THEN("it is not carried out later") {
+          CHECK_FALSE(traced(f, "start"));
+        }
+      }
+    }
+  }
+  GIVEN("leaf a of a THEN b, told to await nobody (the robot met nobody)") {
+    node_fixture f("a THEN b", leaf, 3);
+    f.tell(ta::await_state_msg{{}});
+    f.tell(activation_msg{1.0, true});
+    start_leaf(f);
+    THEN("the start order is carried out at once") {
+      CHECK(traced(f, "start"));
+    }
+  }
+}
+
+SCENARIO("behavior_node/a lost teammate's DONE is written to the world for its restart",
+         "[actors][behavior][peers][world]") {
+  // Its own word to the world may have died with it; the world alone can tell a restart after
+  // the team has left what the robot finished before.
+  GIVEN("leaf a of a THEN b, across processes, that adopted robot 1's DONE") {
+    node_fixture f("a THEN b", leaf, 3);
+    auto [copy1, box1] = f.probe();
+    f.tell(ta::peer_link_msg{1, copy1, false});
+    f.tell(from_teammate(node_status::done));
+    REQUIRE(traced(f, "done"));
+    auto marks = [&] {
+      std::vector<std::string> out;
+      for (const auto& m : f.world().of<ta::world_set_msg>())
+        if (m.value) out.push_back(m.predicate);
+      return out;
+    };
+    WHEN("robot 2 is lost") {
+      f.tell(ta::peer_lost_msg{2, false});
+      THEN("nothing is written") {
+        CHECK(marks().empty());
+      }
+    }
+    WHEN("robot 1 leaves, done") {
+      f.tell(ta::peer_lost_msg{1, true});
+      THEN("nothing is written: it wrote its own before it left") {
+        CHECK(marks().empty());
+      }
+    }
+    WHEN("robot 1 is lost") {
+      f.tell(ta::peer_lost_msg{1, false});
+      THEN("the world is told that robot 1 finished it") {
+        CHECK(marks() == std::vector<std::string>{ta::done_mark(leaf, 1)});
+      }
+    }
+  }
+}

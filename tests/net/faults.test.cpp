@@ -133,11 +133,13 @@ SCENARIO("a robot process killed while it holds a claim: the others take its wor
             for (const auto& n : own_nodes(r)) x_by_survivor = x_by_survivor || n == "0.2.1";
           CHECK(x_by_survivor);
           check_each_once(count_nodes(done));
-          // What the victim finished before it died was never started again.
-          for (const auto& n : ended_nodes(victim_ev, victim))
+          // What the victim finished before it died was never started again. (A survivor may
+          // have started it at the victim's moment, and yielded: a contest, not a redo.)
+          for (const auto& e : events_of(victim_ev, "end"))
             for (const auto& s : events_of(t.events(survivors), "start")) {
-              INFO(s.robot << " started " << s.label << " at " << s.t);
-              CHECK(s.node != n);
+              INFO(s.robot << " started " << s.label << " at " << s.t << ", " << victim << " ended it at "
+                           << e.t);
+              CHECK((s.node != e.node || s.t <= e.t));
             }
           AND_THEN("the survivors printed 'lost robot <victim>' and list it in their reports' lost") {
             for (size_t i = 0; i < survivors.size(); ++i) {

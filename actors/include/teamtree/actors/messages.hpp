@@ -128,6 +128,16 @@ struct quarantine_over_msg {
   bool force = false;
 };
 
+/// Driver → robot → its leaves, in a team across processes, before go: the teammates linked
+/// while this robot met the team. Each tells every node its whole state (our hello asked for
+/// it), and a leaf starts and completes nothing until each has — or until the robot's deadline
+/// (quarantine_over_msg{force}). A robot that restarts (or joins a running team) must not redo
+/// what was finished, nor take what a teammate holds, because its decision was quicker than
+/// the team's news.
+struct await_state_msg {
+  std::vector<std::int32_t> robots;
+};
+
 /// Robot → node: the copies of this node on another robot (across processes) are reached
 /// through that robot's courier, which hands them what they are sent; the node tells its
 /// copy its whole state at once (a robot that joins or comes back learns what is done and
@@ -316,6 +326,10 @@ typename Inspector::result_type inspect(Inspector& f, quarantine_msg& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, quarantine_over_msg& x) {
   return f(caf::meta::type_name("quarantine_over_msg"), x.force);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, await_state_msg& x) {
+  return f(caf::meta::type_name("await_state_msg"), x.robots);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_link_msg& x) {

@@ -12,8 +12,9 @@
 
 namespace teamtree::net {
 
-// 2: hello_done_msg; 3: courier, wants_state; 4: peer_ack_msg, hello_reply::about
-constexpr std::int32_t protocol_version = 4;
+// 2: hello_done_msg; 3: courier, wants_state; 4: peer_ack_msg, hello_reply::about;
+// 5: hello_msg::working
+constexpr std::int32_t protocol_version = 5;
 
 /// Link → link: who I am, and the handles of my robot and of its courier (where my teammates'
 /// nodes send their peer messages to mine).
@@ -29,6 +30,10 @@ struct hello_msg {
   /// This process was frozen: it waits for the whole state of every teammate, also of the
   /// nodes that have nothing to tell (else those tell only what is done, claimed or held).
   bool wants_state = false;
+  /// This process has met its team (it works, or is about to). One that has not may be a
+  /// restart or a late joiner: a working teammate tells it its whole state, and it starts
+  /// nothing before that state is in (docs/semantics.md §8).
+  bool working = false;
 };
 
 /// The answer to hello: accepted (with the answerer's own hello) or refused with why.
@@ -81,6 +86,7 @@ using linked_all_atom = caf::atom_constant<caf::atom("tt_allnk")>;
 /// Link → its process: a teammate joined, was lost, or this robot was refused (fatal).
 struct linked_msg {
   std::int32_t robot = 0;
+  bool working = false;  // it had met its team: it is telling our nodes its whole state
 };
 struct lost_msg {
   std::int32_t robot = 0;
@@ -95,7 +101,7 @@ struct refused_msg {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, hello_msg& x) {
   return f(caf::meta::type_name("hello_msg"), x.protocol, x.team, x.robot_id, x.robot, x.fingerprint, x.link,
-           x.robot_actor, x.courier, x.wants_state);
+           x.robot_actor, x.courier, x.wants_state, x.working);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, hello_reply& x) {
@@ -119,7 +125,7 @@ typename Inspector::result_type inspect(Inspector& f, team_ready_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, linked_msg& x) {
-  return f(caf::meta::type_name("linked_msg"), x.robot);
+  return f(caf::meta::type_name("linked_msg"), x.robot, x.working);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, lost_msg& x) {
