@@ -529,6 +529,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
       [self](frozen_atom, double gap) { on_frozen(self, gap); },
       [self](world_synced_atom) { on_world_synced(self); },
       [self](const await_state_msg& m) { on_await_state(self, m); },
+      [self](state_wait_over_atom) { on_state_wait_over(self); },
       [self](const quarantine_over_msg& m, std::uint64_t freeze) {
         if (freeze == self->state.freezes) end_quarantine(self, m.force);
       },

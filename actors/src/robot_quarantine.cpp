@@ -75,7 +75,18 @@ void on_await_state(robot_ptr self, const await_state_msg& m) {
   auto& st = self->state;
   if (!st.world_synced) st.awaiting_world = true;
   for (const auto& l : st.leaves) st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], m);
-  self->delayed_send(self, state_deadline(st), quarantine_over_msg{true}, st.freezes);
+  self->delayed_send(self, state_deadline(st), state_wait_over_atom::value);
+}
+
+void on_state_wait_over(robot_ptr self) {
+  auto& st = self->state;
+  // A freeze since (seen here, or only by another thread so far) has its own wait, deadline
+  // and end; a leaf's release below holds back while the process is quarantined.
+  if (st.freezes > 0 || st.cfg.env->quarantined()) return;
+  st.awaiting_world = false;
+  for (const auto& l : st.leaves)
+    st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], quarantine_over_msg{true});
+  changed(self);
 }
 
 }  // namespace teamtree::actors

@@ -107,5 +107,6 @@ void on_frozen(robot_ptr self, double gap);
 void end_quarantine(robot_ptr self, bool force);
 void on_world_synced(robot_ptr self);
 void on_await_state(robot_ptr self, const await_state_msg& m);
+void on_state_wait_over(robot_ptr self);
 
 }  // namespace teamtree::actors

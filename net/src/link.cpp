@@ -21,7 +21,10 @@ namespace {
 
 using retry_atom = caf::atom_constant<caf::atom("tt_retry")>;
 // The link with its own retries of a dial.
-using link_self_type = link_actor_type::extend<caf::reacts_to<retry_atom, std::int32_t>>;
+/// A lower rank that has not dialed us is dialed once (dials()).
+using fallback_atom = caf::atom_constant<caf::atom("tt_fallbk")>;
+using link_self_type = link_actor_type::extend<caf::reacts_to<retry_atom, std::int32_t>,
+                                               caf::reacts_to<fallback_atom, std::int32_t>>;
 
 struct link_state {
   static inline const char* name = "teamtree.link";
@@ -41,7 +44,7 @@ struct link_state {
     std::chrono::milliseconds backoff = actors::link_retry_min;
   };
   std::map<std::int32_t, peer> peers;
-  std::minstd_rand jitter;  // spreads retries, so that two robots dialing each other do not keep crossing
+  std::minstd_rand jitter;  // spreads retries, so that a team's dials do not come in waves
   int dials_in_flight = 0;  // at most max_dials: a TLS handshake costs milliseconds of CPU
   bool was_frozen = false;  // our hellos ask for the whole state (hello_msg::wants_state)
   bool linked_all = false;  // we have linked with every teammate once: each hears it (team_ready_msg)
@@ -67,7 +70,18 @@ void tell(link_ptr self, const caf::actor& to, Ts&&... xs) {
 // loss timeout), and the retries make it worse.
 constexpr int max_dials = 2;
 
-void connect(link_ptr self, std::int32_t robot);
+// Whether robot `me` dials teammate `other`: the lower rank of each pair. When both dialed,
+// CAF 0.17 closed one of the two connections as redundant, and the side that closed reused the
+// socket's number for its next connection before the other side had dropped its route for it;
+// until then, messages on the new connection were taken for the old teammate's (a hello reply
+// delivered to another robot's link, hellos whose sender was another process;
+// docs/design-notes.md, "Scale and speed"). The higher rank dials only once, late, a lower rank
+// that has not dialed it (it may not know us: another team file), so that a refusal reaches it.
+bool dials(std::int32_t me, std::int32_t other) {
+  return me < other;
+}
+
+void connect(link_ptr self, std::int32_t robot, bool fallback = false);
 
 // The dial for `robot` is over (answered, failed or overtaken): the next waiting one goes.
 void release_slot(link_ptr self, std::int32_t robot) {
@@ -143,9 +157,8 @@ void retry_later(link_ptr self, std::int32_t robot, const std::string& why = "")
   release_slot(self, robot);
   if (p.dialed) self->demonitor(p.dialed);
   p.dialed = nullptr;
-  if (p.left) return;
-  // ±25 %: two robots that crossed (each dialed the other at once: CAF may then close both
-  // connections) do not cross again.
+  if (p.left || !dials(self->state.cfg.me, robot)) return;  // it dials us again
+  // ±25 %: a team's retries spread.
   auto b = static_cast<int>(p.backoff.count());
   int ms = std::uniform_int_distribution<int>(b * 3 / 4, b * 5 / 4)(self->state.jitter);
   spdlog::debug("link: robot #{} not linked ({}), next try in {} ms", robot, why, ms);
@@ -160,16 +173,19 @@ std::string foreign_actors(const hello_msg& h, const caf::node_id& sender) {
   return mine ? "" : "robot '" + h.robot_id + "' names actors of another process than its own in its hello";
 }
 
-// We refuse `h`: our driver logs it (not fatal), the other side is told why.
-hello_reply refuse(link_ptr self, const hello_msg& h, const std::string& why) {
+// We refuse `h`: our driver logs it, the other side is told why. `mismatch`: its task, team or
+// protocol is not ours, so we cannot team up either (refusal_kind::mismatch: a higher rank,
+// which never dials, learns it so); else it is a stranger.
+hello_reply refuse(link_ptr self, const hello_msg& h, const std::string& why, bool mismatch = false) {
   tell(self, self->state.cfg.driver,
-       refused_msg{"refused a process claiming to be '" + h.robot_id + "': " + why, false});
+       refused_msg{"refused a process claiming to be '" + h.robot_id + "': " + why,
+                   mismatch ? refusal_kind::mismatch : refusal_kind::stranger});
   return hello_reply{false, why, my_hello(self), h.robot};
 }
 
-void connect(link_ptr self, std::int32_t robot) {
+void connect(link_ptr self, std::int32_t robot, bool fallback) {
   auto& p = self->state.peers[robot];
-  if (p.alive || p.connecting) return;
+  if (p.alive || p.connecting || !(fallback || dials(self->state.cfg.me, robot))) return;
   auto& st = self->state;
   if (st.dials_in_flight >= max_dials) {
     if (std::find(st.dial_queue.begin(), st.dial_queue.end(), robot) == st.dial_queue.end())
@@ -193,9 +209,9 @@ void connect(link_ptr self, std::int32_t robot) {
         if (!peer) return retry_later(self, robot, "no actor on its port");
         auto not_link = interface_mismatch<link_api>(self->system(), *found);
         if (!not_link.empty()) {
-          tell(
-              self, self->state.cfg.driver,
-              refused_msg{"refusing the process on the port of robot '" + spec.id + "': " + not_link, false});
+          tell(self, self->state.cfg.driver,
+               refused_msg{"refusing the process on the port of robot '" + spec.id + "': " + not_link,
+                           refusal_kind::stranger});
           self->state.peers[robot].backoff = actors::link_retry_max;
           return retry_later(self, robot);
         }
@@ -207,10 +223,9 @@ void connect(link_ptr self, std::int32_t robot) {
             .then(
                 [=](const hello_reply& r) {
                   if (!current()) {
-                    // Our dial crossed the teammate's: we accepted its hello meanwhile, which
-                    // made this dial moot. Its acceptance of ours still confirms the link, and
-                    // it waits for our hello_done as we wait for its: without this both
-                    // waited out the join timeout (seen with six robot processes under load).
+                    // Our late dial crossed the teammate's: we accepted its hello meanwhile,
+                    // which made this dial moot. Its acceptance of ours still confirms the
+                    // link, and it waits for our hello_done as we wait for its.
                     auto& p = self->state.peers[robot];
                     if (r.accepted && p.alive && p.link == r.me.link && !p.confirmed) {
                       accept(self, r.me, true);
@@ -229,15 +244,18 @@ void connect(link_ptr self, std::int32_t robot) {
                           spec.id, r.reason);
                       return retry_later(self, robot, "a misdelivered refusal");
                     }
+                    const auto& c1 = self->state.cfg;
+                    bool mismatch = !check_hello(r.me, c1.team, c1.fingerprint, c1.robots, c1.me).empty();
                     tell(self, self->state.cfg.driver,
-                         refused_msg{"refused by robot '" + spec.id + "': " + r.reason});
+                         refused_msg{"refused by robot '" + spec.id + "': " + r.reason,
+                                     mismatch ? refusal_kind::mismatch : refusal_kind::us});
                     return;
                   }
                   const auto& c2 = self->state.cfg;
                   auto why = check_hello(r.me, c2.team, c2.fingerprint, c2.robots, c2.me);
                   if (!why.empty()) {
                     tell(self, self->state.cfg.driver,
-                         refused_msg{"refusing robot '" + spec.id + "': " + why});
+                         refused_msg{"refusing robot '" + spec.id + "': " + why, refusal_kind::mismatch});
                     return;
                   }
                   // Whoever listens on robot's port must be robot, speaking from its own
@@ -248,7 +266,7 @@ void connect(link_ptr self, std::int32_t robot) {
                   auto impostor = [=](const std::string& w) {
                     tell(self, self->state.cfg.driver,
                          refused_msg{"refusing the process on the port of robot '" + spec.id + "': " + w,
-                                     false});
+                                     refusal_kind::stranger});
                     self->state.peers[robot].backoff = actors::link_retry_max;
                     retry_later(self, robot);
                   };
@@ -275,18 +293,22 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
   const auto me = self->state.cfg.me;
   self->state.jitter.seed(static_cast<unsigned>(me) * 7919u +
                           static_cast<unsigned>(std::chrono::steady_clock::now().time_since_epoch().count()));
-  // The lower rank dials first; the higher waits a moment before dialing it too (in case it is
-  // not there): two robots dialing each other at the same instant may both lose the link. The
-  // dials are spread, link_rank_stagger apart by distance in rank, so that no process has a whole team's
+  // Each pair is linked by one connection, which the lower rank dials (dials()). The dials are
+  // spread, link_rank_stagger apart by distance in rank, so that no process has a whole team's
   // TLS handshakes at once (each costs milliseconds of CPU; CAF drops a connection that has
   // not finished its handshakes within the loss timeout).
+  const auto fallback = std::max<caf::timespan>(
+      std::chrono::seconds(1), std::chrono::duration_cast<caf::timespan>(
+                                   std::chrono::duration<double>(self->state.cfg.join_timeout_s / 2)));
   for (size_t r = 0; r < self->state.cfg.robots.size(); ++r) {
     auto rank = static_cast<std::int32_t>(r);
     if (rank == me) continue;
-    auto gap = actors::link_rank_stagger * (std::abs(rank - me) - 1);
-    if (rank < me)
-      self->delayed_send(self, actors::link_higher_rank_delay + gap, retry_atom::value, rank);
-    else if (gap.count() == 0)
+    if (!dials(me, rank)) {
+      self->delayed_send(self, fallback, fallback_atom::value, rank);
+      continue;
+    }
+    auto gap = actors::link_rank_stagger * (rank - me - 1);
+    if (gap.count() == 0)
       connect(self, rank);
     else
       self->delayed_send(self, gap, retry_atom::value, rank);
@@ -304,7 +326,8 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
       std::string why = finished ? "it finished" : self->system().render(dm.reason);
       tell(self, self->state.cfg.robot, actors::peer_lost_msg{r, finished});
       if (!finished) tell(self, self->state.cfg.driver, lost_msg{r, why});
-      // It may come back (SIGCONT, a restart with the same id): keep knocking.
+      // It may come back (SIGCONT, a restart with the same id): keep knocking (a lower rank
+      // knocks on us: retry_later does nothing).
       self->state.peers[r].backoff = actors::link_retry_rejoin;
       retry_later(self, r);
     }
@@ -317,6 +340,7 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
         auto rp = self->make_response_promise<hello_reply>();
         const auto& c = self->state.cfg;
         auto why = check_hello(h, c.team, c.fingerprint, c.robots, c.me);
+        if (!why.empty()) return rp.deliver(refuse(self, h, why, true));
         auto duplicate = [=] {
           auto it = self->state.peers.find(h.robot);
           return it != self->state.peers.end() && it->second.alive && it->second.link != h.link
@@ -324,7 +348,7 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
                            "'"
                      : std::string();
         };
-        if (why.empty()) why = duplicate();
+        why = duplicate();
         if (why.empty()) why = foreign_actors(h, from);
         // Logged here, and the other side is told: both say which robot and why.
         if (!why.empty()) return rp.deliver(refuse(self, h, why));
@@ -369,6 +393,7 @@ link_self_type::behavior_type link_actor(link_ptr self, link_config cfg) {
         tell(self, self->state.cfg.driver, team_ready_msg{m.robot});
       },
       [=](retry_atom, std::int32_t robot) { connect(self, robot); },
+      [=](fallback_atom, std::int32_t robot) { connect(self, robot, true); },
       [=](leave_atom) {
         // Every teammate we ever linked, also those that left before us: they may still be
         // finishing and would take our exit for a loss.

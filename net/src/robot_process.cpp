@@ -158,8 +158,15 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
     }
     self->send(proxy, world_subscribe_msg{robot});
 
-    link_config lc{team.team, task::fingerprint(team.task),     c.me, robots, ports, robot,
-                   courier,   caf::actor_cast<caf::actor>(self)};
+    link_config lc{team.team,
+                   task::fingerprint(team.task),
+                   c.me,
+                   robots,
+                   ports,
+                   robot,
+                   courier,
+                   caf::actor_cast<caf::actor>(self),
+                   c.join_timeout_s};
     auto link = spawn_link(sys, std::move(lc));
     const auto& host = me_spec.host;
     // reuse: a robot that restarts must get its port back while old connections linger.
@@ -196,10 +203,12 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
       working.erase(m.robot);
       tell(say, who + ": lost robot '" + robots[static_cast<size_t>(m.robot)].id + "': " + m.why);
     };
-    // Logs a refusal; true when it is this robot that was refused (fatal).
-    auto refusal = [&](const refused_msg& m) {
-      tell(c.warning, (m.fatal ? "error: " : "") + who + ": " + m.reason);
-      return m.fatal;
+    // Logs a refusal; true when it ends this robot (refusal_kind): while it meets its team
+    // (`started` false) also a mismatch with a teammate.
+    auto refusal = [&](const refused_msg& m, bool started) {
+      bool fatal = m.kind == refusal_kind::us || (m.kind == refusal_kind::mismatch && !started);
+      tell(c.warning, (fatal ? "error: " : "") + who + ": " + m.reason);
+      return fatal;
     };
     auto stop_signal = [&] { return c.stop_requested ? c.stop_requested() : 0; };
 
@@ -225,7 +234,7 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
       }
       self->receive(
           on_linked, [&](const lost_msg& m) { on_lost(m, c.notice); },
-          [&](const refused_msg& m) { refused = refusal(m) || refused; },
+          [&](const refused_msg& m) { refused = refusal(m, false) || refused; },
           [&](const team_ready_msg& m) { team_ready.insert(m.robot); }, caf::after(watchdog_period) >> [] {});
       env.alive();
     }
@@ -276,7 +285,7 @@ robot_process_result run_robot_process(caf::actor_system_config& cfg, const robo
           self->send(link, resync_atom::value);
         },
         [&](const refused_msg& m) {
-          if (!refusal(m)) return;                       // we refused a stranger: logged, we go on
+          if (!refusal(m, true)) return;                 // a stranger or a newcomer: logged, we go on
           res.status = robot_process_status::bad_input;  // the refusal was told
           driver.stop(sim::outcome::failed, m.reason);
         });

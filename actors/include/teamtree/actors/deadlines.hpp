@@ -38,14 +38,13 @@ inline constexpr auto connect_deadline = 2s;
 /// A teammate's link answers our hello within this, or the attempt is retried.
 inline constexpr auto hello_deadline = 3s;
 /// A link retries a teammate it could not link with after this, doubling up to the maximum
-/// (±25 % jitter, so that two robots dialing each other do not keep crossing).
+/// (±25 % jitter, so that a team's retries spread).
 inline constexpr auto link_retry_min = 50ms;
 inline constexpr auto link_retry_max = 1000ms;
 /// A teammate that had said bye and dials again: retried from this backoff.
 inline constexpr auto link_retry_rejoin = 200ms;
-/// At the start the lower rank of each pair dials, the higher one after this (plus
-/// link_rank_stagger per rank between them) unless it was dialed first: fewer crossed dials.
-inline constexpr auto link_higher_rank_delay = 250ms;
+/// At the start the lower rank of each pair dials the higher (the only one that dials),
+/// this much later for each rank between them.
 inline constexpr auto link_rank_stagger = 20ms;
 /// A robot process linked with every teammate starts once each has said it is too, or after
 /// this (a slow link between two others must not hold it for the whole join timeout).

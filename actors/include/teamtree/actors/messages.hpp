@@ -137,6 +137,9 @@ struct quarantine_over_msg {
 struct await_state_msg {
   std::vector<std::int32_t> robots;
 };
+/// Robot → itself: the wait of await_state_msg is over (those missing are presumed gone). It
+/// ends no freeze's quarantine: a process frozen meanwhile gets this late, maybe first.
+using state_wait_over_atom = caf::atom_constant<caf::atom("tt_swover")>;
 
 /// Robot → node: the copies of this node on another robot (across processes) are reached
 /// through that robot's courier, which hands them what they are sent; the node tells its

@@ -22,6 +22,7 @@ struct link_config {
   caf::actor robot;                      // the local robot actor
   caf::actor courier;                    // where teammates' nodes send to ours
   caf::actor driver;                     // told linked_msg, lost_msg, refused_msg, team_ready_msg
+  double join_timeout_s = 3;             // a lower rank silent for half of it is dialed once
 };
 
 /// What a link says to a teammate's link (published on the robot's port, with this interface,

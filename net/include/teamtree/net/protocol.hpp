@@ -92,10 +92,16 @@ struct lost_msg {
   std::int32_t robot = 0;
   std::string why;
 };
-/// This robot was refused (fatal), or it refused a stranger (logged, not fatal: fatal = false).
+/// What a refusal at the handshake means for this robot:
+///   us        it was refused (a live process has its id, its certificate, …): it stops;
+///   mismatch  it and a teammate run different tasks, teams or protocols (whichever of the two
+///             found it): fatal while it meets its team; once it works, the other one is the
+///             newcomer that cannot join, and it keeps its team;
+///   stranger  it refused a process that is not its teammate: logged only.
+enum class refusal_kind : std::uint8_t { us, mismatch, stranger };
 struct refused_msg {
   std::string reason;
-  bool fatal = true;
+  refusal_kind kind = refusal_kind::us;
 };
 
 template <class Inspector>
@@ -133,7 +139,7 @@ typename Inspector::result_type inspect(Inspector& f, lost_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, refused_msg& x) {
-  return f(caf::meta::type_name("refused_msg"), x.reason, x.fatal);
+  return f(caf::meta::type_name("refused_msg"), x.reason, x.kind);
 }
 
 /// Every type that crosses processes: the actors' messages and these (one place, all processes).
