@@ -15,6 +15,13 @@ std::chrono::steady_clock::duration state_deadline(const robot_state& st) {
                           std::chrono::duration<double>(quarantine_factor * st.cfg.env->freeze_after_s)));
 }
 
+// Tells every leaf of this robot `m` (they hold back what the team's state may change).
+template <class Message>
+void tell_leaves(robot_ptr self, const Message& m) {
+  auto& st = self->state;
+  for (const auto& l : st.leaves) st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], m);
+}
+
 }  // namespace
 
 // Frozen (SIGSTOP, a debugger) long enough that teammates may have counted us lost and taken
@@ -33,8 +40,7 @@ void on_frozen(robot_ptr self, double gap) {
   // only the world still knows their DONE (docs/semantics.md §8).
   st.awaiting_world = true;
   self->send(st.cfg.world_actor, world_subscribe_msg{caf::actor_cast<caf::actor>(self)});
-  quarantine_msg q{std::vector<std::int32_t>(st.awaiting.begin(), st.awaiting.end())};
-  for (const auto& l : st.leaves) st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], q);
+  tell_leaves(self, quarantine_msg{std::vector<std::int32_t>(st.awaiting.begin(), st.awaiting.end())});
   self->send(st.cfg.driver, frozen_atom::value, gap);  // the driver has the link relink everyone
   self->delayed_send(self, state_deadline(st), quarantine_over_msg{true}, st.freezes);
 }
@@ -54,8 +60,7 @@ void end_quarantine(robot_ptr self, bool force) {
   if (held)
     st.ctx->trace(-1, "resynced", force ? "deadline passed: going on without the teammates missing" : "");
   st.awaiting.clear();
-  for (const auto& l : st.leaves)
-    st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], quarantine_over_msg{force});
+  tell_leaves(self, quarantine_over_msg{force});
   changed(self);
 }
 
@@ -74,7 +79,8 @@ void on_world_synced(robot_ptr self) {
 void on_await_state(robot_ptr self, const await_state_msg& m) {
   auto& st = self->state;
   if (!st.world_synced) st.awaiting_world = true;
-  for (const auto& l : st.leaves) st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], m);
+  if (m.robots.empty() && !st.awaiting_world) return;  // nobody and nothing to wait for
+  if (!m.robots.empty()) tell_leaves(self, m);
   self->delayed_send(self, state_deadline(st), state_wait_over_atom::value);
 }
 
@@ -84,8 +90,7 @@ void on_state_wait_over(robot_ptr self) {
   // and end; a leaf's release below holds back while the process is quarantined.
   if (st.freezes > 0 || st.cfg.env->quarantined()) return;
   st.awaiting_world = false;
-  for (const auto& l : st.leaves)
-    st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], quarantine_over_msg{true});
+  tell_leaves(self, quarantine_over_msg{true});
   changed(self);
 }
 
