@@ -100,6 +100,13 @@ void report(leaf_ptr self);
 /// Why this leaf failed, as a teammate's report will say it (bounded: a peer refuses longer).
 std::string peer_reason(const leaf_state& st);
 
+// What a success waits for, and the answers to teammates' claims (leaf_answers.cpp).
+bool completion_open(const leaf_state& st);
+bool wants_answer(const leaf_state& st, const peer_msg& m);
+void send_answer(leaf_ptr self, const caf::actor& to, double since);
+void answer_claim(leaf_ptr self, const peer_msg& m);
+void drop_unanswered(leaf_state& st, int robot);
+
 // What a run's context tells its leaf (behavior_node.cpp).
 void on_run_succeeded(leaf_ptr self);
 void on_run_failed(leaf_ptr self, std::string reason);
