@@ -13,6 +13,7 @@ teamtree_library(task
   src/printer.cpp
   src/robot_order.cpp
   src/rules/activation.cpp
+  src/rules/between_steps.cpp
   src/rules/choice_rules.cpp
   src/rules/peer_rules.cpp
   src/rules/and_rule.cpp

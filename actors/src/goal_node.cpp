@@ -7,6 +7,7 @@
 
 #include "stale_withdrawal.hpp"
 #include "teamtree/actors/messages.hpp"
+#include "teamtree/task/between_steps.hpp"
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/peers.hpp"
 
@@ -107,6 +108,10 @@ void update(caf::stateful_actor<goal_state>* self) {
   v.active_elsewhere =
       st.peers.claimed() && st.status != node_status::done && st.status != node_status::failed;
   v.achieved = st.status == node_status::done;
+  // DONE through this robot's work: it may go on next to us (task/between_steps.hpp).
+  v.held_here =
+      st.status == node_status::done && std::any_of(st.children.begin(), st.children.end(),
+                                                    [](const task::child_view& c) { return c.held_here; });
   // Remaining work and progress are read only by an OR above: without one, not worked out.
   v.remaining =
       st.status == node_status::done || !st.remaining_matters ? 0 : task::remaining_work(n.kind, st.children);
@@ -114,6 +119,7 @@ void update(caf::stateful_actor<goal_state>* self) {
                  std::any_of(st.children.begin(), st.children.end(), [](const task::child_view& c) {
                    return c.status == node_status::done || c.progressed;
                  });
+  // Whether it is held is told with the report that makes it DONE (task::note_child_report).
   bool changed = v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
                  v.active_elsewhere != st.last_view.active_elsewhere ||
                  (st.remaining_matters &&
@@ -127,7 +133,7 @@ void update(caf::stateful_actor<goal_state>* self) {
   st.last_view = v;
   auto seq = st.reports.next(v.active_here);
   status_msg m{ctx.slot_of(st.me), v.status, v.active_here, v.active_elsewhere, v.achieved, v.remaining, {},
-               v.progressed,       seq};
+               v.progressed,       seq,      v.held_here};
   if (v.status == node_status::failed) {
     m.fail_path = n.label() + "(" + n.id + ")";
     for (size_t i = 0; i < st.children.size(); ++i)
@@ -200,14 +206,30 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
           st.withheld = st.input;  // our parent chose it before it knew of this start
           st.input = st.live_input;
         }
-        c.status = m.status;
-        c.active_here = m.active_here;
-        c.active_elsewhere = m.active_elsewhere;
-        c.achieved = m.achieved;
-        c.remaining = m.remaining;
-        c.progressed = m.progressed;
+        task::child_view r;
+        r.status = m.status;
+        r.active_here = m.active_here;
+        r.active_elsewhere = m.active_elsewhere;
+        r.achieved = m.achieved;
+        r.remaining = m.remaining;
+        r.progressed = m.progressed;
+        r.held_here = m.held_here;
+        task::note_child_report(st.children, i, r);
         st.seen[i] = m.seq;
         st.child_fail_paths[i] = m.fail_path;
+        recompute(self);
+      },
+      [self](const let_go_msg&) {
+        auto g = self->state.ctx->env->guard(self);
+        auto& st = self->state;
+        // DONE: what it held matters to nobody (its parent holds on to it until a start next
+        // to it supersedes that: the robot's start is there, above us).
+        if (st.status == node_status::done || st.status == node_status::failed) return;
+        const task::tree_node& n = st.ctx->tree->at(st.me);
+        for (size_t i : task::let_go(st.children))
+          if (!st.ctx->tree->at(n.children[i]).is_leaf())
+            st.ctx->env->send_node(self, st.ctx->nodes[static_cast<size_t>(n.children[i])],
+                                   let_go_msg{n.children[i]});
         recompute(self);
       },
       [self](const peer_msg& m) {

@@ -61,6 +61,8 @@ void report(leaf_ptr self) {
   // WHILE's "c is achieved" is team knowledge: here, or at a peer that maintains it.
   v.achieved = st.status != node_status::done && (st.achieved || st.peers.achieved());
   v.remaining = st.status == node_status::done ? 0 : n.behavior.duration;
+  // Done while it ran here: the robot may go on next to it (task/between_steps.hpp).
+  v.held_here = st.status == node_status::done && (st.last_view.active_here || st.last_view.held_here);
   if (v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
       v.active_elsewhere != st.last_view.active_elsewhere || v.achieved != st.last_view.achieved ||
       (st.remaining_matters && v.remaining != st.last_view.remaining)) {
@@ -74,7 +76,8 @@ void report(leaf_ptr self) {
                  v.remaining,
                  {},
                  false,
-                 seq};
+                 seq,
+                 v.held_here};
     if (v.status == node_status::failed)
       m.fail_path = n.label() + "(" + n.id + "): " +
                     (!st.fail_reason.empty() ? st.fail_reason

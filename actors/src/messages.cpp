@@ -83,6 +83,7 @@ bool parse_done_mark(const std::string& p, std::int32_t& node, std::int32_t& rob
 void register_messages(caf::actor_system_config& cfg) {
   cfg.add_message_type<activation_msg>("teamtree.activation_msg");
   cfg.add_message_type<status_msg>("teamtree.status_msg");
+  cfg.add_message_type<let_go_msg>("teamtree.let_go_msg");
   cfg.add_message_type<leaf_msg>("teamtree.leaf_msg");
   cfg.add_message_type<start_msg>("teamtree.start_msg");
   cfg.add_message_type<peer_msg>("teamtree.peer_msg");

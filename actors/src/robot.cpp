@@ -14,6 +14,7 @@
 #include "robot_state.hpp"
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/messages.hpp"
+#include "teamtree/task/between_steps.hpp"
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/choice.hpp"
 #include "teamtree/task/peers.hpp"
@@ -200,6 +201,53 @@ void release(robot_state& st, task::node_index n) {
   st.last_end = std::chrono::steady_clock::now();
 }
 
+// Having decided: the goals that held this robot after a step it finished, where nothing it
+// runs or has just started goes on, let go (task/between_steps.hpp). The goal shared with a
+// start keeps holding until that leaf runs (its report supersedes the hold) or is refused (the
+// robot then comes back here without it).
+bool let_go_elsewhere(robot_ptr self) {
+  auto& st = self->state;
+  if (st.finished_here.empty()) return false;
+  bool told = false;
+  const auto& tree = *st.ctx->tree;
+  std::vector<task::node_index> working;
+  working.reserve(st.held.size());
+  for (const auto& [n, h] : st.held) working.push_back(n);
+  auto gone =
+      std::remove_if(st.finished_here.begin(), st.finished_here.end(), [&](robot_state::finished_leaf& f) {
+        if (tree.at(f.node).parent < 0) return true;
+        auto target = task::let_go_target(tree, f.node, working);
+        if (!target) {
+          f.anchor = tree.at(f.node).parent;
+          return false;
+        }
+        int d = tree.at(*target).depth;
+        if (d < f.told_depth) {
+          f.told_depth = d;
+          st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(*target)], let_go_msg{*target});
+          told = true;
+        }
+        f.anchor = tree.at(*target).parent;
+        return f.anchor < 0;  // told at its root: nothing holds it any more
+      });
+  st.finished_here.erase(gone, st.finished_here.end());
+  return told;
+}
+
+// A leaf runs: the finished leaves whose holding goal it runs under are settled (its report
+// supersedes the hold there; above, the goals are active through it).
+void settle_finished(robot_state& st, task::node_index running) {
+  const auto& tree = *st.ctx->tree;
+  auto under = [&](task::node_index goal) {
+    for (task::node_index a = tree.at(running).parent; a >= 0; a = tree.at(a).parent)
+      if (a == goal) return true;
+    return false;
+  };
+  st.finished_here.erase(std::remove_if(st.finished_here.begin(), st.finished_here.end(),
+                                        [&](const robot_state::finished_leaf& f) { return under(f.anchor); }),
+                         st.finished_here.end());
+}
+
 void decide(robot_ptr self) {
   auto& st = self->state;
   st.decide_pending = false;
@@ -207,6 +255,7 @@ void decide(robot_ptr self) {
   if (st.ended || st.cfg.env->quarantined() || st.relinking || st.awaiting_world) return;
   int ordered =
       act(self, task::choose(candidates(st, true), st.busy_resources, &st.team, st.ctx->tree.get()));
+  let_go_elsewhere(self);
   // A start is told by its leaf's confirmation; a refused one brings the robot back here.
   if (ordered == 0 && !st.cfg.in_process_team) announce_activity(self);
 }
@@ -281,15 +330,23 @@ void on_leaf(robot_ptr self, const leaf_msg& m) {
   }
   bool running = m.phase != leaf_phase::idle;
   auto h = st.held.find(m.node);
+  bool refused = false;
   if (!running && h != st.held.end() && m.order >= h->second.order) {
     // Ended, or a start that the leaf refused (it has seen the order and runs nothing).
+    refused = !h->second.ran && m.status != node_status::done;
     release(st, m.node);
+    if (m.status == node_status::done) st.finished_here.push_back({m.node});
   } else if (running && h == st.held.end()) {
     // Running without a hold (it should not happen): hold its resources, as they are used.
     const auto& res = st.ctx->tree->at(m.node).behavior.resources;
-    st.held[m.node] = robot_state::hold{res, m.order};
+    st.held[m.node] = robot_state::hold{res, m.order, true};
     st.busy_resources.insert(res.begin(), res.end());
+  } else if (running) {
+    h->second.ran = true;
   }
+  if (running) settle_finished(st, m.node);
+  // A refused start no longer keeps what it was to go on next to.
+  if (refused) let_go_elsewhere(self);
   update_activity(self);
   changed(self);
 }
@@ -451,11 +508,17 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
                         ? std::vector<task::node_index>{}
                         : task::choose(candidates(st, true), st.busy_resources, &st.team, st.ctx->tree.get());
         double best = 0;
+        bool again = false;
         if (!st.chosen.empty()) {
           const auto& l = st.leaves[st.leaf_of[st.chosen.front()]];
           best = l.last.level * l.suitability;
+        } else if (!st.ended) {
+          // It takes nothing this round: its goals let go at once, and what that frees (an OR's
+          // other alternatives) is chosen from in another round.
+          again = let_go_elsewhere(self);
         }
-        st.cfg.env->send(self, st.cfg.env->clock(), decided_msg{st.cfg.index, !st.chosen.empty(), best});
+        st.cfg.env->send(self, st.cfg.env->clock(),
+                         decided_msg{st.cfg.index, !st.chosen.empty() || again, best});
       },
       [self](const act_msg&) {
         auto g = self->state.cfg.env->guard(self);
@@ -463,6 +526,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         auto chosen = std::move(st.chosen);
         st.chosen.clear();
         act(self, chosen);
+        let_go_elsewhere(self);
       },
       [self](decide_now_atom) {
         auto& st = self->state;

@@ -51,8 +51,18 @@ struct robot_state {
   struct hold {
     std::vector<std::string> resources;
     std::uint64_t order = 0;
+    bool ran = false;  // its leaf has said it runs (a release before that is a refusal)
   };
   std::map<task::node_index, hold> held;
+  // Leaves that ended DONE here and whose goals may still hold this robot
+  // (task/between_steps.hpp): told to let go once the robot decides to go on elsewhere, and
+  // forgotten once that is told at their root or a leaf runs under the goal that still holds.
+  struct finished_leaf {
+    task::node_index node = 0;
+    task::node_index anchor = -1;  // the goal that may still hold it, until a start under it runs
+    int told_depth = 1 << 30;      // the depth of the highest goal told to let go for it
+  };
+  std::vector<finished_leaf> finished_here;
   std::uint64_t orders = 0;
   std::vector<task::node_status> roots;
   std::vector<task::node_index> chosen;

@@ -93,6 +93,7 @@ SCENARIO("behavior_node/a teammate's claim and completion reach the parent and t
           auto up = f.node(0).of<status_msg>().back();
           CHECK(up.status == node_status::done);
           CHECK(up.remaining == 0);
+          CHECK_FALSE(up.held_here);  // done elsewhere: it holds nothing here
           CHECK(f.robot().of<leaf_msg>().back().status == node_status::done);
           CHECK(traced(f, "done"));
         }
@@ -198,9 +199,10 @@ SCENARIO("behavior_node/a run that contested a claim completes only once that cl
       AND_WHEN("robot 1 withdraws (it heard our claim)") {
         f.tell(from_teammate(node_status::inactive));
         run_out_timers(f);
-        THEN("the success counts: DONE, traced as its end") {
+        THEN("the success counts: DONE, traced as its end, and held here (its robot may go on next to it)") {
           CHECK(has("end"));
           CHECK(f.node(0).of<status_msg>().back().status == node_status::done);
+          CHECK(f.node(0).of<status_msg>().back().held_here);
         }
       }
       AND_WHEN("robot 1's run ended first: its DONE comes") {

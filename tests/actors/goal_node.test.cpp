@@ -224,3 +224,86 @@ SCENARIO("goal_node/a goal under a goal keeps running on a withdrawal older than
     }
   }
 }
+
+SCENARIO("goal_node/a shared goal stays active here between its steps until its robot lets go",
+         "[actors][goal][between]") {
+  GIVEN("goal (a THEN b THEN c) of (a THEN b THEN c) AND d, activated, with a running here") {
+    node_fixture f("(a THEN b THEN c) AND d", 1);
+    f.tell(activation_msg{1.0, true});
+    f.tell(child_status(0, node_status::active, true));
+    REQUIRE(f.node(0).of<status_msg>().back().active_here);
+    const auto reports = f.node(0).count<status_msg>();
+    auto done_here = [](int slot) {
+      auto m = child_status(slot, node_status::done);
+      m.held_here = true;
+      return m;
+    };
+    WHEN("a ends DONE here") {
+      f.tell(done_here(0));
+      THEN("the goal stays active here and tells its parent nothing; b is enabled") {
+        CHECK(f.node(0).count<status_msg>() == reports);
+        CHECK(same(f.node(3).of<activation_msg>().back(), 1.0, true));
+      }
+      AND_WHEN("b starts here") {
+        f.tell(child_status(1, node_status::active, true));
+        THEN("still nothing to tell") {
+          CHECK(f.node(0).count<status_msg>() == reports);
+        }
+        AND_WHEN("the robot lets go (it went elsewhere): nothing, b runs here") {
+          f.tell(ta::let_go_msg{1});
+          CHECK(f.node(0).count<status_msg>() == reports);
+        }
+        AND_WHEN("b's start is refused after it superseded a's hold") {
+          f.tell(child_status(1, node_status::inactive));
+          THEN("the goal is no longer active here") {
+            CHECK_FALSE(f.node(0).of<status_msg>().back().active_here);
+          }
+        }
+      }
+      AND_WHEN("the robot lets go") {
+        f.tell(ta::let_go_msg{1});
+        THEN("the goal tells its parent that it is not active here any more") {
+          REQUIRE(f.node(0).count<status_msg>() == reports + 1);
+          CHECK_FALSE(f.node(0).of<status_msg>().back().active_here);
+          CHECK(f.node(0).of<status_msg>().back().status == node_status::inactive);
+        }
+      }
+    }
+    WHEN("a becomes DONE at a teammate") {
+      f.tell(child_status(0, node_status::done));
+      THEN("nothing holds the goal: its parent hears it is not active here") {
+        CHECK_FALSE(f.node(0).of<status_msg>().back().active_here);
+      }
+    }
+    WHEN("all three end DONE here, one after the other") {
+      f.tell(done_here(0));
+      f.tell(child_status(1, node_status::active, true));
+      f.tell(done_here(1));
+      f.tell(child_status(2, node_status::active, true));
+      f.tell(done_here(2));
+      THEN("the goal reports DONE once, held: the AND above stays active here") {
+        REQUIRE(f.node(0).count<status_msg>() == reports + 1);
+        CHECK(f.node(0).of<status_msg>().back().status == node_status::done);
+        CHECK(f.node(0).of<status_msg>().back().held_here);
+      }
+      AND_WHEN("the robot lets go of the DONE goal") {
+        f.tell(ta::let_go_msg{1});
+        THEN("nothing changes: its parent lets go of it by itself") {
+          CHECK(f.node(0).count<status_msg>() == reports + 1);
+        }
+      }
+    }
+  }
+  GIVEN("goal ((a THEN b) THEN c) of ((a THEN b) THEN c) AND d, with (a THEN b) active here") {
+    node_fixture f("((a THEN b) THEN c) AND d", 1);
+    f.tell(activation_msg{1.0, true});
+    f.tell(child_status(0, node_status::active, true));
+    WHEN("the robot lets go") {
+      f.tell(ta::let_go_msg{1});
+      THEN("it passes that on to (a THEN b), which may hold a step below") {
+        CHECK(f.node(2).count<ta::let_go_msg>() == 1);
+        CHECK(f.node(5).count<ta::let_go_msg>() == 0);  // c: a leaf, inactive
+      }
+    }
+  }
+}

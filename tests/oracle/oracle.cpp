@@ -172,6 +172,7 @@ class model {
     c_.assign(R_, std::vector<copy_state>(N_));
     status_.assign(R_, std::vector<status>(N_, status::inactive));
     gclaim_.assign(R_, std::vector<char>(N_, 0));
+    held_.assign(R_, std::vector<char>(N_, 0));
     act_.assign(R_, std::vector<activation>(N_));
     remaining_.assign(N_, 0);
     progressed_.assign(N_, 0);
@@ -244,16 +245,33 @@ class model {
     }
     // Statuses, bottom-up (children have higher pre-order indices than their parents).
     for (int r = 0; r < R_; ++r) {
+      const std::vector<status> before = status_[r];
       for (int n = N_ - 1; n >= 0; --n) {
         const auto& nd = tree_.at(n);
+        if (!nd.is_leaf()) {
+          // §2 between steps: a child that has just become active here supersedes what its
+          // siblings held.
+          for (auto c : nd.children)
+            if (status_[r][c] == status::active && before[c] != status::active)
+              for (auto o : nd.children)
+                if (o != c) held_[r][o] = 0;
+        }
         if (nd.is_leaf()) {
           status_[r][n] = any_done_[n]       ? status::done
                           : any_failed_[n]   ? status::failed
                           : c_[r][n].running ? status::active
                                              : status::inactive;
+          // §2 between steps: DONE while it ran here (a teammate's end of a joint run included).
+          if (status_[r][n] == status::done && before[n] != status::done && c_[r][n].running) held_[r][n] = 1;
           continue;
         }
         status_[r][n] = goal_status(r, n);
+        // §2 between steps: a goal that becomes DONE while a child is held is held by its parent.
+        if (status_[r][n] == status::done && before[n] != status::done) {
+          held_[r][n] = 0;
+          for (auto c : nd.children)
+            if (held_[r][c]) held_[r][n] = 1;
+        }
         // §2 exclusive goal: once ACTIVE on a robot it stays ACTIVE there (claimed) until it is
         // DONE or FAILED.
         if (nd.collab == collaboration::exclusive) gclaim_[r][n] = status_[r][n] == status::active;
@@ -314,7 +332,7 @@ class model {
       any_done |= st(c) == status::done;
       all_done &= st(c) == status::done;
       all_failed &= st(c) == status::failed;
-      any_active |= st(c) == status::active;
+      any_active |= st(c) == status::active || (st(c) == status::done && held_[r][c]);
     }
     switch (nd.kind) {
       case node_kind::then_node:
@@ -499,7 +517,30 @@ class model {
         if (q != r && c_[q][n].running) credit(q, n);
     end_run(r, n);
     c.done = true;
+    held_[r][n] = 1;  // §2 between steps: done through this robot's work
     trace(r, n, "end");
+  }
+
+  /// §2 between steps: robot r has decided; every goal under which it runs nothing, and has
+  /// started nothing in this decision (`started`: a start that ended at once counts), lets go of
+  /// what its children held.
+  bool let_go(int r, const std::set<node_index>& started = {}) {
+    bool released = false;
+    std::vector<char> runs(N_, 0);
+    for (int n = N_ - 1; n >= 0; --n) {
+      const auto& nd = tree_.at(n);
+      if (nd.is_leaf()) {
+        runs[n] = c_[r][n].running || started.count(n);
+        continue;
+      }
+      for (auto c : nd.children) runs[n] |= runs[c];
+      if (!runs[n])
+        for (auto c : nd.children) {
+          released |= held_[r][c] && status_[r][n] != status::done;
+          held_[r][c] = 0;
+        }
+    }
+    return released;
   }
 
   void world_set(const std::string& p, bool v) {
@@ -556,6 +597,7 @@ class model {
             if (leaf_[n].kind == leaf_kind::maintain && c.achieved) {
               end_run(r, n);
               c.done = true;
+              held_[r][n] = 1;
               credit(r, n);
               trace(r, n, "released");
             } else {
@@ -869,7 +911,13 @@ class model {
         if (!ch[r].empty()) order.push_back(r);
       }
       ++res_.rounds;  // the round that chooses nothing counts too
-      if (order.empty()) return;
+      // §2 between steps: a robot that takes nothing this round lets go at once.
+      // What that frees (an OR's other alternatives) is chosen from in another round.
+      bool let = false;
+      for (int r = 0; r < R_; ++r)
+        if (ch[r].empty() && let_go(r)) let = true;
+      if (let) propagate();
+      if (order.empty() && !let) return;
       std::stable_sort(order.begin(), order.end(), [&](int x, int y) {
         if (ch[x][0].score != ch[y][0].score) return ch[x][0].score > ch[y][0].score;
         return x < y;
@@ -879,7 +927,10 @@ class model {
         return;
       }
       for (int r : order) {
-        for (auto& item : ch[r]) start(r, item.n);
+        std::set<node_index> started;
+        for (auto& item : ch[r])
+          if (start(r, item.n)) started.insert(item.n);
+        let_go(r, started);
         propagate();
         check_end();
         if (ended_) return;
@@ -900,6 +951,7 @@ class model {
   std::vector<std::vector<copy_state>> c_;
   std::vector<std::vector<status>> status_;
   std::vector<std::vector<char>> gclaim_;  // exclusive goals: claimed on this robot (§2)
+  std::vector<std::vector<char>> held_;    // DONE through this robot's work, held by its parent (§2)
   std::vector<std::vector<activation>> act_;
   std::vector<double> remaining_;
   std::vector<char> progressed_;  // part of it DONE (team view)

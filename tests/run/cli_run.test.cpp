@@ -65,7 +65,9 @@ SCENARIO("teamtree run on tea-and-sandwich exits 0 and prints start/end lines an
   CHECK(starts == 6);
   CHECK(ends == 6);
   CHECK(has_line(r.out, "[    0.00] r1 start cup (0.0.0)"));
-  CHECK(has_line(r.out, "[   15.00] r1 end right_bread (0.1.2)"));
+  // The sandwich, once begun, is finished before the tea (the AND keeps to the child it works
+  // on between steps: docs/semantics.md §2).
+  CHECK(has_line(r.out, "[   15.00] r1 end sugar (0.0.1.0)"));
   CHECK(has_line(r.out, "outcome: done"));
   CHECK_THAT(r.out, Catch::Contains("makespan: 15.00 s"));
   CHECK_THAT(r.out, Catch::Contains("robot r1: busy 15.00 s, ran"));

@@ -65,7 +65,7 @@ node_status goal_status(node_kind k, const std::vector<child_view>& children) {
   for (const auto& c : children) {
     done += c.status == node_status::done;
     failed += c.status == node_status::failed;
-    active = active || c.active_here;
+    active = active || c.active_here || c.held_here;
   }
   switch (k) {
     case node_kind::then_node:

@@ -66,6 +66,13 @@ struct status_msg {
   std::string fail_path;    // FAILED only: the failing nodes, outermost first
   bool progressed = false;  // part of it is DONE (task::child_view::progressed)
   std::uint32_t seq = 0;    // numbers the node's reports to its parent, from 1
+  bool held_here = false;   // DONE through this robot's work (task::child_view::held_here)
+};
+
+/// Robot → goal: the robot decided to go on elsewhere after a step under this goal; release
+/// what it held here (task/between_steps.hpp).
+struct let_go_msg {
+  std::int32_t node = 0;
 };
 
 /// Leaf → robot, on change: what the arbiter needs to know of the leaf.
@@ -306,7 +313,11 @@ typename Inspector::result_type inspect(Inspector& f, activation_msg& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, status_msg& x) {
   return f(caf::meta::type_name("status_msg"), x.slot, x.status, x.active_here, x.active_elsewhere,
-           x.achieved, x.remaining, x.fail_path, x.progressed, x.seq);
+           x.achieved, x.remaining, x.fail_path, x.progressed, x.seq, x.held_here);
+}
+template <class Inspector>
+typename Inspector::result_type inspect(Inspector& f, let_go_msg& x) {
+  return f(caf::meta::type_name("let_go_msg"), x.node);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, leaf_msg& x) {

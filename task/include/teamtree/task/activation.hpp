@@ -33,6 +33,9 @@ struct child_view {
   bool achieved = false;                       // a maintained condition holds (WHILE's c)
   double remaining = 0;                        // work still needed along its cheapest choices
   bool progressed = false;                     // part of it is DONE (team view): an OR keeps to it
+  // DONE through this robot's work, which may go on next to it: keeps a goal ACTIVE here
+  // between its steps (docs/semantics.md §2, "Between steps"; task/between_steps.hpp).
+  bool held_here = false;
 };
 
 /// The activation for each child of a goal of kind `k` that receives `in`. A goal that is not
