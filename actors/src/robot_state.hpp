@@ -100,6 +100,13 @@ using robot_ptr = caf::stateful_actor<robot_state>*;
 /// Something changed: decide (real clock: after the messages already queued).
 void changed(robot_ptr self);
 
+// Between steps (robot_between_steps.cpp, docs/semantics.md §2).
+/// Having decided: tells the goals that still hold it after a finished step, where nothing it
+/// runs or has just started goes on, to let go. Whether it told any.
+bool let_go_elsewhere(robot_ptr self);
+/// The leaf `running` runs: the finished steps whose holding goal it runs under are settled.
+void settle_finished(robot_state& st, task::node_index running);
+
 // Controllers and people (robot_outside.cpp, docs/controller-protocol.md).
 /// At spawn: which leaves go outside, whether they are served; hears the hub's news.
 void attach_outside(robot_ptr self);
