@@ -404,3 +404,55 @@ robots: [{id: r1}]
     }
   }
 }
+
+// §2 "Between steps": a shared goal stays ACTIVE here from its first start to its end while its
+// robot goes on inside it; the AND's boost therefore keeps a robot on the child it works on.
+namespace {
+const char* between_task = R"Y(scenario: between_steps
+task:
+  task: between_steps
+  tree: "((a THEN b) THEN (c THEN d)) AND ((e THEN f) THEN g)"
+  defaults: {duration: 1}
+  behaviors: {a: {}, b: {}, c: {}, d: {}, e: {}, f: {}, g: {}}
+robots: [{id: r1}]
+)Y";
+
+/// Goal events ("active", "inactive", "done") of robot `robot` for node `i`, in trace order.
+std::vector<std::string> goal_events(const run_result& r, tt::node_index i, int robot = 0) {
+  std::vector<std::string> out;
+  for (const auto& e : r.report.trace)
+    if (e.node == i && e.robot == robot &&
+        (e.event == "active" || e.event == "inactive" || e.event == "done"))
+      out.push_back(e.event);
+  return out;
+}
+}  // namespace
+
+SCENARIO("between its steps a shared goal stays active here, and its robot keeps to it",
+         "[run][semantics][between]") {
+  temp_dir dir;
+  auto s = scenario_from(dir, between_task);
+  for (auto clock : {tt::clock_kind::virtual_clock, tt::clock_kind::real_clock}) {
+    ts::run_options o;
+    o.clock = clock;
+    o.speed = 200;
+    auto r = run(s, o);
+    INFO((clock == tt::clock_kind::real_clock ? "real clock\n" : "virtual clock\n") << r.dump());
+    REQUIRE(r.report.result == ts::outcome::done);
+    THEN("every goal goes active once and then done, with no inactive between its steps") {
+      for (size_t i = 0; i < r.tree.size(); ++i) {
+        if (r.tree.at(static_cast<tt::node_index>(i)).is_leaf()) continue;
+        INFO("goal " << r.tree.at(static_cast<tt::node_index>(i)).id);
+        CHECK(goal_events(r, static_cast<tt::node_index>(i)) == std::vector<std::string>{"active", "done"});
+      }
+    }
+    THEN("the robot finishes the AND's child it began before it turns to the other") {
+      auto a = r.index_of("a", "start"), e = r.index_of("e", "start");
+      REQUIRE(a >= 0);
+      REQUIRE(e >= 0);
+      const char* first = a < e ? "d" : "g";   // the last step of the child begun first
+      const char* second = a < e ? "e" : "a";  // the first step of the other
+      CHECK(r.index_of(first, "end") < r.index_of(second, "start"));
+    }
+  }
+}
