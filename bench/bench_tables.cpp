@@ -123,10 +123,10 @@ void team_stress(const json& d) {
 }
 
 void team_table(const json& d) {
-  std::cout << "**How cost grows** (`bench/team_stress --table`):\n\n"
+  std::cout << "**How cost grows** (`bench/team_stress --table`, each row a process of its own):\n\n"
                "| robots | nodes | outcome | duplicates | run (s) | with spawn and teardown (s) | messages "
                "within robots | "
-               "between robots | a node copy | the process's peak RSS so far (MiB) "
+               "between robots | a node copy | peak RSS (MiB) "
                "|\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : d["runs"])
     std::cout << "| " << count(r, "robots") << " | " << count(r, "nodes") << " | " << r.value("outcome", "?")

@@ -3,16 +3,23 @@
 //
 //   bench/team_stress [--robots R] [--nodes N] [--seed S] [--threads T]   one run, JSON
 //   bench/team_stress --table [--max-robots R] [--max-nodes N]   10/100/1,000(/10,000) grid,
-//                                                                 up to a million node actors
+//                                                                 up to a million node actors,
+//                                                                 each row in a process of its own
 //
 // Memory: RSS growth while the team runs, per node actor, minus what a plain CAF actor costs
 // (spawned in the same process). Throughput: the team's message rate against raw CAF's
 // one-way flood rate.
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <caf/all.hpp>
 #include <cstring>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "raw_caf.hpp"
 #include "teamtree/behaviors/registry.hpp"
@@ -30,6 +37,7 @@ struct options {
   std::uint64_t seed = 1;
   int threads = 2;
   bool table = false;
+  bool raw = true;  // measure raw CAF too (a table's rows, run in children, do not)
   int max_robots = 1000;
   int max_nodes = 1000;
 };
@@ -65,6 +73,38 @@ nlohmann::json run_once(int robots, int nodes, std::uint64_t seed, int threads) 
       {"rss_spawned_per_node_actor_kib", static_cast<double>(report.rss_spawned_kib - before) / node_actors}};
 }
 
+// One row of the table in a fresh process (this program, one run): its peak RSS and its time
+// are its own, not what the rows before it left in the allocator. null when the run failed.
+nlohmann::json run_in_child(int robots, int nodes, std::uint64_t seed, int threads) {
+  std::vector<std::string> args{"/proc/self/exe",        "--robots", std::to_string(robots), "--nodes",
+                                std::to_string(nodes),   "--seed",   std::to_string(seed),   "--threads",
+                                std::to_string(threads), "--no-raw"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  int out[2];
+  if (pipe(out) != 0) return nullptr;
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, out[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&fa, out[0]);
+  pid_t pid = 0;
+  int rc = posix_spawn(&pid, "/proc/self/exe", &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  close(out[1]);
+  std::string text;
+  char buf[4096];
+  for (ssize_t n; rc == 0 && (n = read(out[0], buf, sizeof buf)) > 0;)
+    text.append(buf, static_cast<size_t>(n));
+  close(out[0]);
+  int status = 0;
+  if (rc != 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return nullptr;
+  auto j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.contains("team")) return nullptr;
+  return j["team"];
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -85,9 +125,12 @@ int main(int argc, char** argv) {
       o.max_nodes = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--table"))
       o.table = true;
+    else if (!std::strcmp(argv[i], "--no-raw"))
+      o.raw = false;
     else {
-      std::cerr << "usage: team_stress [--robots R] [--nodes N] [--seed S] [--threads T] | --table "
-                   "[--max-robots R] [--max-nodes N]\n";
+      std::cerr
+          << "usage: team_stress [--robots R] [--nodes N] [--seed S] [--threads T] [--no-raw] | --table "
+             "[--max-robots R] [--max-nodes N]\n";
       return 2;
     }
   }
@@ -99,13 +142,18 @@ int main(int argc, char** argv) {
       for (int n = 10; n <= o.max_nodes; n *= 10) {
         // The biggest teams on the smaller trees only: at most about a million node actors.
         if (static_cast<long>(r) * n > 1'000'000) continue;
-        out["runs"].push_back(run_once(r, n, o.seed, o.threads));
-        std::cerr << out["runs"].back().dump() << "\n";
+        auto row = run_in_child(r, n, o.seed, o.threads);
+        if (row.is_null()) {
+          std::cerr << "team_stress: the run of " << r << " robots on " << n << " nodes failed\n";
+          return 1;
+        }
+        out["runs"].push_back(row);
+        std::cerr << row.dump() << "\n";
       }
   } else {
     out["team"] = run_once(o.robots, o.nodes, o.seed, o.threads);
   }
-  {
+  if (o.raw) {
     // Raw CAF in the same process, after the team (so its RSS does not hide in ours).
     caf::actor_system_config cfg;
     cfg.set("scheduler.max-threads", static_cast<std::size_t>(o.threads));
@@ -113,7 +161,7 @@ int main(int argc, char** argv) {
     out["raw_caf_flood_msgs_per_s"] = bench::raw_flood_rate(sys, 2000000);
     out["raw_caf_actor_kib"] = bench::raw_actor_kib(sys, 100000);
   }
-  if (!o.table) {
+  if (!o.table && o.raw) {
     auto& t = out["team"];
     double raw_kib = out["raw_caf_actor_kib"];
     t["overhead_per_node_actor_kib"] = t["rss_spawned_per_node_actor_kib"].get<double>() - raw_kib;
