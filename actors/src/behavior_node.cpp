@@ -328,7 +328,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
   const auto& c = *self->state.ctx;
   self->state.remaining_matters = c.remaining_matters(me);
   self->state.last_view.remaining = c.initial_remaining[static_cast<size_t>(me)];
-  c.enter_team(self, me);
+  c.enter_team(self);
   return {
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard(self);
@@ -436,7 +436,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
       [self](const peer_msg& m) {
         auto g = self->state.ctx->env->remote_guard(self);
         auto& st = self->state;
-        if (!st.ctx->takes(st.me, m)) return;
+        if (!st.ctx->takes(self, st.me, m)) return;
         // A whole state is sent only once the sender has linked with us again: it is no late
         // claim of a robot we lost, though our robot's link news (revive) may still be on the
         // way — its claim must count, or we would take what it holds.

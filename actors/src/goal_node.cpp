@@ -178,7 +178,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
   // Until a child reports, it needs its whole work.
   for (size_t i = 0; i < n.children.size(); ++i)
     st.children[i].remaining = st.ctx->initial_remaining[static_cast<size_t>(n.children[i])];
-  st.ctx->enter_team(self, me);
+  st.ctx->enter_team(self);
   return {
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard(self);
@@ -235,7 +235,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
       [self](const peer_msg& m) {
         auto g = self->state.ctx->env->remote_guard(self);
         auto& st = self->state;
-        if (!st.ctx->takes(st.me, m)) return;
+        if (!st.ctx->takes(self, st.me, m)) return;
         if (m.sync) st.peers.revive(m.robot);  // linked again (see behavior_node)
         if (st.peers.apply(task::peer_report{m.robot, m.status, m.level, m.score, m.since, m.achieved}))
           recompute(self);

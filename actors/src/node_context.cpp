@@ -22,13 +22,12 @@ void node_context::trace(task::node_index node, std::string event, std::string d
   env->log().record(trace_event{t, env->round(), robot, node, std::move(event), std::move(detail), 0});
 }
 
-void node_context::enter_team(caf::event_based_actor* self, task::node_index me) const {
-  if (team_size > 1 && !peer_groups.empty()) self->join(peer_groups[static_cast<size_t>(me)]);
+void node_context::enter_team(caf::event_based_actor* self) const {
   self->send(robot_actor, ready_atom::value);
 }
 
-bool node_context::takes(task::node_index me, const peer_msg& m) const {
-  if (m.robot == robot) return false;  // our own copy of a group message
+bool node_context::well_formed_peer(task::node_index me, const peer_msg& m) const {
+  if (m.robot == robot) return false;  // our own, come back (no path sends it)
   if (well_formed(m, me, team_size)) return true;
   spdlog::warn("robot {} node {}: dropped a malformed peer message (node #{}, robot #{})", robot_id,
                tree->at(me).id, m.node, m.robot);

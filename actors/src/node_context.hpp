@@ -8,7 +8,9 @@
 
 #include "peer_links.hpp"
 #include "teamtree/actors/messages.hpp"
+#include "teamtree/actors/relay_tree.hpp"
 #include "teamtree/actors/run_env.hpp"
+#include "teamtree/actors/team_directory.hpp"
 #include "teamtree/behaviors/controller_hub.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/task/task_tree.hpp"
@@ -30,8 +32,8 @@ struct node_context {
   int team_size = 1;
   std::shared_ptr<const std::vector<task::robot_spec>> team;  // by index, for messages people read
   std::vector<double> initial_remaining;                      // per node: task::initial_remaining(tree)
-  /// Per node index: the group of that node's copies on every robot of the team.
-  std::vector<caf::group> peer_groups;
+  /// A team in one process: every robot's copies, by robot and node (null across processes).
+  std::shared_ptr<const team_directory> directory;
 
   /// The parent of node i, or the robot for a root.
   const caf::actor& parent_of(task::node_index i) const {
@@ -53,25 +55,39 @@ struct node_context {
   /// A robot's id for people ("#3" for an index outside the team).
   std::string robot_name(int index) const;
 
-  /// A node actor's start, the same for goals and behaviors: into its peer group (a team in
-  /// one process), then ready for the robot, which starts no work before every node is.
-  void enter_team(caf::event_based_actor* self, task::node_index me) const;
+  /// A node actor's start, the same for goals and behaviors: ready for the robot, which
+  /// starts no work before every node is.
+  void enter_team(caf::event_based_actor* self) const;
 
-  /// Whether node `me` takes peer message `m`: not its own copy of a group message, and well
-  /// formed (a known node and robot, a status in range); bad input is named in the log and
-  /// dropped.
-  bool takes(task::node_index me, const peer_msg& m) const;
+  /// Whether node `me` takes peer message `m`: not its own, and well formed (a known node and
+  /// robot, a status in range); bad input is named in the log and dropped. A message it takes
+  /// in a team in one process is passed on first, along its origin's relay tree.
+  template <class Self>
+  bool takes(Self* self, task::node_index me, const peer_msg& m) const {
+    if (!well_formed_peer(me, m)) return false;
+    relay(self, m);
+    return true;
+  }
 
-  /// Sends a §4 message to the node's peer copies: the in-process group and the copies
-  /// linked in other processes.
+  /// Sends a §4 message to the node's peer copies: in this process through the relay tree
+  /// rooted here, in other processes straight to each linked copy.
   template <class Self>
   void tell_peers(Self* self, const peer_msg& m, const peer_links& links) const {
-    if (team_size > 1 && !peer_groups.empty())
-      env->send_peers(self, peer_groups[static_cast<size_t>(m.node)], team_size, m);
+    relay(self, m);
     for (const auto& [r, node] : links.all()) {
       (void)r;
       env->send_remote(self, node, m);
     }
+  }
+
+ private:
+  bool well_formed_peer(task::node_index me, const peer_msg& m) const;
+  /// The copies of m's node that this robot passes m on to (relay_tree.hpp).
+  template <class Self>
+  void relay(Self* self, const peer_msg& m) const {
+    if (!directory) return;
+    for_each_relay_target(m.robot, robot, team_size,
+                          [&](int r) { env->send_peer(self, directory->node(r, m.node), m); });
   }
 };
 

@@ -14,6 +14,7 @@
 #include "robot_state.hpp"
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/messages.hpp"
+#include "teamtree/actors/relay_tree.hpp"
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/choice.hpp"
 #include "teamtree/task/peers.hpp"
@@ -104,9 +105,13 @@ std::vector<task::candidate> candidates(robot_state& st, bool wanted_only) {
   return out;
 }
 
+// Robot-level news to the team: in this process along the relay tree of the robot it is
+// about (m.robot; relay_tree.hpp), to robots in other processes straight.
 void tell_team(robot_ptr self, const robot_state_msg& m) {
   auto& st = self->state;
-  if (st.team_group) st.cfg.env->send_peers(self, st.team_group, static_cast<int>(st.cfg.team->size()), m);
+  if (const auto& dir = st.cfg.directory)
+    for_each_relay_target(m.robot, st.cfg.index, dir->robots(),
+                          [&](int r) { st.cfg.env->send_peer(self, dir->robot(r), m); });
   for (const auto& [r, a] : st.remote_robots) {
     (void)r;
     st.cfg.env->send_remote(self, a, m);
@@ -344,13 +349,11 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
     st.cfg.ranking =
         std::make_shared<const task::team_ranking>(task::rank_team(tree, *st.cfg.team, st.cfg.objects));
   st.team.ranking = st.cfg.ranking.get();
-  if (ctx->team_size > 1 && st.cfg.in_process_team) {
-    // One group per node: the copies of that node on every robot of the team.
-    auto& groups = self->system().groups();
-    for (size_t i = 0; i < tree.size(); ++i)
-      ctx->peer_groups.push_back(groups.get_local("teamtree/node/" + tree.nodes()[i].id));
-    st.team_group = groups.get_local("teamtree/robots");
-    self->join(st.team_group);
+  if (ctx->team_size > 1 && st.cfg.in_process_team && st.cfg.directory) {
+    ctx->directory = st.cfg.directory;
+    st.cfg.directory->set_robot(st.cfg.index, caf::actor_cast<caf::actor>(self));
+  } else {
+    st.cfg.directory = nullptr;
   }
   // Nodes are linked to the robot: a node that dies takes the robot down with its reason.
   ctx->nodes.resize(tree.size());
@@ -360,9 +363,11 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
     const task::tree_node& n = tree.at(idx);
     if (!n.is_leaf()) {
       ctx->nodes[i] = spawn_goal_node(self, node_context_ptr(ctx), idx);
+      if (st.cfg.directory) st.cfg.directory->set_node(st.cfg.index, idx, ctx->nodes[i]);
       continue;
     }
     ctx->nodes[i] = spawn_behavior_node(self, node_context_ptr(ctx), idx, st.cfg.world_actor);
+    if (st.cfg.directory) st.cfg.directory->set_node(st.cfg.index, idx, ctx->nodes[i]);
     robot_leaf l;
     l.node = idx;
     l.last.node = idx;
@@ -494,6 +499,9 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         auto& st = self->state;
         if (m.robot == st.cfg.index || !well_formed(m, static_cast<std::int32_t>(st.team.idle.size())))
           return;
+        if (const auto& dir = st.cfg.directory)  // passed on first (relay_tree.hpp)
+          for_each_relay_target(m.robot, st.cfg.index, dir->robots(),
+                                [&](int r) { st.cfg.env->send_peer(self, dir->robot(r), m); });
         auto& was = st.teammates[static_cast<size_t>(m.robot)];
         if (!st.cfg.in_process_team && was != m.activity) {
           // A team across processes: this process's watchdog counts its teammates' work too.

@@ -71,7 +71,6 @@ struct robot_state {
   size_t ready_nodes = 0;
   bool ended = false;
   task::team_availability team;
-  caf::group team_group;  // every robot: its activity on change
   robot_activity activity = robot_activity::idle;
   robot_activity announced = robot_activity::idle;  // across processes: what teammates were told
   std::set<int> ready_teammates;  // across processes: linked with the whole team (team_ready_robots_msg)

@@ -104,8 +104,13 @@ run_report run_scenario(const task::scenario_spec& scenario, const run_options& 
     auto able = std::make_shared<const std::vector<int>>(task::able_in_team(*tree, robots));
     auto ranking =
         std::make_shared<const task::team_ranking>(task::rank_team(*tree, robots, scenario.objects));
+    // How the robots reach each other's copies (relay_tree.hpp): one handle an actor.
+    auto directory = robots.size() > 1 ? std::make_shared<team_directory>(static_cast<int>(robots.size()),
+                                                                          static_cast<int>(tree->size()))
+                                       : nullptr;
     for (size_t i = 0; i < robots.size(); ++i) {
       auto rc = robot_config_for(scenario, tree, team, static_cast<int>(i), seed, registry);
+      rc.directory = directory;
       rc.able_in_team = able;
       rc.ranking = ranking;
       rc.env = &env;

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "teamtree/actors/run_env.hpp"
+#include "teamtree/actors/team_directory.hpp"
 #include "teamtree/behaviors/controller_hub.hpp"
 #include "teamtree/behaviors/registry.hpp"
 #include "teamtree/task/choice.hpp"
@@ -49,9 +50,12 @@ struct robot_config {
   /// Who is able and how well placed, per leaf, for spreading ties (task::rank_team of `team`
   /// and `objects`), shared likewise; null: the robot ranks them.
   std::shared_ptr<const task::team_ranking> ranking;
-  /// Teammates in this process share a CAF group per node; false when they are in other
-  /// processes and reached through team_link_msg instead.
+  /// Teammates in this process reach each other through `directory`; false when they are in
+  /// other processes and reached through team_link_msg instead.
   bool in_process_team = true;
+  /// A team of more than one robot in one process: every robot's actors, shared by the team;
+  /// this robot fills its own row (team_directory.hpp).
+  std::shared_ptr<team_directory> directory;
 };
 
 /// Spawns a robot with its tree of node actors.

@@ -109,14 +109,12 @@ class run_env {
     messages_local_.fetch_add(1, std::memory_order_relaxed);
     send(self, to, std::forward<Ts>(xs)...);
   }
-  /// Sends to a group of `members` actors (the copies of one node on every robot, this one
-  /// included): each delivery is in flight; all but the sender's own are between robots.
+  /// A message to a teammate's actor in this process (a team in one process): between robots,
+  /// and in flight like any message of the run.
   template <class Self, class... Ts>
-  void send_peers(Self* self, const caf::group& to, int members, Ts&&... xs) {
-    if (members <= 1) return;
-    if (counting_) in_flight_.fetch_add(members, std::memory_order_acq_rel);
-    messages_remote_.fetch_add(static_cast<std::uint64_t>(members - 1), std::memory_order_relaxed);
-    self->send(to, std::forward<Ts>(xs)...);
+  void send_peer(Self* self, const caf::actor& to, Ts&&... xs) {
+    messages_remote_.fetch_add(1, std::memory_order_relaxed);
+    send(self, to, std::forward<Ts>(xs)...);
   }
   /// Marks work as begun outside a message (the driver's first kick).
   void begin_work() {
