@@ -86,8 +86,9 @@ struct node_context {
   template <class Self>
   void relay(Self* self, const peer_msg& m) const {
     if (!directory) return;
-    for_each_relay_target(m.robot, robot, team_size,
-                          [&](int r) { env->send_peer(self, directory->node(r, m.node), m); });
+    for_each_relay_target(
+        m.robot, robot, team_size, [&](int r) { env->send_peer(self, directory->node(r, m.node), m); },
+        relay_fanout_for(env->virtual_clock(), team_size));
   }
 };
 

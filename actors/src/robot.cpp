@@ -110,8 +110,9 @@ std::vector<task::candidate> candidates(robot_state& st, bool wanted_only) {
 void tell_team(robot_ptr self, const robot_state_msg& m) {
   auto& st = self->state;
   if (const auto& dir = st.cfg.directory)
-    for_each_relay_target(m.robot, st.cfg.index, dir->robots(),
-                          [&](int r) { st.cfg.env->send_peer(self, dir->robot(r), m); });
+    for_each_relay_target(
+        m.robot, st.cfg.index, dir->robots(), [&](int r) { st.cfg.env->send_peer(self, dir->robot(r), m); },
+        relay_fanout_for(st.cfg.env->virtual_clock(), dir->robots()));
   for (const auto& [r, a] : st.remote_robots) {
     (void)r;
     st.cfg.env->send_remote(self, a, m);
@@ -500,8 +501,10 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         if (m.robot == st.cfg.index || !well_formed(m, static_cast<std::int32_t>(st.team.idle.size())))
           return;
         if (const auto& dir = st.cfg.directory)  // passed on first (relay_tree.hpp)
-          for_each_relay_target(m.robot, st.cfg.index, dir->robots(),
-                                [&](int r) { st.cfg.env->send_peer(self, dir->robot(r), m); });
+          for_each_relay_target(
+              m.robot, st.cfg.index, dir->robots(),
+              [&](int r) { st.cfg.env->send_peer(self, dir->robot(r), m); },
+              relay_fanout_for(st.cfg.env->virtual_clock(), dir->robots()));
         auto& was = st.teammates[static_cast<size_t>(m.robot)];
         if (!st.cfg.in_process_team && was != m.activity) {
           // A team across processes: this process's watchdog counts its teammates' work too.

@@ -114,3 +114,17 @@ TEST_CASE("out-of-range robots are told nothing", "[relay]") {
   for_each_relay_target(0, 0, 1, count);
   CHECK(calls == 0);
 }
+
+TEST_CASE("the real clock's origin tells every teammate itself; the virtual clock's uses the tree",
+          "[relay]") {
+  using teamtree::actors::relay_fanout_for;
+  for (int team : {2, 9, 10, 586, 10000}) {
+    INFO("team " << team);
+    CHECK(relay_fanout_for(true, team) == relay_fanout);
+    auto f = spread(team / 3, team, relay_fanout_for(false, team));
+    CHECK(f.most_sent == team - 1);
+    CHECK(*std::max_element(f.hops.begin(), f.hops.end()) == 1);
+    for (int r = 0; r < team; ++r)
+      if (r != team / 3) CHECK(f.heard[static_cast<size_t>(r)] == 1);
+  }
+}

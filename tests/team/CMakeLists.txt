@@ -12,3 +12,6 @@ teamtree_test(team_contest_test SOURCES contest.test.cpp LIBS teamtree::sim nloh
 add_dependencies(team_contest_test teamtree)
 # An OR's alternatives started at once on different robots: the first keeps it, on every run.
 teamtree_test(team_or_race_test SOURCES or_race.test.cpp LIBS teamtree::sim TIMEOUT 180)
+# Changes along the relay tree (docs/semantics.md §4, "How a change travels"): team sizes at its
+# depth boundaries, work far apart in it, robots that only relay; both clocks.
+teamtree_test(team_relay_paths_test SOURCES relay_paths.test.cpp LIBS teamtree::sim TIMEOUT 180)

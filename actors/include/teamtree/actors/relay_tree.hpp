@@ -15,6 +15,16 @@ namespace teamtree::actors {
 /// every change straight from its origin.
 constexpr int relay_fanout = 8;
 
+/// The fan-out of a run. With the virtual clock robots decide only when nothing is in flight, so
+/// a change's hops change no outcome, and it travels the tree. With the real clock a robot
+/// decides once its own wave has settled (at most 2 ms under steady traffic), and a claim or a
+/// DONE still hops away lets it take or redo a teammate's job (586 robots at speed 100 did jobs
+/// twice in every run through the tree): its origin tells every teammate itself, as a team in
+/// one process did before the tree.
+inline int relay_fanout_for(bool virtual_clock, int team_size) {
+  return virtual_clock || team_size <= relay_fanout + 1 ? relay_fanout : team_size - 1;
+}
+
 /// Calls `f(robot)` for each teammate that robot `me` passes a change from `origin` on to.
 template <class F>
 void for_each_relay_target(int origin, int me, int team_size, F&& f, int fanout = relay_fanout) {
