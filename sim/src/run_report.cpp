@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <set>
 
+#include "teamtree/sim/trace_settle.hpp"
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/choice.hpp"
 
@@ -60,6 +61,7 @@ run_report make_report(actors::run_env& env, const task::task_tree& tree,
   report.result = result;
   report.reason = std::move(reason);
   report.trace = env.log().sorted();
+  if (env.virtual_clock()) settle_goal_statuses(report.trace, tree);
   // The task ends when its last root is done (or the first fails).
   report.makespan = env.now();
   std::map<int, double> root_done;

@@ -1,9 +1,11 @@
 // Behaviors plugged in by users (registry::add, add_blocking), behaviors that misbehave,
 // unknown kinds, and the real clock: runs to completion and stall detection.
 
+#include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <chrono>
+#include <iterator>
 #include <mutex>
 #include <thread>
 
@@ -218,6 +220,8 @@ robots: [{id: r1}]
 
 SCENARIO("run_options.on_event sees every event of the trace as it happens, with the robot's id",
          "[run][behaviors][events]") {
+  // The report's trace keeps a goal's statuses as each step of the virtual clock settled
+  // (sim/trace_settle.hpp); the live stream has every change, so it may have more of those.
   std::mutex m;
   std::vector<std::pair<std::string, std::string>> live;  // (robot id, event)
   ts::run_options o;
@@ -233,7 +237,18 @@ SCENARIO("run_options.on_event sees every event of the trace as it happens, with
   for (const auto& e : r.report.trace)
     traced.emplace(e.robot >= 0 ? "r1" : "world",
                    e.node >= 0 ? e.event + " " + r.tree.at(e.node).label() : e.event + " " + e.detail);
-  CHECK(seen == traced);
+  std::multiset<std::pair<std::string, std::string>> missing, extra;
+  std::set_difference(traced.begin(), traced.end(), seen.begin(), seen.end(),
+                      std::inserter(missing, missing.end()));
+  std::set_difference(seen.begin(), seen.end(), traced.begin(), traced.end(),
+                      std::inserter(extra, extra.end()));
+  for (const auto& [robot, what] : missing) INFO("traced, not seen live: " << robot << " " << what);
+  CHECK(missing.empty());
+  for (const auto& [robot, what] : extra) {
+    INFO("seen live, not traced: " << robot << " " << what);
+    bool goal_status = what.rfind("active ", 0) == 0 || what.rfind("inactive ", 0) == 0;
+    CHECK(goal_status);
+  }
   CHECK(seen.count({"r1", "start cup"}) == 1);
   CHECK(seen.count({"world", "world cup_on_table=true"}) == 1);
 }

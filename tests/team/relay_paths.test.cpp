@@ -923,14 +923,12 @@ SCENARIO("joint work in a big team: carry_and_pour with 10 and 74 robots", "[tea
 }
 
 SCENARIO("virtual-clock traces do not depend on the thread count: an oracle scenario with 74 robots",
-         "[team][relay][virtual][determinism][!mayfail]") {
-  // Known open bug (session 13's note): tagged [!mayfail] so that it reports without failing
-  // the suite until it is fixed; its assertions are real.
+         "[team][relay][virtual][determinism]") {
   // §7: a virtual-clock run depends on the scenario and the seed alone, not on threads: the
-  // same trace and the same report. Here the report agrees but the trace does not: with 2
-  // threads a goal of one robot sometimes traces `inactive` and `active` again at one instant
-  // between two of its steps (§2 "Between steps" says it stays ACTIVE), with 1 thread never.
-  // Seen on the relay tree and before it (e59c4ee, direct sends), from 5 robots up.
+  // same trace and the same report. Found by this test: with 2 threads a goal of one robot
+  // traced `inactive` and then `done` at one instant where with 1 thread it went straight to
+  // `done` (two children's reports in either order), on the relay tree and before it (e59c4ee,
+  // direct sends), from 5 robots up; goals' statuses are now traced where each step settled.
   auto spec = load_file(
       (teamtree::testing::source_dir() / "tests" / "oracle" / "cases" / "new" / "virtual_seed_1015.yaml")
           .string());
