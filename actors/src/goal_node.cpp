@@ -39,7 +39,10 @@ struct goal_state {
   task::peer_news told;
   bool remaining_matters = false;
   bool peers_care = true;  // whether its claims mean anything to its peer copies
-  peer_links links;        // peer copies in other processes
+  // Let go of while the robot went on under our parent: our INACTIVE says "held" until we are
+  // active again (let_go_msg::handed_over).
+  bool handed_over = false;
+  peer_links links;  // peer copies in other processes
 };
 
 void update(caf::stateful_actor<goal_state>* self) {
@@ -69,6 +72,7 @@ void update(caf::stateful_actor<goal_state>* self) {
     st.status = s;
     ctx.trace(st.me, std::string(task::to_string(s)));
   }
+  if (st.status != node_status::inactive) st.handed_over = false;
 
   auto out = task::child_activations(n.kind, in, st.status, st.children, ctx.tree->rules());
   for (size_t i = 0; i < out.size(); ++i) {
@@ -109,9 +113,10 @@ void update(caf::stateful_actor<goal_state>* self) {
       st.peers.claimed() && st.status != node_status::done && st.status != node_status::failed;
   v.achieved = st.status == node_status::done;
   // DONE through this robot's work: it may go on next to us (task/between_steps.hpp).
-  v.held_here =
-      st.status == node_status::done && std::any_of(st.children.begin(), st.children.end(),
-                                                    [](const task::child_view& c) { return c.held_here; });
+  v.held_here = (st.status == node_status::done &&
+                 std::any_of(st.children.begin(), st.children.end(),
+                             [](const task::child_view& c) { return c.held_here; })) ||
+                (st.status == node_status::inactive && st.handed_over);
   // Remaining work and progress are read only by an OR above: without one, not worked out.
   v.remaining =
       st.status == node_status::done || !st.remaining_matters ? 0 : task::remaining_work(n.kind, st.children);
@@ -219,17 +224,18 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         st.child_fail_paths[i] = m.fail_path;
         recompute(self);
       },
-      [self](const let_go_msg&) {
+      [self](const let_go_msg& m) {
         auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         // DONE: what it held matters to nobody (its parent holds on to it until a start next
         // to it supersedes that: the robot's start is there, above us).
         if (st.status == node_status::done || st.status == node_status::failed) return;
+        st.handed_over = m.handed_over;
         const task::tree_node& n = st.ctx->tree->at(st.me);
         for (size_t i : task::let_go(st.children))
           if (!st.ctx->tree->at(n.children[i]).is_leaf())
             st.ctx->env->send_node(self, st.ctx->nodes[static_cast<size_t>(n.children[i])],
-                                   let_go_msg{n.children[i]});
+                                   let_go_msg{n.children[i], false});
         recompute(self);
       },
       [self](const peer_msg& m) {

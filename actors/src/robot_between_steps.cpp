@@ -32,7 +32,10 @@ bool let_go_elsewhere(robot_ptr self) {
         int d = tree.at(*target).depth;
         if (d < f.told_depth) {
           f.told_depth = d;
-          st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(*target)], let_go_msg{*target});
+          // Below a shared goal the robot goes on next to the target: its INACTIVE is held there
+          // until the start's ACTIVE arrives (two paths to that goal, in either order).
+          st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(*target)],
+                                let_go_msg{*target, tree.at(*target).parent >= 0});
           told = true;
         }
         f.anchor = tree.at(*target).parent;

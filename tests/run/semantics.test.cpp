@@ -456,3 +456,25 @@ SCENARIO("between its steps a shared goal stays active here, and its robot keeps
     }
   }
 }
+
+SCENARIO("a robot that leaves a goal unfinished for its sibling keeps their parent active (both clocks)",
+         "[run][semantics][between]") {
+  // tea_and_sandwich_1robot: after the cup the robot turns to the sandwich, leaving make_tea
+  // unfinished; serve (their AND) is shared by both steps and stays ACTIVE (§2 "Between
+  // steps"). The let-go of make_tea and the start under make_sandwich reach serve by two paths;
+  // with the real clock the order varies from run to run, so it runs several times.
+  auto s = load_file(config("tea_and_sandwich_1robot.yaml"));
+  for (auto clock : {tt::clock_kind::virtual_clock, tt::clock_kind::real_clock})
+    for (int rep = 0; rep < (clock == tt::clock_kind::real_clock ? 5 : 1); ++rep) {
+      ts::run_options o;
+      o.clock = clock;
+      o.speed = 200;
+      auto r = run(s, o);
+      INFO((clock == tt::clock_kind::real_clock ? "real clock\n" : "virtual clock\n") << r.dump());
+      REQUIRE(r.report.result == ts::outcome::done);
+      CHECK(goal_events(r, r.tree.find("0")) == std::vector<std::string>{"active", "done"});
+      // make_tea is left and taken up again: it does go inactive in between.
+      CHECK(goal_events(r, r.tree.find("0.0")) ==
+            std::vector<std::string>{"active", "inactive", "active", "done"});
+    }
+}

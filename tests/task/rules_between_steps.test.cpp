@@ -141,3 +141,46 @@ TEST_CASE("between steps: whom the robot tells to let go after it decided", "[ru
     CHECK_FALSE(let_go_target(one, 0, {}).has_value());
   }
 }
+
+TEST_CASE("between steps: a child let go of while the robot goes on next to it keeps its parent active",
+          "[rules][between]") {
+  // serve = make_tea AND make_sandwich: the robot leaves make_tea unfinished for a sandwich
+  // step. make_tea's INACTIVE (the let-go, handed over) and make_sandwich's ACTIVE (the start)
+  // reach serve by two paths, in either order; serve stays ACTIVE both ways.
+  child_view handed_over = inactive();
+  handed_over.held_here = true;
+  SECTION("the let-go's INACTIVE first: held until the start's ACTIVE supersedes it") {
+    std::vector<child_view> c{active_here(), inactive()};
+    note_child_report(c, 0, handed_over);
+    CHECK(c[0].held_here);
+    CHECK(goal_status(node_kind::and_node, c) == node_status::active);
+    note_child_report(c, 1, active_here());
+    CHECK_FALSE(c[0].held_here);
+    CHECK(goal_status(node_kind::and_node, c) == node_status::active);
+    AND_THEN("when that start is refused, nothing holds the AND") {
+      note_child_report(c, 1, inactive());
+      CHECK(goal_status(node_kind::and_node, c) == node_status::inactive);
+    }
+  }
+  SECTION("the start's ACTIVE first: the INACTIVE is not held (the sibling already is active)") {
+    std::vector<child_view> c{active_here(), inactive()};
+    note_child_report(c, 1, active_here());
+    note_child_report(c, 0, handed_over);
+    CHECK_FALSE(c[0].held_here);
+    CHECK(goal_status(node_kind::and_node, c) == node_status::active);
+    note_child_report(c, 1, inactive());
+    CHECK(goal_status(node_kind::and_node, c) == node_status::inactive);
+  }
+  SECTION("a child that was not active here is not held by such a report") {
+    std::vector<child_view> c{inactive(), inactive()};
+    note_child_report(c, 0, handed_over);
+    CHECK_FALSE(c[0].held_here);
+    CHECK(goal_status(node_kind::and_node, c) == node_status::inactive);
+  }
+  SECTION("the robot letting go of the parent releases it") {
+    std::vector<child_view> c{active_here(), inactive()};
+    note_child_report(c, 0, handed_over);
+    let_go(c);
+    CHECK(goal_status(node_kind::and_node, c) == node_status::inactive);
+  }
+}

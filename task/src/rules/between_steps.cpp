@@ -6,7 +6,16 @@ void note_child_report(std::vector<child_view>& children, size_t i, const child_
   child_view& c = children.at(i);
   bool was_done = c.status == node_status::done;
   bool was_active_here = c.active_here;
-  bool held = r.status == node_status::done && r.held_here && (!was_done || c.held_here);
+  bool held = false;
+  if (r.status == node_status::done) {
+    held = r.held_here && (!was_done || c.held_here);
+  } else if (r.status == node_status::inactive && r.held_here && (was_active_here || c.held_here)) {
+    // Let go of while the robot went on next to it: held until that start supersedes it, and
+    // not at all when it already has (a sibling is active here).
+    held = true;
+    for (size_t j = 0; j < children.size(); ++j)
+      if (j != i && children[j].active_here) held = false;
+  }
   c = r;
   c.held_here = held;
   if (r.active_here && !was_active_here)

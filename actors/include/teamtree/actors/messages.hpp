@@ -73,6 +73,9 @@ struct status_msg {
 /// what it held here (task/between_steps.hpp).
 struct let_go_msg {
   std::int32_t node = 0;
+  /// The robot went on under this goal's parent (a start there is on its way): the goal's
+  /// INACTIVE is held by its parent until that start's ACTIVE supersedes it.
+  bool handed_over = false;
 };
 
 /// Leaf → robot, on change: what the arbiter needs to know of the leaf.
@@ -317,7 +320,7 @@ typename Inspector::result_type inspect(Inspector& f, status_msg& x) {
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, let_go_msg& x) {
-  return f(caf::meta::type_name("let_go_msg"), x.node);
+  return f(caf::meta::type_name("let_go_msg"), x.node, x.handed_over);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, leaf_msg& x) {

@@ -18,7 +18,9 @@ namespace teamtree::task {
 
 /// A goal's view of its child `i` after the child's report `r`. The child is held when the
 /// report that makes it DONE says so; a later report may let go of it, never hold it again. A
-/// child that becomes active here supersedes what its siblings held.
+/// child let go of while the robot went on next to it (INACTIVE, held, after it was active
+/// here) is held too, unless a sibling is already active here. A child that becomes active
+/// here supersedes what its siblings held.
 void note_child_report(std::vector<child_view>& children, size_t i, const child_view& r);
 
 /// The robot lets go of what it held under a goal: every held child is released. Returns the
