@@ -417,6 +417,17 @@ task:
 robots: [{id: r1}]
 )Y";
 
+/// A run of `s` at speed 200 on `clock`, which must end done (its trace in the message).
+run_result run_done_at(const tt::scenario_spec& s, tt::clock_kind clock) {
+  ts::run_options o;
+  o.clock = clock;
+  o.speed = 200;
+  auto r = run(s, o);
+  INFO((clock == tt::clock_kind::real_clock ? "real clock\n" : "virtual clock\n") << r.dump());
+  REQUIRE(r.report.result == ts::outcome::done);
+  return r;
+}
+
 /// Goal events ("active", "inactive", "done") of robot `robot` for node `i`, in trace order.
 std::vector<std::string> goal_events(const run_result& r, tt::node_index i, int robot = 0) {
   std::vector<std::string> out;
@@ -433,12 +444,8 @@ SCENARIO("between its steps a shared goal stays active here, and its robot keeps
   temp_dir dir;
   auto s = scenario_from(dir, between_task);
   for (auto clock : {tt::clock_kind::virtual_clock, tt::clock_kind::real_clock}) {
-    ts::run_options o;
-    o.clock = clock;
-    o.speed = 200;
-    auto r = run(s, o);
+    auto r = run_done_at(s, clock);
     INFO((clock == tt::clock_kind::real_clock ? "real clock\n" : "virtual clock\n") << r.dump());
-    REQUIRE(r.report.result == ts::outcome::done);
     THEN("every goal goes active once and then done, with no inactive between its steps") {
       for (size_t i = 0; i < r.tree.size(); ++i) {
         if (r.tree.at(static_cast<tt::node_index>(i)).is_leaf()) continue;
@@ -466,12 +473,8 @@ SCENARIO("a robot that leaves a goal unfinished for its sibling keeps their pare
   auto s = load_file(config("tea_and_sandwich_1robot.yaml"));
   for (auto clock : {tt::clock_kind::virtual_clock, tt::clock_kind::real_clock})
     for (int rep = 0; rep < (clock == tt::clock_kind::real_clock ? 5 : 1); ++rep) {
-      ts::run_options o;
-      o.clock = clock;
-      o.speed = 200;
-      auto r = run(s, o);
+      auto r = run_done_at(s, clock);
       INFO((clock == tt::clock_kind::real_clock ? "real clock\n" : "virtual clock\n") << r.dump());
-      REQUIRE(r.report.result == ts::outcome::done);
       CHECK(goal_events(r, r.tree.find("0")) == std::vector<std::string>{"active", "done"});
       // make_tea is left and taken up again: it does go inactive in between.
       CHECK(goal_events(r, r.tree.find("0.0")) ==
