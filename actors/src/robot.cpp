@@ -14,7 +14,6 @@
 #include "robot_state.hpp"
 #include "teamtree/actors/deadlines.hpp"
 #include "teamtree/actors/messages.hpp"
-#include "teamtree/actors/relay_tree.hpp"
 #include "teamtree/task/bounds.hpp"
 #include "teamtree/task/choice.hpp"
 #include "teamtree/task/peers.hpp"
@@ -103,66 +102,6 @@ std::vector<task::candidate> candidates(robot_state& st, bool wanted_only) {
     out.push_back(c);
   }
   return out;
-}
-
-// Robot-level news to the team: in this process along the relay tree of the robot it is
-// about (m.robot; relay_tree.hpp), to robots in other processes straight.
-void tell_team(robot_ptr self, const robot_state_msg& m) {
-  auto& st = self->state;
-  if (const auto& dir = st.cfg.directory)
-    for_each_relay_target(
-        m.robot, st.cfg.index, dir->robots(), [&](int r) { st.cfg.env->send_peer(self, dir->robot(r), m); },
-        relay_fanout_for(st.cfg.env->virtual_clock(), dir->robots()));
-  for (const auto& [r, a] : st.remote_robots) {
-    (void)r;
-    st.cfg.env->send_remote(self, a, m);
-  }
-}
-
-void announce_activity(robot_ptr self);
-
-// Whether teammate r doing `a` takes a place in spreading ties (is idle). Once this robot has
-// started, so have its teammates still starting that had linked with the whole team (the team
-// starts together): their idle news may still be on the way, and a robot that left them no
-// place raced them for the same jobs. One still meeting its team takes nothing yet.
-bool takes_part(const robot_state& st, int r, robot_activity a) {
-  return a == robot_activity::idle ||
-         (a == robot_activity::starting && st.activity != robot_activity::starting &&
-          st.ready_teammates.count(r));
-}
-
-// Robot-level state to the team, on change: idle robots take part in spreading ties, and the
-// stall watchdog waits while anyone works. Only what leaves confirm counts: a start that the
-// leaf refuses never makes news.
-void update_activity(robot_ptr self) {
-  auto& st = self->state;
-  if (st.activity == robot_activity::starting) return;  // until go: nothing runs yet
-  robot_activity a = st.leaves_working > 0 ? robot_activity::working
-                     : st.leaves_busy > 0  ? robot_activity::holding
-                                           : robot_activity::idle;
-  if (a == st.activity) return;
-  if (a == robot_activity::working) st.cfg.env->working_robots.fetch_add(1);
-  if (st.activity == robot_activity::working) st.cfg.env->working_robots.fetch_sub(1);
-  bool idle_changed = (a == robot_activity::idle) != (st.activity == robot_activity::idle);
-  st.activity = a;
-  st.team.idle.set(static_cast<size_t>(st.cfg.index), a == robot_activity::idle);
-  if (st.cfg.team->size() <= 1) return;
-  // In one process the run counts workers itself, and teammates need only idle/busy.
-  if (st.cfg.in_process_team) {
-    if (idle_changed) tell_team(self, robot_state_msg{st.cfg.index, a});
-    return;
-  }
-  // Across processes the watchdog needs every change, but a robot that stops working says so
-  // only once it has decided and taken nothing new (decide): one going from job to job says
-  // nothing, where its idle and busy news were half the messages between robot processes.
-  if (a == robot_activity::working) announce_activity(self);
-}
-
-void announce_activity(robot_ptr self) {
-  auto& st = self->state;
-  if (st.activity == st.announced || st.activity == robot_activity::starting) return;
-  st.announced = st.activity;
-  tell_team(self, robot_state_msg{st.cfg.index, st.activity});
 }
 
 // The starts it ordered.
@@ -497,23 +436,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
       },
       [self](const robot_state_msg& m) {
         auto g = self->state.cfg.env->remote_guard(self);
-        auto& st = self->state;
-        if (m.robot == st.cfg.index || !well_formed(m, static_cast<std::int32_t>(st.team.idle.size())))
-          return;
-        if (const auto& dir = st.cfg.directory)  // passed on first (relay_tree.hpp)
-          for_each_relay_target(
-              m.robot, st.cfg.index, dir->robots(),
-              [&](int r) { st.cfg.env->send_peer(self, dir->robot(r), m); },
-              relay_fanout_for(st.cfg.env->virtual_clock(), dir->robots()));
-        auto& was = st.teammates[static_cast<size_t>(m.robot)];
-        if (!st.cfg.in_process_team && was != m.activity) {
-          // A team across processes: this process's watchdog counts its teammates' work too.
-          if (m.activity == robot_activity::working) st.cfg.env->working_robots.fetch_add(1);
-          if (was == robot_activity::working) st.cfg.env->working_robots.fetch_sub(1);
-        }
-        was = m.activity;
-        st.team.idle.set(static_cast<size_t>(m.robot), takes_part(st, m.robot, m.activity));
-        changed(self);
+        on_teammate_state(self, m);
       },
       [self](courier_atom) { return self->state.courier; },
       [self](const team_ready_robots_msg& m) {

@@ -99,6 +99,24 @@ using robot_ptr = caf::stateful_actor<robot_state>*;
 /// Something changed: decide (real clock: after the messages already queued).
 void changed(robot_ptr self);
 
+// Activity news to and from the team (robot_team_news.cpp).
+/// Robot-level news to the team: in this process along the relay tree of the robot it is about
+/// (m.robot; relay_tree.hpp), to robots in other processes straight.
+void tell_team(robot_ptr self, const robot_state_msg& m);
+/// Whether teammate r doing `a` takes a place in spreading ties (is idle). Once this robot has
+/// started, so have its teammates still starting that had linked with the whole team (the team
+/// starts together): their idle news may still be on the way, and a robot that left them no
+/// place raced them for the same jobs. One still meeting its team takes nothing yet.
+bool takes_part(const robot_state& st, int r, robot_activity a);
+/// Robot-level state to the team, on change: idle robots take part in spreading ties, and the
+/// stall watchdog waits while anyone works. Only what leaves confirm counts: a start that the
+/// leaf refuses never makes news.
+void update_activity(robot_ptr self);
+/// Across processes: tells the team what it does now, if it has not told them yet.
+void announce_activity(robot_ptr self);
+/// A teammate's activity news: passed on first (one process), then noted.
+void on_teammate_state(robot_ptr self, const robot_state_msg& m);
+
 // Between steps (robot_between_steps.cpp, docs/semantics.md §2).
 /// Having decided: tells the goals that still hold it after a finished step, where nothing it
 /// runs or has just started goes on, to let go. Whether it told any.

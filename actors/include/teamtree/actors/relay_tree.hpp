@@ -22,7 +22,7 @@ constexpr int relay_fanout = 8;
 /// twice in every run through the tree): its origin tells every teammate itself, as a team in
 /// one process did before the tree.
 inline int relay_fanout_for(bool virtual_clock, int team_size) {
-  return virtual_clock || team_size <= relay_fanout + 1 ? relay_fanout : team_size - 1;
+  return virtual_clock ? relay_fanout : team_size - 1;
 }
 
 /// Calls `f(robot)` for each teammate that robot `me` passes a change from `origin` on to.
