@@ -7,6 +7,7 @@
 #include <catch2/catch.hpp>
 #include <cstdio>
 
+#include "relay_checks.hpp"
 #include "team_support.hpp"
 
 using namespace teamtree::testing::team;
@@ -108,14 +109,6 @@ void check_conflicts_resolved(const run_result& r) {
   }
 }
 
-// In one process every message between robots is a change passed on along its origin's relay
-// tree (actors/relay_tree.hpp): each reaches the R − 1 teammates once, none twice, none skipped.
-void check_heard_once(const run_result& r, int robots) {
-  INFO(r.report.messages_remote << " messages between " << robots << " robots");
-  CHECK(r.report.messages_remote > 0);
-  CHECK(r.report.messages_remote % static_cast<std::uint64_t>(robots - 1) == 0);
-}
-
 }  // namespace
 
 SCENARIO("with the virtual clock an exclusive behavior is started and completed once, whatever the team size",
@@ -134,7 +127,7 @@ SCENARIO("with the virtual clock an exclusive behavior is started and completed 
                 check_and_once(r);
                 CHECK(r.report.conflicts == 0);
                 CHECK(aborts_with(r, "") == 0);
-                check_heard_once(r, robots);
+                relay::check_heard_once(r, true);
                 // Starts are race-free: nobody starts what a teammate runs.
                 for (const auto& lr : leaf_runs(r)) {
                   INFO(r.tree.at(lr.node).label()
@@ -157,7 +150,7 @@ SCENARIO("with the virtual clock an exclusive behavior is started and completed 
                 check_or_once(r);
                 CHECK(r.count("a", "start") + r.count("b", "start") == 1);
                 CHECK(r.report.conflicts == 0);
-                check_heard_once(r, robots);
+                relay::check_heard_once(r, true);
               }
             }
           }
@@ -179,7 +172,7 @@ SCENARIO(
           THEN("each behavior ends exactly once; losers of a simultaneous start abort with a conflict") {
             check_and_once(r);
             check_conflicts_resolved(r);
-            check_heard_once(r, robots);
+            relay::check_heard_once(r, false);
           }
         }
       }
@@ -193,7 +186,7 @@ SCENARIO(
           THEN("one alternative ends once; every other start was aborted") {
             check_or_once(r);
             check_conflicts_resolved(r);
-            check_heard_once(r, robots);
+            relay::check_heard_once(r, false);
           }
         }
       }
