@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <limits>
 #include <utility>
@@ -260,8 +261,7 @@ void start_run(leaf_ptr self, const start_msg& m) {
   st.awaiting_answers = false;
   if (is_exclusive(st)) {
     for (const auto& c : st.peers.claims()) st.contested.push_back(c.robot);
-    if (ctx.env->across_processes())
-      for (const auto& l : st.links.all()) st.unanswered.push_back(l.first);
+    st.unanswered = claim_answerers(st);
   }
   ctx.trace(st.me, "start");
   report(self);  // the claim goes out before the behavior does anything
@@ -333,6 +333,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
+        st.parent_seen = std::max(st.parent_seen, m.seen);
         if (st.running() && st.ctx->tree->at(st.me).parent >= 0 &&
             stale_withdrawal(m, st.reports.active_since)) {
           st.withheld = task::activation{m.level, m.enabled};  // the parent answers our start
@@ -342,6 +343,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         st.input = task::activation{m.level, m.enabled};
         self->state.ctx->env->show_level(self->state.ctx->robot, self->state.me, m.level);
         on_activation(self);
+        settle_completion(self);  // a success that waited for the parent's answer
       },
       [self](const start_msg& m) {
         auto g = self->state.ctx->env->guard(self);

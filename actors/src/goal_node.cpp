@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <utility>
 
 #include "stale_withdrawal.hpp"
 #include "teamtree/actors/messages.hpp"
@@ -43,7 +44,34 @@ struct goal_state {
   // active again (let_go_msg::handed_over).
   bool handed_over = false;
   peer_links links;  // peer copies in other processes
+  // Real clock: the starts under us that we answer once our own parent has answered ours
+  // (start_answered), and the latest stamp our parent sent.
+  std::uint32_t parent_seen = 0;
+  std::vector<size_t> owed_answers;
 };
+
+// Real clock: whether this goal's own start has been answered, so that it may answer its
+// children's (a root's parent is its robot, which chose the start itself).
+bool start_known_above(const goal_state& st) {
+  return st.ctx->tree->at(st.me).parent < 0 || start_answered(st.parent_seen, st.reports.active_since);
+}
+
+// Tells child i, again, what we last sent it, stamped with its start.
+void answer_start(caf::stateful_actor<goal_state>* self, size_t i) {
+  auto& st = self->state;
+  const auto& ctx = *st.ctx;
+  st.sent_seen[i] = st.seen[i];
+  ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(ctx.tree->at(st.me).children[i])],
+                     activation_msg{st.sent[i].level, st.sent[i].enabled, st.seen[i]});
+}
+
+// The answers held for our own parent's: due once it has come.
+void pay_answers(caf::stateful_actor<goal_state>* self) {
+  auto& st = self->state;
+  if (st.owed_answers.empty() || !start_known_above(st)) return;
+  for (size_t i : std::exchange(st.owed_answers, {}))
+    if (st.children[i].active_here && st.sent_seen[i] < st.seen[i]) answer_start(self, i);
+}
 
 void update(caf::stateful_actor<goal_state>* self) {
   auto& st = self->state;
@@ -188,6 +216,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
       [self](const activation_msg& m) {
         auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
+        st.parent_seen = std::max(st.parent_seen, m.seen);
         if (st.ctx->tree->at(st.me).parent >= 0 && stale_withdrawal(m, st.reports.active_since)) {
           st.withheld = task::activation{m.level, m.enabled};  // the parent answers our start
           return;
@@ -197,6 +226,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         if (m.level > 0) st.live_input = st.input;
         self->state.ctx->env->show_level(self->state.ctx->robot, self->state.me, m.level);
         recompute(self);
+        pay_answers(self);
       },
       [self](const status_msg& m) {
         auto g = self->state.ctx->env->guard(self);
@@ -205,6 +235,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
           return;
         auto i = static_cast<size_t>(m.slot);
         auto& c = st.children[i];
+        const bool was_active_here = c.active_here;
         if (st.ctx->tree->at(st.me).parent >= 0 && st.live_input.level > 0 &&
             start_crossed_withdrawal(st.input, st.sent[i], st.sent_seen[i], m.seq, c.active_here,
                                      m.active_here)) {
@@ -223,6 +254,15 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         st.seen[i] = m.seq;
         st.child_fail_paths[i] = m.fail_path;
         recompute(self);
+        // Real clock: the start is answered, changed or not (stale_withdrawal.hpp,
+        // start_answered); the virtual clock's robots decide at quiet points, on every news.
+        if (!st.ctx->env->virtual_clock() &&
+            start_to_answer(was_active_here, m.active_here, st.sent_seen[i], m.seq)) {
+          if (start_known_above(st))
+            answer_start(self, i);
+          else
+            st.owed_answers.push_back(i);
+        }
       },
       [self](const let_go_msg& m) {
         auto g = self->state.ctx->env->guard(self);

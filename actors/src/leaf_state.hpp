@@ -45,11 +45,14 @@ struct leaf_state {
   // What a success waits for before it counts (run_phase::confirming, awaiting_answers):
   //  - the teammates whose claims this run contested when it started (task::may_contest),
   //    until each has withdrawn, or has ended it first (adopted as DONE);
-  //  - across processes, the linked teammates that have not yet answered this run's claim
-  //    (peer_ack_msg): until then a claim they made unaware of ours may still be on its way.
+  //  - with the real clock, the teammates that have not yet answered this run's claim
+  //    (peer_ack_msg): until then a claim they made unaware of ours may still be on its way;
+  //  - with the real clock, the parent's answer to the start (start_answered): the robot may
+  //    have started the run from a view the parent had yet to correct.
   std::vector<int> contested;
   std::vector<int> unanswered;
   bool awaiting_answers = false;
+  std::uint32_t parent_seen = 0;  // the latest stamp of the parent's activations
   int failures = 0;
   std::string fail_reason;
   int attempts = 0;
@@ -102,6 +105,7 @@ std::string peer_reason(const leaf_state& st);
 
 // What a success waits for, and the answers to teammates' claims (leaf_answers.cpp).
 bool completion_open(const leaf_state& st);
+std::vector<int> claim_answerers(const leaf_state& st);
 bool wants_answer(const leaf_state& st, const peer_msg& m);
 void send_answer(leaf_ptr self, const caf::actor& to, double since);
 void answer_claim(leaf_ptr self, const peer_msg& m);

@@ -57,4 +57,23 @@ inline bool start_crossed_withdrawal(const task::activation& input, const task::
   return input.level <= 0 && sent.level <= 0 && active_here && !was_active_here && seq > sent_seen;
 }
 
+/// Real clock: whether the parent has answered the start that began with report `start_report`
+/// (0: nothing begun), `parent_seen` being the latest stamp the parent has sent. On a loaded
+/// machine a goal runs late: its robot may start a child from a view the goal has not yet
+/// corrected (an OR's second alternative while the goal has yet to read that the first one
+/// started, or ended). The goal reads the start after that news, so its answer to the start —
+/// the activation stamped with it — is the verdict; a run completes only once it has it
+/// (docs/semantics.md §3, "A start the parent has not seen").
+inline bool start_answered(std::uint32_t parent_seen, std::uint32_t start_report) {
+  return start_report == 0 || parent_seen >= start_report;
+}
+
+/// Whether a goal answers a child's report `seq` with the activation it already sent
+/// (stamped `sent_seen`): the report is a start (`was_active_here` → `active_here`) and what
+/// the goal sent since did not know it.
+inline bool start_to_answer(bool was_active_here, bool active_here, std::uint32_t sent_seen,
+                            std::uint32_t seq) {
+  return active_here && !was_active_here && sent_seen < seq;
+}
+
 }  // namespace teamtree::actors

@@ -29,12 +29,23 @@ peer_msg from_teammate(node_status s) {
   return m;
 }
 
-// Starts the leaf, as its robot would.
-void start_leaf(node_fixture& f) {
+// The number of the leaf's last report to its parent, which says it is active here.
+std::uint32_t start_report(node_fixture& f) {
+  auto up = f.node(0).of<status_msg>();
+  return !up.empty() && up.back().active_here ? up.back().seq : 0;
+}
+
+enum class parent { answers, silent };
+
+// Starts the leaf, as its robot would; its parent answers the start as a goal does with the
+// real clock (docs/semantics.md §3, "A start the parent has not seen"): with the activation it
+// gave it, (1, enabled), stamped with the start's report.
+void start_leaf(node_fixture& f, parent p = parent::answers) {
   ta::start_msg go;
   go.node = leaf;
   go.order = 1;
   f.tell(go);
+  if (auto seq = start_report(f); p == parent::answers && seq > 0) f.tell(activation_msg{1.0, true, seq});
 }
 
 // Whether the leaf's trace has `event`.
@@ -166,6 +177,125 @@ SCENARIO("behavior_node/a running leaf keeps running on a withdrawal older than 
       f.tell(activation_msg{0, false, start});
       THEN("it aborts at once") {
         CHECK(aborted());
+      }
+    }
+  }
+}
+
+SCENARIO("behavior_node/with the real clock a run completes once its parent has answered its start",
+         "[actors][behavior][race]") {
+  // On a loaded machine a goal runs late: its robot may start an OR's second alternative from
+  // a view the OR has yet to correct (the first one started, or ended, moments ago). The OR
+  // reads the start after that news; its answer says whether the run counts.
+  GIVEN("leaf a of a OR b, started, and its parent silent so far") {
+    node_fixture f("a OR b", leaf, 2);
+    f.tell(activation_msg{1.0, true});
+    start_leaf(f, parent::silent);
+    const auto start = start_report(f);
+    REQUIRE(start > 0);
+    auto has = [&](const char* event) { return traced(f, event); };
+    WHEN("its behavior succeeds") {
+      run_out_timers(f);
+      THEN("the success waits: not DONE, still working for the robot") {
+        CHECK_FALSE(has("end"));
+        CHECK(f.node(0).of<status_msg>().back().status != node_status::done);
+        CHECK(f.robot().of<leaf_msg>().back().phase == ta::leaf_phase::working);
+      }
+      AND_WHEN("an activation stamped before the start comes (a level the parent chose earlier)") {
+        f.tell(activation_msg{0.8, true, start - 1});
+        THEN("it still waits") {
+          CHECK_FALSE(has("end"));
+        }
+      }
+      AND_WHEN("the parent answers the start, keeping it") {
+        f.tell(activation_msg{1.0, true, start});
+        THEN("the success counts") {
+          CHECK(has("end"));
+          CHECK(f.node(0).of<status_msg>().back().status == node_status::done);
+        }
+      }
+      AND_WHEN("the parent answers with a withdrawal (it had another alternative already)") {
+        f.tell(activation_msg{0, false, start});
+        THEN("the run aborts and never counts") {
+          CHECK(has("abort"));
+          CHECK_FALSE(has("end"));
+          CHECK(f.node(0).of<status_msg>().back().status == node_status::inactive);
+        }
+      }
+    }
+    WHEN("the parent answers before the behavior succeeds") {
+      f.tell(activation_msg{1.0, true, start});
+      run_out_timers(f);
+      THEN("the success counts at once") {
+        CHECK(has("end"));
+      }
+    }
+  }
+}
+
+SCENARIO(
+    "behavior_node/in one process with the real clock a run completes once every teammate has answered its "
+    "claim",
+    "[actors][behavior][peers][answer]") {
+  // On a loaded machine a copy in this process runs late, like one in another process: a claim
+  // it made before it read ours can come after our short run has ended. Its answer follows that
+  // claim (one sender, one receiver: in order).
+  GIVEN("leaf a of a THEN b, robot 0 of three in one process (robots 1 and 2: probes)") {
+    node_fixture f("a THEN b", leaf, 3, {}, teammates::this_process);
+    f.tell(activation_msg{1.0, true});
+    start_leaf(f);
+    auto has = [&](const char* event) { return traced(f, event); };
+    REQUIRE(has("start"));
+    auto claims = f.copy(1).of<peer_msg>();
+    REQUIRE(claims.size() == 1);
+    REQUIRE(f.copy(2).of<peer_msg>().size() == 1);
+    const double since = claims.back().since;
+    CHECK(claims.back().status == node_status::active);
+    WHEN("its behavior succeeds before any answer") {
+      run_out_timers(f);
+      THEN("the success waits") {
+        CHECK_FALSE(has("end"));
+      }
+      AND_WHEN("both teammates answer") {
+        f.tell(ta::peer_ack_msg{leaf, 1, since});
+        CHECK_FALSE(has("end"));
+        f.tell(ta::peer_ack_msg{leaf, 2, since});
+        THEN("the success counts, and the DONE goes to each teammate") {
+          CHECK(has("end"));
+          CHECK(f.copy(1).of<peer_msg>().back().status == node_status::done);
+          CHECK(f.copy(2).of<peer_msg>().back().status == node_status::done);
+        }
+      }
+      AND_WHEN("robot 2's own claim comes before its answer, and outranks ours") {
+        auto rival = from_teammate(node_status::active);
+        rival.robot = 2;
+        rival.score = 5;
+        rival.since = since;
+        f.tell(rival);
+        f.tell(ta::peer_ack_msg{leaf, 1, since});
+        f.tell(ta::peer_ack_msg{leaf, 2, since});
+        THEN("this run aborts and never counts") {
+          CHECK(has("abort"));
+          CHECK_FALSE(has("end"));
+        }
+      }
+    }
+  }
+  GIVEN("the same leaf, idle") {
+    node_fixture f("a THEN b", leaf, 3, {}, teammates::this_process);
+    f.tell(activation_msg{1.0, true});
+    WHEN("robot 1 claims it, and says the same claim again") {
+      auto claim = from_teammate(node_status::active);
+      claim.since = 7.5;
+      f.tell(claim);
+      f.tell(claim);
+      THEN("robot 1's copy is answered once, for that claim; robot 2's copy hears nothing") {
+        auto answers = f.copy(1).of<ta::peer_ack_msg>();
+        REQUIRE(answers.size() == 1);
+        CHECK(answers[0].node == leaf);
+        CHECK(answers[0].robot == 0);
+        CHECK(answers[0].since == 7.5);
+        CHECK(f.copy(2).got.empty());
       }
     }
   }

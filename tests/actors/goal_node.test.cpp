@@ -225,6 +225,84 @@ SCENARIO("goal_node/a goal under a goal keeps running on a withdrawal older than
   }
 }
 
+SCENARIO("goal_node/with the real clock a child's start is answered once the goal above knows it",
+         "[actors][goal][race]") {
+  // docs/semantics.md §3, "A start the parent has not seen": a run completes once its parent
+  // has answered its start; a parent whose verdict is unchanged says it again, stamped with the
+  // start. A goal that itself has just become active here answers once its own parent has
+  // answered it: the goal above may know better (an OR, of a sibling taken).
+  GIVEN("the root of a OR b, activated") {
+    node_fixture f("a OR b", 0);
+    f.tell(activation_msg{1.0, true});
+    const auto to_a = f.node(1).count<activation_msg>();
+    WHEN("a reports its start") {
+      auto a = child_status(0, node_status::active, true);
+      a.seq = 1;
+      f.tell(a);
+      THEN("a gets (1, enabled) again, stamped with its start") {
+        REQUIRE(f.node(1).count<activation_msg>() == to_a + 1);
+        auto last = f.node(1).of<activation_msg>().back();
+        CHECK(same(last, 1.0, true));
+        CHECK(last.seen == 1);
+      }
+      AND_WHEN("a reports again, still active (its remaining work)") {
+        auto again = a;
+        again.seq = 2;
+        again.remaining = 0.5;
+        f.tell(again);
+        THEN("that is no start: nothing more is said to a") {
+          CHECK(f.node(1).count<activation_msg>() == to_a + 1);
+        }
+      }
+    }
+  }
+  GIVEN("goal (a THEN b) of (a THEN b) OR c, activated") {
+    node_fixture f("(a THEN b) OR c", 1);
+    f.tell(activation_msg{1.0, true});
+    const auto to_a = f.node(2).count<activation_msg>();
+    WHEN("a reports its start") {
+      auto a = child_status(0, node_status::active, true);
+      a.seq = 1;
+      f.tell(a);
+      auto up = f.node(0).of<status_msg>();
+      REQUIRE_FALSE(up.empty());
+      REQUIRE(up.back().active_here);
+      const auto start = up.back().seq;
+      THEN("the goal, itself just started, does not answer yet") {
+        CHECK(f.node(2).count<activation_msg>() == to_a);
+      }
+      AND_WHEN("the OR answers the goal's start, keeping it") {
+        f.tell(activation_msg{1.0, true, start});
+        THEN("a gets its answer, stamped with its start") {
+          REQUIRE(f.node(2).count<activation_msg>() == to_a + 1);
+          CHECK(same(f.node(2).of<activation_msg>().back(), 1.0, true));
+          CHECK(f.node(2).of<activation_msg>().back().seen == 1);
+        }
+        AND_WHEN("a ends here and b starts, the goal active here all along") {
+          auto a_done = child_status(0, node_status::done);
+          a_done.seq = 2;
+          a_done.held_here = true;  // done while it ran here (task/between_steps.hpp)
+          f.tell(a_done);
+          auto b = child_status(1, node_status::active, true);
+          b.seq = 1;
+          f.tell(b);
+          THEN("b is answered at once") {
+            CHECK(f.node(3).of<activation_msg>().back().seen == 1);
+            CHECK(same(f.node(3).of<activation_msg>().back(), 1.0, true));
+          }
+        }
+      }
+      AND_WHEN("the OR answers with a withdrawal (c was taken first)") {
+        f.tell(activation_msg{0, false, start});
+        THEN("a is withdrawn, stamped with its start") {
+          CHECK(same(f.node(2).of<activation_msg>().back(), 0, false));
+          CHECK(f.node(2).of<activation_msg>().back().seen == 1);
+        }
+      }
+    }
+  }
+}
+
 SCENARIO("goal_node/a shared goal stays active here between its steps until its robot lets go",
          "[actors][goal][between]") {
   GIVEN("goal (a THEN b THEN c) of (a THEN b THEN c) AND d, activated, with a running here") {

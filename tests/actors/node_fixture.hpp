@@ -21,12 +21,21 @@ namespace teamtree::testing::actors {
 namespace ta = teamtree::actors;
 namespace tt = teamtree::task;
 
+/// Where the node's teammates are: in other processes (reached through links, as a robot of a
+/// team across processes), or in this process (reached through the team's directory).
+enum class teammates { other_processes, this_process };
+
 class node_fixture : public actor_fixture {
  public:
   /// The tree of `expr` with `rules`; node `me` under test, the others probes; a team of
-  /// `team_size` robots, this one robot 0 ("r1").
-  node_fixture(const std::string& expr, tt::node_index me, int team_size = 1, tt::rule_params rules = {})
-      : env_(false, 1.0, ta::run_env::counting::off), me_(me) {
+  /// `team_size` robots, this one robot 0 ("r1"), with the real clock. With teammates in this
+  /// process, each teammate's copy of node `me` is a probe too (copy(r)).
+  node_fixture(const std::string& expr, tt::node_index me, int team_size = 1, tt::rule_params rules = {},
+               teammates where = teammates::other_processes)
+      : env_(
+            false, 1.0,
+            where == teammates::this_process ? ta::run_env::counting::whole_run : ta::run_env::counting::off),
+        me_(me) {
     auto spec = tt::task_from_expression(expr);
     spec.rules = rules;
     auto tree = std::make_shared<const tt::task_tree>(tt::task_tree::build(spec));
@@ -45,6 +54,16 @@ class node_fixture : public actor_fixture {
     for (size_t i = 0; i < tree->size(); ++i) {
       if (static_cast<tt::node_index>(i) == me) continue;
       std::tie(ctx->nodes[i], boxes_[i]) = probe();
+    }
+    if (where == teammates::this_process) {
+      auto dir = std::make_shared<ta::team_directory>(team_size, static_cast<int>(tree->size()));
+      copies_.resize(static_cast<size_t>(team_size));
+      for (int r = 1; r < team_size; ++r) {
+        auto [copy, box] = probe();
+        dir->set_node(r, me, copy);
+        copies_[static_cast<size_t>(r)] = box;
+      }
+      ctx->directory = dir;
     }
     auto world = probe();
     world_ = world.second;
@@ -73,6 +92,8 @@ class node_fixture : public actor_fixture {
   inbox& robot() { return *robot_; }
   inbox& world() { return *world_; }
   inbox& node(tt::node_index i) { return *boxes_.at(static_cast<size_t>(i)); }
+  /// What teammate r's copy of the node (a probe) received: teammates in this process only.
+  inbox& copy(int r) { return *copies_.at(static_cast<size_t>(r)); }
 
   /// Sends `m` to the node under test and handles everything that follows.
   template <class T>
@@ -87,6 +108,7 @@ class node_fixture : public actor_fixture {
   tt::node_index me_;
   std::shared_ptr<const ta::node_context> ctx_;
   std::vector<inbox_ptr> boxes_;
+  std::vector<inbox_ptr> copies_;  // by robot: teammates' copies in this process
   inbox_ptr robot_, world_;
   caf::actor node_;
 };

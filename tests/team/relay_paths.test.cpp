@@ -399,7 +399,12 @@ SCENARIO("real clock: a burst of short jobs for everyone at once with claims cro
   // suite and a build beside it on two cores, one run in a full suite completed two of the OR's
   // alternatives (a 2.7 ms-wall gap between the starts; not reproduced in 3 + 3 runs of this
   // and the older code alone): past what the machine follows, a claim in one process can
-  // arrive after the window (session 13's note).
+  // arrive after the window (session 13's note). In CI (300 robots, 2 threads, speed 50,
+  // beside the fuzz test) one robot completed all three, one after another: its OR copy, run
+  // late, had not read the first one's start when its robot started the second. Since then a
+  // run counts once its parent has answered its start, and claims are answered in one process
+  // too (docs/semantics.md §3, §5; docs/design-notes.md, "A team in one process past what the
+  // machine follows", which also names the race still open).
   temp_dir dir;
   auto spec = scenario_from(dir, burst_yaml());
   struct variant {
