@@ -18,6 +18,7 @@ teamtree_library(task
   src/rules/peer_rules.cpp
   src/rules/and_rule.cpp
   src/rules/or_rule.cpp
+  src/rules/or_choices.cpp
   src/rules/then_rule.cpp
   src/rules/while_rule.cpp
   src/scalar_positions.cpp

@@ -261,7 +261,7 @@ void start_run(leaf_ptr self, const start_msg& m) {
   st.awaiting_answers = false;
   if (is_exclusive(st)) {
     for (const auto& c : st.peers.claims()) st.contested.push_back(c.robot);
-    st.unanswered = claim_answerers(st);
+    st.unanswered = ctx.answerers(st.links);
   }
   ctx.trace(st.me, "start");
   report(self);  // the claim goes out before the behavior does anything
@@ -341,9 +341,10 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         }
         st.withheld.reset();
         st.input = task::activation{m.level, m.enabled};
+        st.hold = m.hold;
         self->state.ctx->env->show_level(self->state.ctx->robot, self->state.me, m.level);
         on_activation(self);
-        settle_completion(self);  // a success that waited for the parent's answer
+        settle_completion(self);  // a success that waited for the parent's answer, or a hold
       },
       [self](const start_msg& m) {
         auto g = self->state.ctx->env->guard(self);
@@ -473,7 +474,8 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         // Its claim may have come before its link (two paths into this process): answered now.
         if (st.ctx->env->across_processes() && is_exclusive(st))
           for (const auto& c : st.peers.claims())
-            if (c.robot == m.robot) send_answer(self, m.node, c.since);
+            if (c.robot == m.robot)
+              st.ctx->env->send_remote(self, m.node, peer_ack_msg{st.me, st.ctx->robot, c.since});
         // The whole state at once to the new (or returning) copy; a conflict it reveals is
         // settled by the usual rule on both sides. Nothing to tell is told only to a copy that
         // waits for it (a freeze): elsewhere it is what the copy assumes.

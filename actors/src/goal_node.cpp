@@ -3,6 +3,8 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <utility>
 
@@ -10,6 +12,7 @@
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/task/between_steps.hpp"
 #include "teamtree/task/bounds.hpp"
+#include "teamtree/task/or_choices.hpp"
 #include "teamtree/task/peers.hpp"
 
 namespace teamtree::actors {
@@ -48,7 +51,31 @@ struct goal_state {
   // (start_answered), and the latest stamp our parent sent.
   std::uint32_t parent_seen = 0;
   std::vector<size_t> owed_answers;
+  // Real clock, an OR in a team (task/or_choices.hpp): the alternative we work on (-1: none),
+  // numbered; the teammates that have not yet answered it; theirs; and the hold from above.
+  bool choosing = false;
+  int choice = -1;
+  double choice_since = -1;  // world time of the choice: later than the last, also after a restart
+  std::vector<int> choice_unanswered;
+  task::or_choices team_choices;
+  bool input_hold = false;
+  std::vector<char> sent_hold;  // what each child was last sent (activation_msg::hold)
 };
+
+// The hold for child i: from above, or ours when it is the alternative we keep.
+bool hold_for(const goal_state& st, size_t i) {
+  if (st.input_hold) return true;
+  return st.choosing && static_cast<int>(i) == st.choice &&
+         task::or_completion_held(st.team_choices, st.choice, st.choice_unanswered.empty());
+}
+
+// An OR's choice: the first alternative active here (the one its rule keeps of those).
+int choice_here(const goal_state& st) {
+  if (st.status == node_status::done || st.status == node_status::failed) return -1;
+  for (size_t i = 0; i < st.children.size(); ++i)
+    if (st.children[i].active_here) return static_cast<int>(i);
+  return -1;
+}
 
 // Real clock: whether this goal's own start has been answered, so that it may answer its
 // children's (a root's parent is its robot, which chose the start itself).
@@ -62,7 +89,7 @@ void answer_start(caf::stateful_actor<goal_state>* self, size_t i) {
   const auto& ctx = *st.ctx;
   st.sent_seen[i] = st.seen[i];
   ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(ctx.tree->at(st.me).children[i])],
-                     activation_msg{st.sent[i].level, st.sent[i].enabled, st.seen[i]});
+                     activation_msg{st.sent[i].level, st.sent[i].enabled, st.seen[i], st.sent_hold[i] != 0});
 }
 
 // The answers held for our own parent's: due once it has come.
@@ -102,12 +129,35 @@ void update(caf::stateful_actor<goal_state>* self) {
   }
   if (st.status != node_status::inactive) st.handed_over = false;
 
-  auto out = task::child_activations(n.kind, in, st.status, st.children, ctx.tree->rules());
+  bool choice_news = false;
+  std::vector<task::activation> out;
+  if (st.choosing) {
+    // A teammate's choice counts as its alternative active there, whatever its leaves' claims
+    // have told us yet: its OR's word comes in order with its answers (task/or_choices.hpp).
+    auto views = st.children;
+    for (size_t j = 0; j < views.size(); ++j)
+      views[j].active_elsewhere =
+          views[j].active_elsewhere || st.team_choices.chosen_elsewhere(static_cast<int>(j));
+    out = task::child_activations(n.kind, in, st.status, views, ctx.tree->rules());
+    int c = choice_here(st);
+    if (c != st.choice) {
+      st.choice = c;
+      // Later than our last: a teammate tells a new choice from one said again by its time.
+      st.choice_since =
+          std::max(ctx.env->now(), std::nextafter(st.choice_since, std::numeric_limits<double>::infinity()));
+      st.choice_unanswered = c >= 0 ? ctx.answerers(st.links) : std::vector<int>{};
+      choice_news = true;
+    }
+  } else {
+    out = task::child_activations(n.kind, in, st.status, st.children, ctx.tree->rules());
+  }
   for (size_t i = 0; i < out.size(); ++i) {
-    if (out[i] == st.sent[i] &&
+    const bool hold = hold_for(st, i);
+    if (out[i] == st.sent[i] && hold == (st.sent_hold[i] != 0) &&
         !withdrawal_to_repeat(st.sent[i], st.sent_seen[i], st.seen[i], st.children[i].active_here))
       continue;
     st.sent[i] = out[i];
+    st.sent_hold[i] = hold;
     st.sent_seen[i] = st.seen[i];
     if (st.children[i].status == node_status::done && out[i].level <= 0) {
       // A DONE child does nothing with its withdrawal (a THEN's earlier steps): only the view
@@ -116,22 +166,27 @@ void update(caf::stateful_actor<goal_state>* self) {
       continue;
     }
     ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(n.children[i])],
-                       activation_msg{out[i].level, out[i].enabled, st.seen[i]});
+                       activation_msg{out[i].level, out[i].enabled, st.seen[i], hold});
   }
 
   // Claims and levels go to the peers. DONE and FAILED do not: every copy derives them from
   // its children, whose leaves tell every robot (one message a robot instead of one per goal).
-  if (st.peers_care && (st.status == node_status::done || st.status == node_status::failed)) {
-    // Leaving ACTIVE for good: peers drop our claim (they derive DONE and FAILED themselves).
-    if (st.told.news(node_status::inactive, 0))
-      ctx.tell_peers(self, peer_msg{st.me, ctx.robot, node_status::inactive, 0, 0, 0, false}, st.links);
-  } else if (st.peers_care) {
-    // Only joint goals ask for help with their level; a shared goal's claim says "active here",
-    // which is all an OR above it needs (see docs/design-notes.md: levels of shared goals).
-    double told_level = n.collab == task::collaboration::joint ? st.input.level : 0;
-    double lvl = st.status == node_status::active ? told_level : 0;
-    if (st.told.news(st.status, lvl))
-      ctx.tell_peers(self, peer_msg{st.me, ctx.robot, st.status, lvl, 0, 0, false}, st.links);
+  // A choosing OR tells its choice with each of them, and a change of choice on its own.
+  if (st.peers_care || st.choosing) {
+    node_status s = st.status;
+    double lvl = 0;
+    if (s == node_status::done || s == node_status::failed) {
+      s = node_status::inactive;  // leaving ACTIVE for good: peers drop our claim
+    } else if (s == node_status::active && n.collab == task::collaboration::joint) {
+      // Only joint goals ask for help with their level; a shared goal's claim says "active
+      // here", which is all an OR above it needs (docs/design-notes.md: levels of shared goals).
+      lvl = st.input.level;
+    }
+    if (st.told.news(s, lvl) || choice_news) {
+      peer_msg pm{st.me, ctx.robot, s, lvl, 0, st.choosing ? st.choice_since : 0, false};
+      pm.choice = st.choosing ? st.choice : -1;
+      ctx.tell_peers(self, std::move(pm), st.links);
+    }
   }
 
   task::child_view v;
@@ -208,6 +263,10 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
   st.sent_seen.resize(n.children.size());
   st.seen.resize(n.children.size());
   st.child_fail_paths.resize(n.children.size());
+  st.sent_hold.resize(n.children.size());
+  // Real clock, a team, and someone to answer: an OR tells and answers choices.
+  st.choosing = n.kind == task::node_kind::or_node && st.ctx->team_size > 1 && st.ctx->answers_claims();
+  if (st.choosing) st.team_choices = task::or_choices(st.ctx->team_size);
   // Until a child reports, it needs its whole work.
   for (size_t i = 0; i < n.children.size(); ++i)
     st.children[i].remaining = st.ctx->initial_remaining[static_cast<size_t>(n.children[i])];
@@ -223,6 +282,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         }
         st.withheld.reset();
         st.input = task::activation{m.level, m.enabled};
+        st.input_hold = m.hold;
         if (m.level > 0) st.live_input = st.input;
         self->state.ctx->env->show_level(self->state.ctx->robot, self->state.me, m.level);
         recompute(self);
@@ -283,8 +343,34 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         auto& st = self->state;
         if (!st.ctx->takes(self, st.me, m)) return;
         if (m.sync) st.peers.revive(m.robot);  // linked again (see behavior_node)
-        if (st.peers.apply(task::peer_report{m.robot, m.status, m.level, m.score, m.since, m.achieved}))
+        bool to_answer = false, changed = false;
+        if (st.choosing) {
+          // Its choice; nonsense (out of range, or with a status that is no work) is none.
+          int c = m.status == node_status::active && m.choice >= 0 &&
+                          static_cast<size_t>(m.choice) < st.children.size() && std::isfinite(m.since)
+                      ? m.choice
+                      : -1;
+          int before = st.team_choices.alternative_of(m.robot);
+          to_answer = st.team_choices.apply(m.robot, c, m.since);
+          changed = before != st.team_choices.alternative_of(m.robot);
+        }
+        if (st.peers.apply(task::peer_report{m.robot, m.status, m.level, m.score, m.since, m.achieved}) ||
+            changed)
           recompute(self);
+        // After our own news (a withdrawal its choice caused): by this answer it has them.
+        if (to_answer) st.ctx->answer(self, st.me, m.robot, m.since, st.links);
+      },
+      [self](const peer_ack_msg& m) {
+        auto g = self->state.ctx->env->remote_guard(self);
+        auto& st = self->state;
+        if (!st.choosing || m.node != st.me || m.robot < 0 || m.robot >= st.ctx->team_size ||
+            m.since != st.choice_since)
+          return;  // an answer to an earlier choice, or nonsense
+        auto& u = st.choice_unanswered;
+        auto it = std::find(u.begin(), u.end(), m.robot);
+        if (it == u.end()) return;
+        u.erase(it);
+        if (u.empty()) recompute(self);  // the hold may end
       },
       [self](const peer_link_msg& m) {
         auto g = self->state.ctx->env->guard(self);
@@ -299,14 +385,38 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
               s == node_status::active && st.ctx->tree->at(st.me).collab == task::collaboration::joint
                   ? st.input.level
                   : 0;
-          st.ctx->env->send_remote(self, m.node, peer_msg{st.me, st.ctx->robot, s, lvl, 0, 0, false});
+          peer_msg pm{st.me, st.ctx->robot, s, lvl, 0, 0, false};
+          if (st.choosing && s == node_status::active) {
+            pm.choice = st.choice;
+            pm.since = st.choice_since;
+          }
+          st.ctx->env->send_remote(self, m.node, std::move(pm));
+        } else if (st.choosing && s == node_status::active) {
+          peer_msg pm{st.me, st.ctx->robot, s, 0, 0, st.choice_since, false};
+          pm.choice = st.choice;
+          st.ctx->env->send_remote(self, m.node, std::move(pm));
         }
+        // Its choice may have come before its link (two paths into this process): answered now.
+        if (st.choosing && st.team_choices.alternative_of(m.robot) >= 0)
+          st.ctx->env->send_remote(self, m.node,
+                                   peer_ack_msg{st.me, st.ctx->robot, st.team_choices.since_of(m.robot)});
       },
       [self](const peer_lost_msg& m) {
         auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         st.links.remove(m.robot);
-        if (st.peers.drop_robot(m.robot)) recompute(self);
+        bool changed = false;
+        if (st.choosing) {
+          changed = st.team_choices.alternative_of(m.robot) >= 0;
+          st.team_choices.drop_robot(m.robot);
+          auto& u = st.choice_unanswered;
+          auto it = std::find(u.begin(), u.end(), m.robot);
+          if (it != u.end()) {
+            u.erase(it);
+            changed = true;
+          }
+        }
+        if (st.peers.drop_robot(m.robot) || changed) recompute(self);
       },
   };
 }

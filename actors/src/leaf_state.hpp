@@ -52,7 +52,9 @@ struct leaf_state {
   std::vector<int> contested;
   std::vector<int> unanswered;
   bool awaiting_answers = false;
+  //  - with the real clock, an OR above that holds it (activation_msg::hold, task/or_choices.hpp).
   std::uint32_t parent_seen = 0;  // the latest stamp of the parent's activations
+  bool hold = false;              // the parent's last activation said: hold
   int failures = 0;
   std::string fail_reason;
   int attempts = 0;
@@ -105,9 +107,7 @@ std::string peer_reason(const leaf_state& st);
 
 // What a success waits for, and the answers to teammates' claims (leaf_answers.cpp).
 bool completion_open(const leaf_state& st);
-std::vector<int> claim_answerers(const leaf_state& st);
 bool wants_answer(const leaf_state& st, const peer_msg& m);
-void send_answer(leaf_ptr self, const caf::actor& to, double since);
 void answer_claim(leaf_ptr self, const peer_msg& m);
 void drop_unanswered(leaf_state& st, int robot);
 

@@ -10,6 +10,17 @@ bool node_context::remaining_matters(task::node_index i) const {
   return false;
 }
 
+std::vector<int> node_context::answerers(const peer_links& links) const {
+  std::vector<int> out;
+  if (env->across_processes()) {
+    for (const auto& l : links.all()) out.push_back(l.first);
+  } else if (answers_claims()) {
+    for (int r = 0; r < team_size; ++r)
+      if (r != robot) out.push_back(r);
+  }
+  return out;
+}
+
 std::string node_context::robot_name(int index) const {
   if (team && index >= 0 && static_cast<size_t>(index) < team->size())
     return (*team)[static_cast<size_t>(index)].id;

@@ -69,6 +69,27 @@ struct node_context {
     return true;
   }
 
+  /// Whether teammates answer claims and OR choices (peer_ack_msg): across processes, and in
+  /// one process with the real clock — a loaded machine runs a copy late, and what it claimed
+  /// before reading ours can come after a short run of ours has ended, as from another
+  /// process. The virtual clock's robots decide at quiet points, where everything has arrived.
+  bool answers_claims() const { return env->across_processes() || (!env->virtual_clock() && directory); }
+  /// The teammates whose answers a new claim or choice of ours waits for: every linked copy
+  /// across processes, every teammate in one process (none when claims are not answered).
+  std::vector<int> answerers(const peer_links& links) const;
+  /// Answers robot `to`'s claim or choice numbered `since` on node `me`, straight to its copy
+  /// (in one process the claim came straight too: the real clock does not relay).
+  template <class Self>
+  void answer(Self* self, task::node_index me, int to, double since, const peer_links& links) const {
+    peer_ack_msg a{me, robot, since};
+    if (!env->across_processes()) {
+      if (directory && to >= 0 && to < directory->robots()) env->send_peer(self, directory->node(to, me), a);
+      return;
+    }
+    for (const auto& [r, node] : links.all())
+      if (r == to) env->send_remote(self, node, a);
+  }
+
   /// Sends a §4 message to the node's peer copies: in this process through the relay tree
   /// rooted here, in other processes straight to each linked copy.
   template <class Self>

@@ -22,10 +22,12 @@ caf::behavior peer_courier(caf::event_based_actor* self, node_context_ptr ctx) {
         self->send(ctx->nodes[static_cast<size_t>(m.node)], m);
       },
       [self, ctx](const peer_ack_msg& m) {
+        // Answers go to a leaf (a claim) or an OR (a choice).
         if (m.node < 0 || static_cast<size_t>(m.node) >= ctx->nodes.size() ||
-            !ctx->tree->at(m.node).is_leaf()) {
-          spdlog::warn("robot {}: dropped an answer to a claim on node #{} from robot #{}: no such leaf",
-                       ctx->robot_id, m.node, m.robot);
+            !(ctx->tree->at(m.node).is_leaf() || ctx->tree->at(m.node).kind == task::node_kind::or_node)) {
+          spdlog::warn(
+              "robot {}: dropped an answer to a claim on node #{} from robot #{}: no such leaf or OR",
+              ctx->robot_id, m.node, m.robot);
           return;
         }
         self->send(ctx->nodes[static_cast<size_t>(m.node)], m);

@@ -233,6 +233,40 @@ SCENARIO("behavior_node/with the real clock a run completes once its parent has 
   }
 }
 
+SCENARIO("behavior_node/a run held by an OR above completes once the hold ends", "[actors][behavior][or]") {
+  // docs/semantics.md §5, "Two alternatives at once": the OR keeps this alternative but a
+  // teammate may still complete another one it took unaware, until the OR says otherwise.
+  GIVEN("leaf a of a OR b, started and answered with a hold") {
+    node_fixture f("a OR b", leaf, 2);
+    f.tell(activation_msg{1.0, true});
+    start_leaf(f, parent::silent);
+    activation_msg held{1.0, true, start_report(f)};
+    held.hold = true;
+    f.tell(held);
+    auto has = [&](const char* event) { return traced(f, event); };
+    WHEN("its behavior succeeds") {
+      run_out_timers(f);
+      THEN("the success waits") {
+        CHECK_FALSE(has("end"));
+        CHECK(f.robot().of<leaf_msg>().back().phase == ta::leaf_phase::working);
+      }
+      AND_WHEN("the hold ends") {
+        f.tell(activation_msg{1.0, true, start_report(f)});
+        THEN("the success counts") {
+          CHECK(has("end"));
+        }
+      }
+      AND_WHEN("the OR withdraws it instead (the teammate's alternative was done first)") {
+        f.tell(activation_msg{0, false, start_report(f)});
+        THEN("it aborts and never counts") {
+          CHECK(has("abort"));
+          CHECK_FALSE(has("end"));
+        }
+      }
+    }
+  }
+}
+
 SCENARIO(
     "behavior_node/in one process with the real clock a run completes once every teammate has answered its "
     "claim",

@@ -303,6 +303,154 @@ SCENARIO("goal_node/with the real clock a child's start is answered once the goa
   }
 }
 
+SCENARIO("goal_node/an OR in a team tells its choice and holds the alternative it keeps until it is safe",
+         "[actors][goal][or][choices]") {
+  // docs/semantics.md §5, "Two alternatives at once": two robots on two alternatives, each
+  // unaware, both completed on a loaded machine. An OR copy tells its choice and answers its
+  // teammates' (one pair of actors, in order); the alternative it keeps holds its completion
+  // until every teammate has answered and none works on a later alternative.
+  auto choice_of = [](const ta::peer_msg& m) { return m.status == node_status::active ? m.choice : -1; };
+  GIVEN("the root of a OR b, robot 0 of three in one process (robots 1 and 2: probes), activated") {
+    node_fixture f("a OR b", 0, 3, {}, teammates::this_process);
+    f.tell(activation_msg{1.0, true});
+    CHECK(f.copy(1).got.empty());  // nothing chosen: nothing told
+    WHEN("a reports its start") {
+      auto a = child_status(0, node_status::active, true);
+      a.seq = 1;
+      f.tell(a);
+      REQUIRE(f.copy(1).count<ta::peer_msg>() == 1);
+      auto told = f.copy(1).of<ta::peer_msg>().back();
+      const double number = told.since;
+      THEN("both teammates hear that we work on a; a's answer says: hold") {
+        CHECK(choice_of(told) == 0);
+        CHECK(choice_of(f.copy(2).of<ta::peer_msg>().back()) == 0);
+        auto last = f.node(1).of<activation_msg>().back();
+        CHECK(same(last, 1.0, true));
+        CHECK(last.seen == 1);
+        CHECK(last.hold);
+      }
+      AND_WHEN("robot 1 answers") {
+        f.tell(ta::peer_ack_msg{0, 1, number});
+        THEN("a is still held") {
+          CHECK(f.node(1).of<activation_msg>().back().hold);
+        }
+        AND_WHEN("robot 2 answers") {
+          f.tell(ta::peer_ack_msg{0, 2, number});
+          THEN("a may complete") {
+            CHECK_FALSE(f.node(1).of<activation_msg>().back().hold);
+            CHECK(same(f.node(1).of<activation_msg>().back(), 1.0, true));
+          }
+        }
+        AND_WHEN("robot 2 answers a choice of ours it did not hear last") {
+          f.tell(ta::peer_ack_msg{0, 2, number - 1});
+          THEN("a is still held") {
+            CHECK(f.node(1).of<activation_msg>().back().hold);
+          }
+        }
+      }
+      AND_WHEN("robot 2 says it works on b (it chose before it read ours), then both answer") {
+        ta::peer_msg b;
+        b.node = 0;
+        b.robot = 2;
+        b.status = node_status::active;
+        b.choice = 1;
+        b.since = 4;
+        f.tell(b);
+        f.tell(ta::peer_ack_msg{0, 1, number});
+        f.tell(ta::peer_ack_msg{0, 2, number});
+        THEN("its choice is answered; we keep a (the lower id), held while robot 2 is on b") {
+          REQUIRE(f.copy(2).count<ta::peer_ack_msg>() == 1);
+          CHECK(f.copy(2).of<ta::peer_ack_msg>()[0].since == 4);
+          CHECK(f.copy(2).of<ta::peer_ack_msg>()[0].robot == 0);
+          CHECK(f.copy(1).count<ta::peer_ack_msg>() == 0);
+          CHECK(same(f.node(1).of<activation_msg>().back(), 1.0, true));
+          CHECK(f.node(1).of<activation_msg>().back().hold);
+          CHECK(same(f.node(2).of<activation_msg>().back(), 0, false));
+        }
+        AND_WHEN("robot 2 withdraws (its OR read ours)") {
+          b.status = node_status::inactive;
+          b.choice = -1;
+          f.tell(b);
+          THEN("a may complete") {
+            CHECK_FALSE(f.node(1).of<activation_msg>().back().hold);
+          }
+        }
+        AND_WHEN("robot 2 is lost") {
+          f.tell(ta::peer_lost_msg{2, false});
+          THEN("a may complete") {
+            CHECK_FALSE(f.node(1).of<activation_msg>().back().hold);
+          }
+        }
+      }
+    }
+    WHEN("robot 1 says it works on a, and b starts here (a stale start)") {
+      ta::peer_msg other;
+      other.node = 0;
+      other.robot = 1;
+      other.status = node_status::active;
+      other.choice = 0;
+      other.since = 1;
+      f.tell(other);
+      THEN("robot 1's choice is answered and a gets the activation; b, nothing") {
+        CHECK(f.copy(1).count<ta::peer_ack_msg>() == 1);
+        CHECK(same(f.node(1).of<activation_msg>().back(), 1.0, true));
+        CHECK(same(f.node(2).of<activation_msg>().back(), 0, false));
+      }
+      AND_WHEN("b reports its start") {
+        auto b = child_status(1, node_status::active, true);
+        b.seq = 1;
+        f.tell(b);
+        THEN("b is withdrawn, stamped with its start: robot 1 keeps a") {
+          auto last = f.node(2).of<activation_msg>().back();
+          CHECK(same(last, 0, false));
+          CHECK(last.seen == 1);
+        }
+      }
+    }
+    WHEN("a teammate's choice is nonsense (an alternative out of range)") {
+      ta::peer_msg bad;
+      bad.node = 0;
+      bad.robot = 1;
+      bad.status = node_status::active;
+      bad.choice = 7;
+      bad.since = 1;
+      f.tell(bad);
+      THEN("it counts as no choice: not answered, nobody withdrawn") {
+        CHECK(f.copy(1).count<ta::peer_ack_msg>() == 0);
+        CHECK(f.node(1).of<activation_msg>().back().level > 0);
+      }
+    }
+  }
+  GIVEN("the root of a OR b, a robot alone") {
+    node_fixture f("a OR b", 0);
+    f.tell(activation_msg{1.0, true});
+    auto a = child_status(0, node_status::active, true);
+    a.seq = 1;
+    f.tell(a);
+    THEN("nothing is held") {
+      CHECK_FALSE(f.node(1).of<activation_msg>().back().hold);
+    }
+  }
+}
+
+SCENARIO("goal_node/a hold from above is passed down", "[actors][goal][or][choices]") {
+  GIVEN("goal (a THEN b) of (a THEN b) OR c, activated, held") {
+    node_fixture f("(a THEN b) OR c", 1);
+    activation_msg held{1.0, true};
+    held.hold = true;
+    f.tell(held);
+    THEN("a is held too") {
+      CHECK(f.node(2).of<activation_msg>().back().hold);
+    }
+    AND_WHEN("the hold ends") {
+      f.tell(activation_msg{1.0, true});
+      THEN("a hears it") {
+        CHECK_FALSE(f.node(2).of<activation_msg>().back().hold);
+      }
+    }
+  }
+}
+
 SCENARIO("goal_node/a shared goal stays active here between its steps until its robot lets go",
          "[actors][goal][between]") {
   GIVEN("goal (a THEN b THEN c) of (a THEN b THEN c) AND d, activated, with a running here") {

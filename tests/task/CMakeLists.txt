@@ -4,7 +4,7 @@ teamtree_test(task_model_test SOURCES model.test.cpp LIBS teamtree::task)
 
 # The rules of docs/semantics.md as pure functions, one rule family a file, fed hand-made views.
 teamtree_test(task_rules_then_test SOURCES rules_then.test.cpp LIBS teamtree::task)
-teamtree_test(task_rules_or_test SOURCES rules_or.test.cpp LIBS teamtree::task)
+teamtree_test(task_rules_or_test SOURCES rules_or.test.cpp rules_or_choices.test.cpp LIBS teamtree::task)
 teamtree_test(task_rules_and_test SOURCES rules_and.test.cpp LIBS teamtree::task)
 teamtree_test(task_rules_while_test SOURCES rules_while.test.cpp LIBS teamtree::task)
 teamtree_test(task_rules_status_test SOURCES rules_status.test.cpp LIBS teamtree::task)

@@ -53,6 +53,9 @@ struct activation_msg {
   /// (level 0) chosen before the parent knew that the child had started is stale: the child
   /// keeps running until the parent, answering the start, says again (docs/semantics.md §3).
   std::uint32_t seen = 0;
+  /// Real clock: a run under this activation may not complete yet — an OR above keeps it while
+  /// a teammate has not answered its choice or works on a later alternative (task/or_choices.hpp).
+  bool hold = false;
 };
 
 /// Child → parent (and root → robot), on change: the child's team view.
@@ -109,12 +112,16 @@ struct peer_msg {
   bool achieved = false;    // maintenance: the condition holds there
   bool sync = false;        // the whole state, sent on (re)linking; INACTIVE when nothing to tell
   std::string reason = {};  // FAILED: why, so every robot's report can say it (≤ max_peer_reason)
+  /// An OR copy (real clock): the alternative it works on (-1: none; task/or_choices.hpp),
+  /// numbered by `since`, which its teammates' answers (peer_ack_msg) echo.
+  std::int32_t choice = -1;
 };
 
-/// A behavior node's copy → a copy in another process that claimed it: "your claim (the run
-/// that began at `since`) has reached me". One connection between two processes keeps its
-/// order, so every claim this copy made before it is known to the claimant once it arrives: a
-/// run across processes completes only when every linked teammate has answered its claim.
+/// A behavior node's copy → a teammate's copy that claimed it: "your claim (the run that began
+/// at `since`) has reached me"; an OR copy's likewise for a teammate's choice (peer_msg::choice). One
+/// connection between two processes keeps its order, so every claim this copy made before it is known to the
+/// claimant once it arrives: a run across processes completes only when every linked teammate has answered
+/// its claim.
 struct peer_ack_msg {
   std::int32_t node = 0;
   std::int32_t robot = 0;  // who answers
@@ -311,7 +318,7 @@ struct job_done_msg {
 
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, activation_msg& x) {
-  return f(caf::meta::type_name("activation_msg"), x.level, x.enabled, x.seen);
+  return f(caf::meta::type_name("activation_msg"), x.level, x.enabled, x.seen, x.hold);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, status_msg& x) {
@@ -330,7 +337,7 @@ typename Inspector::result_type inspect(Inspector& f, leaf_msg& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_msg& x) {
   return f(caf::meta::type_name("peer_msg"), x.node, x.robot, x.status, x.level, x.score, x.since, x.achieved,
-           x.sync, x.reason);
+           x.sync, x.reason, x.choice);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_ack_msg& x) {
