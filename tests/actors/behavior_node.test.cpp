@@ -55,6 +55,13 @@ bool traced(node_fixture& f, const std::string& event) {
                      [&](const auto& e) { return e.node == leaf && e.event == event; });
 }
 
+// A success that waits: not DONE, and still working for the robot.
+void check_success_waits(node_fixture& f) {
+  CHECK_FALSE(traced(f, "end"));
+  CHECK(f.node(0).of<status_msg>().back().status != node_status::done);
+  CHECK(f.robot().of<leaf_msg>().back().phase == ta::leaf_phase::working);
+}
+
 // Fires the run's timers (its behavior's, a confirm wait's) until none is left.
 void run_out_timers(node_fixture& f) {
   for (int i = 0; i < 10 && f.fire_timers() > 0;) ++i;
@@ -197,9 +204,7 @@ SCENARIO("behavior_node/with the real clock a run completes once its parent has 
     WHEN("its behavior succeeds") {
       run_out_timers(f);
       THEN("the success waits: not DONE, still working for the robot") {
-        CHECK_FALSE(has("end"));
-        CHECK(f.node(0).of<status_msg>().back().status != node_status::done);
-        CHECK(f.robot().of<leaf_msg>().back().phase == ta::leaf_phase::working);
+        check_success_waits(f);
       }
       AND_WHEN("an activation stamped before the start comes (a level the parent chose earlier)") {
         f.tell(activation_msg{0.8, true, start - 1});
@@ -247,8 +252,7 @@ SCENARIO("behavior_node/a run held by an OR above completes once the hold ends",
     WHEN("its behavior succeeds") {
       run_out_timers(f);
       THEN("the success waits") {
-        CHECK_FALSE(has("end"));
-        CHECK(f.robot().of<leaf_msg>().back().phase == ta::leaf_phase::working);
+        check_success_waits(f);
       }
       AND_WHEN("the hold ends") {
         f.tell(activation_msg{1.0, true, start_report(f)});
@@ -356,9 +360,7 @@ SCENARIO("behavior_node/a run that contested a claim completes only once that cl
     WHEN("its behavior succeeds while robot 1 still claims a") {
       run_out_timers(f);
       THEN("the success waits: not DONE, still working for the robot") {
-        CHECK_FALSE(has("end"));
-        CHECK(f.node(0).of<status_msg>().back().status != node_status::done);
-        CHECK(f.robot().of<leaf_msg>().back().phase == ta::leaf_phase::working);
+        check_success_waits(f);
       }
       AND_WHEN("robot 1 withdraws (it heard our claim)") {
         f.tell(from_teammate(node_status::inactive));
@@ -425,8 +427,7 @@ SCENARIO("behavior_node/across processes a run completes once every linked teamm
     WHEN("its behavior succeeds before any answer") {
       run_out_timers(f);
       THEN("the success waits") {
-        CHECK_FALSE(has("end"));
-        CHECK(f.robot().of<leaf_msg>().back().phase == ta::leaf_phase::working);
+        check_success_waits(f);
       }
       AND_WHEN("robot 1 answers, and robot 2 answers a claim of another run") {
         f.tell(ta::peer_ack_msg{leaf, 1, since});

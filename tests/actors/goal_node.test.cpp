@@ -26,6 +26,17 @@ status_msg child_status(int slot, node_status s, bool active_here = false, bool 
   return m;
 }
 
+// A teammate's OR copy says it works on `alternative` (-1: none), chosen at `since`.
+ta::peer_msg choice_msg(int robot, int alternative, double since) {
+  ta::peer_msg m;
+  m.node = 0;
+  m.robot = robot;
+  m.status = alternative >= 0 ? node_status::active : node_status::inactive;
+  m.choice = alternative;
+  m.since = since;
+  return m;
+}
+
 }  // namespace
 
 SCENARIO("goal_node/a THEN activates its first step and shows the next one a·d, not enabled",
@@ -349,13 +360,7 @@ SCENARIO("goal_node/an OR in a team tells its choice and holds the alternative i
         }
       }
       AND_WHEN("robot 2 says it works on b (it chose before it read ours), then both answer") {
-        ta::peer_msg b;
-        b.node = 0;
-        b.robot = 2;
-        b.status = node_status::active;
-        b.choice = 1;
-        b.since = 4;
-        f.tell(b);
+        f.tell(choice_msg(2, 1, 4));
         f.tell(ta::peer_ack_msg{0, 1, number});
         f.tell(ta::peer_ack_msg{0, 2, number});
         THEN("its choice is answered; we keep a (the lower id), held while robot 2 is on b") {
@@ -368,9 +373,7 @@ SCENARIO("goal_node/an OR in a team tells its choice and holds the alternative i
           CHECK(same(f.node(2).of<activation_msg>().back(), 0, false));
         }
         AND_WHEN("robot 2 withdraws (its OR read ours)") {
-          b.status = node_status::inactive;
-          b.choice = -1;
-          f.tell(b);
+          f.tell(choice_msg(2, -1, 5));
           THEN("a may complete") {
             CHECK_FALSE(f.node(1).of<activation_msg>().back().hold);
           }
@@ -384,13 +387,7 @@ SCENARIO("goal_node/an OR in a team tells its choice and holds the alternative i
       }
     }
     WHEN("robot 1 says it works on a, and b starts here (a stale start)") {
-      ta::peer_msg other;
-      other.node = 0;
-      other.robot = 1;
-      other.status = node_status::active;
-      other.choice = 0;
-      other.since = 1;
-      f.tell(other);
+      f.tell(choice_msg(1, 0, 1));
       THEN("robot 1's choice is answered and a gets the activation; b, nothing") {
         CHECK(f.copy(1).count<ta::peer_ack_msg>() == 1);
         CHECK(same(f.node(1).of<activation_msg>().back(), 1.0, true));
@@ -408,13 +405,7 @@ SCENARIO("goal_node/an OR in a team tells its choice and holds the alternative i
       }
     }
     WHEN("a teammate's choice is nonsense (an alternative out of range)") {
-      ta::peer_msg bad;
-      bad.node = 0;
-      bad.robot = 1;
-      bad.status = node_status::active;
-      bad.choice = 7;
-      bad.since = 1;
-      f.tell(bad);
+      f.tell(choice_msg(1, 7, 1));
       THEN("it counts as no choice: not answered, nobody withdrawn") {
         CHECK(f.copy(1).count<ta::peer_ack_msg>() == 0);
         CHECK(f.node(1).of<activation_msg>().back().level > 0);
