@@ -47,10 +47,15 @@ struct goal_state {
   // active again (let_go_msg::handed_over).
   bool handed_over = false;
   peer_links links;  // peer copies in other processes
-  // Real clock: the starts under us that we answer once our own parent has answered ours
-  // (start_answered), and the latest stamp our parent sent.
+  // Real clock: the starts under us that we answer once our parent has answered the report
+  // that asked it (child, that report's number), and the latest stamp our parent sent.
   std::uint32_t parent_seen = 0;
-  std::vector<size_t> owed_answers;
+  struct owed_answer {
+    size_t child;
+    std::uint32_t start;  // the child's report that asked (its start, or an ask)
+    std::uint32_t asked;  // our report that asked our parent in turn (0: not yet sent)
+  };
+  std::vector<owed_answer> owed_answers;
   // Real clock, an OR in a team (task/or_choices.hpp): the alternative we work on (-1: none),
   // numbered; the teammates that have not yet answered it; theirs; and the hold from above.
   bool choosing = false;
@@ -77,12 +82,6 @@ int choice_here(const goal_state& st) {
   return -1;
 }
 
-// Real clock: whether this goal's own start has been answered, so that it may answer its
-// children's (a root's parent is its robot, which chose the start itself).
-bool start_known_above(const goal_state& st) {
-  return st.ctx->tree->at(st.me).parent < 0 || start_answered(st.parent_seen, st.reports.active_since);
-}
-
 // Tells child i, again, what we last sent it, stamped with its start.
 void answer_start(caf::stateful_actor<goal_state>* self, size_t i) {
   auto& st = self->state;
@@ -92,12 +91,46 @@ void answer_start(caf::stateful_actor<goal_state>* self, size_t i) {
                      activation_msg{st.sent[i].level, st.sent[i].enabled, st.seen[i], st.sent_hold[i] != 0});
 }
 
-// The answers held for our own parent's: due once it has come.
+// The answers held for our own parent's: each due once the parent has answered the report that
+// asked for it.
 void pay_answers(caf::stateful_actor<goal_state>* self) {
   auto& st = self->state;
-  if (st.owed_answers.empty() || !start_known_above(st)) return;
-  for (size_t i : std::exchange(st.owed_answers, {}))
-    if (st.children[i].active_here && st.sent_seen[i] < st.seen[i]) answer_start(self, i);
+  auto& owed = st.owed_answers;
+  auto due = std::stable_partition(owed.begin(), owed.end(), [&](const goal_state::owed_answer& o) {
+    return o.asked == 0 || !start_answered(st.parent_seen, o.asked);
+  });
+  std::vector<goal_state::owed_answer> paid(due, owed.end());
+  owed.erase(due, owed.end());
+  for (const auto& o : paid)
+    if (st.children[o.child].active_here && st.sent_seen[o.child] < st.seen[o.child])
+      answer_start(self, o.child);
+}
+
+// While child i's start awaits the verdict from above, what we send it is stamped before that
+// start: a withdrawal is held by the running child, and nothing counts as the answer.
+std::uint32_t stamp_for(const goal_state& st, size_t i) {
+  std::uint32_t stamp = st.seen[i];
+  for (const auto& o : st.owed_answers)
+    if (o.child == i) stamp = std::min(stamp, o.start - 1);
+  return stamp;
+}
+
+bool answer_owed(const goal_state& st, size_t i) {
+  return std::any_of(st.owed_answers.begin(), st.owed_answers.end(),
+                     [i](const goal_state::owed_answer& o) { return o.child == i; });
+}
+
+// Asks our parent for its answer: our view as it stands, numbered, marked as asking.
+std::uint32_t ask_parent(caf::stateful_actor<goal_state>* self) {
+  auto& st = self->state;
+  const auto& v = st.last_view;
+  auto seq = st.reports.next(v.active_here);
+  status_msg m{
+      st.ctx->slot_of(st.me), v.status, v.active_here, v.active_elsewhere, v.achieved, v.remaining, {},
+      v.progressed,           seq,      v.held_here};
+  m.asks = true;
+  st.ctx->env->send_node(self, st.ctx->parent_of(st.me), std::move(m));
+  return seq;
 }
 
 void update(caf::stateful_actor<goal_state>* self) {
@@ -153,12 +186,14 @@ void update(caf::stateful_actor<goal_state>* self) {
   }
   for (size_t i = 0; i < out.size(); ++i) {
     const bool hold = hold_for(st, i);
+    // An owed answer is the repeat (pay_answers).
     if (out[i] == st.sent[i] && hold == (st.sent_hold[i] != 0) &&
-        !withdrawal_to_repeat(st.sent[i], st.sent_seen[i], st.seen[i], st.children[i].active_here))
+        (answer_owed(st, i) ||
+         !withdrawal_to_repeat(st.sent[i], st.sent_seen[i], st.seen[i], st.children[i].active_here)))
       continue;
     st.sent[i] = out[i];
     st.sent_hold[i] = hold;
-    st.sent_seen[i] = st.seen[i];
+    st.sent_seen[i] = stamp_for(st, i);
     if (st.children[i].status == node_status::done && out[i].level <= 0) {
       // A DONE child does nothing with its withdrawal (a THEN's earlier steps): only the view
       // shows the level. Not sent, it costs the child and its robot a message each.
@@ -166,16 +201,20 @@ void update(caf::stateful_actor<goal_state>* self) {
       continue;
     }
     ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(n.children[i])],
-                       activation_msg{out[i].level, out[i].enabled, st.seen[i], hold});
+                       activation_msg{out[i].level, out[i].enabled, st.sent_seen[i], hold});
   }
 
   // Claims and levels go to the peers. DONE and FAILED do not: every copy derives them from
   // its children, whose leaves tell every robot (one message a robot instead of one per goal).
-  // A choosing OR tells its choice with each of them, and a change of choice on its own.
+  // A choosing OR tells its choice with each of them, a change of choice on its own, and DONE.
   if (st.peers_care || st.choosing) {
     node_status s = st.status;
     double lvl = 0;
-    if (s == node_status::done || s == node_status::failed) {
+    if (st.choosing && s == node_status::done) {
+      // A choosing OR tells its DONE: on the path of its answers, before any of them, so a
+      // teammate that chose another alternative meanwhile learns it before it may complete
+      // (our leaves' DONE travels another path and may come later).
+    } else if (s == node_status::done || s == node_status::failed) {
       s = node_status::inactive;  // leaving ACTIVE for good: peers drop our claim
     } else if (s == node_status::active && n.collab == task::collaboration::joint) {
       // Only joint goals ask for help with their level; a shared goal's claim says "active
@@ -311,17 +350,37 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         r.progressed = m.progressed;
         r.held_here = m.held_here;
         task::note_child_report(st.children, i, r);
+        // Real clock: a start is answered, changed or not (stale_withdrawal.hpp, start_answered),
+        // with the verdict of every goal above, each read after everything sent to it before:
+        // a root answers at once, a goal once its parent has answered the report that asks it
+        // (its own start, or an ask). Owed from here on, so that nothing sent meanwhile counts
+        // as the answer. The virtual clock's robots decide at quiet points.
+        const bool to_answer =
+            !st.ctx->env->virtual_clock() && st.sent_seen[i] < m.seq &&
+            (m.asks || start_to_answer(was_active_here, m.active_here, st.sent_seen[i], m.seq));
+        const bool is_root = st.ctx->tree->at(st.me).parent < 0;
+        if (to_answer && !is_root) st.owed_answers.push_back({i, m.seq, 0});
         st.seen[i] = m.seq;
         st.child_fail_paths[i] = m.fail_path;
+        const auto reported = st.reports.seq;
         recompute(self);
-        // Real clock: the start is answered, changed or not (stale_withdrawal.hpp,
-        // start_answered); the virtual clock's robots decide at quiet points, on every news.
-        if (!st.ctx->env->virtual_clock() &&
-            start_to_answer(was_active_here, m.active_here, st.sent_seen[i], m.seq)) {
-          if (start_known_above(st))
-            answer_start(self, i);
-          else
-            st.owed_answers.push_back(i);
+        if (to_answer) {
+          auto& owed = st.owed_answers;
+          if (is_root || st.status == node_status::done || st.status == node_status::failed) {
+            // Nothing above to ask (a DONE goal's answer is 0 anyway).
+            owed.erase(std::remove_if(
+                           owed.begin(), owed.end(),
+                           [&](const goal_state::owed_answer& o) { return o.child == i && o.asked == 0; }),
+                       owed.end());
+            if (st.sent_seen[i] < st.seen[i]) answer_start(self, i);  // unless update() just did
+          } else {
+            // A report sent just now that began our activity is our start, which our parent
+            // answers; otherwise we ask.
+            bool started = st.reports.seq != reported && st.reports.active_since == st.reports.seq;
+            std::uint32_t asked = started ? st.reports.seq : ask_parent(self);
+            for (auto& o : owed)
+              if (o.child == i && o.asked == 0) o.asked = asked;
+          }
         }
       },
       [self](const let_go_msg& m) {

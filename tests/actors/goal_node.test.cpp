@@ -240,8 +240,8 @@ SCENARIO("goal_node/with the real clock a child's start is answered once the goa
          "[actors][goal][race]") {
   // docs/semantics.md §3, "A start the parent has not seen": a run completes once its parent
   // has answered its start; a parent whose verdict is unchanged says it again, stamped with the
-  // start. A goal that itself has just become active here answers once its own parent has
-  // answered it: the goal above may know better (an OR, of a sibling taken).
+  // start. A goal under a goal answers once its own parent has answered a report sent after the
+  // start (its own start, or an ask): the goal above may know better (an OR, of a sibling taken).
   GIVEN("the root of a OR b, activated") {
     node_fixture f("a OR b", 0);
     f.tell(activation_msg{1.0, true});
@@ -297,9 +297,25 @@ SCENARIO("goal_node/with the real clock a child's start is answered once the goa
           auto b = child_status(1, node_status::active, true);
           b.seq = 1;
           f.tell(b);
-          THEN("b is answered at once") {
-            CHECK(f.node(3).of<activation_msg>().back().seen == 1);
-            CHECK(same(f.node(3).of<activation_msg>().back(), 1.0, true));
+          auto asked = f.node(0).of<status_msg>().back();
+          THEN("the goal asks the OR (it may know better now); b waits for that answer") {
+            CHECK(asked.asks);
+            CHECK(asked.active_here);
+            for (const auto& m : f.node(3).of<activation_msg>()) CHECK(m.seen < 1);
+          }
+          AND_WHEN("the OR answers the ask, keeping it") {
+            f.tell(activation_msg{1.0, true, asked.seq});
+            THEN("b gets its answer, stamped with its start") {
+              CHECK(f.node(3).of<activation_msg>().back().seen == 1);
+              CHECK(same(f.node(3).of<activation_msg>().back(), 1.0, true));
+            }
+          }
+          AND_WHEN("the OR answers with a withdrawal (it is DONE through a teammate)") {
+            f.tell(activation_msg{0, false, asked.seq});
+            THEN("b is withdrawn, stamped with its start") {
+              CHECK(same(f.node(3).of<activation_msg>().back(), 0, false));
+              CHECK(f.node(3).of<activation_msg>().back().seen == 1);
+            }
           }
         }
       }
@@ -308,6 +324,39 @@ SCENARIO("goal_node/with the real clock a child's start is answered once the goa
         THEN("a is withdrawn, stamped with its start") {
           CHECK(same(f.node(2).of<activation_msg>().back(), 0, false));
           CHECK(f.node(2).of<activation_msg>().back().seen == 1);
+        }
+      }
+    }
+  }
+}
+
+SCENARIO("goal_node/a live activation a goal takes back for a crossing start is no answer to it",
+         "[actors][goal][race]") {
+  // A goal that held a withdrawal when a child's start came takes its last live activation back
+  // (stale_withdrawal.hpp); what it sends then must not count as the answer to that start: the
+  // goal above withdrew us, maybe for good (an OR DONE through another alternative).
+  GIVEN("goal (a THEN b) of (a THEN b) OR c, activated, then withdrawn by the OR") {
+    node_fixture f("(a THEN b) OR c", 1);
+    f.tell(activation_msg{1.0, true});
+    f.tell(activation_msg{0, false});
+    REQUIRE(same(f.node(2).of<activation_msg>().back(), 0, false));
+    WHEN("a reports a start that crossed the withdrawal") {
+      auto a = child_status(0, node_status::active, true);
+      a.seq = 1;
+      f.tell(a);
+      THEN("a gets the live activation back, stamped before its start") {
+        auto last = f.node(2).of<activation_msg>().back();
+        CHECK(same(last, 1.0, true));
+        CHECK(last.seen < 1);
+      }
+      AND_WHEN("the OR answers our start with its withdrawal") {
+        auto up = f.node(0).of<status_msg>().back();
+        REQUIRE(up.active_here);
+        f.tell(activation_msg{0, false, up.seq});
+        THEN("a is withdrawn, stamped with its start") {
+          auto last = f.node(2).of<activation_msg>().back();
+          CHECK(same(last, 0, false));
+          CHECK(last.seen == 1);
         }
       }
     }
@@ -402,6 +451,29 @@ SCENARIO("goal_node/an OR in a team tells its choice and holds the alternative i
           CHECK(same(last, 0, false));
           CHECK(last.seen == 1);
         }
+      }
+    }
+    WHEN("a ends DONE here") {
+      auto a = child_status(0, node_status::active, true);
+      a.seq = 1;
+      f.tell(a);
+      auto done = child_status(0, node_status::done);
+      done.seq = 2;
+      f.tell(done);
+      THEN("the teammates hear our DONE itself (not a withdrawal), on the path of our answers") {
+        CHECK(f.copy(1).of<ta::peer_msg>().back().status == node_status::done);
+        CHECK(f.copy(2).of<ta::peer_msg>().back().status == node_status::done);
+      }
+    }
+    WHEN("a runs here and robot 1's OR says it is DONE (it completed b)") {
+      auto a = child_status(0, node_status::active, true);
+      a.seq = 1;
+      f.tell(a);
+      auto done = choice_msg(1, -1, 2);
+      done.status = node_status::done;
+      f.tell(done);
+      THEN("ours is DONE too: a is withdrawn before its leaves' DONE has come") {
+        CHECK(same(f.node(1).of<activation_msg>().back(), 0, false));
       }
     }
     WHEN("a teammate's choice is nonsense (an alternative out of range)") {

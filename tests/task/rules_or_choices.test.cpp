@@ -33,17 +33,18 @@ TEST_CASE("or choices/who works on what", "[rules][or][choices]") {
   CHECK(team.chosen_elsewhere(0));
   CHECK_FALSE(team.chosen_elsewhere(1));
   CHECK(team.chosen_elsewhere(2));
-  CHECK(team.later_elsewhere(0));
-  CHECK(team.later_elsewhere(1));
-  CHECK_FALSE(team.later_elsewhere(2));
+  CHECK(team.other_elsewhere(0));  // robot 3 on 2
+  CHECK(team.other_elsewhere(1));
+  CHECK(team.other_elsewhere(2));  // robot 1 on 0
   SECTION("a robot lost works on nothing") {
     team.drop_robot(3);
     CHECK_FALSE(team.chosen_elsewhere(2));
-    CHECK_FALSE(team.later_elsewhere(0));
+    CHECK_FALSE(team.other_elsewhere(0));  // only robot 1, on 0 itself
+    CHECK(team.other_elsewhere(2));
   }
 }
 
-TEST_CASE("or choices/the kept alternative holds while unanswered or while a later one is taken",
+TEST_CASE("or choices/the kept alternative holds while unanswered or while another one is taken",
           "[rules][or][choices]") {
   or_choices team(3);
   CHECK_FALSE(or_completion_held(team, 0, true));
@@ -52,7 +53,11 @@ TEST_CASE("or choices/the kept alternative holds while unanswered or while a lat
   team.apply(2, 1, 1);
   CHECK(or_completion_held(team, 0, true));  // robot 2 on a later one: its OR withdraws it on reading ours
   CHECK_FALSE(or_completion_held(team, 1, true));  // the same alternative: the leaf's own rule settles it
-  CHECK_FALSE(or_completion_held(team, 2, true));  // an earlier one elsewhere: the OR withdraws ours instead
+  // An earlier one elsewhere while we keep ours: the views differ (robot 2 knows part of its
+  // alternative DONE, we do not yet, or the reverse); one side withdraws once they agree.
+  CHECK(or_completion_held(team, 2, true));
+  team.apply(2, -1, 2);
+  CHECK_FALSE(or_completion_held(team, 0, true));  // it withdrew
 }
 
 TEST_CASE("or choices/nonsense robots change nothing", "[rules][or][choices]") {

@@ -15,3 +15,8 @@ teamtree_test(team_or_race_test SOURCES or_race.test.cpp LIBS teamtree::sim TIME
 # Changes along the relay tree (docs/semantics.md §4, "How a change travels"): team sizes at its
 # depth boundaries, work far apart in it, robots that only relay; both clocks.
 teamtree_test(team_relay_paths_test SOURCES relay_paths.test.cpp LIBS teamtree::sim TIMEOUT 180)
+# ORs under load (docs/semantics.md §3 "A start the parent has not seen", §5 "Every teammate's
+# answer", "Two alternatives at once"): OR-heavy trees, bursts, 1 to 300 robots, both clocks, and
+# the binary pinned to one core beside a busy loop.
+teamtree_test(team_alternatives_load_test SOURCES alternatives_load.test.cpp LIBS teamtree::sim nlohmann_json::nlohmann_json TIMEOUT 240)
+add_dependencies(team_alternatives_load_test teamtree)

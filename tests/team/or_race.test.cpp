@@ -89,8 +89,10 @@ SCENARIO("an OR whose alternatives start at once on different robots keeps the f
               check_verdict(r, v.alternatives);
               if (r.count("x1", "start") > 0 && r.count("x2", "start") > 0) ++raced;
             }
-            // In one process the alternatives start at the same moment in about 1 run in 10 (the
-            // first claim is usually heard before the second robot decides); those runs, and the
+            // In one process the alternatives started at the same moment in about 1 run in 10 (the
+            // first claim is usually heard before the second robot decides), and rarely since OR
+            // copies tell each other their choice (one hop, docs/semantics.md §5, "Two
+            // alternatives at once"; tests/actors/goal_node.test.cpp has it); those runs, and the
             // gaps between steps in all of them, are what this checks. With the stamps of
             // stale_withdrawal.hpp turned off, one run of this file failed 8 verdict checks; the crossing
             // itself is made deterministic in tests/actors (goal_node, behavior_node) and frequent across

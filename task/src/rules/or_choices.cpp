@@ -22,8 +22,8 @@ bool or_choices::chosen_elsewhere(int j) const {
   return std::find(alternative_.begin(), alternative_.end(), j) != alternative_.end();
 }
 
-bool or_choices::later_elsewhere(int i) const {
-  return std::any_of(alternative_.begin(), alternative_.end(), [i](int a) { return a > i; });
+bool or_choices::other_elsewhere(int i) const {
+  return std::any_of(alternative_.begin(), alternative_.end(), [i](int a) { return a >= 0 && a != i; });
 }
 
 int or_choices::alternative_of(int robot) const {
@@ -37,7 +37,7 @@ double or_choices::since_of(int robot) const {
 }
 
 bool or_completion_held(const or_choices& team, int kept, bool all_answered) {
-  return kept >= 0 && (!all_answered || team.later_elsewhere(kept));
+  return kept >= 0 && (!all_answered || team.other_elsewhere(kept));
 }
 
 }  // namespace teamtree::task

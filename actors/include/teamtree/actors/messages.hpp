@@ -70,6 +70,9 @@ struct status_msg {
   bool progressed = false;  // part of it is DONE (task::child_view::progressed)
   std::uint32_t seq = 0;    // numbers the node's reports to its parent, from 1
   bool held_here = false;   // DONE through this robot's work (task::child_view::held_here)
+  /// Real clock: a start under the node asks for the parent's answer, given however the view
+  /// stands (docs/semantics.md §3, "A start the parent has not seen").
+  bool asks = false;
 };
 
 /// Robot → goal: the robot decided to go on elsewhere after a step under this goal; release
@@ -323,7 +326,7 @@ typename Inspector::result_type inspect(Inspector& f, activation_msg& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, status_msg& x) {
   return f(caf::meta::type_name("status_msg"), x.slot, x.status, x.active_here, x.active_elsewhere,
-           x.achieved, x.remaining, x.fail_path, x.progressed, x.seq, x.held_here);
+           x.achieved, x.remaining, x.fail_path, x.progressed, x.seq, x.held_here, x.asks);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, let_go_msg& x) {

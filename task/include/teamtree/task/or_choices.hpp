@@ -8,9 +8,9 @@
 // with anything the other robot's OR reads. OR copies therefore tell each other their choice
 // and answer each other's, one pair of actors, in order: by a teammate's answer to our choice,
 // every choice it made before it read ours has reached us. The alternative that keeps the
-// activation by the lower-id rule (or_rule) holds its completion until every teammate has
-// answered its choice and no teammate works on a later alternative (their ORs, reading ours,
-// withdraw theirs; or one of them completes first, and its DONE makes ours withdrawn too).
+// activation (or_rule) holds its completion until every teammate has answered its choice and
+// no teammate works on another alternative (their ORs, reading ours, withdraw theirs; or one of
+// them completes first: a choosing OR tells its DONE, on the same path, before any answer).
 
 #include <cstddef>
 #include <vector>
@@ -31,8 +31,8 @@ class or_choices {
 
   /// Whether some teammate works on alternative `j`.
   bool chosen_elsewhere(int j) const;
-  /// Whether some teammate works on an alternative after `i`.
-  bool later_elsewhere(int i) const;
+  /// Whether some teammate works on an alternative other than `i`.
+  bool other_elsewhere(int i) const;
   /// The alternative robot `robot` works on (-1: none or unknown) and when it chose it.
   int alternative_of(int robot) const;
   double since_of(int robot) const;
@@ -43,8 +43,10 @@ class or_choices {
 };
 
 /// Whether the run on alternative `kept` (the one the OR gives its activation, active here)
-/// holds its completion: a teammate has not yet answered our choice, or works on a later
-/// alternative.
+/// holds its completion: a teammate has not yet answered our choice, or works on another
+/// alternative. (By the rule a teammate on a later one withdraws it once it reads ours; one on
+/// another that it keeps — its view differs: it knows a part of its own DONE, say — withdraws
+/// when its view catches up, or we do. Views converge, so one side always ends the hold.)
 bool or_completion_held(const or_choices& team, int kept, bool all_answered);
 
 }  // namespace teamtree::task
