@@ -37,6 +37,13 @@ ta::peer_msg choice_msg(int robot, int alternative, double since) {
   return m;
 }
 
+// Child `slot` reports that it started here, its report numbered `seq`.
+status_msg child_started(int slot, std::uint32_t seq) {
+  auto m = child_status(slot, node_status::active, true);
+  m.seq = seq;
+  return m;
+}
+
 }  // namespace
 
 SCENARIO("goal_node/a THEN activates its first step and shows the next one a·d, not enabled",
@@ -163,8 +170,7 @@ SCENARIO("goal_node/a withdrawal sent before a child's start was known is said a
       f.tell(b);
       REQUIRE(same(f.node(1).of<activation_msg>().back(), 0, false));
       CHECK(f.node(1).of<activation_msg>().back().seen == 0);
-      auto a = child_status(0, node_status::active, true);
-      a.seq = 1;
+      auto a = child_started(0, 1);
       f.tell(a);
       THEN("a gets the activation back, stamped with its start; b is withdrawn") {
         auto last = f.node(1).of<activation_msg>().back();
@@ -179,8 +185,7 @@ SCENARIO("goal_node/a withdrawal sent before a child's start was known is said a
       f.tell(a);
       REQUIRE(same(f.node(2).of<activation_msg>().back(), 0, false));
       const auto withdrawals = f.node(2).count<activation_msg>();
-      auto b = child_status(1, node_status::active, true);
-      b.seq = 1;
+      auto b = child_started(1, 1);
       f.tell(b);
       THEN("b's withdrawal stands and is said again, stamped with b's start") {
         REQUIRE(f.node(2).count<activation_msg>() == withdrawals + 1);
@@ -207,8 +212,7 @@ SCENARIO("goal_node/a goal under a goal keeps running on a withdrawal older than
   GIVEN("goal (a THEN b) of (a THEN b) OR c, activated, with a running here") {
     node_fixture f("(a THEN b) OR c", 1);
     f.tell(activation_msg{1.0, true});
-    auto a = child_status(0, node_status::active, true);
-    a.seq = 1;
+    auto a = child_started(0, 1);
     f.tell(a);
     auto up = f.node(0).of<status_msg>();
     REQUIRE_FALSE(up.empty());
@@ -247,8 +251,7 @@ SCENARIO("goal_node/with the real clock a child's start is answered once the goa
     f.tell(activation_msg{1.0, true});
     const auto to_a = f.node(1).count<activation_msg>();
     WHEN("a reports its start") {
-      auto a = child_status(0, node_status::active, true);
-      a.seq = 1;
+      auto a = child_started(0, 1);
       f.tell(a);
       THEN("a gets (1, enabled) again, stamped with its start") {
         REQUIRE(f.node(1).count<activation_msg>() == to_a + 1);
@@ -272,8 +275,7 @@ SCENARIO("goal_node/with the real clock a child's start is answered once the goa
     f.tell(activation_msg{1.0, true});
     const auto to_a = f.node(2).count<activation_msg>();
     WHEN("a reports its start") {
-      auto a = child_status(0, node_status::active, true);
-      a.seq = 1;
+      auto a = child_started(0, 1);
       f.tell(a);
       auto up = f.node(0).of<status_msg>();
       REQUIRE_FALSE(up.empty());
@@ -294,8 +296,7 @@ SCENARIO("goal_node/with the real clock a child's start is answered once the goa
           a_done.seq = 2;
           a_done.held_here = true;  // done while it ran here (task/between_steps.hpp)
           f.tell(a_done);
-          auto b = child_status(1, node_status::active, true);
-          b.seq = 1;
+          auto b = child_started(1, 1);
           f.tell(b);
           auto asked = f.node(0).of<status_msg>().back();
           THEN("the goal asks the OR (it may know better now); b waits for that answer") {
@@ -341,8 +342,7 @@ SCENARIO("goal_node/a live activation a goal takes back for a crossing start is 
     f.tell(activation_msg{0, false});
     REQUIRE(same(f.node(2).of<activation_msg>().back(), 0, false));
     WHEN("a reports a start that crossed the withdrawal") {
-      auto a = child_status(0, node_status::active, true);
-      a.seq = 1;
+      auto a = child_started(0, 1);
       f.tell(a);
       THEN("a gets the live activation back, stamped before its start") {
         auto last = f.node(2).of<activation_msg>().back();
@@ -375,8 +375,7 @@ SCENARIO("goal_node/an OR in a team tells its choice and holds the alternative i
     f.tell(activation_msg{1.0, true});
     CHECK(f.copy(1).got.empty());  // nothing chosen: nothing told
     WHEN("a reports its start") {
-      auto a = child_status(0, node_status::active, true);
-      a.seq = 1;
+      auto a = child_started(0, 1);
       f.tell(a);
       REQUIRE(f.copy(1).count<ta::peer_msg>() == 1);
       auto told = f.copy(1).of<ta::peer_msg>().back();
@@ -443,8 +442,7 @@ SCENARIO("goal_node/an OR in a team tells its choice and holds the alternative i
         CHECK(same(f.node(2).of<activation_msg>().back(), 0, false));
       }
       AND_WHEN("b reports its start") {
-        auto b = child_status(1, node_status::active, true);
-        b.seq = 1;
+        auto b = child_started(1, 1);
         f.tell(b);
         THEN("b is withdrawn, stamped with its start: robot 1 keeps a") {
           auto last = f.node(2).of<activation_msg>().back();
@@ -454,8 +452,7 @@ SCENARIO("goal_node/an OR in a team tells its choice and holds the alternative i
       }
     }
     WHEN("a ends DONE here") {
-      auto a = child_status(0, node_status::active, true);
-      a.seq = 1;
+      auto a = child_started(0, 1);
       f.tell(a);
       auto done = child_status(0, node_status::done);
       done.seq = 2;
@@ -466,8 +463,7 @@ SCENARIO("goal_node/an OR in a team tells its choice and holds the alternative i
       }
     }
     WHEN("a runs here and robot 1's OR says it is DONE (it completed b)") {
-      auto a = child_status(0, node_status::active, true);
-      a.seq = 1;
+      auto a = child_started(0, 1);
       f.tell(a);
       auto done = choice_msg(1, -1, 2);
       done.status = node_status::done;
@@ -487,8 +483,7 @@ SCENARIO("goal_node/an OR in a team tells its choice and holds the alternative i
   GIVEN("the root of a OR b, a robot alone") {
     node_fixture f("a OR b", 0);
     f.tell(activation_msg{1.0, true});
-    auto a = child_status(0, node_status::active, true);
-    a.seq = 1;
+    auto a = child_started(0, 1);
     f.tell(a);
     THEN("nothing is held") {
       CHECK_FALSE(f.node(1).of<activation_msg>().back().hold);
