@@ -13,6 +13,7 @@
 // virtual clock gives the same trace for 1 and 2 threads. Every real-clock run has a deadline.
 
 #include <fcntl.h>
+#include <sched.h>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
@@ -558,6 +559,18 @@ SCENARIO("a loaded machine: OR-heavy trees and the burst in this process beside 
   busy2.stop();
 }
 
+namespace {
+// The first CPU this process may run on: a container may not allow CPU 0.
+std::string first_allowed_cpu() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof set, &set) == 0)
+    for (int c = 0; c < CPU_SETSIZE; ++c)
+      if (CPU_ISSET(c, &set)) return std::to_string(c);
+  return "0";
+}
+}  // namespace
+
 SCENARIO("the teamtree binary pinned to one core beside a busy loop: ORs and jobs still done once",
          "[team][or][alternatives][real][overload][cli]") {
   // docs/design-notes.md: under this load (300 robots, 2 threads on one core beside a busy loop)
@@ -583,8 +596,9 @@ SCENARIO("the teamtree binary pinned to one core beside a busy loop: ORs and job
                                               {hetero, 0, 50, {}},
                                               {uniform, 300, 50, {}}})
       variants.push_back(v);
+  const std::string cpu = first_allowed_cpu();
   child busy;
-  busy.pid = spawn({"/usr/bin/taskset", "-c", "0", "/bin/sh", "-c", "while :; do :; done"},
+  busy.pid = spawn({"/usr/bin/taskset", "-c", cpu, "/bin/sh", "-c", "while :; do :; done"},
                    (dir.path() / "busy.out").string(), (dir.path() / "busy.err").string());
   const auto began = std::chrono::steady_clock::now();
   int k = 0;
@@ -601,7 +615,7 @@ SCENARIO("the teamtree binary pinned to one core beside a busy loop: ORs and job
                                   "15",
                                   "/usr/bin/taskset",
                                   "-c",
-                                  "0",
+                                  cpu,
                                   TEAMTREE_BINARY,
                                   "run",
                                   v.file,
