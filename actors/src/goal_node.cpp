@@ -163,15 +163,14 @@ void update(caf::stateful_actor<goal_state>* self) {
   if (st.status != node_status::inactive) st.handed_over = false;
 
   bool choice_news = false;
-  std::vector<task::activation> out;
+  std::vector<task::child_view> merged;  // choosing: the children with teammates' choices
   if (st.choosing) {
     // A teammate's choice counts as its alternative active there, whatever its leaves' claims
     // have told us yet: its OR's word comes in order with its answers (task/or_choices.hpp).
-    auto views = st.children;
-    for (size_t j = 0; j < views.size(); ++j)
-      views[j].active_elsewhere =
-          views[j].active_elsewhere || st.team_choices.chosen_elsewhere(static_cast<int>(j));
-    out = task::child_activations(n.kind, in, st.status, views, ctx.tree->rules());
+    merged = st.children;
+    for (size_t j = 0; j < merged.size(); ++j)
+      merged[j].active_elsewhere =
+          merged[j].active_elsewhere || st.team_choices.chosen_elsewhere(static_cast<int>(j));
     int c = choice_here(st);
     if (c != st.choice) {
       st.choice = c;
@@ -181,9 +180,9 @@ void update(caf::stateful_actor<goal_state>* self) {
       st.choice_unanswered = c >= 0 ? ctx.answerers(st.links) : std::vector<int>{};
       choice_news = true;
     }
-  } else {
-    out = task::child_activations(n.kind, in, st.status, st.children, ctx.tree->rules());
   }
+  auto out =
+      task::child_activations(n.kind, in, st.status, st.choosing ? merged : st.children, ctx.tree->rules());
   for (size_t i = 0; i < out.size(); ++i) {
     const bool hold = hold_for(st, i);
     // An owed answer is the repeat (pay_answers).
@@ -425,11 +424,8 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         if (!st.choosing || m.node != st.me || m.robot < 0 || m.robot >= st.ctx->team_size ||
             m.since != st.choice_since)
           return;  // an answer to an earlier choice, or nonsense
-        auto& u = st.choice_unanswered;
-        auto it = std::find(u.begin(), u.end(), m.robot);
-        if (it == u.end()) return;
-        u.erase(it);
-        if (u.empty()) recompute(self);  // the hold may end
+        if (!drop_robot_from(st.choice_unanswered, m.robot)) return;
+        if (st.choice_unanswered.empty()) recompute(self);  // the hold may end
       },
       [self](const peer_link_msg& m) {
         auto g = self->state.ctx->env->guard(self);
@@ -439,7 +435,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         // The whole state at once to the new (or returning) copy: what is done, what is held.
         auto s = st.status;
         if (s == node_status::done || s == node_status::failed ||
-            (s == node_status::active && st.peers_care)) {
+            (s == node_status::active && (st.peers_care || st.choosing))) {
           double lvl =
               s == node_status::active && st.ctx->tree->at(st.me).collab == task::collaboration::joint
                   ? st.input.level
@@ -449,10 +445,6 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
             pm.choice = st.choice;
             pm.since = st.choice_since;
           }
-          st.ctx->env->send_remote(self, m.node, std::move(pm));
-        } else if (st.choosing && s == node_status::active) {
-          peer_msg pm{st.me, st.ctx->robot, s, 0, 0, st.choice_since, false};
-          pm.choice = st.choice;
           st.ctx->env->send_remote(self, m.node, std::move(pm));
         }
         // Its choice may have come before its link (two paths into this process): answered now.
@@ -468,12 +460,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         if (st.choosing) {
           changed = st.team_choices.alternative_of(m.robot) >= 0;
           st.team_choices.drop_robot(m.robot);
-          auto& u = st.choice_unanswered;
-          auto it = std::find(u.begin(), u.end(), m.robot);
-          if (it != u.end()) {
-            u.erase(it);
-            changed = true;
-          }
+          changed = drop_robot_from(st.choice_unanswered, m.robot) || changed;
         }
         if (st.peers.drop_robot(m.robot) || changed) recompute(self);
       },

@@ -40,7 +40,7 @@ void answer_claim(leaf_ptr self, const peer_msg& m) {
 
 // A teammate answered our claim, or was lost: not waited for any more.
 void drop_unanswered(leaf_state& st, int robot) {
-  st.unanswered.erase(std::remove(st.unanswered.begin(), st.unanswered.end(), robot), st.unanswered.end());
+  drop_robot_from(st.unanswered, robot);
 }
 
 }  // namespace teamtree::actors

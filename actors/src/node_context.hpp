@@ -1,6 +1,7 @@
 #pragma once
 // What the node actors of one robot share. Immutable once the robot has spawned them all.
 
+#include <algorithm>
 #include <caf/all.hpp>
 #include <memory>
 #include <string>
@@ -16,6 +17,14 @@
 #include "teamtree/task/task_tree.hpp"
 
 namespace teamtree::actors {
+
+/// Removes `robot` from a list of teammates still to answer; whether it was there.
+inline bool drop_robot_from(std::vector<int>& robots, int robot) {
+  auto it = std::find(robots.begin(), robots.end(), robot);
+  if (it == robots.end()) return false;
+  robots.erase(it);
+  return true;
+}
 
 struct node_context {
   run_env* env = nullptr;
