@@ -62,6 +62,15 @@ void check_success_waits(node_fixture& f) {
   CHECK(f.robot().of<leaf_msg>().back().phase == ta::leaf_phase::working);
 }
 
+// A teammate's copy got one answer from us (robot 0) to its claim begun at `since`.
+void check_answered_once(inbox& copy, double since) {
+  auto answers = copy.of<ta::peer_ack_msg>();
+  REQUIRE(answers.size() == 1);
+  CHECK(answers[0].node == leaf);
+  CHECK(answers[0].robot == 0);
+  CHECK(answers[0].since == since);
+}
+
 // Fires the run's timers (its behavior's, a confirm wait's) until none is left.
 void run_out_timers(node_fixture& f) {
   for (int i = 0; i < 10 && f.fire_timers() > 0;) ++i;
@@ -328,11 +337,7 @@ SCENARIO(
       f.tell(claim);
       f.tell(claim);
       THEN("robot 1's copy is answered once, for that claim; robot 2's copy hears nothing") {
-        auto answers = f.copy(1).of<ta::peer_ack_msg>();
-        REQUIRE(answers.size() == 1);
-        CHECK(answers[0].node == leaf);
-        CHECK(answers[0].robot == 0);
-        CHECK(answers[0].since == 7.5);
+        check_answered_once(f.copy(1), 7.5);
         CHECK(f.copy(2).got.empty());
       }
     }
@@ -473,11 +478,7 @@ SCENARIO("behavior_node/across processes a run completes once every linked teamm
       f.tell(claim);
       f.tell(claim);
       THEN("robot 1's copy is answered once, for that claim") {
-        auto answers = box1->of<ta::peer_ack_msg>();
-        REQUIRE(answers.size() == 1);
-        CHECK(answers[0].node == leaf);
-        CHECK(answers[0].robot == 0);
-        CHECK(answers[0].since == 7.5);
+        check_answered_once(*box1, 7.5);
       }
     }
   }
