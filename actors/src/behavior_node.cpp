@@ -51,9 +51,8 @@ void end_run(leaf_ptr self) {
   st.waiting = false;
   st.impl_paused = false;
   st.achieved = false;
-  st.release_deferred = false;
   st.awaiting_answers = false;
-  st.confirm_deferred = false;
+  if (st.sync) st.sync->release = st.sync->confirm = false;
 }
 
 void abort_run(leaf_ptr self, const std::string& why) {
@@ -84,7 +83,16 @@ void update_pause(leaf_ptr self) {
 // Completions wait while this process is quarantined after a freeze, or while a teammate whose
 // state we wait for has not sent it: what we would complete may be theirs by now.
 bool held_back(const leaf_state& st) {
-  return st.ctx->env->quarantined() || !st.awaiting_sync.empty();
+  return st.ctx->env->quarantined() || (st.sync && !st.sync->awaiting.empty());
+}
+
+bool synced(const leaf_sync& s, int robot) {
+  return robot >= 0 && static_cast<size_t>(robot) < s.synced_from.size() &&
+         s.synced_from[static_cast<size_t>(robot)];
+}
+void mark_synced(leaf_sync& s, int robot, int team_size) {
+  if (s.synced_from.empty()) s.synced_from.resize(static_cast<size_t>(team_size));
+  s.synced_from[static_cast<size_t>(robot)] = true;  // a peer message's robot is checked (takes)
 }
 
 void on_activation(leaf_ptr self) {
@@ -94,7 +102,7 @@ void on_activation(leaf_ptr self) {
       if (st.achieved && held_back(st)) {
         // A release ends the maintenance as done: a completion, held back like the others (the
         // team's state, on its way, may say a teammate has ended it meanwhile).
-        st.release_deferred = true;
+        sync_of(st).release = true;
       } else if (st.achieved) {
         st.ctx->trace(st.me, "released");
         guarded(self, "release()", [&] { st.impl->release(*st.run); });  // maintenance: ends, done
@@ -179,7 +187,7 @@ void settle_completion(leaf_ptr self) {
   st.awaiting_answers = false;
   st.contested.clear();
   if (held_back(st)) {
-    st.confirm_deferred = true;
+    sync_of(st).confirm = true;
     return;
   }
   st.phase = run_phase::running;
@@ -300,25 +308,23 @@ void into_behavior(leaf_ptr self, const char* where, F&& f) {
 // DONE or stronger claim has ended the run in between (its timers are then void).
 void release_held(leaf_ptr self) {
   auto& st = self->state;
-  if (held_back(st)) return;
-  auto timers = std::move(st.deferred_timers);
-  auto jobs = std::move(st.deferred_jobs);
-  auto closures = std::move(st.deferred_closures);
-  st.deferred_timers.clear();
-  st.deferred_jobs.clear();
-  st.deferred_closures.clear();
+  if (held_back(st) || !st.sync) return;
+  auto timers = std::exchange(st.sync->timers, {});
+  auto jobs = std::exchange(st.sync->jobs, {});
+  auto closures = std::exchange(st.sync->closures, {});
   for (auto tok : timers)
     if (st.run) into_behavior(self, "a timer", [&] { st.run->fire(tok); });
   for (const auto& j : jobs)
     if (st.run) into_behavior(self, "a job's completion", [&] { st.run->job_ended(j); });
   for (const auto& fn : closures)
     if (st.run) into_behavior(self, "a message from outside", [&] { (*fn)(); });
-  if (std::exchange(st.confirm_deferred, false) && st.phase == run_phase::confirming) {
+  // (What runs below may end this run and clear the flags: each is read just before its use.)
+  if (std::exchange(st.sync->confirm, false) && st.phase == run_phase::confirming) {
     st.phase = run_phase::running;
     on_run_succeeded(self);
   }
-  if (std::exchange(st.release_deferred, false)) on_activation(self);
-  if (auto m = std::exchange(st.deferred_start, std::nullopt)) start_run(self, *m);
+  if (std::exchange(st.sync->release, false)) on_activation(self);
+  if (auto m = std::exchange(st.sync->start, std::nullopt)) start_run(self, *m);
 }
 
 caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_index me, world_api world) {
@@ -350,12 +356,12 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
         // The team's state is on its way: it may say that this is done or held.
-        if (held_back(st)) return void(st.deferred_start = m);
+        if (held_back(st)) return void(sync_of(st).start = m);
         start_run(self, m);
       },
       [self](const abort_msg& m) {
         auto g = self->state.ctx->env->guard(self);
-        self->state.deferred_start.reset();
+        if (self->state.sync) self->state.sync->start.reset();
         abort_run(self, m.why);
         report(self);
       },
@@ -366,7 +372,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         env.alive();  // a timer that comes very late is how a frozen process may learn it first
         auto& st = self->state;
         if (!st.run) return;
-        if (held_back(st)) return st.deferred_timers.push_back(m.token);
+        if (held_back(st)) return sync_of(st).timers.push_back(m.token);
         into_behavior(self, "a timer", [&] { st.run->fire(m.token); });
       },
       [self](const job_done_msg& m) {
@@ -374,15 +380,16 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         auto& st = self->state;
         st.ctx->env->job_done();
         if (!st.run) return;
-        if (held_back(st)) return st.deferred_jobs.push_back(m);
+        if (held_back(st)) return sync_of(st).jobs.push_back(m);
         into_behavior(self, "a job's completion", [&] { st.run->job_ended(m); });
       },
       [self](const quarantine_msg& m) {
         auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
-        st.awaiting_sync.clear();
+        auto& sync = sync_of(st);
+        sync.awaiting.clear();
         for (auto r : m.awaiting)
-          if (r != st.ctx->robot) st.awaiting_sync.insert(r);
+          if (r != st.ctx->robot) sync.awaiting.insert(r);
         // Our teammates may have taken what we run while we were frozen: we yield to any of
         // their claims (the lowest rank), and say so when we link again.
         // (The lowest finite score: CAF 0.17 cannot serialize an infinity — it loops forever.)
@@ -394,7 +401,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
           return;              // aborted or adopted meanwhile
         st.ctx->env->alive();  // as a timer: it may come late, after a freeze
         if (held_back(st)) {
-          st.confirm_deferred = true;
+          sync_of(st).confirm = true;
           return;
         }
         st.phase = run_phase::running;
@@ -403,12 +410,13 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
       [self](const await_state_msg& m) {
         auto g = self->state.ctx->env->guard(self);
         auto& st = self->state;
+        auto& sync = sync_of(st);
         for (auto r : m.robots)
-          if (r != st.ctx->robot && !st.synced_from.count(r)) st.awaiting_sync.insert(r);
+          if (r != st.ctx->robot && !synced(sync, r)) sync.awaiting.insert(r);
       },
       [self](const quarantine_over_msg& m) {
         auto g = self->state.ctx->env->guard(self);
-        if (m.force) self->state.awaiting_sync.clear();
+        if (m.force && self->state.sync) self->state.sync->awaiting.clear();
         release_held(self);
       },
       [self](const world_update_msg& m) {
@@ -433,7 +441,7 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         // From another thread (a process's pipe, a controller): not a counted message.
         auto& st = self->state;
         if (!st.run || st.run->closed() || st.run->generation() != m.generation || !m.fn) return;
-        if (held_back(st)) return st.deferred_closures.push_back(m.fn);
+        if (held_back(st)) return sync_of(st).closures.push_back(m.fn);
         into_behavior(self, "a message from outside", [&] { (*m.fn)(); });
       },
       [self](const peer_msg& m) {
@@ -445,10 +453,10 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         // way — its claim must count, or we would take what it holds.
         if (m.sync) {
           st.peers.revive(m.robot);
-          st.synced_from.insert(m.robot);
+          mark_synced(sync_of(st), m.robot, st.ctx->team_size);
         }
         on_peer(self, m);
-        if (m.sync && self->state.awaiting_sync.erase(m.robot)) release_held(self);
+        if (m.sync && self->state.sync->awaiting.erase(m.robot)) release_held(self);
       },
       [self](const peer_ack_msg& m) {
         auto g = self->state.ctx->env->remote_guard(self);

@@ -28,9 +28,9 @@ struct goal_state {
   task::activation input;
   std::vector<task::child_view> children;
   std::vector<task::activation> sent;
-  std::vector<std::uint32_t> sent_seen;  // the stamp of what was sent (activation_msg::seen)
-  std::vector<std::uint32_t> seen;       // each child's last report (status_msg::seq)
-  std::vector<std::string> child_fail_paths;
+  std::vector<std::uint32_t> sent_seen;       // the stamp of what was sent (activation_msg::seen)
+  std::vector<std::uint32_t> seen;            // each child's last report (status_msg::seq)
+  std::vector<std::string> child_fail_paths;  // sized at a child's first failure
   node_status status = node_status::inactive;
   bool claimed_here = false;  // exclusive goal: stays ACTIVE here between its children
   // The parent's view of us before our first report (an idle goal with its whole work to do):
@@ -264,7 +264,7 @@ void update(caf::stateful_actor<goal_state>* self) {
     m.fail_path = n.label() + "(" + n.id + ")";
     for (size_t i = 0; i < st.children.size(); ++i)
       if (st.children[i].status == node_status::failed) {
-        m.fail_path += " > " + st.child_fail_paths[i];
+        if (i < st.child_fail_paths.size()) m.fail_path += " > " + st.child_fail_paths[i];
         break;
       }
     if (st.peers.failed() && m.fail_path.find('>') == std::string::npos)
@@ -300,7 +300,6 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
   st.sent.resize(n.children.size());
   st.sent_seen.resize(n.children.size());
   st.seen.resize(n.children.size());
-  st.child_fail_paths.resize(n.children.size());
   st.sent_hold.resize(n.children.size());
   // Real clock, a team, and someone to answer: an OR tells and answers choices.
   st.choosing = n.kind == task::node_kind::or_node && st.ctx->team_size > 1 && st.ctx->answers_claims();
@@ -360,7 +359,10 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         const bool is_root = st.ctx->tree->at(st.me).parent < 0;
         if (to_answer && !is_root) st.owed_answers.push_back({i, m.seq, 0});
         st.seen[i] = m.seq;
-        st.child_fail_paths[i] = m.fail_path;
+        if (!m.fail_path.empty() || i < st.child_fail_paths.size()) {
+          st.child_fail_paths.resize(st.children.size());
+          st.child_fail_paths[i] = m.fail_path;
+        }
         const auto reported = st.reports.seq;
         recompute(self);
         if (to_answer) {

@@ -24,6 +24,21 @@ class leaf_context;
 /// clock), or for the verdict on a claim it contested.
 enum class run_phase : std::uint8_t { none, running, confirming };
 
+/// After a freeze, or while meeting the team (docs/semantics.md §8): the teammates whose state
+/// a leaf waits for, those whose whole state has come, and what came meanwhile, held back.
+/// Apart from its leaf: a team in one process never needs it, and 10,000 robots × 100 nodes
+/// would carry its 300 bytes a node for nothing.
+struct leaf_sync {
+  std::set<int> awaiting;
+  std::vector<bool> synced_from;  // by robot: its whole state has come since we started
+  std::optional<start_msg> start;
+  std::vector<std::uint64_t> timers;
+  std::vector<job_done_msg> jobs;
+  std::vector<std::shared_ptr<std::function<void()>>> closures;  // from outside (inbox)
+  bool release = false;  // a release (maintenance ends done) came meanwhile
+  bool confirm = false;  // an early success's claim window ended meanwhile
+};
+
 struct leaf_state {
   static inline const char* name = "teamtree.behavior";
   node_context_ptr ctx;
@@ -76,21 +91,17 @@ struct leaf_state {
   task::peer_news told;
   peer_links links;  // peer copies in other processes
   bool remaining_matters = false;
-  // After a freeze, or while meeting the team (docs/semantics.md §8): the teammates whose
-  // state we wait for, and the start, timers and jobs that came meanwhile, held back.
-  std::set<int> awaiting_sync;
-  std::set<int> synced_from;  // teammates whose whole state has come since we started
-  std::optional<start_msg> deferred_start;
-  int done_by = -1;  // the teammate whose DONE we adopted: the world hears it if it is lost
-  std::vector<std::uint64_t> deferred_timers;
-  std::vector<job_done_msg> deferred_jobs;
-  std::vector<std::shared_ptr<std::function<void()>>> deferred_closures;  // from outside (inbox)
-  bool release_deferred = false;  // a release (maintenance ends done) came meanwhile
-  bool confirm_deferred = false;  // an early success's claim window ended meanwhile
+  std::unique_ptr<leaf_sync> sync;  // made at first need (sync_of)
+  int done_by = -1;                 // the teammate whose DONE we adopted: the world hears it if it is lost
   ~leaf_state();
 };
 
 using leaf_ptr = caf::stateful_actor<leaf_state>*;
+
+inline leaf_sync& sync_of(leaf_state& st) {
+  if (!st.sync) st.sync = std::make_unique<leaf_sync>();
+  return *st.sync;
+}
 
 inline const task::behavior_spec& spec_of(const leaf_state& st) {
   return st.ctx->tree->at(st.me).behavior;

@@ -121,7 +121,7 @@ int act(robot_ptr self, const std::vector<task::node_index>& chosen) {
     // Decision latency: from the later of "this robot became free" and "this leaf became
     // wanted" to its start: the robot's reaction, not the time it waited for teammates.
     auto now = std::chrono::steady_clock::now();
-    auto since = st.wanted_since.find(st.leaf_of[n]);
+    auto since = st.wanted_since.find(static_cast<size_t>(st.leaf_of(n)));
     std::optional<std::chrono::steady_clock::time_point> t0 = st.last_end;
     if (since != st.wanted_since.end() && (!t0 || since->second > *t0)) t0 = since->second;
     if (t0) {
@@ -130,9 +130,8 @@ int act(robot_ptr self, const std::vector<task::node_index>& chosen) {
     }
     st.last_end.reset();
     ++ordered;
-    st.cfg.env->send_node(
-        self, st.ctx->nodes[static_cast<size_t>(n)],
-        start_msg{n, st.orders, world_true, st.leaves[st.leaf_of[n]].suitability, st.values});
+    st.cfg.env->send_node(self, st.ctx->nodes[static_cast<size_t>(n)],
+                          start_msg{n, st.orders, world_true, st.leaf(n).suitability, st.values});
   }
   return ordered;
 }
@@ -212,18 +211,19 @@ std::vector<task::leaf_block> explain(robot_state& st) {
 
 void on_leaf(robot_ptr self, const leaf_msg& m) {
   auto& st = self->state;
-  auto it = st.leaf_of.find(m.node);
-  if (it == st.leaf_of.end()) return;
-  auto& l = st.leaves[it->second];
+  const int at = st.leaf_of(m.node);
+  if (at < 0) return;
+  const auto place = static_cast<size_t>(at);
+  auto& l = st.leaves[place];
   st.leaves_working += (m.phase == leaf_phase::working) - (l.last.phase == leaf_phase::working);
   st.leaves_busy += (m.phase != leaf_phase::idle) - (l.last.phase != leaf_phase::idle);
   l.last = m;
   bool finished = m.status == node_status::done || m.status == node_status::failed;
   if (m.enabled && m.level > 0 && !finished && !m.full) {
-    if (st.wanted.insert(it->second).second) st.wanted_since[it->second] = std::chrono::steady_clock::now();
+    if (st.wanted.insert(place).second) st.wanted_since[place] = std::chrono::steady_clock::now();
   } else {
-    st.wanted.erase(it->second);
-    st.wanted_since.erase(it->second);
+    st.wanted.erase(place);
+    st.wanted_since.erase(place);
   }
   bool running = m.phase != leaf_phase::idle;
   auto h = st.held.find(m.node);
@@ -298,6 +298,10 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
   // Nodes are linked to the robot: a node that dies takes the robot down with its reason.
   ctx->nodes.resize(tree.size());
   st.ctx = ctx;
+  // Exactly as many as there are leaves: a team of 10,000 robots holds 10,000 of these lists.
+  st.leaf_index.assign(tree.size(), -1);
+  st.leaves.reserve(static_cast<size_t>(std::count_if(tree.nodes().begin(), tree.nodes().end(),
+                                                      [](const task::tree_node& n) { return n.is_leaf(); })));
   for (size_t i = 0; i < tree.size(); ++i) {
     auto idx = static_cast<task::node_index>(i);
     const task::tree_node& n = tree.at(idx);
@@ -320,7 +324,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
     l.able_in_team = (*st.cfg.able_in_team)[i];
     l.urgency = task::urgency(tree, idx, measures);
     l.probe = st.cfg.registry->create(n.behavior);  // kinds were checked before the run
-    st.leaf_of[idx] = st.leaves.size();
+    st.leaf_index[i] = static_cast<int>(st.leaves.size());
     st.leaves.push_back(std::move(l));
   }
   st.roots.assign(tree.roots().size(), node_status::inactive);
@@ -407,7 +411,7 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         double best = 0;
         bool again = false;
         if (!st.chosen.empty()) {
-          const auto& l = st.leaves[st.leaf_of[st.chosen.front()]];
+          const auto& l = st.leaf(st.chosen.front());
           best = l.last.level * l.suitability;
         } else if (!st.ended) {
           // It takes nothing this round: its goals let go at once, and what that frees (an OR's

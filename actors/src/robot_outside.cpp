@@ -39,9 +39,8 @@ void refresh_served(robot_ptr self) {
 void on_person_claim(robot_ptr self, const std::string& node) {
   auto& st = self->state;
   task::node_index n = st.ctx->tree->find(node);
-  auto it = st.leaf_of.find(n);
-  if (n < 0 || it == st.leaf_of.end()) return;
-  auto& l = st.leaves[it->second];
+  if (st.leaf_of(n) < 0) return;
+  auto& l = st.leaf(n);
   if (l.person_claimed) return;
   l.person_claimed = true;
   l.suitability *= person_claim_boost;

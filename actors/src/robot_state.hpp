@@ -36,7 +36,12 @@ struct robot_state {
   robot_config cfg;
   std::shared_ptr<node_context> ctx;
   std::vector<robot_leaf> leaves;
-  std::map<task::node_index, size_t> leaf_of;
+  std::vector<int> leaf_index;  // per node of the tree: its place in `leaves`, -1 for a goal
+  /// The place of leaf `n` in `leaves`; -1 for a goal or a node not in the tree.
+  int leaf_of(task::node_index n) const {
+    return n >= 0 && static_cast<size_t>(n) < leaf_index.size() ? leaf_index[static_cast<size_t>(n)] : -1;
+  }
+  robot_leaf& leaf(task::node_index n) { return leaves[static_cast<size_t>(leaf_of(n))]; }
   std::set<size_t> wanted;  // leaves enabled with a level, not finished, not full (by place)
   std::map<size_t, std::chrono::steady_clock::time_point> wanted_since;
   // Leaves whose last report is working, and not idle (holding, paused or working): the robot's

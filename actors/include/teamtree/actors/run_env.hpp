@@ -98,10 +98,15 @@ class run_env {
     tell(self, to, std::forward<Ts>(xs)...);
   }
   /// A message to an actor in another process: counted between robots, never in flight here.
+  /// Anonymous: no handler asks who sent a node message (each names its robot), and a sender
+  /// would make the receiving process build a proxy of every node that ever tells it anything
+  /// and announce each to its owner — R·N proxies and as many BASP messages per process.
+  /// The order of two messages to one actor is kept: one connection, one writer, as before.
   template <class Self, class... Ts>
   void send_remote(Self* self, const caf::actor& to, Ts&&... xs) {
+    (void)self;
     messages_remote_.fetch_add(1, std::memory_order_relaxed);
-    tell(self, to, std::forward<Ts>(xs)...);
+    caf::anon_send(to, std::forward<Ts>(xs)...);
   }
   /// The same, for messages between nodes and robots: counted in the report.
   template <class Self, class... Ts>
