@@ -1,6 +1,6 @@
 # Single actors on CAF 0.17's deterministic scheduler (test_coordinator): a message in, the
 # messages out. The node actors' headers are private to actors/src.
-foreach(t goal_node behavior_node world_actor)
+foreach(t goal_node behavior_node behavior_answers world_actor)
   teamtree_test(actors_${t}_test SOURCES ${t}.test.cpp LIBS teamtree::sim TIMEOUT 60)
   target_include_directories(actors_${t}_test PRIVATE ${PROJECT_SOURCE_DIR}/actors/src)
 endforeach()

@@ -96,3 +96,11 @@ if(Python3_Interpreter_FOUND)
 endif()
 # The link's answer to a hello, alone (no process).
 teamtree_test(net_hello_reply_test SOURCES hello_reply.test.cpp LIBS teamtree::net)
+# The binary pinned to one core beside a busy loop, on OR-heavy trees: a team in one process
+# (`run`) and a team of robot processes (`launch`); judged by tests/team/alternatives_checks.hpp.
+teamtree_test(net_alternatives_pinned_test SOURCES alternatives_pinned.test.cpp
+  LIBS nlohmann_json::nlohmann_json TIMEOUT 300)
+add_dependencies(net_alternatives_pinned_test teamtree)
+# Never beside the other suite that runs busy loops: two of them on one core is past what the
+# runs' deadlines are for (a 300-robot run at speed 200 then takes 15 s instead of 2).
+set_tests_properties(net_alternatives_pinned_test PROPERTIES RESOURCE_LOCK busy_loops)

@@ -19,4 +19,4 @@ teamtree_test(team_relay_paths_test SOURCES relay_paths.test.cpp LIBS teamtree::
 # answer", "Two alternatives at once"): OR-heavy trees, bursts, 1 to 300 robots, both clocks, and
 # the binary pinned to one core beside a busy loop.
 teamtree_test(team_alternatives_load_test SOURCES alternatives_load.test.cpp LIBS teamtree::sim nlohmann_json::nlohmann_json TIMEOUT 240)
-add_dependencies(team_alternatives_load_test teamtree)
+set_tests_properties(team_alternatives_load_test PROPERTIES RESOURCE_LOCK busy_loops)  # see tests/net

@@ -6,18 +6,12 @@
 // are goals, of different durations and suitabilities), teams of 1 to 300 robots that prefer
 // different alternatives of the same OR and reach for them at the same instant, short jobs at
 // high speed (so that claims and choices cross), alternatives that FAIL mid-run, odd inputs
-// (one behavior as every alternative, instant jobs), a loaded machine (two busy loops beside
-// the team in this process), and the `teamtree` binary pinned to one core beside a busy loop. What must hold
+// (one behavior as every alternative, instant jobs), and a loaded machine (two busy loops beside
+// the team in this process; the `teamtree` binary pinned to one core beside a busy loop, in one
+// process and as a team of processes, is tests/net/alternatives_pinned.test.cpp). What must hold
 // every time (alternatives_checks.hpp): an OR completes one alternative and keeps to the one it has begun, no
 // exclusive behavior is completed twice, no THEN step starts early, no stall, no duplicate reported; and the
 // virtual clock gives the same trace for 1 and 2 threads. Every real-clock run has a deadline.
-
-#include <fcntl.h>
-#include <sched.h>
-#include <signal.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <catch2/catch.hpp>
 #include <cctype>
@@ -30,15 +24,18 @@
 #include <string>
 #include <vector>
 
+#include "../net/process_helper.hpp"
 #include "../run/bounded_run.hpp"
 #include "alternatives_checks.hpp"
+#include "alternatives_tasks.hpp"
 #include "relay_checks.hpp"
 #include "team_support.hpp"
 
-extern char** environ;
-
 using namespace teamtree::testing::team;
 namespace alt = teamtree::testing::team::alternatives;
+using alt::burst_yaml;
+using alt::keeps;
+using alt::or_heavy_yaml;
 using teamtree::testing::temp_dir;
 
 namespace {
@@ -47,123 +44,6 @@ constexpr double deadline_s = 60;
 
 // ---------------------------------------------------------------------------------------------
 // Scenarios.
-
-/// `copies` roots, copy q of shape q % 4 (behavior names suffixed _q):
-///   0: (a OR b OR c) THEN ((d THEN e) OR (f AND g) OR h) THEN (i OR (j WHILE keep))
-///   1: ((a OR (b THEN c)) AND (d OR e)) THEN (((f OR g) WHILE keep) OR h)
-///   2: (a THEN (b OR c OR d)) AND ((e OR f) THEN (g OR (h AND i) OR (j THEN k)))
-///   3: ((a OR b) AND (c OR d) AND (e OR f)) THEN (g OR h OR (i OR j))
-/// Short durations (0.05 to 0.8 world s, drawn from `seed`), some behaviors more suitable than
-/// others; `keep_q` maintains `held_q` (false at first) on a resource of its own. Robots r1…rR
-/// with speeds 1, 1.25, 0.8 in turn; robot i prefers (suitability 3) the second alternative's
-/// first behavior of each copy when i % 3 == 1, the third's when i % 3 == 2: teammates reach for
-/// different alternatives of one OR at the same moment. With `go`, every behavior waits for the
-/// world predicate `go`, set at t = 0.5 for everyone at once (a burst).
-std::string or_heavy_yaml(int copies, int robots, std::uint32_t seed, bool go = false) {
-  static const char* shapes[] = {
-      "(a OR b OR c) THEN ((d THEN e) OR (f AND g) OR h) THEN (i OR (j WHILE keep))",
-      "((a OR (b THEN c)) AND (d OR e)) THEN (((f OR g) WHILE keep) OR h)",
-      "(a THEN (b OR c OR d)) AND ((e OR f) THEN (g OR (h AND i) OR (j THEN k)))",
-      "((a OR b) AND (c OR d) AND (e OR f)) THEN (g OR h OR (i OR j))",
-  };
-  // Per shape: the names robots of class 1 and 2 prefer.
-  static const char* prefer1[] = {"b", "b", "c", "b"};
-  static const char* prefer2[] = {"c", "h", "d", "d"};
-  static const double durations[] = {0.05, 0.1, 0.2, 0.4, 0.8};
-  static const double suits[] = {1, 1, 1, 0.5, 2};
-  std::mt19937 rng(seed);
-  auto pick = [&](int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng); };
-  std::ostringstream tree, behaviors, world;
-  for (int q = 0; q < copies; ++q) {
-    std::string shape = shapes[q % 4], out;
-    std::set<std::string> names;
-    for (size_t k = 0; k < shape.size();) {
-      if (std::isalpha(static_cast<unsigned char>(shape[k]))) {
-        size_t e = k;
-        while (e < shape.size() && std::isalpha(static_cast<unsigned char>(shape[e]))) ++e;
-        std::string w = shape.substr(k, e - k);
-        if (w == "OR" || w == "AND" || w == "THEN" || w == "WHILE") {
-          out += w;
-        } else {
-          out += w + "_" + std::to_string(q);
-          names.insert(w);
-        }
-        k = e;
-      } else {
-        out += shape[k++];
-      }
-    }
-    tree << (q ? ", " : "") << "\"" << out << "\"";
-    for (const auto& w : names) {
-      std::string name = w + "_" + std::to_string(q);
-      if (w == "keep") {
-        behaviors << "    " << name << ": {kind: maintain, condition: held_" << q
-                  << ", duration: 0.1, resources: [hand]" << (go ? ", preconditions: [go]" : "") << "}\n";
-        world << ", held_" << q << ": false";
-        continue;
-      }
-      behaviors << "    " << name << ": {duration: " << durations[pick(5)]
-                << ", suitability: " << suits[pick(5)] << (go ? ", preconditions: [go]" : "") << "}\n";
-    }
-  }
-  std::ostringstream y;
-  y << "scenario: or_heavy\ntask:\n  task: or_heavy\n  tree: [" << tree.str() << "]\n  behaviors:\n"
-    << behaviors.str() << "robots:\n";
-  for (int i = 0; i < robots; ++i) {
-    static const double speeds[] = {1, 1.25, 0.8};
-    y << "  - {id: r" << i + 1 << ", speed: " << speeds[i % 3];
-    if (i % 3) {
-      y << ", suitability: {";
-      for (int q = 0; q < copies; ++q)
-        y << (q ? ", " : "") << (i % 3 == 1 ? prefer1 : prefer2)[q % 4] << "_" << q << ": 3";
-      y << "}";
-    }
-    y << "}\n";
-  }
-  y << "world: {predicates: {go: false" << world.str() << "}}\n";
-  if (go) y << "events: [{at: 0.5, set: {go: true}}]\n";
-  return y.str();
-}
-
-std::set<std::string> keeps(int copies) {
-  std::set<std::string> out;
-  for (int q = 0; q < copies; ++q)
-    if (q % 4 == 0 || q % 4 == 1) out.insert("keep_" + std::to_string(q));
-  return out;
-}
-
-/// A burst of ORs: at t = 0.5 (`go`, heard by every robot at once) twelve ORs of three equal
-/// alternatives become possible together, then six ORs whose alternatives are a leaf, a THEN and
-/// an AND. Robot i prefers alternative i % 3 of every OR of the first wave (suitability 2), so
-/// that robots that decide in the same instant take different alternatives of one OR.
-/// `identical`: no preferences (the team comes from -n).
-std::string burst_yaml(int robots, bool identical = false) {
-  std::ostringstream tree, beh, rob;
-  tree << "(";
-  for (int k = 0; k < 12; ++k) tree << (k ? " AND " : "") << "(a" << k << " OR b" << k << " OR c" << k << ")";
-  tree << ") THEN (";
-  for (int k = 0; k < 6; ++k)
-    tree << (k ? " AND " : "") << "(x" << k << " OR (y" << k << " THEN z" << k << ") OR (u" << k << " AND v"
-         << k << "))";
-  tree << ")";
-  for (int i = 0; i < robots && !identical; ++i) {
-    rob << "  - {id: r" << i + 1;
-    if (i % 3) {
-      rob << ", suitability: {";
-      for (int k = 0; k < 12; ++k) rob << (k ? ", " : "") << (i % 3 == 1 ? "b" : "c") << k << ": 2";
-      rob << "}";
-    }
-    rob << "}\n";
-  }
-  std::ostringstream y;
-  y << "scenario: or_burst\ntask:\n  task: or_burst\n  tree: \"" << tree.str() << "\"\n"
-    << "  defaults: {duration: 0.2}\n  behaviors:\n";
-  for (int k = 0; k < 12; ++k)
-    for (const char* p : {"a", "b", "c"}) y << "    " << p << k << ": {duration: 0.2, preconditions: [go]}\n";
-  y << "robots:\n" << (identical ? std::string("  - {id: r1}\n") : rob.str());
-  y << "world: {predicates: {go: false}}\nevents: [{at: 0.5, set: {go: true}}]\n";
-  return y.str();
-}
 
 /// Each alternative for robots of its own (capabilities C1…C4, `per` robots each), all possible
 /// at t = 0.5: every alternative is started at the same moment by someone. Alternatives: a THEN,
@@ -309,42 +189,6 @@ void check_deterministic(const tt::scenario_spec& spec, const run_result& one, i
     CHECK(one.jsonl() == two.jsonl());
     CHECK(comparable_json(one.report, false).dump() == comparable_json(two.report, false).dump());
   }
-}
-
-// ---------------------------------------------------------------------------------------------
-// Child processes (the CLI under load).
-
-struct child {
-  pid_t pid = -1;
-  child() = default;
-  child(const child&) = delete;
-  child& operator=(const child&) = delete;
-  ~child() { stop(); }
-  void stop() {
-    if (pid > 0) {
-      kill(pid, SIGKILL);
-      int st = 0;
-      waitpid(pid, &st, 0);
-      pid = -1;
-    }
-  }
-};
-
-pid_t spawn(const std::vector<std::string>& args, const std::string& out, const std::string& err) {
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> a = args;
-  std::vector<char*> argv;
-  for (auto& s : a) argv.push_back(s.data());
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  REQUIRE(rc == 0);
-  return pid;
 }
 
 }  // namespace
@@ -536,9 +380,9 @@ SCENARIO("a loaded machine: OR-heavy trees and the burst in this process beside 
   temp_dir dir;
   auto heavy = scenario_from(dir, or_heavy_yaml(4, 300, 7), "heavy.yaml");
   auto burst = scenario_from(dir, burst_yaml(300), "burst.yaml");
-  child busy1, busy2;
-  busy1.pid = spawn({"/bin/sh", "-c", "while :; do :; done"}, "/dev/null", "/dev/null");
-  busy2.pid = spawn({"/bin/sh", "-c", "while :; do :; done"}, "/dev/null", "/dev/null");
+  const std::vector<std::string> loop{"/bin/sh", "-c", "while :; do :; done"};
+  teamtree::testing::process busy1(loop, dir.path() / "busy1.out", dir.path() / "busy1.err");
+  teamtree::testing::process busy2(loop, dir.path() / "busy2.out", dir.path() / "busy2.err");
   struct variant {
     bool heavy;
     int threads;
@@ -555,108 +399,4 @@ SCENARIO("a loaded machine: OR-heavy trees and the burst in this process beside 
           run_bounded(v.heavy ? heavy : burst, options(real_clock, 0, v.threads, 1, v.speed), deadline_s);
       check_run(r, v.heavy ? keeps(4) : std::set<std::string>{}, false);
     }
-  busy1.stop();
-  busy2.stop();
-}
-
-namespace {
-// The first CPU this process may run on: a container may not allow CPU 0.
-std::string first_allowed_cpu() {
-  cpu_set_t set;
-  CPU_ZERO(&set);
-  if (sched_getaffinity(0, sizeof set, &set) == 0)
-    for (int c = 0; c < CPU_SETSIZE; ++c)
-      if (CPU_ISSET(c, &set)) return std::to_string(c);
-  return "0";
-}
-}  // namespace
-
-SCENARIO("the teamtree binary pinned to one core beside a busy loop: ORs and jobs still done once",
-         "[team][or][alternatives][real][overload][cli]") {
-  // docs/design-notes.md: under this load (300 robots, 2 threads on one core beside a busy loop)
-  // one robot completed all three alternatives of an OR one after another, and a job was
-  // completed twice; the two guards and the OR choices were made for it. Bounded (at most 40 s):
-  // at most 12 runs (about 1.5 s each), none begun after 25 s, each killed at 15 s (a hang).
-  temp_dir dir;
-  const std::string hetero = dir.write("burst_hetero.yaml", burst_yaml(300));
-  const std::string uniform = dir.write("burst_uniform.yaml", burst_yaml(1, true));
-  const std::string heavy = dir.write("heavy.yaml", or_heavy_yaml(4, 300, 7, true));
-  struct variant {
-    std::string file;
-    int robots;  // 0: the file's team
-    double speed;
-    std::set<std::string> maintenance;
-  };
-  std::vector<variant> variants;
-  for (int round = 0; round < 2; ++round)
-    for (const auto& v : std::vector<variant>{{heavy, 0, 200, keeps(4)},
-                                              {hetero, 0, 200, {}},
-                                              {uniform, 300, 200, {}},
-                                              {heavy, 0, 100, keeps(4)},
-                                              {hetero, 0, 50, {}},
-                                              {uniform, 300, 50, {}}})
-      variants.push_back(v);
-  const std::string cpu = first_allowed_cpu();
-  child busy;
-  busy.pid = spawn({"/usr/bin/taskset", "-c", cpu, "/bin/sh", "-c", "while :; do :; done"},
-                   (dir.path() / "busy.out").string(), (dir.path() / "busy.err").string());
-  const auto began = std::chrono::steady_clock::now();
-  int k = 0;
-  for (const auto& v : variants) {
-    if (std::chrono::steady_clock::now() - began > std::chrono::seconds(25)) {
-      WARN("overload runs stopped after " << k << " of " << variants.size() << " (40-s budget)");
-      break;
-    }
-    const std::string trace = (dir.path() / ("trace" + std::to_string(k) + ".jsonl")).string();
-    const std::string json = (dir.path() / ("report" + std::to_string(k) + ".json")).string();
-    std::vector<std::string> args{"/usr/bin/timeout",
-                                  "-s",
-                                  "KILL",
-                                  "15",
-                                  "/usr/bin/taskset",
-                                  "-c",
-                                  cpu,
-                                  TEAMTREE_BINARY,
-                                  "run",
-                                  v.file,
-                                  "--clock",
-                                  "real",
-                                  "--speed",
-                                  std::to_string(v.speed),
-                                  "-t",
-                                  "2",
-                                  "--trace",
-                                  trace,
-                                  "--json",
-                                  json,
-                                  "-q"};
-    if (v.robots > 0) {
-      args.push_back("-n");
-      args.push_back(std::to_string(v.robots));
-    }
-    const std::string err = (dir.path() / ("stderr" + std::to_string(k))).string();
-    child run;
-    run.pid = spawn(args, (dir.path() / ("stdout" + std::to_string(k))).string(), err);
-    int status = 0;
-    REQUIRE(waitpid(run.pid, &status, 0) == run.pid);
-    run.pid = -1;
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    ++k;
-    INFO("run " << k << ": " << v.file << (v.robots ? " -n " + std::to_string(v.robots) : std::string())
-                << " --speed " << v.speed << " on one core beside a busy loop: exit " << code << "\n"
-                << teamtree::testing::read_text(err));
-    REQUIRE(code != 137);  // killed by timeout: a hang
-    CHECK(code == 0);      // 3: the runtime itself counted a duplicate completion
-    REQUIRE(std::filesystem::exists(trace));
-    auto report = nlohmann::json::parse(teamtree::testing::read_text(json));
-    CHECK(report.at("outcome").get<std::string>() == "done");
-    CHECK(report.at("duplicates").get<int>() == 0);
-    auto tr = alt::parse_trace(teamtree::testing::read_text(trace));
-    CHECK(tr.robots.size() == 300);
-    alt::check_options o;
-    o.done = report.at("outcome").get<std::string>() == "done";
-    o.maintenance = v.maintenance;
-    CHECK(alt::check_alternatives(tr, o) > 0);
-  }
-  busy.stop();
 }
