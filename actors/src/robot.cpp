@@ -338,6 +338,12 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
         auto g = self->state.cfg.env->guard(self);
         on_leaf(self, m);
         publish_person_state(self);
+        // A leaf's word is most often the last of a change's wave: then the robot decides
+        // here, not at a notice queued after it (one message and one wake-up fewer a step).
+        auto& st = self->state;
+        if (st.decide_pending && !st.cfg.env->across_processes() &&
+            st.cfg.env->settles_with(caf::actor_cast<caf::actor>(self)))
+          decide(self);
       },
       [self](controllers_atom) { refresh_served(self); },
       [self](person_claim_atom, const std::string& node) { on_person_claim(self, node); },

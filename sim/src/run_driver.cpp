@@ -1,5 +1,7 @@
 #include "teamtree/sim/run_driver.hpp"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 
 namespace teamtree::sim {
@@ -66,6 +68,13 @@ void run_driver::on_task_end(const actors::task_end_msg& m) {
       // Real clock: let the end's consequences (releases, adoptions) be handled too.
       env_.notify_when_settled(caf::actor_cast<caf::actor>(self_), actors::end_settle_deadline);
       self_->receive([](actors::settled_atom) {}, caf::after(actors::end_settle_deadline) >> [] {});
+      if (!env_.settled())
+        spdlog::warn(
+            "the task ended, but {} s later the team was still catching up ({} messages and timers in "
+            "flight): "
+            "the trace may show runs still open",
+            std::chrono::duration_cast<std::chrono::seconds>(actors::end_settle_deadline).count(),
+            env_.in_flight());
       break;
     case end_wait::at_once:
       break;

@@ -276,7 +276,10 @@ inline size_t check_alternatives(const ltrace& tr, const check_options& o) {
         open.erase(key);
     }
     for (const auto& [key, t] : open) {
-      INFO(key.first << " started " << describe(tr, key.second) << " at t=" << t << " and never closed it");
+      int top = key.second;  // the root of its tree, for the log
+      while (tr.nodes[static_cast<size_t>(top)].parent >= 0) top = tr.nodes[static_cast<size_t>(top)].parent;
+      INFO(key.first << " started " << describe(tr, key.second) << " at t=" << t << " and never closed it\n"
+                     << leaf_log(tr, top));
       CHECK(false);
     }
   }

@@ -13,8 +13,11 @@ using namespace std::chrono_literals;
 /// this long (under steady traffic, a big team: the first handler after it ends the wait).
 inline constexpr auto settle_deadline = 2ms;
 /// Real clock in one process: when the task ends, its consequences (releases, adoptions) are
-/// awaited this long at most before the report is made.
-inline constexpr auto end_settle_deadline = 2s;
+/// awaited this long at most before the report is made. A run ends as soon as they are
+/// handled; this bounds a machine that runs the team late (a robot a second behind its team
+/// under AddressSanitizer beside busy loops still had a maintenance run to release when 2 s
+/// were over, and the trace left it open).
+inline constexpr auto end_settle_deadline = 10s;
 /// How often the real clock's stall watchdog looks at the run (and a robot process at its
 /// stop signal).
 inline constexpr auto watchdog_period = 50ms;

@@ -187,6 +187,22 @@ class run_env {
     if (settled()) notify_settled(nullptr);  // it settled before we were in the list
   }
 
+  /// Whether the message `who` is handling is the last consequence in flight (the run settles
+  /// as its handler returns) and `who` alone waits for that: it may act at once, in this
+  /// handler, instead of being told by a message after it. True withdraws its wait. With two
+  /// waiters the notice goes to both at once, as before, so that robots idle together still
+  /// decide from the same view (the better placed gets a contested job, docs/semantics.md §5).
+  bool settles_with(const caf::actor& who) {
+    if (!counting_ ||
+        in_flight_.load(std::memory_order_acquire) - 1 > pending_.load(std::memory_order_acquire))
+      return false;
+    std::lock_guard<std::mutex> lock(waiters_mutex_);
+    if (waiters_.size() != 1 || waiters_.front().who != who) return false;
+    waiters_.clear();
+    waiting_.store(0);
+    return true;
+  }
+
   /// RAII: handled() when a handler of a counted message returns.
   struct handler_guard {
     run_env* env;
