@@ -8,9 +8,9 @@
 // first alternative's holder keeps it (only the later alternatives' holders abort). Alternatives
 // are THENs of two steps (a goal between the OR and the leaf that starts), and in one case bare
 // leaves (the OR's children are the leaves that start). Each case is
-// launched several times; every launch must hold. The launches in which x1 and x2 both started
-// (a real race: the second starter had not yet heard of the first claim) are counted, and some
-// must have raced, or the test tested nothing.
+// launched several times; every launch must hold. The launches in which x1 and another
+// alternative both started (a real race: the second starter had not yet heard of the first
+// claim) are counted, and some must have raced, or the test tested nothing.
 
 #include <catch2/catch.hpp>
 #include <iomanip>
@@ -75,7 +75,7 @@ struct outcome {
   std::vector<trace_event> foreign_ends;   // ends of leaves outside the winning alternative
   std::vector<trace_event> winner_aborts;  // aborts of the winning alternative's leaves
   int first = 0;                           // the first alternative (child order) any robot started
-  bool raced = false;                      // x1 and x2 both started
+  bool raced = false;                      // x1 and another alternative both started
   int alternatives_started = 0;
   double wall = 0;        // seconds, launch to exit
   std::string output;     // launch's stdout and stderr
@@ -162,7 +162,10 @@ outcome launch_once(const shape& sh, const std::vector<std::string>& robots, con
     if (e.event == "start" && !o.first_start.count(alt)) o.first_start[alt] = e.t;
   }
   o.first = o.first_start.empty() ? 0 : o.first_start.begin()->first;
-  o.raced = before_an_end.count(1) && before_an_end.count(2);
+  // The first alternative against any other: with four, x1 against x2 alone was 2–5 launches of
+  // 10 on a quiet machine and none of 10 once in the full suite, where x1 against x3 or x4 is
+  // the same race for the rule.
+  o.raced = before_an_end.count(1) && before_an_end.size() >= 2;
   o.alternatives_started = static_cast<int>(before_an_end.size());
   for (const auto& e : o.trace) {
     int alt = alternative_of(e.node);
@@ -223,9 +226,10 @@ struct tally {
   }
   std::string text() const {
     std::ostringstream s;
-    s << raced << " of " << launches << " launches raced (x1 and x2 both started before any leaf ended), "
-      << multi << " had two alternatives or more started so; launches took " << std::fixed
-      << std::setprecision(1) << wall << " s of wall time (longest " << longest << " s)";
+    s << raced << " of " << launches
+      << " launches raced (x1 and another both started before any leaf ended), " << multi
+      << " had two alternatives or more started so; launches took " << std::fixed << std::setprecision(1)
+      << wall << " s of wall time (longest " << longest << " s)";
     return s.str();
   }
 };
@@ -241,7 +245,7 @@ void run_case(int repetitions, const shape& sh, const std::vector<std::string>& 
   }
   WARN(name << ": " << tl.text());
   INFO(tl.text());
-  // The race must have happened in some launches, or this tested nothing: x1 against x2 at
+  // The race must have happened in some launches, or this tested nothing: x1 against another at
   // least once, and two alternatives or more started at once in a quarter of the launches.
   CHECK(tl.raced >= 1);
   CHECK(tl.multi >= std::max(1, repetitions / 4));
