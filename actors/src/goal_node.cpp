@@ -125,9 +125,7 @@ std::uint32_t ask_parent(caf::stateful_actor<goal_state>* self) {
   auto& st = self->state;
   const auto& v = st.last_view;
   auto seq = st.reports.next(v.active_here);
-  status_msg m{
-      st.ctx->slot_of(st.me), v.status, v.active_here, v.active_elsewhere, v.achieved, v.remaining, {},
-      v.progressed,           seq,      v.held_here};
+  auto m = status_of(st.ctx->slot_of(st.me), v, seq);
   m.asks = true;
   st.ctx->env->send_node(self, st.ctx->parent_of(st.me), std::move(m));
   return seq;
@@ -258,8 +256,7 @@ void update(caf::stateful_actor<goal_state>* self) {
   if (!changed) return;
   st.last_view = v;
   auto seq = st.reports.next(v.active_here);
-  status_msg m{ctx.slot_of(st.me), v.status, v.active_here, v.active_elsewhere, v.achieved, v.remaining, {},
-               v.progressed,       seq,      v.held_here};
+  auto m = status_of(ctx.slot_of(st.me), v, seq);
   if (v.status == node_status::failed) {
     m.fail_path = n.label() + "(" + n.id + ")";
     for (size_t i = 0; i < st.children.size(); ++i)

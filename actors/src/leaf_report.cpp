@@ -68,16 +68,7 @@ void report(leaf_ptr self) {
       (st.remaining_matters && v.remaining != st.last_view.remaining)) {
     st.last_view = v;
     auto seq = st.reports.next(v.active_here);
-    status_msg m{ctx.slot_of(st.me),
-                 v.status,
-                 v.active_here,
-                 v.active_elsewhere,
-                 v.achieved,
-                 v.remaining,
-                 {},
-                 false,
-                 seq,
-                 v.held_here};
+    auto m = status_of(ctx.slot_of(st.me), v, seq);  // a leaf's view never says progressed
     if (v.status == node_status::failed)
       m.fail_path = n.label() + "(" + n.id + "): " +
                     (!st.fail_reason.empty() ? st.fail_reason

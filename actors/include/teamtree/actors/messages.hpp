@@ -75,6 +75,21 @@ struct status_msg {
   bool asks = false;
 };
 
+/// The report of a node in slot `slot` whose team view is `v`, numbered `seq`.
+inline status_msg status_of(std::int32_t slot, const task::child_view& v, std::uint32_t seq) {
+  status_msg m;
+  m.slot = slot;
+  m.status = v.status;
+  m.active_here = v.active_here;
+  m.active_elsewhere = v.active_elsewhere;
+  m.achieved = v.achieved;
+  m.remaining = v.remaining;
+  m.progressed = v.progressed;
+  m.seq = seq;
+  m.held_here = v.held_here;
+  return m;
+}
+
 /// Robot → goal: the robot decided to go on elsewhere after a step under this goal; release
 /// what it held here (task/between_steps.hpp).
 struct let_go_msg {
