@@ -272,7 +272,10 @@ void start_run(leaf_ptr self, const start_msg& m) {
     st.unanswered = ctx.answerers(st.links);
   }
   ctx.trace(st.me, "start");
-  report(self);  // the claim goes out before the behavior does anything
+  // The claim goes out before the behavior does anything, and the parent hears the start
+  // before anything start() may report (an instant success is then DONE "held", §2). The
+  // robot hears it once, below or in the report start() makes: nothing reads its word between.
+  report(self, robot_word::later);
   guarded(self, "start()", [&] { st.impl->start(*st.run); });
   if (!st.running()) return;
   if (st.suspended) ctx.trace(st.me, "suspend");

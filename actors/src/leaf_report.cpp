@@ -36,7 +36,7 @@ std::string peer_reason(const leaf_state& st) {
   return r;
 }
 
-void report(leaf_ptr self) {
+void report(leaf_ptr self, robot_word robot) {
   auto& st = self->state;
   const auto& ctx = *st.ctx;
   const task::tree_node& n = ctx.tree->at(st.me);
@@ -76,6 +76,7 @@ void report(leaf_ptr self) {
                                              : "failed at a teammate");
     ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
   }
+  if (robot == robot_word::later) return;
   leaf_msg l;
   l.node = st.me;
   l.level = team_level(st);

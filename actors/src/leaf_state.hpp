@@ -111,8 +111,10 @@ inline bool is_exclusive(const leaf_state& st) {
 }
 
 // What a leaf tells (leaf_report.cpp): its peer copies, its parent and its robot, each what is
-// news for it.
-void report(leaf_ptr self);
+// news for it. robot_word::later: the robot's word waits for the next report of this handler (a
+// start tells the robot once, after the behavior's start(), not also just before it).
+enum class robot_word { now, later };
+void report(leaf_ptr self, robot_word robot = robot_word::now);
 /// Why this leaf failed, as a teammate's report will say it (bounded: a peer refuses longer).
 std::string peer_reason(const leaf_state& st);
 
