@@ -14,6 +14,7 @@ teamtree_library(task
   src/robot_order.cpp
   src/rules/activation.cpp
   src/rules/between_steps.cpp
+  src/rules/child_views.cpp
   src/rules/choice_rules.cpp
   src/rules/peer_rules.cpp
   src/rules/and_rule.cpp

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -12,6 +13,7 @@
 #include "teamtree/actors/messages.hpp"
 #include "teamtree/task/between_steps.hpp"
 #include "teamtree/task/bounds.hpp"
+#include "teamtree/task/child_views.hpp"
 #include "teamtree/task/or_choices.hpp"
 #include "teamtree/task/peers.hpp"
 
@@ -26,7 +28,7 @@ struct goal_state {
   node_context_ptr ctx;
   task::node_index me = 0;
   task::activation input;
-  std::vector<task::child_view> children;
+  task::child_views children;
   std::vector<task::activation> sent;
   std::vector<std::uint32_t> sent_seen;       // the stamp of what was sent (activation_msg::seen)
   std::vector<std::uint32_t> seen;            // each child's last report (status_msg::seq)
@@ -65,6 +67,17 @@ struct goal_state {
   task::or_choices team_choices;
   bool input_hold = false;
   std::vector<char> sent_hold;  // what each child was last sent (activation_msg::hold)
+  // What the last pass over the children's activations read of the goal itself (update), and
+  // the children touched since, whose activation or answer may be news.
+  struct pass {
+    bool made = false;
+    task::activation in;
+    node_status status = node_status::inactive;
+    bool hold = false;
+    size_t first_open = 0;
+  };
+  pass last_pass;
+  std::vector<size_t> touched;
 };
 
 // The hold for child i: from above, or ours when it is the alternative we keep.
@@ -87,6 +100,7 @@ void answer_start(caf::stateful_actor<goal_state>* self, size_t i) {
   auto& st = self->state;
   const auto& ctx = *st.ctx;
   st.sent_seen[i] = st.seen[i];
+  st.touched.push_back(i);  // its answer is what it was last sent: the next pass looks again
   ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(ctx.tree->at(st.me).children[i])],
                      activation_msg{st.sent[i].level, st.sent[i].enabled, st.seen[i], st.sent_hold[i] != 0});
 }
@@ -101,9 +115,11 @@ void pay_answers(caf::stateful_actor<goal_state>* self) {
   });
   std::vector<goal_state::owed_answer> paid(due, owed.end());
   owed.erase(due, owed.end());
-  for (const auto& o : paid)
+  for (const auto& o : paid) {
+    st.touched.push_back(o.child);  // no longer owed: what it is sent may be news again
     if (st.children[o.child].active_here && st.sent_seen[o.child] < st.seen[o.child])
       answer_start(self, o.child);
+  }
 }
 
 // While child i's start awaits the verdict from above, what we send it is stamped before that
@@ -119,6 +135,30 @@ bool answer_owed(const goal_state& st, size_t i) {
   return std::any_of(st.owed_answers.begin(), st.owed_answers.end(),
                      [i](const goal_state::owed_answer& o) { return o.child == i; });
 }
+
+// Whether child i is told nothing by a pass that sends it `out` (update).
+bool nothing_new(const goal_state& st, size_t i, const task::activation& out) {
+  return out == st.sent[i] && hold_for(st, i) == (st.sent_hold[i] != 0) &&
+         (answer_owed(st, i) ||
+          !withdrawal_to_repeat(st.sent[i], st.sent_seen[i], st.seen[i], st.children[i].active_here));
+}
+
+#ifndef NDEBUG
+// Debug builds check update()'s shortcut against the full pass it stands for: each child it
+// visits gets the full rule's activation, and every other child would have been told nothing.
+bool agrees_with_full_pass(const goal_state& st, task::node_kind kind, const task::activation& in,
+                           const std::vector<size_t>& visit, const task::rule_params& p) {
+  auto out = task::child_activations(kind, in, st.status, st.children.all(), p);
+  for (size_t i = 0; i < out.size(); ++i) {
+    if (std::binary_search(visit.begin(), visit.end(), i)) {
+      if (out[i] != task::child_activation(kind, in, st.status, st.children, i, p)) return false;
+    } else if (!nothing_new(st, i, out[i])) {
+      return false;
+    }
+  }
+  return true;
+}
+#endif
 
 // Asks our parent for its answer: our view as it stands, numbered, marked as asking.
 std::uint32_t ask_parent(caf::stateful_actor<goal_state>* self) {
@@ -165,7 +205,7 @@ void update(caf::stateful_actor<goal_state>* self) {
   if (st.choosing) {
     // A teammate's choice counts as its alternative active there, whatever its leaves' claims
     // have told us yet: its OR's word comes in order with its answers (task/or_choices.hpp).
-    merged = st.children;
+    merged = st.children.all();
     for (size_t j = 0; j < merged.size(); ++j)
       merged[j].active_elsewhere =
           merged[j].active_elsewhere || st.team_choices.chosen_elsewhere(static_cast<int>(j));
@@ -179,27 +219,47 @@ void update(caf::stateful_actor<goal_state>* self) {
       choice_news = true;
     }
   }
-  auto out =
-      task::child_activations(n.kind, in, st.status, st.choosing ? merged : st.children, ctx.tree->rules());
-  for (size_t i = 0; i < out.size(); ++i) {
+  // What child i gets, sent when it is news for it.
+  auto consider = [&](size_t i, const task::activation& out) {
+    if (nothing_new(st, i, out)) return;  // an owed answer is the repeat (pay_answers)
     const bool hold = hold_for(st, i);
-    // An owed answer is the repeat (pay_answers).
-    if (out[i] == st.sent[i] && hold == (st.sent_hold[i] != 0) &&
-        (answer_owed(st, i) ||
-         !withdrawal_to_repeat(st.sent[i], st.sent_seen[i], st.seen[i], st.children[i].active_here)))
-      continue;
-    st.sent[i] = out[i];
+    st.sent[i] = out;
     st.sent_hold[i] = hold;
     st.sent_seen[i] = stamp_for(st, i);
-    if (st.children[i].status == node_status::done && out[i].level <= 0) {
+    if (st.children[i].status == node_status::done && out.level <= 0) {
       // A DONE child does nothing with its withdrawal (a THEN's earlier steps): only the view
       // shows the level. Not sent, it costs the child and its robot a message each.
       ctx.env->show_level(ctx.robot, n.children[i], 0);
-      continue;
+      return;
     }
     ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(n.children[i])],
-                       activation_msg{out[i].level, out[i].enabled, st.sent_seen[i], hold});
+                       activation_msg{out.level, out.enabled, st.sent_seen[i], hold});
+  };
+  // A THEN or an AND whose own input, status and hold are those of its last pass gives new
+  // activations only to the children touched since (a report, an answer) and, for a THEN,
+  // around its first open child then and now: the others would be told nothing new. A wide
+  // goal's report so costs what it changes, not its number of children.
+  const auto& last = st.last_pass;
+  if (task::activates_per_child(n.kind) && !st.choosing && last.made && last.in == in &&
+      last.status == st.status && last.hold == st.input_hold) {
+    auto& visit = st.touched;
+    if (n.kind == task::node_kind::then_node)
+      for (size_t k : {last.first_open, static_cast<size_t>(st.children.first_open())}) {
+        auto w = task::then_window(k, st.children.size(), ctx.tree->rules());
+        for (size_t i = w.first; i < w.last; ++i) visit.push_back(i);
+      }
+    std::sort(visit.begin(), visit.end());  // in the order of a full pass
+    visit.erase(std::unique(visit.begin(), visit.end()), visit.end());
+    assert(agrees_with_full_pass(st, n.kind, in, visit, ctx.tree->rules()));
+    for (size_t i : visit)
+      consider(i, task::child_activation(n.kind, in, st.status, st.children, i, ctx.tree->rules()));
+  } else {
+    auto out = task::child_activations(n.kind, in, st.status, st.choosing ? merged : st.children.all(),
+                                       ctx.tree->rules());
+    for (size_t i = 0; i < out.size(); ++i) consider(i, out[i]);
   }
+  st.touched.clear();
+  st.last_pass = goal_state::pass{true, in, st.status, st.input_hold, st.children.first_open()};
 
   // Claims and levels go to the peers. DONE and FAILED do not: every copy derives them from
   // its children, whose leaves tell every robot (one message a robot instead of one per goal).
@@ -232,17 +292,16 @@ void update(caf::stateful_actor<goal_state>* self) {
       st.peers.claimed() && st.status != node_status::done && st.status != node_status::failed;
   v.achieved = st.status == node_status::done;
   // DONE through this robot's work: it may go on next to us (task/between_steps.hpp).
-  v.held_here = (st.status == node_status::done &&
-                 std::any_of(st.children.begin(), st.children.end(),
-                             [](const task::child_view& c) { return c.held_here; })) ||
+  v.held_here = (st.status == node_status::done && !st.children.held().empty()) ||
                 (st.status == node_status::inactive && st.handed_over);
   // Remaining work and progress are read only by an OR above: without one, not worked out.
-  v.remaining =
-      st.status == node_status::done || !st.remaining_matters ? 0 : task::remaining_work(n.kind, st.children);
-  v.progressed = st.remaining_matters &&
-                 std::any_of(st.children.begin(), st.children.end(), [](const task::child_view& c) {
-                   return c.status == node_status::done || c.progressed;
-                 });
+  v.remaining = st.status == node_status::done || !st.remaining_matters
+                    ? 0
+                    : task::remaining_work(n.kind, st.children.all());
+  v.progressed = st.remaining_matters && std::any_of(st.children.all().begin(), st.children.all().end(),
+                                                     [](const task::child_view& c) {
+                                                       return c.status == node_status::done || c.progressed;
+                                                     });
   // Whether it is held is told with the report that makes it DONE (task::note_child_report).
   bool changed = v.status != st.last_view.status || v.active_here != st.last_view.active_here ||
                  v.active_elsewhere != st.last_view.active_elsewhere ||
@@ -293,7 +352,6 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
   task::node_index parent = st.ctx->tree->at(me).parent;
   st.peers_care = n.collab != task::collaboration::shared ||
                   (parent >= 0 && st.ctx->tree->at(parent).kind == task::node_kind::or_node);
-  st.children.resize(n.children.size());
   st.sent.resize(n.children.size());
   st.sent_seen.resize(n.children.size());
   st.seen.resize(n.children.size());
@@ -302,8 +360,10 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
   st.choosing = n.kind == task::node_kind::or_node && st.ctx->team_size > 1 && st.ctx->answers_claims();
   if (st.choosing) st.team_choices = task::or_choices(st.ctx->team_size);
   // Until a child reports, it needs its whole work.
+  std::vector<task::child_view> first(n.children.size());
   for (size_t i = 0; i < n.children.size(); ++i)
-    st.children[i].remaining = st.ctx->initial_remaining[static_cast<size_t>(n.children[i])];
+    first[i].remaining = st.ctx->initial_remaining[static_cast<size_t>(n.children[i])];
+  st.children = task::child_views(std::move(first));
   st.ctx->enter_team(self);
   return {
       [self](const activation_msg& m) {
@@ -328,7 +388,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         if (m.slot < 0 || static_cast<size_t>(m.slot) >= st.children.size() || m.status > node_status::failed)
           return;
         auto i = static_cast<size_t>(m.slot);
-        auto& c = st.children[i];
+        const auto& c = st.children[i];
         const bool was_active_here = c.active_here;
         if (st.ctx->tree->at(st.me).parent >= 0 && st.live_input.level > 0 &&
             start_crossed_withdrawal(st.input, st.sent[i], st.sent_seen[i], m.seq, c.active_here,
@@ -345,6 +405,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
         r.progressed = m.progressed;
         r.held_here = m.held_here;
         task::note_child_report(st.children, i, r);
+        st.touched.push_back(i);
         // Real clock: a start is answered, changed or not (stale_withdrawal.hpp, start_answered),
         // with the verdict of every goal above, each read after everything sent to it before:
         // a root answers at once, a goal once its parent has answered the report that asks it
@@ -370,6 +431,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
                            owed.begin(), owed.end(),
                            [&](const goal_state::owed_answer& o) { return o.child == i && o.asked == 0; }),
                        owed.end());
+            st.touched.push_back(i);                                  // no longer owed
             if (st.sent_seen[i] < st.seen[i]) answer_start(self, i);  // unless update() just did
           } else {
             // A report sent just now that began our activity is our start, which our parent

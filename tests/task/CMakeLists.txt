@@ -9,6 +9,7 @@ teamtree_test(task_rules_and_test SOURCES rules_and.test.cpp LIBS teamtree::task
 teamtree_test(task_rules_while_test SOURCES rules_while.test.cpp LIBS teamtree::task)
 teamtree_test(task_rules_status_test SOURCES rules_status.test.cpp LIBS teamtree::task)
 teamtree_test(task_rules_between_test SOURCES rules_between_steps.test.cpp LIBS teamtree::task)
+teamtree_test(task_rules_child_views_test SOURCES rules_child_views.test.cpp LIBS teamtree::task)
 teamtree_test(task_rules_peers_test SOURCES rules_peers.test.cpp LIBS teamtree::task)
 teamtree_test(task_rules_verdict_test SOURCES rules_verdict.test.cpp LIBS teamtree::task)
 teamtree_test(task_rules_joint_test SOURCES rules_joint.test.cpp LIBS teamtree::task)

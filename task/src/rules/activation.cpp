@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <limits>
 
+#include "teamtree/task/child_views.hpp"
+
 namespace teamtree::task {
 
 std::string to_string(node_status s) {
@@ -38,6 +40,15 @@ std::vector<activation> rule_of(node_kind k, activation in, const std::vector<ch
   return std::vector<activation>(children.size());
 }
 
+// A goal that may not run yet (a later THEN step, a WHILE's x while c does not hold) passes
+// its level on, not enabled, to the children it would enable first, which see the task
+// coming, and to those working here, which need it to suspend. The others get nothing:
+// nothing under it may start, and their levels would change at every change above, all
+// through each later subtree at each step of the task, read by nobody but the live view.
+activation demoted(activation out, bool child_active_here) {
+  return out.enabled || child_active_here ? activation{out.level, false} : activation{};
+}
+
 }  // namespace
 
 std::vector<activation> child_activations(node_kind k, activation in, node_status self,
@@ -49,43 +60,48 @@ std::vector<activation> child_activations(node_kind k, activation in, node_statu
   // only if the goal is: worked out once as if enabled, the children are then demoted here.
   auto out = rule_of(k, activation{in.level, true}, children, p);
   if (in.enabled) return out;
-  // A goal that may not run yet (a later THEN step, a WHILE's x while c does not hold) passes
-  // its level on, not enabled, to the children it would enable first, which see the task
-  // coming, and to those working here, which need it to suspend. The others get nothing:
-  // nothing under it may start, and their levels would change at every change above, all
-  // through each later subtree at each step of the task, read by nobody but the live view.
-  for (size_t i = 0; i < out.size(); ++i)
-    out[i] = out[i].enabled || children[i].active_here ? activation{out[i].level, false} : activation{};
+  for (size_t i = 0; i < out.size(); ++i) out[i] = demoted(out[i], children[i].active_here);
   return out;
 }
 
-node_status goal_status(node_kind k, const std::vector<child_view>& children) {
-  size_t done = 0, failed = 0;
-  bool active = false;
-  for (const auto& c : children) {
-    done += c.status == node_status::done;
-    failed += c.status == node_status::failed;
-    active = active || c.active_here || c.held_here;
-  }
+bool activates_per_child(node_kind k) {
+  return k == node_kind::then_node || k == node_kind::and_node;
+}
+
+activation child_activation(node_kind k, activation in, node_status self, const child_views& c, size_t i,
+                            const rule_params& p) {
+  if (self == node_status::done || self == node_status::failed || in.level <= 0 || !activates_per_child(k))
+    return {};
+  activation as_enabled{in.level, true};
+  activation out = k == node_kind::then_node ? rules::then_step(as_enabled, c.first_open(), i, p)
+                                             : rules::and_step(as_enabled, c[i], p);
+  return in.enabled ? out : demoted(out, c[i].active_here);
+}
+
+node_status goal_status(node_kind k, const child_views& c) {
   switch (k) {
     case node_kind::then_node:
     case node_kind::and_node:
-      if (failed) return node_status::failed;
-      if (done == children.size()) return node_status::done;
+      if (c.failed()) return node_status::failed;
+      if (c.done() == c.size()) return node_status::done;
       break;
     case node_kind::or_node:
-      if (done) return node_status::done;
-      if (failed == children.size()) return node_status::failed;
+      if (c.done()) return node_status::done;
+      if (c.failed() == c.size()) return node_status::failed;
       break;
     case node_kind::while_node:
       // DONE when x is DONE while c held; FAILED when either is FAILED.
-      if (failed) return node_status::failed;
-      if (children.size() == 2 && children[0].status == node_status::done) return node_status::done;
+      if (c.failed()) return node_status::failed;
+      if (c.size() == 2 && c[0].status == node_status::done) return node_status::done;
       break;
     case node_kind::behavior:
       break;
   }
-  return active ? node_status::active : node_status::inactive;
+  return c.busy() ? node_status::active : node_status::inactive;
+}
+
+node_status goal_status(node_kind k, const std::vector<child_view>& children) {
+  return goal_status(k, child_views(children));
 }
 
 double remaining_work(node_kind k, const std::vector<child_view>& children) {

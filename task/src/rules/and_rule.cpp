@@ -5,12 +5,14 @@
 
 namespace teamtree::task::rules {
 
+activation and_step(activation in, const child_view& c, const rule_params& p) {
+  if (c.status == node_status::done) return {};
+  return activation{c.active_here ? in.level * (1 + p.boost) : in.level, in.enabled};
+}
+
 std::vector<activation> and_rule(activation in, const std::vector<child_view>& c, const rule_params& p) {
   std::vector<activation> out(c.size());
-  for (size_t i = 0; i < c.size(); ++i) {
-    if (c[i].status == node_status::done) continue;
-    out[i] = activation{c[i].active_here ? in.level * (1 + p.boost) : in.level, in.enabled};
-  }
+  for (size_t i = 0; i < c.size(); ++i) out[i] = and_step(in, c[i], p);
   return out;
 }
 

@@ -2,8 +2,8 @@
 
 namespace teamtree::task {
 
-void note_child_report(std::vector<child_view>& children, size_t i, const child_view& r) {
-  child_view& c = children.at(i);
+void note_child_report(child_views& children, size_t i, const child_view& r) {
+  const child_view& c = children[i];
   bool was_done = c.status == node_status::done;
   bool was_active_here = c.active_here;
   bool held = false;
@@ -12,23 +12,45 @@ void note_child_report(std::vector<child_view>& children, size_t i, const child_
   } else if (r.status == node_status::inactive && r.held_here && (was_active_here || c.held_here)) {
     // Let go of while the robot went on next to it: held until that start supersedes it, and
     // not at all when it already has (a sibling is active here).
-    held = true;
-    for (size_t j = 0; j < children.size(); ++j)
-      if (j != i && children[j].active_here) held = false;
+    held = children.active_here() == (was_active_here ? 1u : 0u);
   }
-  c = r;
-  c.held_here = held;
-  if (r.active_here && !was_active_here)
-    for (size_t j = 0; j < children.size(); ++j)
-      if (j != i) children[j].held_here = false;
+  child_view v = r;
+  v.held_here = held;
+  children.set(i, v);
+  if (r.active_here && !was_active_here) {
+    auto superseded = children.held();  // a copy: releasing changes the list
+    for (size_t j : superseded)
+      if (j != i) {
+        child_view h = children[j];
+        h.held_here = false;
+        children.set(j, h);
+      }
+  }
+}
+
+void note_child_report(std::vector<child_view>& children, size_t i, const child_view& r) {
+  child_views views(std::move(children));
+  note_child_report(views, i, r);
+  children = std::move(views).release();
+}
+
+std::vector<size_t> let_go(child_views& children) {
+  auto held = children.held();  // a copy: releasing changes the list
+  for (size_t i : held) {
+    child_view h = children[i];
+    h.held_here = false;
+    children.set(i, h);
+  }
+  std::vector<size_t> on;
+  for (size_t i = 0; i < children.size(); ++i)
+    if (children[i].active_here && children[i].status != node_status::done) on.push_back(i);
+  return on;
 }
 
 std::vector<size_t> let_go(std::vector<child_view>& children) {
-  std::vector<size_t> on;
-  for (size_t i = 0; i < children.size(); ++i) {
-    children[i].held_here = false;
-    if (children[i].active_here && children[i].status != node_status::done) on.push_back(i);
-  }
+  child_views views(std::move(children));
+  auto on = let_go(views);
+  children = std::move(views).release();
   return on;
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "teamtree/task/activation.hpp"
+#include "teamtree/task/child_views.hpp"
 #include "teamtree/task/task_tree.hpp"
 
 namespace teamtree::task {
@@ -21,10 +22,12 @@ namespace teamtree::task {
 /// child let go of while the robot went on next to it (INACTIVE, held, after it was active
 /// here) is held too, unless a sibling is already active here. A child that becomes active
 /// here supersedes what its siblings held.
+void note_child_report(child_views& children, size_t i, const child_view& r);
 void note_child_report(std::vector<child_view>& children, size_t i, const child_view& r);
 
 /// The robot lets go of what it held under a goal: every held child is released. Returns the
 /// children to pass it on to: those still active here and not DONE (a goal above a held one).
+std::vector<size_t> let_go(child_views& children);
 std::vector<size_t> let_go(std::vector<child_view>& children);
 
 /// After `finished` ended DONE here and the robot decided, with `working` its leaves running or
