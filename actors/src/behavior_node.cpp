@@ -362,6 +362,10 @@ caf::behavior behavior_node(leaf_ptr self, node_context_ptr ctx, task::node_inde
         if (held_back(st)) return void(sync_of(st).start = m);
         start_run(self, m);
       },
+      [self](leaf_ask_atom) {
+        auto g = self->state.ctx->env->guard(self);
+        tell_robot(self, true);
+      },
       [self](const abort_msg& m) {
         auto g = self->state.ctx->env->guard(self);
         if (self->state.sync) self->state.sync->start.reset();

@@ -76,7 +76,13 @@ void report(leaf_ptr self, robot_word robot) {
                                              : "failed at a teammate");
     ctx.env->send_node(self, ctx.parent_of(st.me), std::move(m));
   }
-  if (robot == robot_word::later) return;
+  if (robot == robot_word::now) tell_robot(self, false);
+}
+
+void tell_robot(leaf_ptr self, bool asked) {
+  auto& st = self->state;
+  const auto& ctx = *st.ctx;
+  const task::tree_node& n = ctx.tree->at(st.me);
   leaf_msg l;
   l.node = st.me;
   l.level = team_level(st);
@@ -94,12 +100,13 @@ void report(leaf_ptr self, robot_word robot) {
     l.engaged = static_cast<std::int32_t>(st.peers.claims().size());
     l.full = l.engaged >= n.behavior.max_agents;
   }
-  // The arbiter needs a level only while the leaf is enabled: a later THEN step's level
-  // changing (it sees the task coming) is no news for it. Whether a leaf that is not enabled
-  // has a level at all is: a stall's explanation names the leaves that wait.
+  // The arbiter needs a level only while the leaf is enabled: a later THEN step's level (it
+  // sees the task coming), even whether it has one, is no news for it. A stall's explanation
+  // names the leaves that wait, with a level and not enabled: the robot asks for them then.
   const leaf_msg& o = st.last_leaf;
-  bool level_news = l.level != o.level && (l.enabled || o.enabled || (l.level > 0) != (o.level > 0));
-  if (!st.leaf_reported || level_news || l.enabled != o.enabled || l.status != o.status ||
+  bool level_news = l.level != o.level && (l.enabled || o.enabled);
+  l.answers_ask = asked;
+  if (asked || !st.leaf_reported || level_news || l.enabled != o.enabled || l.status != o.status ||
       l.phase != o.phase || l.order != o.order || l.full != o.full || l.engaged != o.engaged ||
       l.claims != o.claims || l.claim_score != o.claim_score || l.claim_robot != o.claim_robot ||
       l.claim_since != o.claim_since) {

@@ -115,6 +115,8 @@ inline bool is_exclusive(const leaf_state& st) {
 // start tells the robot once, after the behavior's start(), not also just before it).
 enum class robot_word { now, later };
 void report(leaf_ptr self, robot_word robot = robot_word::now);
+/// What the robot hears of the leaf (report's last part), when it is news or `asked`.
+void tell_robot(leaf_ptr self, bool asked);
 /// Why this leaf failed, as a teammate's report will say it (bounded: a peer refuses longer).
 std::string peer_reason(const leaf_state& st);
 

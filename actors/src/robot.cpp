@@ -209,6 +209,17 @@ std::vector<task::leaf_block> explain(robot_state& st) {
   return task::blocks_of(cs, st.cfg.index, pre, caps, joint, busy_with, stuck, unserved);
 }
 
+void send_explanations(robot_ptr self) {
+  auto& st = self->state;
+  for (; st.explanations_owed > 0; --st.explanations_owed) {
+    explanation_msg m{st.cfg.index, explain(st)};
+    if (st.cfg.env->virtual_clock())
+      st.cfg.env->send(self, st.cfg.env->clock(), std::move(m));
+    else
+      self->send(st.cfg.driver, std::move(m));
+  }
+}
+
 void on_leaf(robot_ptr self, const leaf_msg& m) {
   auto& st = self->state;
   const int at = st.leaf_of(m.node);
@@ -246,6 +257,7 @@ void on_leaf(robot_ptr self, const leaf_msg& m) {
   if (refused) let_go_elsewhere(self);
   update_activity(self);
   changed(self);
+  if (m.answers_ask && st.asks_out > 0 && --st.asks_out == 0) send_explanations(self);
 }
 
 caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
@@ -518,11 +530,13 @@ caf::behavior robot_actor(robot_ptr self, robot_config cfg) {
       [self](const explain_msg&) {
         auto g = self->state.cfg.env->guard(self);
         auto& st = self->state;
-        explanation_msg m{st.cfg.index, explain(st)};
-        if (st.cfg.env->virtual_clock())
-          st.cfg.env->send(self, st.cfg.env->clock(), std::move(m));
-        else
-          self->send(st.cfg.driver, std::move(m));
+        // First the leaves' whole state (leaf_ask_atom): what waits is told only when asked.
+        ++st.explanations_owed;
+        if (st.asks_out > 0) return;
+        if (st.leaves.empty()) return send_explanations(self);
+        st.asks_out = st.leaves.size();
+        for (const auto& l : st.leaves)
+          st.cfg.env->send(self, st.ctx->nodes[static_cast<size_t>(l.node)], leaf_ask_atom::value);
       },
   };
 }

@@ -73,6 +73,9 @@ struct robot_state {
   std::vector<task::node_index> chosen;
   std::optional<std::chrono::steady_clock::time_point> last_end;
   bool decide_pending = false;  // real clock: a decision is due
+  // A stall's explanation: the leaves yet to answer the robot's ask, and the explanations owed.
+  size_t asks_out = 0;
+  int explanations_owed = 0;
   size_t ready_nodes = 0;
   bool ended = false;
   task::team_availability team;

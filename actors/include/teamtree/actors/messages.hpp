@@ -99,6 +99,11 @@ struct let_go_msg {
   bool handed_over = false;
 };
 
+/// Robot → each of its leaves, before it explains a stall: tell me your whole state (a leaf
+/// tells its level while not enabled only so, not at each change: a THEN's next step sees the
+/// task coming at every step, and only a stall's explanation reads it).
+using leaf_ask_atom = caf::atom_constant<caf::atom("tt_lask")>;
+
 /// Leaf → robot, on change: what the arbiter needs to know of the leaf.
 struct leaf_msg {
   std::int32_t node = 0;
@@ -113,7 +118,8 @@ struct leaf_msg {
   bool claims = false;
   double claim_score = 0;  // of the strongest claim
   std::int32_t claim_robot = 0;
-  double claim_since = 0;  // of the oldest claim
+  double claim_since = 0;    // of the oldest claim
+  bool answers_ask = false;  // the answer to leaf_ask_atom
 };
 
 /// Node copy → its peer copies on the other robots (docs/semantics.md §4), on change:
@@ -350,7 +356,7 @@ typename Inspector::result_type inspect(Inspector& f, let_go_msg& x) {
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, leaf_msg& x) {
   return f(caf::meta::type_name("leaf_msg"), x.node, x.level, x.enabled, x.status, x.phase, x.order, x.full,
-           x.engaged, x.claims, x.claim_score, x.claim_robot, x.claim_since);
+           x.engaged, x.claims, x.claim_score, x.claim_robot, x.claim_since, x.answers_ask);
 }
 template <class Inspector>
 typename Inspector::result_type inspect(Inspector& f, peer_msg& x) {
