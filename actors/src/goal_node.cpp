@@ -235,13 +235,15 @@ void update(caf::stateful_actor<goal_state>* self) {
     ctx.env->send_node(self, ctx.nodes[static_cast<size_t>(n.children[i])],
                        activation_msg{out.level, out.enabled, st.sent_seen[i], hold});
   };
-  // A THEN or an AND whose own input, status and hold are those of its last pass gives new
+  // A wide THEN or AND whose own input, status and hold are those of its last pass gives new
   // activations only to the children touched since (a report, an answer) and, for a THEN,
-  // around its first open child then and now: the others would be told nothing new. A wide
-  // goal's report so costs what it changes, not its number of children.
+  // around its first open child then and now: the others would be told nothing new. Its
+  // report so costs what it changes, not its number of children. (A pass over a few children
+  // costs less than the bookkeeping: the 1,023-node binary tree measured so.)
+  constexpr size_t wide = 4;
   const auto& last = st.last_pass;
-  if (task::activates_per_child(n.kind) && !st.choosing && last.made && last.in == in &&
-      last.status == st.status && last.hold == st.input_hold) {
+  if (st.children.size() > wide && task::activates_per_child(n.kind) && !st.choosing && last.made &&
+      last.in == in && last.status == st.status && last.hold == st.input_hold) {
     auto& visit = st.touched;
     if (n.kind == task::node_kind::then_node)
       for (size_t k : {last.first_open, static_cast<size_t>(st.children.first_open())}) {
