@@ -20,3 +20,8 @@ teamtree_test(team_relay_paths_test SOURCES relay_paths.test.cpp LIBS teamtree::
 # the binary pinned to one core beside a busy loop.
 teamtree_test(team_alternatives_load_test SOURCES alternatives_load.test.cpp LIBS teamtree::sim nlohmann_json::nlohmann_json TIMEOUT 240)
 set_tests_properties(team_alternatives_load_test PROPERTIES RESOURCE_LOCK busy_loops)  # see tests/net
+# Wide goals (design-notes, session 16: a THEN or AND of more than four children passes only over
+# the children touched; a stall's explanation asks the leaves): wide and nested THENs, ANDs,
+# WHILE, OR, exclusive goals, lookaheads, stalls; both clocks; against the oracle; launch.
+teamtree_test(team_wide_goals_test SOURCES wide_goals.test.cpp LIBS teamtree::sim teamtree_oracle_support nlohmann_json::nlohmann_json TIMEOUT 180)
+add_dependencies(team_wide_goals_test teamtree)
