@@ -398,15 +398,7 @@ caf::behavior goal_node(caf::stateful_actor<goal_state>* self, node_context_ptr 
           st.withheld = st.input;  // our parent chose it before it knew of this start
           st.input = st.live_input;
         }
-        task::child_view r;
-        r.status = m.status;
-        r.active_here = m.active_here;
-        r.active_elsewhere = m.active_elsewhere;
-        r.achieved = m.achieved;
-        r.remaining = m.remaining;
-        r.progressed = m.progressed;
-        r.held_here = m.held_here;
-        task::note_child_report(st.children, i, r);
+        task::note_child_report(st.children, i, view_of(m));
         st.touched.push_back(i);
         // Real clock: a start is answered, changed or not (stale_withdrawal.hpp, start_answered),
         // with the verdict of every goal above, each read after everything sent to it before:

@@ -90,6 +90,19 @@ inline status_msg status_of(std::int32_t slot, const task::child_view& v, std::u
   return m;
 }
 
+/// The team view a status_msg reports (status_of's inverse).
+inline task::child_view view_of(const status_msg& m) {
+  task::child_view v;
+  v.status = m.status;
+  v.active_here = m.active_here;
+  v.active_elsewhere = m.active_elsewhere;
+  v.achieved = m.achieved;
+  v.remaining = m.remaining;
+  v.progressed = m.progressed;
+  v.held_here = m.held_here;
+  return v;
+}
+
 /// Robot → goal: the robot decided to go on elsewhere after a step under this goal; release
 /// what it held here (task/between_steps.hpp).
 struct let_go_msg {
