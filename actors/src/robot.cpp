@@ -211,8 +211,9 @@ std::vector<task::leaf_block> explain(robot_state& st) {
 
 void send_explanations(robot_ptr self) {
   auto& st = self->state;
+  const auto blocks = explain(st);  // the same for each explanation owed
   for (; st.explanations_owed > 0; --st.explanations_owed) {
-    explanation_msg m{st.cfg.index, explain(st)};
+    explanation_msg m{st.cfg.index, blocks};
     if (st.cfg.env->virtual_clock())
       st.cfg.env->send(self, st.cfg.env->clock(), std::move(m));
     else
