@@ -23,5 +23,5 @@ set_tests_properties(team_alternatives_load_test PROPERTIES RESOURCE_LOCK busy_l
 # Wide goals (design-notes, session 16: a THEN or AND of more than four children passes only over
 # the children touched; a stall's explanation asks the leaves): wide and nested THENs, ANDs,
 # WHILE, OR, exclusive goals, lookaheads, stalls; both clocks; against the oracle; launch.
-teamtree_test(team_wide_goals_test SOURCES wide_goals.test.cpp LIBS teamtree::sim teamtree_oracle_support nlohmann_json::nlohmann_json TIMEOUT 180)
+teamtree_test(team_wide_goals_test SOURCES wide_goals.test.cpp wide_goals_stall.test.cpp LIBS teamtree::sim teamtree_oracle_support nlohmann_json::nlohmann_json TIMEOUT 180)
 add_dependencies(team_wide_goals_test teamtree)

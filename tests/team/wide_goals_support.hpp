@@ -26,7 +26,6 @@ namespace relay = teamtree::testing::team::relay;
 namespace oracle = teamtree::oracle;
 namespace oracle_cmp = teamtree::oracle::testing;
 
-
 constexpr double deadline_s = 30;  // wall seconds for any one run (they take well under one)
 
 // ---------------------------------------------------------------------------------------------
